@@ -1,0 +1,44 @@
+# Single entry point: `make demo` runs the whole graph, `make test` runs the test suite.
+# Both create the virtualenv, install the pinned wheels and colcon-build the workspace first.
+SHELL := /bin/bash
+VENV ?= .venv
+PYTHON ?= python3
+# Every process started from here keeps DDS traffic on this machine, on a domain of its own.
+export ROS_AUTOMATIC_DISCOVERY_RANGE := LOCALHOST
+TEST_DOMAIN ?= 42
+DEMO_DOMAIN ?= 43
+BENCH_DOMAIN ?= 44
+WS := scripts/in_workspace.sh
+
+.PHONY: all venv build test demo demo-aibo bench figures clean
+
+all: build
+
+$(VENV)/.installed: requirements.txt
+	$(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install --quiet -r requirements.txt
+	touch $@
+
+venv: $(VENV)/.installed
+
+# colcon's own stamps make a rebuild cheap; the install tree is what `ros2 run` would use.
+build: venv
+	$(WS) flock .build.lock colcon build --base-paths src --event-handlers console_cohesion- summary-
+
+test: build
+	ROS_DOMAIN_ID=$(TEST_DOMAIN) $(WS) python -m pytest tests $(PYTEST_ARGS)
+
+demo: build
+	ROS_DOMAIN_ID=$(DEMO_DOMAIN) $(WS) python scripts/demo.py $(DEMO_ARGS)
+
+demo-aibo: build
+	ROS_DOMAIN_ID=$(DEMO_DOMAIN) $(WS) python scripts/demo.py --bridge aibo $(DEMO_ARGS)
+
+bench: build
+	ROS_DOMAIN_ID=$(BENCH_DOMAIN) $(WS) python scripts/bench.py $(BENCH_ARGS)
+
+figures: build
+	$(WS) cpg_figures --out reports/figures
+
+clean:
+	rm -rf build install log reports bench_results

@@ -1,0 +1,1 @@
+"""PyBullet simulation of a Sony AIBO ERS-7 driven by joint targets over ROS 2."""

@@ -1,0 +1,34 @@
+"""Suite-wide fixtures. Every process a test starts inherits ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST."""
+import os
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "tests"))  # makes `support` importable from every test folder
+
+os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+os.environ.setdefault("ROS_DOMAIN_ID", "42")
+
+
+@pytest.fixture(scope="session")
+def repo_root() -> Path:
+    return REPO
+
+
+@pytest.fixture
+def probe():
+    """A test-side rclpy node (see support.rosgraph.Probe), destroyed after the test."""
+    from support.rosgraph import Probe
+    p = Probe(name=f"probe_{os.getpid()}")
+    yield p
+    p.close()
+
+
+def pytest_sessionfinish(session, exitstatus):
+    try:
+        import rclpy
+        rclpy.try_shutdown()
+    except Exception:
+        pass
