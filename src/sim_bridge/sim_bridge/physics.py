@@ -1,0 +1,265 @@
+"""PyBullet simulation of the AIBO ERS-7: the robot on a flat floor, position servos with the ERS-7's speed limits.
+
+No ROS here: sim_node (ROS) and the gait runner (no ROS) both drive this class.
+
+    sim = AiboSim(profile="aibo_ers7", config="sim_physics.yaml", gui=False)
+    sim.reset()
+    sim.set_targets(q)           # (12,) rad in profile order
+    sim.step(5)                  # 5 physics steps
+    pos, vel, eff = sim.joint_states()
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+import pybullet as pb
+
+from cpg_core.config import load_yaml
+from cpg_core.errors import CpgConfigError
+from cpg_core.profile import RobotProfile, load_robot_profile
+
+FOOT_LEGS = ("LF", "RF", "RH", "LH")  # order of foot_contacts(); same as the profile's legs
+
+
+def urdf_dirs() -> list[Path]:
+    """Where the robot URDF is looked for: the install tree's share/sim_bridge/urdf, AMENT_PREFIX_PATH, the source."""
+    here = Path(__file__).resolve().parent
+    dirs = []
+    if len(here.parents) > 3:  # <prefix>/lib/pythonX.Y/site-packages/sim_bridge -> <prefix>/share/sim_bridge/urdf
+        dirs.append(here.parents[3] / "share" / "sim_bridge" / "urdf")
+    for prefix in filter(None, os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep)):
+        dirs.append(Path(prefix) / "share" / "sim_bridge" / "urdf")
+    dirs.append(here.parent / "urdf")  # source checkout: src/sim_bridge/urdf
+    return dirs
+
+
+def find_urdf(name: str = "aibo_ers7.urdf") -> Path:
+    """Resolve a URDF file name (see `urdf_dirs`) or an existing path."""
+    path = Path(name)
+    if path.is_file():
+        return path
+    for d in urdf_dirs():
+        if (d / name).is_file():
+            return d / name
+    raise CpgConfigError("urdf", name, f"an existing file, or a file name found in: {[str(d) for d in urdf_dirs()]}")
+
+
+def _positive(section: dict[str, Any], key: str, where: str) -> float:
+    value = section.get(key)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value) or value <= 0:
+        raise CpgConfigError(f"{where}.{key}", value, "a positive finite number")
+    return float(value)
+
+
+class AiboSim:
+    """The simulated robot. Joint arrays are always (12,) in the profile's order (`joint_names`).
+
+    Parameters
+    ----------
+    profile: robot profile name or path (joint names, limits, speed limits).
+    config: physics/servo config file (see config/sim_physics.yaml).
+    gui: open the PyBullet GUI instead of running headless (DIRECT).
+    urdf: URDF file name or path; default ``<profile name>.urdf`` from share/sim_bridge/urdf.
+    friction: override of the feet's lateral friction coefficient (physics.foot_friction).
+    torque_limit_nm: override of the servo torque limit (servo.torque_limit_nm).
+    """
+
+    def __init__(self, profile: RobotProfile | str = "aibo_ers7", config: str = "sim_physics.yaml",
+                 gui: bool = False, urdf: str | None = None, friction: float | None = None,
+                 torque_limit_nm: float | None = None) -> None:
+        self.profile = load_robot_profile(profile) if not isinstance(profile, RobotProfile) else profile
+        cfg = load_yaml(config)
+        phys, servo, reset, fall = cfg["physics"], cfg["servo"], cfg["reset"], cfg["fall"]
+        self.dt = _positive(phys, "timestep_s", "physics")
+        self._foot_friction = float(phys["foot_friction"]) if friction is None else float(friction)
+        if not np.isfinite(self._foot_friction) or self._foot_friction < 0:
+            raise CpgConfigError("friction", friction, "a finite friction coefficient >= 0")
+        self.torque_limit_nm = (_positive(servo, "torque_limit_nm", "servo") if torque_limit_nm is None
+                                else float(torque_limit_nm))
+        if not np.isfinite(self.torque_limit_nm) or self.torque_limit_nm <= 0:
+            raise CpgConfigError("torque_limit_nm", torque_limit_nm, "a positive torque in N m")
+        self._bandwidth = _positive(servo, "bandwidth_per_s", "servo")
+        self._joint_damping = float(servo.get("joint_damping", 0.0))
+        self._contact_threshold = float(phys.get("contact_threshold_n", 0.0))
+        self._phys = phys
+        self._reset_cfg = reset
+        self.max_tilt_rad = _positive(fall, "max_tilt_rad", "fall")
+        self.min_height_fraction = _positive(fall, "min_height_fraction", "fall")
+
+        self.joint_names: tuple[str, ...] = self.profile.joint_names
+        self.lower, self.upper = self.profile.lower, self.profile.upper
+        self.max_velocity = self.profile.max_velocity
+        self._cid = pb.connect(pb.GUI if gui else pb.DIRECT)
+        if self._cid < 0:
+            raise RuntimeError("PyBullet could not connect (GUI needs a display)")
+        self._urdf_path = find_urdf(urdf or f"{self.profile.name}.urdf")
+        self._build_world()
+        self.sim_time = 0.0
+        self.nominal_height = float("nan")
+        self._targets = self.stand_pose()
+
+    # ----------------------------------------------------------------- world
+    def _build_world(self) -> None:
+        c, phys = self._cid, self._phys
+        pb.resetSimulation(physicsClientId=c)
+        pb.setGravity(0, 0, -float(phys["gravity"]), physicsClientId=c)
+        pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=int(phys["solver_iterations"]),
+                                     numSubSteps=0, physicsClientId=c)
+        plane_shape = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
+        self.plane = pb.createMultiBody(0, plane_shape, physicsClientId=c)
+        pb.changeDynamics(self.plane, -1, lateralFriction=float(phys["ground_friction"]),
+                          restitution=float(phys.get("restitution", 0.0)), physicsClientId=c)
+        self.robot = pb.loadURDF(str(self._urdf_path), [0, 0, 0.3],
+                                 flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
+        by_name = {}
+        for j in range(pb.getNumJoints(self.robot, physicsClientId=c)):
+            info = pb.getJointInfo(self.robot, j, physicsClientId=c)
+            by_name[info[1].decode()] = j
+        missing = [n for n in self.joint_names if n not in by_name]
+        if missing:
+            raise CpgConfigError("urdf joints", missing, f"joints named as in the profile (URDF {self._urdf_path})")
+        self._jidx = [by_name[n] for n in self.joint_names]
+        self._foot_links = [by_name[f"{leg.lower()}_foot_fixed"] for leg in FOOT_LEGS]
+        self._foot_slot = {link: k for k, link in enumerate(self._foot_links)}
+        self.total_mass = sum(pb.getDynamicsInfo(self.robot, j, physicsClientId=c)[0]
+                              for j in range(-1, pb.getNumJoints(self.robot, physicsClientId=c)))
+        inertial = pb.getDynamicsInfo(self.robot, -1, physicsClientId=c)
+        self._base_inertial_inv = pb.invertTransform(inertial[3], inertial[4])
+        for link in self._foot_links:
+            pb.changeDynamics(self.robot, link, lateralFriction=self._foot_friction,
+                              spinningFriction=float(phys.get("foot_spinning_friction", 0.0)),
+                              rollingFriction=float(phys.get("foot_rolling_friction", 0.0)),
+                              restitution=float(phys.get("restitution", 0.0)), physicsClientId=c)
+        for j in self._jidx:
+            pb.changeDynamics(self.robot, j, jointDamping=self._joint_damping, physicsClientId=c)
+
+    def stand_pose(self) -> np.ndarray:
+        """The start pose from the config (reset.stand_pose_deg), (12,) rad."""
+        pose = self._reset_cfg["stand_pose_deg"]
+        q = np.empty(len(self.joint_names))
+        for k, j in enumerate(self.profile.joints):
+            q[k] = np.radians(float(pose["front" if j.leg in ("LF", "RF") else "hind"][j.role]))
+        return np.clip(q, self.lower, self.upper)
+
+    def reset(self, positions: Sequence[float] | None = None, seed: int | None = None) -> None:
+        """Put the robot in a start pose (default: `stand_pose`), feet just above the floor, and let it settle.
+
+        The clock restarts at 0 after settling; `nominal_height` is the settled trunk height.
+        With a seed, small uniform noise (reset.noise_rad) is added to the start angles.
+        """
+        c = self._cid
+        q0 = self.stand_pose() if positions is None else self._validated(positions)
+        if seed is not None:
+            noise = float(self._reset_cfg.get("noise_rad", 0.0))
+            q0 = q0 + np.random.default_rng(seed).uniform(-noise, noise, q0.shape)
+        q0 = np.clip(q0, self.lower, self.upper)
+        pb.resetBasePositionAndOrientation(self.robot, [0, 0, 0.3], [0, 0, 0, 1], physicsClientId=c)
+        pb.resetBaseVelocity(self.robot, [0, 0, 0], [0, 0, 0], physicsClientId=c)
+        for j, q in zip(self._jidx, q0):
+            pb.resetJointState(self.robot, j, float(q), 0.0, physicsClientId=c)
+        # Lower the robot until the lowest foot ball is drop_clearance_m above the floor.
+        radius = pb.getCollisionShapeData(self.robot, self._foot_links[0], physicsClientId=c)[0][3][0]
+        lowest = min(s[0][2] for s in pb.getLinkStates(self.robot, self._foot_links, physicsClientId=c)) - radius
+        pos, orn = pb.getBasePositionAndOrientation(self.robot, physicsClientId=c)
+        drop = float(self._reset_cfg.get("drop_clearance_m", 0.0))
+        pb.resetBasePositionAndOrientation(self.robot, [pos[0], pos[1], pos[2] - lowest + drop], orn,
+                                           physicsClientId=c)
+        self.set_targets(q0)
+        self.step(int(round(float(self._reset_cfg.get("settle_s", 0.0)) / self.dt)))
+        self.sim_time = 0.0
+        self.nominal_height = float(self.base_pose()[0][2])
+
+    # ------------------------------------------------------------- commands
+    def _validated(self, positions: Sequence[float]) -> np.ndarray:
+        q = np.asarray(positions, dtype=float)
+        if q.shape != (len(self.joint_names),):
+            raise CpgConfigError("joint targets", f"shape {q.shape}", f"({len(self.joint_names)},) in profile order")
+        if not np.all(np.isfinite(q)):
+            bad = [n for n, v in zip(self.joint_names, q) if not np.isfinite(v)]
+            raise CpgConfigError("joint targets", f"non-finite values for {bad}", "finite angles in rad")
+        return q
+
+    def set_targets(self, positions: Sequence[float]) -> int:
+        """Command joint positions (rad, profile order). Clamps to the joint limits; returns how many were clamped.
+
+        Raises CpgConfigError (and keeps the old targets) on a wrong shape or non-finite values.
+        """
+        q = self._validated(positions)
+        clamped_q = np.clip(q, self.lower, self.upper)
+        clamped = int(np.count_nonzero(clamped_q != q))
+        self._targets = clamped_q
+        gain = self._bandwidth * self.dt  # PyBullet's position gain: v = gain * error / dt
+        for j, target, vmax in zip(self._jidx, clamped_q, self.max_velocity):
+            pb.setJointMotorControl2(self.robot, j, pb.POSITION_CONTROL, targetPosition=float(target),
+                                     targetVelocity=0.0, positionGain=gain, velocityGain=1.0,
+                                     maxVelocity=float(vmax), force=self.torque_limit_nm, physicsClientId=self._cid)
+        return clamped
+
+    @property
+    def targets(self) -> np.ndarray:
+        """The joint targets in force (after clamping)."""
+        return self._targets.copy()
+
+    def step(self, n: int = 1) -> None:
+        """Advance the physics by n steps of `dt`."""
+        for _ in range(int(n)):
+            pb.stepSimulation(physicsClientId=self._cid)
+        self.sim_time += int(n) * self.dt
+
+    # ------------------------------------------------------------- sensors
+    def joint_states(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Joint positions (rad), velocities (rad/s) and applied motor torques (N m), profile order."""
+        states = pb.getJointStates(self.robot, self._jidx, physicsClientId=self._cid)
+        pos = np.fromiter((s[0] for s in states), float, len(states))
+        vel = np.fromiter((s[1] for s in states), float, len(states))
+        eff = np.fromiter((s[3] for s in states), float, len(states))
+        return pos, vel, eff
+
+    def base_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Trunk frame (origin level with the J1 axes) in the world: position (m), quaternion (x, y, z, w)."""
+        com_pos, com_orn = pb.getBasePositionAndOrientation(self.robot, physicsClientId=self._cid)
+        pos, orn = pb.multiplyTransforms(com_pos, com_orn, *self._base_inertial_inv)
+        return np.array(pos), np.array(orn)
+
+    def base_velocity(self) -> tuple[np.ndarray, np.ndarray]:
+        """Trunk centre-of-mass velocity in the world frame: linear (m/s), angular (rad/s)."""
+        v, w = pb.getBaseVelocity(self.robot, physicsClientId=self._cid)
+        return np.array(v), np.array(w)
+
+    def foot_contacts(self) -> tuple[np.ndarray, np.ndarray]:
+        """Feet touching the floor (bool) and their total normal force (N), legs LF, RF, RH, LH."""
+        force = np.zeros(4)
+        for cp in pb.getContactPoints(self.robot, self.plane, physicsClientId=self._cid):
+            slot = self._foot_slot.get(cp[3])
+            if slot is not None:
+                force[slot] += cp[9]
+        return force > self._contact_threshold, force
+
+    def roll_pitch_yaw(self) -> np.ndarray:
+        """Trunk orientation as roll, pitch, yaw (rad)."""
+        return np.array(pb.getEulerFromQuaternion(self.base_pose()[1]))
+
+    def fallen(self) -> bool:
+        """True if |roll| or |pitch| exceeds fall.max_tilt_rad or the trunk is below min_height_fraction of nominal."""
+        pos, orn = self.base_pose()
+        roll, pitch, _ = pb.getEulerFromQuaternion(orn)
+        low = np.isfinite(self.nominal_height) and pos[2] < self.min_height_fraction * self.nominal_height
+        return bool(abs(roll) > self.max_tilt_rad or abs(pitch) > self.max_tilt_rad or low)
+
+    def close(self) -> None:
+        """Disconnect from PyBullet (idempotent)."""
+        if self._cid is not None and self._cid >= 0:
+            try:
+                pb.disconnect(physicsClientId=self._cid)
+            except pb.error:
+                pass
+            self._cid = -1
+
+    def __enter__(self) -> "AiboSim":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
