@@ -1,0 +1,20 @@
+# sim_bridge sim_node: parameter defaults (the one source of truth; the node reads this file for its defaults,
+# and it is also a valid ROS params file: `--ros-args --params-file <this file>`).
+sim_node:
+  ros__parameters:
+    profile: aibo_ers7              # robot profile (config/<name>.yaml): joint names, order, limits
+    physics_config: sim_physics.yaml  # PyBullet model settings (time step, gains, friction), see sim_bridge.physics
+    gui: false                      # true opens the PyBullet window; false runs headless (DIRECT)
+    # Time base. false: wall-paced real time, messages stamped with the system clock (the default).
+    # true: simulated time starting at 0, published on /clock; run other nodes with use_sim_time:=true.
+    sim_time: false
+    real_time_factor: 1.0           # sim seconds per wall second when sim_time is true; 0 = as fast as possible
+    state_rate_hz: 200.0            # joint_states, odom, foot_contacts (in sim time); divides the physics rate
+    clock_rate_hz: 250.0            # /clock updates per simulated second (sim_time only)
+    diagnostics_rate_hz: 1.0        # /diagnostics, wall clock
+    watchdog_timeout_s: 0.5         # no valid joint_targets for this long (sim time) -> stale: hold the last targets
+    max_lag_s: 0.05                 # further behind the wall clock than this -> drop the backlog (counted)
+    odom_frame_id: odom
+    base_frame_id: base_link
+    reject_log_period_s: 2.0        # at most one log line per kind of rejected message per period
+    debug_latency: false            # true: publish ~/apply_latency per applied target message (for benchmarks)
