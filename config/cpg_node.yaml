@@ -1,0 +1,34 @@
+# Parameters of cpg_ros/cpg_node, in the ROS 2 params-file format (`--params-file`), and the node's ONLY
+# source of defaults: the node reads this file (cpg_core.config.load_yaml) and declares every parameter with
+# the value below, so running it without a params file behaves exactly like running it with this one.
+# `/**` matches the node under any name or namespace (e.g. `--ros-args -r __ns:=/robot1`).
+#
+# Units: SI (Hz, seconds); the amplitude is a dimensionless scale of the nominal swing (1.0 = paper eq. 4).
+# Ranges are inclusive [min, max]; a command or parameter outside them is rejected with the reason and the
+# current motion is kept. Parameters marked (read-only) are fixed at start-up.
+/**:
+  ros__parameters:
+    # --- what the CPG does (settable at run time: `ros2 param set`, or the cpg/* command topics) ---
+    gait: walk                    # one of the gaits in gaits_file (walk, trot, pace, bound)
+    amplitude: 1.0                # swing scale; 1.0 = the paper's eq. (4) joint ranges
+    # frequency_hz is not given here on purpose: its default is the mapping's own frequency (paper mapping:
+    # 2.0 Hz = 12.6 rad/s), so the mapping file stays the one source of truth. Set it to override, e.g.
+    # frequency_hz: 2.5
+
+    # --- allowed command ranges (read-only) ---
+    frequency_range_hz: [0.1, 5.0]   # gait cycle frequency, Hz
+    amplitude_range: [0.1, 1.5]      # zero is not an amplitude command: use the cpg/stop service
+    rate_range_hz: [10.0, 1000.0]    # publish rate of joint_targets
+
+    # --- loop timing ---
+    rate_hz: 200.0                # joint_targets publish rate (settable at run time within rate_range_hz)
+    state_rate_hz: 50.0           # cpg/state and cpg/outputs publish rate (read-only; at most rate_hz)
+    max_step_s: 0.05              # (read-only) longest time step integrated at once: after a stall (or a
+                                  # /clock jump) the network advances by at most this, so it never jumps
+    diagnostics_period_s: 1.0     # (read-only) /diagnostics period, wall time (also while /clock is paused)
+
+    # --- which robot, network and mapping (read-only) ---
+    profile: aibo_ers7            # robot profile: joint names, order and limits (config/aibo_ers7.yaml)
+    gaits_file: gaits.yaml        # gait table (phase lags per leg)
+    network_file: cpg_network.yaml  # oscillator parameters
+    mapping: paper                # output mapping profile: config/mapping_<name>.yaml

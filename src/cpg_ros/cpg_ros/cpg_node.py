@@ -1,0 +1,367 @@
+"""cpg_node: runs the cpg_core locomotion controller and publishes the 12 joint targets of the robot.
+
+Run: ``ros2 run cpg_ros cpg_node [--ros-args --params-file <share>/cpg_ros/config/cpg_node.yaml]``.
+Every default comes from config/cpg_node.yaml (see that file for the parameters and their ranges); all names
+below are relative, so ``--ros-args -r __ns:=/robot1`` moves the whole interface under /robot1.
+
+Published
+  ``joint_targets``  sensor_msgs/JointState, reliable, depth 10, at ``rate_hz``: the robot profile's 12 joint
+                     names in profile order, position (rad, clamped to the joint limits) and velocity (rad/s, the
+                     analytic time derivative of the target); header.stamp = node clock (sim time under
+                     ``use_sim_time``).
+  ``cpg/state``      sensor_msgs/JointState at ``state_rate_hz``, one entry per OSCILLATOR (name = oscillator
+                     name): position = phase theta_i wrapped to [0, 2 pi) rad, velocity = phase rate dtheta_i/dt
+                     in rad/s (measured between two state messages), effort = amplitude r_i (the oscillator's
+                     radius state, dimensionless). JointState is used because ``ros2 topic echo`` prints it with
+                     names and plotting tools graph its fields by name.
+  ``cpg/outputs``    sensor_msgs/JointState at ``state_rate_hz``, position = normalised oscillator output
+                     s_i = r_i sin(theta_i) / R_ref (dimensionless, +-1 at nominal amplitude).
+  ``/diagnostics``   diagnostic_msgs/DiagnosticArray every ``diagnostics_period_s`` of wall time: gait,
+                     frequency, amplitude, running/stopped, transition in progress, achieved rate and jitter,
+                     clamped steps, and the last rejected command with its reason.
+Commands
+  ``cpg/gait`` std_msgs/String, ``cpg/frequency`` std_msgs/Float64 (gait cycle frequency, Hz),
+  ``cpg/amplitude`` std_msgs/Float64 (1.0 = nominal swing), services ``cpg/stop`` and ``cpg/start``
+  (std_srvs/Trigger: ramp the swing to zero and hold the stance pose / ramp it back).
+  Parameters ``gait``, ``frequency_hz``, ``amplitude`` and ``rate_hz`` can also be set with ``ros2 param set``
+  (an integer is accepted for the floating-point ones); a topic command updates the parameter too, so
+  ``ros2 param get`` always shows the value in force.
+Bad input (unknown gait, NaN, out of range, wrong type) is rejected with one reason text: logged as an error,
+returned by ``ros2 param set`` and shown in /diagnostics; the motion is left unchanged.
+
+Time: the timer follows the node clock; each tick integrates the MEASURED time since the previous tick,
+clamped to ``max_step_s`` after a stall, so the network never jumps.
+"""
+from __future__ import annotations
+
+import sys
+import time
+from typing import Any, Optional
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.clock import Clock, ClockType
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64, String
+from std_srvs.srv import Trigger
+
+from cpg_core import CpgConfigError, LocomotionController
+
+from .defaults import load_node_defaults
+from .timing import RateMonitor, StepClock
+from .validation import check_gait, check_number, check_range
+
+# Parameters that can change while the node runs; every other parameter is read-only.
+RUNTIME_PARAMETERS = ("gait", "frequency_hz", "amplitude", "rate_hz")
+# Floating-point parameters: an integer (`ros2 param set /cpg_node frequency_hz 2`) is stored as a double.
+FLOAT_PARAMETERS = ("frequency_hz", "amplitude", "rate_hz", "state_rate_hz", "max_step_s",
+                    "diagnostics_period_s")
+
+RELIABLE_10 = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+
+
+def _wrap_pi(x: np.ndarray) -> np.ndarray:
+    return (x + np.pi) % (2.0 * np.pi) - np.pi
+
+
+class CpgNode(Node):
+    """The ROS wiring around one `cpg_core.LocomotionController`; all dynamics live in the controller."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("cpg_node", **kwargs)
+        self._syncing = False   # True while the node itself writes parameters (no validation, no re-apply)
+        self._last_rejection: Optional[tuple[str, str, float]] = None   # (source, reason, monotonic time)
+        self._rejections = 0
+        self._rejected_since_report = False
+
+        defaults = load_node_defaults()
+        defaults.setdefault("frequency_hz", None)   # None: the mapping's default frequency
+        for name, value in defaults.items():
+            self.declare_parameter(name, value, ParameterDescriptor(
+                dynamic_typing=True, read_only=name not in RUNTIME_PARAMETERS,
+                description=f"see config/cpg_node.yaml (default {value!r})"))
+        p = {name: self.get_parameter_or(name).value for name in defaults}
+
+        self.frequency_range_hz = check_range("frequency_range_hz", p["frequency_range_hz"])
+        self.amplitude_range = check_range("amplitude_range", p["amplitude_range"])
+        self.rate_range_hz = check_range("rate_range_hz", p["rate_range_hz"])
+        rate_hz = check_number("rate_hz", p["rate_hz"], self.rate_range_hz, "Hz")
+        self.rate_hz = rate_hz
+        state_rate_hz = check_number("state_rate_hz", p["state_rate_hz"], (0.1, rate_hz), "Hz")
+        max_step_s = check_number("max_step_s", p["max_step_s"], (1.0 / rate_hz, 1.0), "s")
+        diag_period_s = check_number("diagnostics_period_s", p["diagnostics_period_s"], (0.1, 60.0), "s")
+        frequency_hz = p["frequency_hz"]
+        if frequency_hz is not None:
+            frequency_hz = check_number("frequency_hz", frequency_hz, self.frequency_range_hz, "Hz")
+        amplitude = check_number("amplitude", p["amplitude"], self.amplitude_range)
+
+        self.ctrl = LocomotionController(
+            profile=p["profile"], gaits=p["gaits_file"], mapping=p["mapping"], network=p["network_file"],
+            gait=str(p["gait"]), frequency_hz=frequency_hz, amplitude=amplitude,
+            frequency_range_hz=self.frequency_range_hz, amplitude_range=self.amplitude_range)
+        check_gait(p["gait"], self.ctrl.gait_names)
+        self.profile_name = str(p["profile"])
+        # Parameters hold the values in force, as doubles where a double is meant.
+        self._write_parameters([Parameter(n, value=float(p[n])) for n in FLOAT_PARAMETERS
+                                if n in p and p[n] is not None and not isinstance(p[n], float)])
+        self._sync_parameters()
+
+        self.add_pre_set_parameters_callback(self._coerce_parameters)
+        self.add_on_set_parameters_callback(self._validate_parameters)
+        self.add_post_set_parameters_callback(self._apply_parameters)
+
+        self._targets_pub = self.create_publisher(JointState, "joint_targets", RELIABLE_10)
+        self._state_pub = self.create_publisher(JointState, "cpg/state", RELIABLE_10)
+        self._outputs_pub = self.create_publisher(JointState, "cpg/outputs", RELIABLE_10)
+        self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_10)
+        self.create_subscription(String, "cpg/gait", self._on_gait, RELIABLE_10)
+        self.create_subscription(Float64, "cpg/frequency", self._on_frequency, RELIABLE_10)
+        self.create_subscription(Float64, "cpg/amplitude", self._on_amplitude, RELIABLE_10)
+        self.create_service(Trigger, "cpg/stop", self._on_stop)
+        self.create_service(Trigger, "cpg/start", self._on_start)
+
+        self._targets_msg = JointState()
+        self._targets_msg.name = list(self.ctrl.joint_names)
+        self._state_period_ns = int(1e9 / state_rate_hz)
+        self._next_state_ns = 0
+        self._last_phases: Optional[np.ndarray] = None
+        self._last_state_ns = 0
+        self._max_step_s = max_step_s
+        self._step_clock = StepClock(1.0 / rate_hz, max_step_s)
+        self._rate = RateMonitor(rate_hz)
+        self._timer = self.create_timer(1.0 / rate_hz, self._on_tick)
+        # Diagnostics run on wall (steady) time so they keep reporting while a simulator's /clock is paused.
+        self.create_timer(diag_period_s, self._on_diagnostics, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.get_logger().info(
+            f"publishing {len(self.ctrl.joint_names)} joint targets on {self._targets_pub.topic_name} at "
+            f"{rate_hz:g} Hz: gait {self.ctrl.gait}, {self.ctrl.frequency_hz:g} Hz, amplitude "
+            f"{self.ctrl.amplitude:g} (allowed gaits {list(self.ctrl.gait_names)}, frequency "
+            f"{list(self.frequency_range_hz)} Hz, amplitude {list(self.amplitude_range)})")
+
+    # ----------------------------------------------------------------------------------------- control loop
+    def _on_tick(self) -> None:
+        now = self.get_clock().now()
+        now_ns = now.nanoseconds
+        dt = self._step_clock.step(now_ns)
+        if dt <= 0.0:   # the clock went backwards (simulator reset): restart the measurement
+            return
+        targets = self.ctrl.step(dt)
+        msg = self._targets_msg
+        msg.header.stamp = now.to_msg()
+        msg.position = targets.positions.tolist()
+        msg.velocity = targets.velocities.tolist()
+        self._targets_pub.publish(msg)
+        self._rate.tick(now_ns)
+        if now_ns >= self._next_state_ns:
+            self._next_state_ns = now_ns + self._state_period_ns
+            self._publish_state(now, now_ns)
+
+    def _publish_state(self, now, now_ns: int) -> None:
+        st = self.ctrl.state()
+        phases = np.asarray(st.phases, dtype=float)
+        if self._last_phases is not None and now_ns > self._last_state_ns:
+            rate = _wrap_pi(phases - self._last_phases) / ((now_ns - self._last_state_ns) * 1e-9)
+        else:
+            rate = np.zeros_like(phases)
+        self._last_phases, self._last_state_ns = phases, now_ns
+        names = list(st.oscillator_names)
+        state = JointState(name=names, position=phases.tolist(), velocity=rate.tolist(),
+                           effort=np.asarray(st.amplitudes, dtype=float).tolist())
+        state.header.stamp = now.to_msg()
+        self._state_pub.publish(state)
+        outputs = JointState(name=names, position=np.asarray(st.outputs, dtype=float).tolist())
+        outputs.header.stamp = state.header.stamp
+        self._outputs_pub.publish(outputs)
+
+    def _set_rate(self, rate_hz: float) -> None:
+        if rate_hz == self.rate_hz:
+            return
+        self.destroy_timer(self._timer)
+        self.rate_hz = rate_hz
+        self._step_clock.nominal_step_s = 1.0 / rate_hz
+        self._step_clock.max_step_s = max(self._max_step_s, 1.0 / rate_hz)
+        self._rate.reset(rate_hz)
+        self._timer = self.create_timer(1.0 / rate_hz, self._on_tick)
+
+    # ------------------------------------------------------------------------------------------- commands
+    def _check(self, name: str, value: Any) -> Any:
+        """Validate a run-time command without applying it; raises CpgConfigError with the reason."""
+        if name == "gait":
+            return check_gait(value, self.ctrl.gait_names)
+        if name == "frequency_hz":
+            return check_number(name, value, self.frequency_range_hz, "Hz")
+        if name == "amplitude":
+            return check_number(name, value, self.amplitude_range)
+        if name == "rate_hz":
+            return check_number(name, value, self.rate_range_hz, "Hz")
+        raise CpgConfigError("parameter", name, f"one of {list(RUNTIME_PARAMETERS)} (the others are read-only)")
+
+    def _apply(self, name: str, value: Any) -> None:
+        value = self._check(name, value)
+        if name == "gait":
+            self.ctrl.set_gait(value)
+        elif name == "frequency_hz":
+            self.ctrl.set_frequency(value)
+        elif name == "amplitude":
+            self.ctrl.set_amplitude(value)
+        elif name == "rate_hz":
+            self._set_rate(value)
+
+    def _command(self, source: str, name: str, value: Any) -> None:
+        try:
+            self._apply(name, value)
+        except CpgConfigError as exc:
+            self._reject(source, exc)
+            return
+        self._sync_parameters()
+
+    def _reject(self, source: str, exc: Exception) -> None:
+        reason = str(exc)
+        self._last_rejection = (source, reason, time.monotonic())
+        self._rejections += 1
+        self._rejected_since_report = True
+        self.get_logger().error(f"rejected {source}: {reason}; motion unchanged")
+
+    def _on_gait(self, msg: String) -> None:
+        self._command(f"{self._subscription_name('cpg/gait')} command", "gait", msg.data)
+
+    def _on_frequency(self, msg: Float64) -> None:
+        self._command(f"{self._subscription_name('cpg/frequency')} command", "frequency_hz", msg.data)
+
+    def _on_amplitude(self, msg: Float64) -> None:
+        self._command(f"{self._subscription_name('cpg/amplitude')} command", "amplitude", msg.data)
+
+    def _subscription_name(self, relative: str) -> str:
+        ns = self.get_namespace().rstrip("/")
+        return f"{ns}/{relative}"
+
+    def _on_stop(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+        self.ctrl.stop()
+        response.success = True
+        response.message = "stopping: swing ramps to zero, holding the stance pose"
+        self.get_logger().info(response.message)
+        return response
+
+    def _on_start(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+        self.ctrl.start()
+        response.success = True
+        response.message = f"starting: swing ramps back to amplitude {self.ctrl.amplitude:g} ({self.ctrl.gait})"
+        self.get_logger().info(response.message)
+        return response
+
+    # ----------------------------------------------------------------------------------------- parameters
+    def _coerce_parameters(self, parameters: list[Parameter]) -> list[Parameter]:
+        """Pre-set: store an integer given for a floating-point parameter as a double."""
+        return [Parameter(q.name, Parameter.Type.DOUBLE, float(q.value))
+                if q.name in FLOAT_PARAMETERS and q.type_ == Parameter.Type.INTEGER else q
+                for q in parameters]
+
+    def _validate_parameters(self, parameters: list[Parameter]) -> SetParametersResult:
+        if self._syncing:
+            return SetParametersResult(successful=True)
+        for q in parameters:
+            try:
+                self._check(q.name, q.value)
+            except CpgConfigError as exc:
+                self._reject(f"parameter {q.name}", exc)
+                return SetParametersResult(successful=False, reason=str(exc))
+        return SetParametersResult(successful=True)
+
+    def _apply_parameters(self, parameters: list[Parameter]) -> None:
+        if self._syncing:
+            return
+        for q in parameters:
+            try:
+                self._apply(q.name, q.value)
+            except CpgConfigError as exc:   # validated already; kept so a controller refusal is never silent
+                self._reject(f"parameter {q.name}", exc)
+        self._sync_parameters()
+
+    def _write_parameters(self, parameters: list[Parameter]) -> None:
+        if not parameters:
+            return
+        self._syncing = True
+        try:
+            self.set_parameters(parameters)
+        finally:
+            self._syncing = False
+
+    def _sync_parameters(self) -> None:
+        """Make gait / frequency_hz / amplitude show what the controller runs, whichever way it was set."""
+        in_force = {"gait": self.ctrl.gait, "frequency_hz": float(self.ctrl.frequency_hz),
+                    "amplitude": float(self.ctrl.amplitude), "rate_hz": float(self.rate_hz)}
+        changed = [Parameter(n, value=v) for n, v in in_force.items() if self.get_parameter_or(n).value != v]
+        self._write_parameters(changed)
+
+    # ---------------------------------------------------------------------------------------- diagnostics
+    def _on_diagnostics(self) -> None:
+        stats = self._rate.summary()
+        level, problems = DiagnosticStatus.OK, []
+        if stats.rate_hz < 0.95 * self.rate_hz:
+            level = DiagnosticStatus.WARN
+            problems.append(f"rate {stats.rate_hz:.1f} Hz below {self.rate_hz:g} Hz")
+        if self._rejected_since_report:
+            level = DiagnosticStatus.WARN
+            problems.append(f"rejected {self._last_rejection[0]}")
+        self._rejected_since_report = False
+        ctrl = self.ctrl
+        summary = (f"{ctrl.gait} {ctrl.frequency_hz:.3g} Hz amplitude {ctrl.amplitude:.3g}"
+                   f"{'' if ctrl.running else ' (stopped)'}{' (transition)' if ctrl.transition_in_progress else ''}")
+        if problems:
+            summary += "; " + "; ".join(problems)
+        source, reason, at = self._last_rejection or ("none", "", None)
+        values = {
+            "gait": ctrl.gait,
+            "frequency_hz": f"{ctrl.frequency_hz:.6g}",
+            "amplitude": f"{ctrl.amplitude:.6g}",
+            "running": str(ctrl.running).lower(),
+            "transition_in_progress": str(bool(ctrl.transition_in_progress)).lower(),
+            "rate_hz_nominal": f"{self.rate_hz:g}",
+            "rate_hz_achieved": f"{stats.rate_hz:.2f}",
+            "jitter_p50_ms": f"{stats.jitter_p50_s * 1e3:.3f}",
+            "jitter_p99_ms": f"{stats.jitter_p99_s * 1e3:.3f}",
+            "jitter_max_ms": f"{stats.jitter_max_s * 1e3:.3f}",
+            "ticks_in_window": str(stats.ticks),
+            "steps_clamped_total": str(self._step_clock.clamped_steps),
+            "joint_clamps_total": str(getattr(ctrl, "clamp_count", 0)),
+            "use_sim_time": str(bool(self.get_parameter("use_sim_time").value)).lower(),
+            "rejected_commands_total": str(self._rejections),
+            "last_rejected_command": source,
+            "last_rejection_reason": reason,
+            "last_rejection_age_s": "" if at is None else f"{time.monotonic() - at:.1f}",
+        }
+        status = DiagnosticStatus(level=level, name=f"{self.get_fully_qualified_name()}: CPG",
+                                  message=summary, hardware_id=self.profile_name,
+                                  values=[KeyValue(key=k, value=v) for k, v in values.items()])
+        msg = DiagnosticArray(status=[status])
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self._diag_pub.publish(msg)
+
+
+def main(args: Optional[list[str]] = None) -> int:
+    rclpy.init(args=args)
+    node: Optional[CpgNode] = None
+    code = 0
+    try:
+        node = CpgNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except CpgConfigError as exc:   # a bad params file: say what is wrong, no traceback
+        print(f"cpg_node: configuration error: {exc}", file=sys.stderr)
+        code = 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main())
