@@ -92,8 +92,8 @@ class AiboSim:
         self.joint_names: tuple[str, ...] = self.profile.joint_names
         self.lower, self.upper = self.profile.lower, self.profile.upper
         self.max_velocity = self.profile.max_velocity
-        self._cid = pb.connect(pb.GUI if gui else pb.DIRECT)
-        if self._cid < 0:
+        self.client_id: int = pb.connect(pb.GUI if gui else pb.DIRECT)  # PyBullet client of this simulation
+        if self.client_id < 0:
             raise RuntimeError("PyBullet could not connect (GUI needs a display)")
         self._urdf_path = find_urdf(urdf or f"{self.profile.name}.urdf")
         self._build_world()
@@ -103,7 +103,7 @@ class AiboSim:
 
     # ----------------------------------------------------------------- world
     def _build_world(self) -> None:
-        c, phys = self._cid, self._phys
+        c, phys = self.client_id, self._phys
         pb.resetSimulation(physicsClientId=c)
         pb.setGravity(0, 0, -float(phys["gravity"]), physicsClientId=c)
         pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=int(phys["solver_iterations"]),
@@ -150,7 +150,7 @@ class AiboSim:
         The clock restarts at 0 after settling; `nominal_height` is the settled trunk height.
         With a seed, small uniform noise (reset.noise_rad) is added to the start angles.
         """
-        c = self._cid
+        c = self.client_id
         q0 = self.stand_pose() if positions is None else self._validated(positions)
         if seed is not None:
             noise = float(self._reset_cfg.get("noise_rad", 0.0))
@@ -195,7 +195,7 @@ class AiboSim:
         for j, target, vmax in zip(self._jidx, clamped_q, self.max_velocity):
             pb.setJointMotorControl2(self.robot, j, pb.POSITION_CONTROL, targetPosition=float(target),
                                      targetVelocity=0.0, positionGain=gain, velocityGain=1.0,
-                                     maxVelocity=float(vmax), force=self.torque_limit_nm, physicsClientId=self._cid)
+                                     maxVelocity=float(vmax), force=self.torque_limit_nm, physicsClientId=self.client_id)
         return clamped
 
     @property
@@ -206,13 +206,13 @@ class AiboSim:
     def step(self, n: int = 1) -> None:
         """Advance the physics by n steps of `dt`."""
         for _ in range(int(n)):
-            pb.stepSimulation(physicsClientId=self._cid)
+            pb.stepSimulation(physicsClientId=self.client_id)
         self.sim_time += int(n) * self.dt
 
     # ------------------------------------------------------------- sensors
     def joint_states(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Joint positions (rad), velocities (rad/s) and applied motor torques (N m), profile order."""
-        states = pb.getJointStates(self.robot, self._jidx, physicsClientId=self._cid)
+        states = pb.getJointStates(self.robot, self._jidx, physicsClientId=self.client_id)
         pos = np.fromiter((s[0] for s in states), float, len(states))
         vel = np.fromiter((s[1] for s in states), float, len(states))
         eff = np.fromiter((s[3] for s in states), float, len(states))
@@ -220,23 +220,29 @@ class AiboSim:
 
     def base_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """Trunk frame (origin level with the J1 axes) in the world: position (m), quaternion (x, y, z, w)."""
-        com_pos, com_orn = pb.getBasePositionAndOrientation(self.robot, physicsClientId=self._cid)
+        com_pos, com_orn = pb.getBasePositionAndOrientation(self.robot, physicsClientId=self.client_id)
         pos, orn = pb.multiplyTransforms(com_pos, com_orn, *self._base_inertial_inv)
         return np.array(pos), np.array(orn)
 
     def base_velocity(self) -> tuple[np.ndarray, np.ndarray]:
         """Trunk centre-of-mass velocity in the world frame: linear (m/s), angular (rad/s)."""
-        v, w = pb.getBaseVelocity(self.robot, physicsClientId=self._cid)
+        v, w = pb.getBaseVelocity(self.robot, physicsClientId=self.client_id)
         return np.array(v), np.array(w)
 
     def foot_contacts(self) -> tuple[np.ndarray, np.ndarray]:
         """Feet touching the floor (bool) and their total normal force (N), legs LF, RF, RH, LH."""
         force = np.zeros(4)
-        for cp in pb.getContactPoints(self.robot, self.plane, physicsClientId=self._cid):
+        for cp in pb.getContactPoints(self.robot, self.plane, physicsClientId=self.client_id):
             slot = self._foot_slot.get(cp[3])
             if slot is not None:
                 force[slot] += cp[9]
         return force > self._contact_threshold, force
+
+    def foot_positions(self) -> np.ndarray:
+        """World positions of the foot-ball centres (4, 3), legs LF, RF, RH, LH."""
+        states = pb.getLinkStates(self.robot, self._foot_links, computeForwardKinematics=True,
+                                  physicsClientId=self.client_id)
+        return np.array([s[4] for s in states])
 
     def roll_pitch_yaw(self) -> np.ndarray:
         """Trunk orientation as roll, pitch, yaw (rad)."""
@@ -251,12 +257,12 @@ class AiboSim:
 
     def close(self) -> None:
         """Disconnect from PyBullet (idempotent)."""
-        if self._cid is not None and self._cid >= 0:
+        if self.client_id is not None and self.client_id >= 0:
             try:
-                pb.disconnect(physicsClientId=self._cid)
+                pb.disconnect(physicsClientId=self.client_id)
             except pb.error:
                 pass
-            self._cid = -1
+            self.client_id = -1
 
     def __enter__(self) -> "AiboSim":
         return self
