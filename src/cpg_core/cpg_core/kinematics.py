@@ -1,0 +1,228 @@
+"""Leg kinematics of the AIBO ERS-7: forward kinematics and closed-form 3-DOF inverse kinematics per leg.
+
+Geometry comes from ``config/aibo_ers7_geometry.yaml`` (the same file the simulator's URDF is built from), joint
+senses from the robot profile ``config/aibo_ers7.yaml``:
+
+* J1 (rotator) turns about body y and is the proximal joint; positive swings a front leg forward and a hind leg
+  backward.
+* J2 (abductor) turns about the J1-rotated x axis; positive moves the foot outward.
+* J3 (knee) turns about the thigh's y axis; positive bends the knee, which moves a front foot forward (elbow
+  pointing back) and a hind foot backward (knee pointing forward).
+
+All of this is expressed in a per-leg frame whose x axis points the way a positive J1 swings the foot (forward for
+front legs, backward for hind legs), y points outward and z up, origin at the J1/J2 axes. A body-frame point
+(x forward, y left, z up, origin at the trunk centre) is ``hip + diag(sx, sy, 1) @ p_leg`` with sx = +1 front /
+-1 hind and sy = +1 left / -1 right. In that frame all four legs have the same equations; only the lengths differ
+between front and hind. Lengths are metres, angles radians.
+
+Inverse kinematics has two knee branches and two abductor branches for every reachable point; we return the bent
+knee (at or beyond the angle where the leg is straightest, `LegGeometry.straight_knee`) and the abductor branch in
+which the foot stays below the J2 axis (J2 short of about 85 deg, where the shank would point sideways), which is
+the configuration the AIBO walks and stands in. A point that cannot be
+reached, or whose solution breaks a joint limit, raises `UnreachableTargetError` naming the leg, the point and
+why; no NaN is ever returned.
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .config import load_yaml
+from .errors import CpgConfigError
+from .profile import RobotProfile, load_robot_profile
+
+GEOMETRY_FILE = "aibo_ers7_geometry.yaml"
+FRONT_LEGS = ("LF", "RF")
+HIND_LEGS = ("LH", "RH")
+LEFT_LEGS = ("LF", "LH")
+# Tolerance on the reach tests, so points computed by FK at the edge of the workspace stay reachable.
+_REACH_EPS = 1e-9
+
+
+class UnreachableTargetError(CpgConfigError):
+    """A foot position the leg cannot reach (or only with a joint beyond its limits)."""
+
+
+@dataclass(frozen=True)
+class LegGeometry:
+    """One leg's link lengths in its own leg frame (metres, radians). See the module docstring."""
+    leg: str
+    hip: tuple[float, float, float]   # J1/J2 axes in the body frame
+    thigh_length: float               # J2 axis to knee, straight down at zero angles
+    thigh_fore_aft: float             # knee offset along the leg frame's x (J1-positive direction)
+    thigh_outward: float              # knee offset outward
+    shank_length: float               # knee to foot-ball centre
+    shank_angle: float                # shank direction at knee = 0, in the knee's positive sense (rad)
+    lower: tuple[float, float, float]  # joint limits j1, j2, j3 (rad), from the robot profile
+    upper: tuple[float, float, float]
+
+    @property
+    def is_front(self) -> bool:
+        return self.leg in FRONT_LEGS
+
+    @property
+    def mirror(self) -> np.ndarray:
+        """diag(sx, sy, 1) as a vector: leg frame -> body frame axes."""
+        return np.array([1.0 if self.is_front else -1.0, 1.0 if self.leg in LEFT_LEGS else -1.0, 1.0])
+
+    @property
+    def straight_knee(self) -> float:
+        """Knee angle at which the hip-to-foot distance is largest (the two IK branches meet here)."""
+        return math.atan2(self.thigh_fore_aft, self.thigh_length) - self.shank_angle
+
+    def reach(self) -> tuple[float, float]:
+        """Smallest and largest hip-to-foot distance over all knee angles (metres, limits ignored)."""
+        rho = math.hypot(self.thigh_fore_aft, self.thigh_length)
+        base = self.thigh_fore_aft ** 2 + self.thigh_outward ** 2 + self.thigh_length ** 2 + self.shank_length ** 2
+        return (math.sqrt(max(base - 2 * self.shank_length * rho, 0.0)),
+                math.sqrt(base + 2 * self.shank_length * rho))
+
+
+def _positive(where: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
+        raise CpgConfigError(where, value, "a positive finite length in metres")
+    return float(value)
+
+
+def _finite(where: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise CpgConfigError(where, value, "a finite number")
+    return float(value)
+
+
+def load_leg_geometries(geometry: str | os.PathLike | dict = GEOMETRY_FILE,
+                        profile: RobotProfile | str = "aibo_ers7") -> dict[str, LegGeometry]:
+    """Read the leg geometry (file name, path or already-loaded dict) and the profile's limits, per leg."""
+    data = geometry if isinstance(geometry, dict) else load_yaml(geometry)
+    prof = profile if isinstance(profile, RobotProfile) else load_robot_profile(profile)
+    try:
+        hip = data["hip_offset"]
+        thigh = data["thigh"]
+        shank = data["shank"]
+    except (KeyError, TypeError) as exc:
+        raise CpgConfigError("leg geometry", str(exc), "hip_offset, thigh and shank sections") from exc
+    hx, hy = _positive("hip_offset.x", hip.get("x")), _positive("hip_offset.y", hip.get("y"))
+    legs = {}
+    for leg in prof.legs:
+        front = leg in FRONT_LEGS
+        part = shank.get("front" if front else "hind") or {}
+        joints = [prof.joint(leg, role) for role in ("j1", "j2", "j3")]
+        legs[leg] = LegGeometry(
+            leg=leg,
+            hip=(hx if front else -hx, hy if leg in LEFT_LEGS else -hy, 0.0),
+            thigh_length=_positive("thigh.length", thigh.get("length")),
+            thigh_fore_aft=_finite("thigh.fore_aft", thigh.get("fore_aft")),
+            thigh_outward=_finite("thigh.outward", thigh.get("outward")),
+            shank_length=_positive(f"shank.{'front' if front else 'hind'}.length", part.get("length")),
+            shank_angle=math.radians(_finite(f"shank.{'front' if front else 'hind'}.angle_deg",
+                                             part.get("angle_deg"))),
+            lower=tuple(j.lower for j in joints),
+            upper=tuple(j.upper for j in joints),
+        )
+    return legs
+
+
+def forward_kinematics(geom: LegGeometry, angles: np.ndarray, frame: str = "body") -> np.ndarray:
+    """Foot-ball centre for joint angles ``(..., 3)`` [j1, j2, j3] rad -> positions ``(..., 3)`` metres.
+
+    ``frame`` is ``"body"`` (trunk frame) or ``"leg"`` (the leg frame of the module docstring).
+    """
+    q = np.asarray(angles, dtype=float)
+    if q.shape[-1:] != (3,):
+        raise CpgConfigError("joint angles shape", q.shape, "(..., 3): j1, j2, j3 in radians")
+    q1, q2, q3 = q[..., 0], q[..., 1], q[..., 2]
+    phi = q3 + geom.shank_angle
+    # Foot in the thigh frame (after J1 and J2): knee offset plus the shank, which turns about y.
+    a = geom.thigh_fore_aft + geom.shank_length * np.sin(phi)
+    b = np.full_like(a, geom.thigh_outward)
+    c = -geom.thigh_length - geom.shank_length * np.cos(phi)
+    # J2 about x (positive: a downward vector moves outward), then J1 about y (positive: toward +x).
+    y = b * np.cos(q2) - c * np.sin(q2)
+    z2 = b * np.sin(q2) + c * np.cos(q2)
+    x = a * np.cos(q1) - z2 * np.sin(q1)
+    z = a * np.sin(q1) + z2 * np.cos(q1)
+    p_leg = np.stack([x, y, z], axis=-1)
+    if frame == "leg":
+        return p_leg
+    if frame == "body":
+        return np.asarray(geom.hip) + geom.mirror * p_leg
+    raise CpgConfigError("frame", frame, "'body' or 'leg'")
+
+
+def _describe(points: np.ndarray, bad: np.ndarray) -> str:
+    idx = int(np.flatnonzero(bad.reshape(-1))[0])
+    p = points.reshape(-1, 3)[idx]
+    return f"sample {idx} at ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) m" + (
+        f" ({int(bad.sum())} samples in all)" if bad.sum() > 1 else "")
+
+
+def inverse_kinematics(geom: LegGeometry, positions: np.ndarray, frame: str = "body",
+                       check_limits: bool = True) -> np.ndarray:
+    """Joint angles ``(..., 3)`` rad that put the foot-ball centre at ``positions`` ``(..., 3)`` metres.
+
+    Closed form: the hip-to-foot distance fixes the knee, the lateral coordinate then fixes J2, and the angle in
+    the sagittal plane fixes J1. Raises `UnreachableTargetError` if any point is outside the reach annulus, too far
+    sideways for the abductor, or (with ``check_limits``) needs a joint beyond the profile's limits.
+    """
+    p_in = np.asarray(positions, dtype=float)
+    if p_in.shape[-1:] != (3,):
+        raise CpgConfigError("foot positions shape", p_in.shape, "(..., 3) metres")
+    if not np.all(np.isfinite(p_in)):
+        raise CpgConfigError("foot positions", "non-finite values", "finite coordinates in metres")
+    if frame == "body":
+        p = (p_in - np.asarray(geom.hip)) * geom.mirror
+    elif frame == "leg":
+        p = p_in
+    else:
+        raise CpgConfigError("frame", frame, "'body' or 'leg'")
+    px, py, pz = p[..., 0], p[..., 1], p[..., 2]
+    d_f, d_o, l1, l2 = geom.thigh_fore_aft, geom.thigh_outward, geom.thigh_length, geom.shank_length
+
+    # Knee: |p|^2 = d_f^2 + d_o^2 + l1^2 + l2^2 + 2 l2 (d_f sin(phi) + l1 cos(phi)), phi = q3 + shank_angle.
+    rho = math.hypot(d_f, l1)
+    alpha = math.atan2(d_f, l1)
+    cos_arg = (np.sum(p * p, axis=-1) - d_f ** 2 - d_o ** 2 - l1 ** 2 - l2 ** 2) / (2 * l2 * rho)
+    bad = np.abs(cos_arg) > 1 + _REACH_EPS
+    if np.any(bad):
+        lo, hi = geom.reach()
+        raise UnreachableTargetError(
+            f"{geom.leg} foot position", _describe(p_in, bad),
+            f"a hip-to-foot distance in [{lo:.4f}, {hi:.4f}] m")
+    phi = alpha + np.arccos(np.clip(cos_arg, -1.0, 1.0))
+    q3 = phi - geom.shank_angle
+
+    # Abductor: p_y = d_o cos(q2) + c' sin(q2), c' = l1 + l2 cos(phi) the knee-to-foot drop in the thigh frame.
+    a = d_f + l2 * np.sin(phi)
+    c_down = l1 + l2 * np.cos(phi)
+    rho2 = np.hypot(d_o, c_down)
+    ratio = py / rho2
+    bad = np.abs(ratio) > 1 + _REACH_EPS
+    if np.any(bad):
+        raise UnreachableTargetError(
+            f"{geom.leg} foot position", _describe(p_in, bad),
+            "a lateral offset the abductor can reach (|outward| <= the leg's length in the y-z plane)")
+    q2 = np.arctan2(c_down, d_o) - np.arccos(np.clip(ratio, -1.0, 1.0))
+
+    # Rotator: (a, z2) turned by q1 is (p_x, p_z).
+    z2 = d_o * np.sin(q2) - c_down * np.cos(q2)
+    q1 = np.arctan2(pz, px) - np.arctan2(z2, a)
+    q1 = (q1 + np.pi) % (2 * np.pi) - np.pi
+    q = np.stack([q1, q2, q3], axis=-1)
+
+    if check_limits:
+        lower, upper = np.asarray(geom.lower), np.asarray(geom.upper)
+        out = np.any((q < lower - 1e-12) | (q > upper + 1e-12), axis=-1)
+        if np.any(out):
+            k = int(np.flatnonzero(out.reshape(-1))[0])
+            qk = np.degrees(q.reshape(-1, 3)[k])
+            limits = ", ".join(f"j{i + 1} [{math.degrees(lo):.1f}, {math.degrees(hi):.1f}]"
+                               for i, (lo, hi) in enumerate(zip(geom.lower, geom.upper)))
+            raise UnreachableTargetError(
+                f"{geom.leg} foot position", _describe(p_in, out) +
+                f" needing j1 {qk[0]:.1f}, j2 {qk[1]:.1f}, j3 {qk[2]:.1f} deg",
+                f"a point reachable within the joint limits (deg): {limits}")
+    return q
