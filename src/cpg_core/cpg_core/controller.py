@@ -1,0 +1,298 @@
+"""LocomotionController: the facade the ROS node and the simulator use (gait, frequency, amplitude -> joints).
+
+It owns the 12-oscillator AIBO network (cpg_core.topology), the set-point scheduler that carries gait switches
+(cpg_core.transitions) and the output mapping (cpg_core.mapping). Time is passed in: ``step(dt)`` advances by
+dt seconds, sub-stepped so that no integration step exceeds ``integration.max_step_s``.
+
+Commands (all validated first; a rejected command changes nothing):
+- ``set_gait``: moves the phase pattern to the new gait and blends the joint mapping (centre, polarity x gain)
+  with the same profile s(t); the intra-leg leads are part of the pattern, so they move with it.
+- ``set_frequency``: the oscillator frequency slews to the command at ``commands.frequency_rate_hz_per_s``.
+  Until a frequency is commanded, the frequency follows the gait's mapping (``frequency_hz`` per gait).
+- ``set_amplitude`` / ``stop`` / ``start``: change R of eq. (2); r follows smoothly (second order), the centres
+  stay fixed, so ``stop`` ramps to the stance pose (the mapping centres) and ``start`` back.
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .errors import CpgConfigError
+from .gaits import GaitTable, load_gait_table
+from .mapping import MappingProfile, ResolvedMapping, load_mapping
+from .network import check_dt
+from .network_config import NetworkConfig, load_network_config
+from .profile import RobotProfile, load_robot_profile
+from .topology import AiboTopology, aibo_network
+from .transitions import PatternScheduler
+
+TWO_PI = 2.0 * math.pi
+
+
+@dataclass(frozen=True)
+class JointTargets:
+    positions: np.ndarray    # (12,) rad, clamped to the profile limits
+    velocities: np.ndarray   # (12,) rad/s, analytic derivative of the unclamped target
+    clamped: int             # joints clamped in this step
+
+
+@dataclass(frozen=True)
+class ControllerState:
+    phases: np.ndarray       # (12,) in [0, 2 pi)
+    amplitudes: np.ndarray   # (12,) r
+    outputs: np.ndarray      # (12,) s = r sin(theta) / R_ref
+    oscillator_names: tuple[str, ...]
+    gait: str
+    transition_in_progress: bool
+
+
+def _finite(name: str, value: Any, allowed: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+        raise CpgConfigError(name, value, allowed)
+    v = float(value)
+    if not math.isfinite(v):
+        raise CpgConfigError(name, value, allowed)
+    return v
+
+
+def _range(name: str, value: Any, minimum: float) -> tuple[float, float]:
+    allowed = f"a pair (low, high) of finite numbers with {minimum} <= low < high"
+    try:
+        lo, hi = value
+    except (TypeError, ValueError):
+        raise CpgConfigError(name, value, allowed) from None
+    lo, hi = _finite(name, lo, allowed), _finite(name, hi, allowed)
+    if not minimum <= lo < hi:
+        raise CpgConfigError(name, value, allowed)
+    return lo, hi
+
+
+class _Blend:
+    """Joint mapping arrays blended from one gait's mapping to another's with the transition's s(t)."""
+
+    def __init__(self, m: ResolvedMapping) -> None:
+        self.centre0 = self.centre1 = m.centre.copy()
+        self.gain0 = self.gain1 = m.signed_gain.copy()
+        self.centre, self.gain = self.centre1, self.gain1
+        self.dcentre = np.zeros_like(self.centre)
+        self.dgain = np.zeros_like(self.gain)
+
+    def retarget(self, m: ResolvedMapping) -> None:
+        self.centre0, self.gain0 = self.centre.copy(), self.gain.copy()
+        self.centre1, self.gain1 = m.centre.copy(), m.signed_gain.copy()
+        self.dcentre = self.centre1 - self.centre0
+        self.dgain = self.gain1 - self.gain0
+
+    def at(self, s: float) -> None:
+        self.centre = self.centre0 + s * self.dcentre
+        self.gain = self.gain0 + s * self.dgain
+
+
+class LocomotionController:
+    """Gait, frequency and amplitude commands in, 12 joint targets (rad, rad/s) out. See module docstring."""
+
+    def __init__(self, profile: RobotProfile | str | os.PathLike = "aibo_ers7",
+                 gaits: GaitTable | str | os.PathLike = "gaits.yaml",
+                 mapping: MappingProfile | str | os.PathLike = "paper",
+                 network: NetworkConfig | str | os.PathLike = "cpg_network.yaml",
+                 gait: str = "walk", frequency_hz: float | None = None, amplitude: float = 1.0,
+                 frequency_range_hz: tuple[float, float] = (0.1, 5.0),
+                 amplitude_range: tuple[float, float] = (0.0, 1.5)) -> None:
+        self.profile = profile if isinstance(profile, RobotProfile) else load_robot_profile(profile)
+        self.gait_table = load_gait_table(gaits)
+        self.mapping = load_mapping(mapping, self.profile)
+        self.config = load_network_config(network)
+        self.frequency_range_hz = _range("frequency_range_hz", frequency_range_hz, 0.0)
+        if self.frequency_range_hz[0] <= 0.0:
+            raise CpgConfigError("frequency_range_hz", frequency_range_hz, "a range of positive frequencies")
+        self.amplitude_range = _range("amplitude_range", amplitude_range, 0.0)
+        for g in self.mapping.resolved:
+            if g is not None and g not in self.gait_table:
+                raise CpgConfigError(f"mapping {self.mapping.name} gaits", g, f"one of {list(self.gait_table.names)}")
+        self._maps = {g: self.mapping.for_gait(g) for g in self.gait_table.names}
+        self._gait = self.gait_table.get(gait).name
+        self._frequency_command = None if frequency_hz is None else self._check_frequency(frequency_hz)
+        self._amplitude = self._check_amplitude(amplitude)
+        self._check_frequency(self.frequency_hz)
+
+        spec = self.config.aibo
+        self._rref = spec.amplitude_ref
+        self.topology = AiboTopology(self.profile, self.gait_table.legs)
+        pattern = self._pattern(self._gait)
+        self._omega = TWO_PI * self.frequency_hz
+        self.network = aibo_network(self.topology, spec, self._omega, pattern, self._amplitude,
+                                    method=self.config.method)
+        self.scheduler = PatternScheduler(self.network, self.topology.parents, pattern, self.config.transition,
+                                          body=self.topology.body)
+        self._blend = _Blend(self._maps[self._gait])
+        self._running = True
+        self._hold_remaining = 0.0
+        self._max_step = self.config.max_step_s
+        self._omega_rate = TWO_PI * self.config.frequency_rate_hz_per_s
+        self._lower, self._upper = self.profile.lower, self.profile.upper
+        self.clamp_count = 0
+        self.time = 0.0
+        self._deriv = np.zeros_like(self.network.y)
+        self._last = self._targets()
+        self.clamp_count = 0   # count clamps of steps only
+
+    # ---- read-only properties ------------------------------------------------------------------------------
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        return self.profile.joint_names
+
+    @property
+    def oscillator_names(self) -> tuple[str, ...]:
+        return self.topology.names
+
+    @property
+    def gait_names(self) -> tuple[str, ...]:
+        return self.gait_table.names
+
+    @property
+    def gait(self) -> str:
+        return self._gait
+
+    @property
+    def frequency_hz(self) -> float:
+        """The commanded gait frequency (or the current gait's mapping default if none was commanded)."""
+        if self._frequency_command is not None:
+            return self._frequency_command
+        return self._maps[self._gait].frequency_hz
+
+    @property
+    def amplitude(self) -> float:
+        return self._amplitude
+
+    @property
+    def running(self) -> bool:
+        return self._running
+
+    @property
+    def transition_in_progress(self) -> bool:
+        return self.scheduler.in_progress()
+
+    # ---- commands --------------------------------------------------------------------------------------------
+    def _check_frequency(self, frequency_hz: Any) -> float:
+        lo, hi = self.frequency_range_hz
+        allowed = f"a finite frequency in Hz within [{lo}, {hi}]"
+        f = _finite("frequency_hz", frequency_hz, allowed)
+        if not lo <= f <= hi:
+            raise CpgConfigError("frequency_hz", frequency_hz, allowed)
+        return f
+
+    def _check_amplitude(self, amplitude: Any) -> float:
+        lo, hi = self.amplitude_range
+        allowed = f"a finite swing scale within [{lo}, {hi}] (1.0 = nominal)"
+        a = _finite("amplitude", amplitude, allowed)
+        if not lo <= a <= hi:
+            raise CpgConfigError("amplitude", amplitude, allowed)
+        return a
+
+    def _pattern(self, gait: str) -> np.ndarray:
+        return self.topology.pattern(self.gait_table.get(gait), self._maps[gait].lead_cycles)
+
+    def set_gait(self, gait: str) -> None:
+        """Start a smooth transition to ``gait`` (no-op if it is already the target gait)."""
+        name = self.gait_table.get(gait).name
+        if name == self._gait:
+            return
+        if self._frequency_command is None:
+            self._check_frequency(self._maps[name].frequency_hz)
+        self._gait = name
+        self._blend.retarget(self._maps[name])
+        self.scheduler.switch(self._pattern(name))
+
+    def set_frequency(self, frequency_hz: float) -> None:
+        self._frequency_command = self._check_frequency(frequency_hz)
+
+    def set_amplitude(self, amplitude: float) -> None:
+        self._amplitude = self._check_amplitude(amplitude)
+        if self._running:
+            self.network.set_amplitude(self._amplitude * self._rref)
+
+    def stop(self) -> None:
+        """Ramp the swing to zero (stance pose = mapping centres); the oscillators keep their phases."""
+        self._running = False
+        self.network.set_amplitude(0.0)
+
+    def start(self) -> None:
+        self._running = True
+        self.network.set_amplitude(self._amplitude * self._rref)
+
+    def perturb(self, oscillator_index: int, duration_s: float) -> None:
+        """Hold one oscillator's state (phase, amplitude) for ``duration_s`` seconds (paper Fig. 5)."""
+        n = self.network.n
+        if isinstance(oscillator_index, bool) or not isinstance(oscillator_index, (int, np.integer)) \
+                or not 0 <= oscillator_index < n:
+            raise CpgConfigError("oscillator_index", oscillator_index, f"an integer in [0, {n - 1}]")
+        d = _finite("duration_s", duration_s, "a finite duration in seconds within [0, 60]")
+        if not 0.0 <= d <= 60.0:
+            raise CpgConfigError("duration_s", duration_s, "a finite duration in seconds within [0, 60]")
+        mask = np.zeros(n, dtype=bool)
+        mask[int(oscillator_index)] = d > 0.0
+        self.network.hold(mask)
+        self._hold_remaining = d
+
+    # ---- time ------------------------------------------------------------------------------------------------
+    def step(self, dt: float) -> JointTargets:
+        """Advance by dt seconds and return the joint targets at the new time."""
+        dt = check_dt(dt, self.config.max_dt_s)
+        steps = max(1, math.ceil(dt / self._max_step - 1e-9))
+        h = dt / steps
+        net, sched = self.network, self.scheduler
+        omega_target = TWO_PI * self.frequency_hz
+        for _ in range(steps):
+            if sched.transition is not None:
+                sched.advance(h)
+                self._blend.at(sched.blend)
+            if self._omega != omega_target:
+                delta = omega_target - self._omega
+                limit = self._omega_rate * h
+                self._omega = omega_target if abs(delta) <= limit else self._omega + math.copysign(limit, delta)
+                net.set_omega(self._omega)
+            net.step(h)
+            if self._hold_remaining > 0.0:
+                self._hold_remaining -= h
+                if self._hold_remaining <= 1e-12:
+                    self._hold_remaining = 0.0
+                    net.hold(np.zeros(net.n, dtype=bool))
+        self.time += dt
+        self._last = self._targets()
+        return self._last
+
+    def _targets(self) -> JointTargets:
+        net, n = self.network, self.network.n
+        y = net.y
+        net.derivatives_into(y, self._deriv)
+        theta, r, rdot = y[0, :n], y[0, n:2 * n], y[0, 2 * n:]
+        thdot = self._deriv[0, :n]
+        sin, cos = np.sin(theta), np.cos(theta)
+        inv = 1.0 / self._rref
+        s = r * sin * inv
+        sdot = (rdot * sin + r * cos * thdot) * inv
+        b = self._blend
+        raw = b.centre + b.gain * s
+        vel = b.gain * sdot
+        if self.scheduler.transition is not None:
+            vel = vel + self.scheduler.blend_rate * (b.dcentre + b.dgain * s)
+        pos = np.clip(raw, self._lower, self._upper)
+        clamped = int(np.count_nonzero(pos != raw))
+        self.clamp_count += clamped
+        return JointTargets(pos, vel, clamped)
+
+    @property
+    def targets(self) -> JointTargets:
+        """The targets returned by the last `step` (or at construction)."""
+        return self._last
+
+    def state(self) -> ControllerState:
+        net = self.network
+        phases = np.mod(net.theta, TWO_PI)
+        phases[phases >= TWO_PI] = 0.0   # mod of a tiny negative number rounds up to 2 pi
+        return ControllerState(phases, net.r.copy(), (net.r * np.sin(net.theta)) / self._rref,
+                               self.topology.names, self._gait, self.transition_in_progress)

@@ -1,0 +1,319 @@
+"""Network of amplitude-controlled phase oscillators (paper eqs. 1-3), single or batched.
+
+For oscillators i = 0..N-1::
+
+    dtheta_i/dt = w_i + sum_j lambda_ij sin(theta_j - theta_i - dphi_ij)          (1)
+    d2r_i/dt2   = mu_i^2 (R_i - r_i) - damping * mu_i * dr_i/dt                    (2)
+    x_i         = r_i (1 + sin theta_i)                                            (3)
+
+Eq. (2) is second order (the paper prints a first derivative, which cannot be right by units); ``damping`` is
+the paper's 3/2 by default (damping ratio 0.75, 2.8 % overshoot); 2 is critical damping (Ijspeert 2007).
+
+State layout: one float array ``y`` of shape (B, 3N) = [theta | r | dr/dt] per network, so the same kernel
+advances one network (B = 1) or B independent networks sharing the parameters. The coupling sum is evaluated
+without an N x N sine: with s = sin(theta), c = cos(theta), Kc = lambda cos(dphi), Ks = lambda sin(dphi),
+
+    sum_j lambda_ij sin(theta_j - theta_i - dphi_ij) = c_i P_i - s_i Q_i,
+    P = Kc s - Ks c,  Q = Kc c + Ks s,
+
+one small matrix product per stage. Parameters are validated when set; `derivatives_into` and `step` check
+nothing and write into scratch allocated at construction. Phases are wrapped to [0, 2 pi) after every step,
+so they stay bounded over any run length.
+"""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from .errors import CpgConfigError
+from .integrators import ButcherTableau, RungeKuttaStepper, get_method
+
+TWO_PI = 2.0 * math.pi
+PAPER_DAMPING = 1.5
+
+
+def _vector(name: str, value: Any, n: int, *, minimum: float | None = None, strict: bool = False) -> np.ndarray:
+    """A finite float vector of length n (a scalar is broadcast), optionally bounded below."""
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise CpgConfigError(name, value, f"a finite number or a sequence of {n} finite numbers") from None
+    if arr.ndim == 0:
+        arr = np.full(n, float(arr))
+    if arr.shape != (n,):
+        raise CpgConfigError(name, value, f"a scalar or a sequence of length {n} (got shape {arr.shape})")
+    if not np.all(np.isfinite(arr)):
+        raise CpgConfigError(name, value, "finite numbers (no NaN or inf)")
+    if minimum is not None:
+        bad = arr <= minimum if strict else arr < minimum
+        if np.any(bad):
+            rel = ">" if strict else ">="
+            raise CpgConfigError(name, value, f"every value {rel} {minimum}")
+    return arr
+
+
+def _matrix(name: str, value: Any, n: int, *, minimum: float | None = None) -> np.ndarray:
+    """A finite N x N float matrix (a scalar is broadcast to every off-diagonal entry)."""
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise CpgConfigError(name, value, f"a finite {n} x {n} matrix") from None
+    if arr.ndim == 0:
+        arr = np.full((n, n), float(arr))
+        np.fill_diagonal(arr, 0.0)
+    if arr.shape != (n, n):
+        raise CpgConfigError(name, f"array of shape {arr.shape}", f"a {n} x {n} matrix")
+    if not np.all(np.isfinite(arr)):
+        raise CpgConfigError(name, value, "finite numbers (no NaN or inf)")
+    if minimum is not None and np.any(arr < minimum):
+        raise CpgConfigError(name, value, f"every entry >= {minimum}")
+    return arr
+
+
+def check_dt(dt: Any, maximum: float | None = None) -> float:
+    """Validate a time step: a finite positive number (at most ``maximum`` if given)."""
+    if isinstance(dt, bool) or not isinstance(dt, (int, float, np.floating, np.integer)):
+        raise CpgConfigError("dt", dt, "a finite number of seconds > 0")
+    dt = float(dt)
+    if not math.isfinite(dt) or dt <= 0.0 or (maximum is not None and dt > maximum):
+        limit = f" and <= {maximum}" if maximum is not None else ""
+        raise CpgConfigError("dt", dt, f"a finite number of seconds > 0{limit}")
+    return dt
+
+
+class OscillatorNetwork:
+    """N coupled amplitude-controlled phase oscillators (eqs. 1-3); ``batch`` independent copies if given.
+
+    Parameters
+    ----------
+    omega : (N,) or scalar, rad/s       intrinsic frequency w_i
+    coupling : (N, N) or scalar         lambda_ij >= 0 (row i is what oscillator i receives); a scalar couples all
+    phase_offsets : (N, N)              dphi_ij, rad (lock: theta_j - theta_i = dphi_ij)
+    amplitude : (N,) or scalar          R_i >= 0
+    mu : (N,) or scalar                 mu_i > 0, 1/s
+    damping : (N,) or scalar            factor of mu_i dr_i/dt in eq. (2), >= 0 (paper 1.5, critical 2)
+    method : 'rk4' (default), 'euler', 'midpoint' or a ButcherTableau
+    batch : None for one network (state arrays of shape (N,)), or B for B networks (state (B, N))
+    theta0, r0, rdot0 : initial state, shape (N,) or (B, N); default theta 0, r = R, dr/dt = 0
+    """
+
+    def __init__(self, omega: Any, coupling: Any, phase_offsets: Any, amplitude: Any = 1.0, mu: Any = 1.0,
+                 damping: Any = PAPER_DAMPING, *, method: str | ButcherTableau = "rk4", batch: int | None = None,
+                 theta0: Any = None, r0: Any = None, rdot0: Any = None, n: int | None = None) -> None:
+        if n is None:
+            n = int(np.size(omega)) if np.ndim(omega) == 1 else int(np.shape(np.asarray(phase_offsets))[0])
+        if n < 1:
+            raise CpgConfigError("number of oscillators", n, "an integer >= 1")
+        if batch is not None and (isinstance(batch, bool) or not isinstance(batch, (int, np.integer)) or batch < 1):
+            raise CpgConfigError("batch", batch, "None or an integer >= 1")
+        self.n = n
+        self.batched = batch is not None
+        self.batch_size = int(batch) if batch is not None else 1
+        b, n3 = self.batch_size, 3 * n
+        self.y = np.zeros((b, n3))
+        self.t = 0.0
+        # Parameters (validated setters fill these).
+        self.omega = np.zeros(n)
+        self.amplitude = np.zeros(n)
+        self.mu = np.ones(n)
+        self.damping = np.zeros(n)
+        self.coupling = np.zeros((n, n))
+        self.phase_offsets = np.zeros((n, n))
+        self._coupling_matrix = np.zeros((2 * n, 2 * n))   # [s | c] @ M = [P | Q]
+        self._amp_matrix = np.zeros((2 * n, 2 * n))        # [r | r'] @ A + bias = [r' | r'']
+        self._amp_bias = np.zeros(2 * n)
+        self._active = np.ones(n3)                         # 0 where an oscillator is held
+        self._any_held = False
+        # Kernel scratch.
+        self._sc = np.zeros((b, 2 * n))
+        self._pq = np.zeros((b, 2 * n))
+        self._tmp = np.zeros((b, n))
+        self._out = np.zeros((b, n3))
+        self.set_method(method)
+        self.set_omega(omega)
+        self.set_amplitude(amplitude)
+        self.set_mu(mu)
+        self.set_damping(damping)
+        self.set_coupling(coupling, phase_offsets)
+        self.set_state(theta0, r0, rdot0)
+
+    # ---- parameters (validated once, here) --------------------------------------------------------------
+    def set_method(self, method: str | ButcherTableau) -> None:
+        self.method = get_method(method)
+        self._stepper = RungeKuttaStepper(self.method, self.y.shape)
+
+    def set_omega(self, omega: Any) -> None:
+        self.omega[:] = _vector("omega", omega, self.n)
+
+    def set_amplitude(self, amplitude: Any) -> None:
+        """Target amplitudes R_i (>= 0); r_i follows eq. (2)."""
+        self.amplitude[:] = _vector("amplitude R", amplitude, self.n, minimum=0.0)
+        self._update_amplitude_terms()
+
+    def set_mu(self, mu: Any) -> None:
+        self.mu[:] = _vector("mu", mu, self.n, minimum=0.0, strict=True)
+        self._update_amplitude_terms()
+
+    def set_damping(self, damping: Any) -> None:
+        self.damping[:] = _vector("damping", damping, self.n, minimum=0.0)
+        self._update_amplitude_terms()
+
+    def set_coupling(self, coupling: Any = None, phase_offsets: Any = None) -> None:
+        """Coupling strengths lambda_ij (>= 0) and/or phase offsets dphi_ij (rad), both N x N."""
+        lam = self.coupling if coupling is None else _matrix("coupling lambda", coupling, self.n, minimum=0.0)
+        dphi = self.phase_offsets if phase_offsets is None else _matrix("phase offsets dphi", phase_offsets, self.n)
+        self.coupling[:] = lam
+        self.phase_offsets[:] = dphi
+        self._update_coupling_terms()
+
+    def set_phase_offsets_unchecked(self, phase_offsets: np.ndarray) -> None:
+        """Set dphi (N x N, finite) without validation: for callers that validated the path (transitions)."""
+        self.phase_offsets[:] = phase_offsets
+        self._update_coupling_terms()
+
+    def _update_coupling_terms(self) -> None:
+        n = self.n
+        kc = self.coupling * np.cos(self.phase_offsets)
+        ks = self.coupling * np.sin(self.phase_offsets)
+        m = self._coupling_matrix
+        m[:n, :n] = kc.T
+        m[:n, n:] = ks.T
+        m[n:, :n] = -ks.T
+        m[n:, n:] = kc.T
+
+    def _update_amplitude_terms(self) -> None:
+        n = self.n
+        mu2 = self.mu * self.mu
+        a = self._amp_matrix
+        a[:] = 0.0
+        idx = np.arange(n)
+        a[n + idx, idx] = 1.0                            # dr/dt = r'
+        a[idx, n + idx] = -mu2                           # r'' = -mu^2 r ...
+        a[n + idx, n + idx] = -self.damping * self.mu    # ... - damping mu r'
+        self._amp_bias[:n] = 0.0
+        self._amp_bias[n:] = mu2 * self.amplitude        # ... + mu^2 R
+
+    def set_state(self, theta: Any = None, r: Any = None, rdot: Any = None) -> None:
+        """Set the state; each of theta, r, dr/dt is (N,) or (B, N) (broadcast over the batch); None = default."""
+        n, shape = self.n, (self.batch_size, self.n)
+
+        def arr(name: str, value: Any, default: np.ndarray) -> np.ndarray:
+            if value is None:
+                return np.broadcast_to(default, shape)
+            a = np.array(value, dtype=float)
+            try:
+                a = np.broadcast_to(a, shape)
+            except ValueError:
+                raise CpgConfigError(name, f"array of shape {a.shape}", f"shape ({n},) or {shape}") from None
+            if not np.all(np.isfinite(a)):
+                raise CpgConfigError(name, value, "finite numbers")
+            return a
+
+        th = arr("theta", theta, np.zeros(n))
+        rr = arr("r", r, self.amplitude)
+        rd = arr("rdot", rdot, np.zeros(n))
+        self.y[:, :n] = np.mod(th, TWO_PI)
+        self.y[:, n:2 * n] = rr
+        self.y[:, 2 * n:] = rd
+
+    def hold(self, mask: Any) -> None:
+        """Freeze the state of the oscillators where ``mask`` is true (paper Fig. 5); all-false releases."""
+        m = np.asarray(mask, dtype=bool)
+        if m.shape != (self.n,):
+            raise CpgConfigError("hold mask", mask, f"a boolean sequence of length {self.n}")
+        self._active[:] = np.tile(~m, 3).astype(float)
+        self._any_held = bool(m.any())
+
+    @property
+    def held(self) -> np.ndarray:
+        return self._active[: self.n] == 0.0
+
+    # ---- state views ----------------------------------------------------------------------------------
+    def _view(self, k: int) -> np.ndarray:
+        v = self.y[:, k * self.n:(k + 1) * self.n]
+        return v if self.batched else v[0]
+
+    @property
+    def theta(self) -> np.ndarray:
+        """Phases in [0, 2 pi), shape (N,) or (B, N) (a view: copy before keeping)."""
+        return self._view(0)
+
+    @property
+    def r(self) -> np.ndarray:
+        return self._view(1)
+
+    @property
+    def rdot(self) -> np.ndarray:
+        return self._view(2)
+
+    def output(self) -> np.ndarray:
+        """Eq. (3): x = r (1 + sin theta)."""
+        return self.r * (1.0 + np.sin(self.theta))
+
+    # ---- kernel ----------------------------------------------------------------------------------------
+    def derivatives_into(self, y: np.ndarray, out: np.ndarray) -> None:
+        """Write d/dt of the stacked state ``y`` (B, 3N) into ``out`` (B, 3N). No checks, no allocation."""
+        n = self.n
+        sc, pq, tmp = self._sc, self._pq, self._tmp
+        theta = y[:, :n]
+        s, c = sc[:, :n], sc[:, n:]
+        np.sin(theta, out=s)
+        np.cos(theta, out=c)
+        np.matmul(sc, self._coupling_matrix, out=pq)
+        dtheta = out[:, :n]
+        np.multiply(c, pq[:, :n], out=dtheta)
+        np.multiply(s, pq[:, n:], out=tmp)
+        np.subtract(dtheta, tmp, out=dtheta)
+        np.add(dtheta, self.omega, out=dtheta)
+        amp = out[:, n:]
+        np.matmul(y[:, n:], self._amp_matrix, out=amp)
+        np.add(amp, self._amp_bias, out=amp)
+        if self._any_held:
+            np.multiply(out, self._active, out=out)
+
+    def derivatives(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(dtheta/dt, dr/dt, d2r/dt2) at the current state, shapes like `theta`."""
+        self.derivatives_into(self.y, self._out)
+        o = self._out.copy()
+        n = self.n
+        parts = o[:, :n], o[:, n:2 * n], o[:, 2 * n:]
+        return tuple(p if self.batched else p[0] for p in parts)  # type: ignore[return-value]
+
+    def step(self, dt: float) -> None:
+        """Advance by dt seconds (one step of the method; dt may change from call to call). dt is not checked."""
+        self._stepper.step(self.derivatives_into, self.y, dt)
+        theta = self.y[:, : self.n]
+        np.remainder(theta, TWO_PI, out=theta)
+        self.t += dt
+
+    def run(self, duration: float, dt: float) -> None:
+        """Advance by ``duration`` seconds in steps of at most ``dt`` (validated)."""
+        dt = check_dt(dt)
+        steps = max(1, int(math.ceil(duration / dt - 1e-9)))
+        h = duration / steps
+        for _ in range(steps):
+            self.step(h)
+
+
+def pattern_offsets(pattern: np.ndarray) -> np.ndarray:
+    """The dphi matrix that locks ``theta_i - theta_0 = pattern_i``: dphi_ij = pattern_j - pattern_i."""
+    p = np.asarray(pattern, dtype=float)
+    return p[None, :] - p[:, None]
+
+
+def wrap_pi(x: Any) -> Any:
+    """Wrap angles to [-pi, pi)."""
+    return np.mod(np.asarray(x) + math.pi, TWO_PI) - math.pi
+
+
+def pattern_error(theta: np.ndarray, pattern: np.ndarray) -> np.ndarray:
+    """Worst pairwise phase error max_ij |wrap((theta_j - theta_i) - (pattern_j - pattern_i))|, per network.
+
+    ``theta`` is (N,) or (B, N); returns a float or a (B,) array.
+    """
+    th = np.asarray(theta, dtype=float)
+    u = th - np.asarray(pattern, dtype=float)          # equal for all i at lock
+    pair = wrap_pi(u[..., None, :] - u[..., :, None])
+    return np.max(np.abs(pair), axis=(-2, -1))
