@@ -1,0 +1,19 @@
+# aibo_node (`ros2 run aibo_bridge aibo_node`): drives a Sony AIBO ERS-7 over URBI 1 (TCP).
+# These are the defaults of every parameter (the node reads this file at start-up; one source of truth).
+# Override with `--ros-args -p host:=192.168.0.7` or pass an edited copy with `--ros-args --params-file FILE`.
+# Write floats with a decimal point (ros2 param rejects 1 for a double).
+aibo_node:
+  ros__parameters:
+    host: 127.0.0.1                  # the robot's (or mock_urbi_server's) address
+    port: 54000                      # URBI's TCP port
+    robot_profile: aibo_ers7         # joints, URBI devices, sign/offset/range: config/aibo_ers7.yaml
+    frame_period: 0.032              # s between joint frames: the ERS-7 servo buffer (31.25 Hz)
+    value_decimals: 3                # decimals of every degree value sent (0.001 deg)
+    connect_timeout: 2.0             # s for TCP connect, for the banner's ident line, and for a blocked write
+    reconnect_backoff_initial: 0.25  # s before the first reconnect attempt; doubles after every failure
+    reconnect_backoff_max: 5.0       # s, cap of the reconnect back-off
+    silence_timeout: 1.0             # s without any byte from the robot (it streams every 32 ms) -> reconnect
+    ping_period: 1.0                 # s between tagged round-trip queries (latency on /diagnostics)
+    diagnostics_period: 1.0          # s between /diagnostics messages
+    motors_off_on_shutdown: true     # send `motors off;` before closing (the robot goes limp)
+    log_throttle: 2.0                # s, at most one warning per kind in this time (bad targets, robot errors)

@@ -1,0 +1,157 @@
+"""aibo_node: joint targets from ROS -> URBI 1 frames to an AIBO ERS-7; the robot's read-back -> joint_states.
+
+Topics: subscribes `joint_targets` (sensor_msgs/JointState, radians, any subset of the profile's joints);
+publishes `joint_states` (sensor_msgs/JointState, radians, from the robot's streamed read-back) and
+`/diagnostics` (diagnostic_msgs/DiagnosticArray: link state, frames, errors, round-trip time).
+Parameters and their defaults: config/aibo_node.yaml. The socket lives in `transport.UrbiLink`'s thread.
+"""
+from __future__ import annotations
+
+import signal
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+from sensor_msgs.msg import JointState
+
+from cpg_core.errors import CpgConfigError
+from cpg_core.profile import load_robot_profile
+
+from .settings import node_defaults
+from .transport import LinkConfig, UrbiLink
+from .urbi import LocalProtocolError, UrbiEncoder
+
+NODE_NAME = "aibo_node"
+DEFAULTS_FILE = "aibo_node.yaml"
+
+
+class AiboNode(Node):
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        defaults = node_defaults(NODE_NAME, DEFAULTS_FILE)
+        for name, value in defaults.items():
+            self.declare_parameter(name, value, ParameterDescriptor(read_only=True))
+        p = {name: self.get_parameter(name).value for name in defaults}
+        self.throttle = float(p["log_throttle"])
+        self.profile = load_robot_profile(p["robot_profile"])
+        self.encoder = UrbiEncoder(self.profile, int(p["value_decimals"]))
+        self.link_config = LinkConfig(
+            host=str(p["host"]), port=int(p["port"]), frame_period=float(p["frame_period"]),
+            connect_timeout=float(p["connect_timeout"]),
+            reconnect_backoff_initial=float(p["reconnect_backoff_initial"]),
+            reconnect_backoff_max=float(p["reconnect_backoff_max"]), silence_timeout=float(p["silence_timeout"]),
+            ping_period=float(p["ping_period"]), motors_off_on_shutdown=bool(p["motors_off_on_shutdown"]))
+        self.targets: dict[str, float] = {}
+        self.rejected = 0
+        self._published_seq = -1
+        self.link = UrbiLink(self.link_config, self.encoder)
+        self.state_pub = self.create_publisher(JointState, "joint_states", 10)
+        self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self.create_subscription(JointState, "joint_targets", self.on_targets, 10)
+        self.create_timer(self.link_config.frame_period, self.on_poll)
+        self.create_timer(float(p["diagnostics_period"]), self.on_diagnostics)
+        self.link.start()
+        self.get_logger().info(
+            f"driving {self.profile.name} at {self.link_config.host}:{self.link_config.port}, one frame every "
+            f"{self.link_config.frame_period * 1000:.1f} ms")
+
+    def on_targets(self, msg: JointState) -> None:
+        try:
+            if msg.velocity and len(msg.velocity) != len(msg.name):
+                raise LocalProtocolError(f"{len(msg.name)} joint names but {len(msg.velocity)} velocities: "
+                                         f"expected none or one per name")
+            checked = self.encoder.validate_targets(msg.name, msg.position)
+        except LocalProtocolError as exc:
+            self.rejected += 1
+            self.get_logger().warn(f"rejected joint_targets message: {exc}", throttle_duration_sec=self.throttle)
+            return
+        self.targets.update(checked)
+        self.link.set_targets(self.targets)
+
+    def on_poll(self) -> None:
+        """Log the link's notices, publish new read-back."""
+        while self.link.notices:
+            level, text = self.link.notices.popleft()
+            log = self.get_logger()
+            if level == "info":
+                log.info(text)
+            elif level == "error":
+                log.error(text, throttle_duration_sec=self.throttle)
+            else:
+                log.warn(text, throttle_duration_sec=self.throttle)
+        seq, values = self.link.readback()
+        if seq == self._published_seq or len(values) < len(self.encoder.devices):
+            return
+        self._published_seq = seq
+        msg = JointState()
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.name = list(self.encoder.joint_names)
+        msg.position = [values[n] for n in msg.name]
+        self.state_pub.publish(msg)
+
+    def on_diagnostics(self) -> None:
+        link, cfg = self.link, self.link_config
+        st = DiagnosticStatus()
+        st.name = "aibo_bridge: URBI link"
+        st.hardware_id = f"urbi://{cfg.host}:{cfg.port}"
+        if link.connected:
+            st.level, st.message = DiagnosticStatus.OK, "connected, sending joint frames"
+        else:
+            retry = f"; retrying in {link.retry_in_s:.2f} s" if link.retry_in_s is not None else ""
+            st.level, st.message = DiagnosticStatus.ERROR, f"not connected: {link.last_error or 'connecting'}{retry}"
+        values = {
+            "connected": str(link.connected).lower(),
+            "connections": link.connections,
+            "frames_sent": link.frames_sent,
+            "frames_missed": link.frames_missed,
+            "values_clamped": link.values_clamped,
+            "robot_errors": link.robot_errors,
+            "malformed_lines": link.malformed_lines,
+            "rejected_targets": self.rejected,
+            "round_trip_ms": f"{link.rtt_s * 1000:.3f}" if link.rtt_s is not None else "",
+            "last_error": link.last_error,
+        }
+        st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
+        msg = DiagnosticArray()
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.status = [st]
+        self.diag_pub.publish(msg)
+
+    def destroy_node(self) -> None:
+        self.link.close()
+        self.get_logger().info("URBI link closed (streams stopped"
+                               + (", motors off)" if self.link_config.motors_off_on_shutdown else ")"))
+        super().destroy_node()
+
+
+def _interrupt(signum, frame) -> None:
+    raise KeyboardInterrupt
+
+
+def main(args=None) -> int:
+    # Python's own SIGINT handling (KeyboardInterrupt) keeps the ROS context valid while the link is closed
+    # and its last log lines go out; SIGTERM takes the same clean path.
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    signal.signal(signal.SIGINT, _interrupt)      # also when started with SIGINT ignored (background job)
+    signal.signal(signal.SIGTERM, _interrupt)
+    try:
+        node = AiboNode()
+    except (CpgConfigError, LocalProtocolError) as exc:
+        rclpy.logging.get_logger(NODE_NAME).error(f"bad configuration: {exc}")
+        rclpy.try_shutdown()
+        return 2
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
