@@ -22,6 +22,7 @@ stamp->applied for every target message. The watchdog works in simulated time.
 from __future__ import annotations
 
 import math
+import sys
 import threading
 import time
 from dataclasses import dataclass
@@ -150,6 +151,9 @@ class SimNode(Node):
         self.create_timer(1.0 / p["diagnostics_rate_hz"], self._publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
 
+        # The executor and the physics thread share the GIL: hand it over within 0.5 ms (default 5 ms) so a
+        # target's callback never waits long behind a publishing burst of the physics thread.
+        sys.setswitchinterval(min(sys.getswitchinterval(), 0.0005))
         self._thread = threading.Thread(target=self._physics_loop, name="physics", daemon=True)
         self._thread.start()
         mode = (f"simulated time on /clock, real_time_factor {rtf:g}" if self.sim_time_mode

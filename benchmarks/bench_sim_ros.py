@@ -1,0 +1,152 @@
+"""End-to-end joint-target latency into the simulator: published in one process -> applied in sim_node.
+
+"Applied" = sim_node handed the targets to the physics engine (AiboSim.set_targets) right before the physics step
+that first uses them. sim_node (with debug_latency:=true) publishes, per applied target message,
+[stamp_to_apply_s, receive_to_apply_s, sim_time_s] on /sim_node/apply_latency; stamps are system time, one machine.
+
+Scenarios (each in the same invocation, so the numbers compare):
+- stamped_publisher: this benchmark process publishes joint_targets at 200 Hz, stamping each message right before
+  publish: stamp->applied is publish->applied (DDS + sim_node's executor + waiting for the next 1 kHz step).
+- cpg_node: cpg_node (another process) publishes at its default rate; its stamp is taken at the start of its
+  timer callback, so stamp->applied also includes the CPG's own computation.
+Reported per scenario: stamp->applied, receive->applied (the simulator's own share: waiting for the next step) and
+their difference (transport + executor). Goal: stamp->applied p99 <= 2 ms with the stamped publisher.
+
+Usage: python benchmarks/bench_sim_ros.py [--quick] [--json PATH]   (inside scripts/in_workspace.sh)
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+
+GOAL_P99_MS = 2.0
+RATE_HZ = 200.0
+
+
+def _stats(values_s: np.ndarray) -> dict[str, float]:
+    a = np.asarray(values_s, dtype=float) * 1e3
+    a = a[np.isfinite(a)]
+    if a.size == 0:
+        return {"n": 0}
+    return {"n": int(a.size), "p50_ms": float(np.percentile(a, 50)), "p99_ms": float(np.percentile(a, 99)),
+            "max_ms": float(a.max()), "mean_ms": float(a.mean())}
+
+
+def _collect(probe, samples: list, seconds: float, publish=None) -> None:
+    """Spin the probe for `seconds` (a measurement window), calling publish() every 1/RATE_HZ if given."""
+    period = 1.0 / RATE_HZ
+    end = time.monotonic() + seconds
+    next_pub = time.monotonic()
+    while (now := time.monotonic()) < end:
+        if publish is not None and now >= next_pub:
+            publish()
+            next_pub += period
+            if next_pub < now:               # we fell behind: don't burst
+                next_pub = now + period
+        wait = min(end - now, (next_pub - now) if publish is not None else 0.05)
+        probe.executor.spin_once(timeout_sec=max(0.0, wait))
+
+
+def run(seconds: float) -> dict:
+    import rclpy
+    from graph_processes import NodeProcess
+    from sensor_msgs.msg import JointState
+    from std_msgs.msg import Float64MultiArray
+
+    sys.path.insert(0, str(ROOT / "tests"))
+    from support.rosgraph import Probe
+
+    from cpg_core.profile import load_robot_profile
+
+    names = list(load_robot_profile("aibo_ers7").joint_names)
+    stand = np.tile(np.radians([0.0, 8.0, 30.0]), 4)
+    results: dict[str, dict] = {}
+    with NodeProcess("sim_bridge", "sim_node", ["--ros-args", "-p", "debug_latency:=true"]) as sim:
+        sim.wait_for_line("sim_node ready", timeout=30)
+        probe = Probe("bench_sim_ros")
+        samples: list[tuple[float, float]] = []
+        probe.node.create_subscription(Float64MultiArray, "/sim_node/apply_latency",
+                                       lambda m: samples.append((m.data[0], m.data[1])), 1000)
+        pub = probe.node.create_publisher(JointState, "joint_targets", 10)
+        probe.spin_until(lambda: pub.get_subscription_count() > 0, 20, "sim_node subscribed to joint_targets")
+        msg = JointState(name=names)
+        t0 = time.monotonic()
+
+        def publish() -> None:
+            phase = 2 * math.pi * 1.0 * (time.monotonic() - t0)
+            msg.position = (stand + 0.1 * math.sin(phase)).tolist()
+            msg.header.stamp = probe.node.get_clock().now().to_msg()   # stamped right before publish
+            pub.publish(msg)
+
+        deadline = time.monotonic() + 20
+        while len(samples) <= 10:                     # warm-up: discovery of /sim_node/apply_latency
+            if time.monotonic() > deadline:
+                raise TimeoutError("no apply_latency samples from sim_node within 20 s")
+            _collect(probe, samples, 0.2, publish)
+        samples.clear()
+        _collect(probe, samples, seconds, publish)
+        results["stamped_publisher"] = _summarise(samples, seconds)
+        probe.node.destroy_publisher(pub)
+
+        with NodeProcess("cpg_ros", "cpg_node", ["--ros-args", "-p", "gait:=walk"]) as cpg:
+            cpg.wait_for_line("publishing", timeout=30)
+            probe.spin_until(lambda: len(samples) > 10, 20, "apply_latency samples from cpg_node's targets")
+            samples.clear()
+            _collect(probe, samples, seconds)
+            results["cpg_node"] = _summarise(samples, seconds)
+        probe.close()
+        rclpy.try_shutdown()
+    return results
+
+
+def _summarise(samples: list[tuple[float, float]], seconds: float) -> dict:
+    a = np.array(samples, dtype=float).reshape(-1, 2)
+    stamp, receive = a[:, 0], a[:, 1]
+    return {"messages": int(a.shape[0]), "window_s": seconds, "stamp_to_apply": _stats(stamp),
+            "receive_to_apply": _stats(receive), "transport_and_executor": _stats(stamp - receive)}
+
+
+def table(results: dict) -> str:
+    rows = [f"{'scenario':<18} {'measure':<24} {'n':>6} {'p50 ms':>8} {'p99 ms':>8} {'max ms':>8}"]
+    for scenario, r in results.items():
+        for key in ("stamp_to_apply", "receive_to_apply", "transport_and_executor"):
+            s = r[key]
+            if s.get("n"):
+                rows.append(f"{scenario:<18} {key:<24} {s['n']:>6} {s['p50_ms']:>8.3f} {s['p99_ms']:>8.3f} "
+                            f"{s['max_ms']:>8.3f}")
+    return "\n".join(rows)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", type=Path, default=None, help="write the results here")
+    parser.add_argument("--quick", action="store_true", help="3 s windows instead of 15 s")
+    args = parser.parse_args(argv)
+    seconds = 3.0 if args.quick else 15.0
+    results = run(seconds)
+    p99 = results["stamped_publisher"]["stamp_to_apply"].get("p99_ms", float("inf"))
+    report = {"benchmark": "sim_ros", "quick": args.quick, "rate_hz": RATE_HZ,
+              "definition": "stamp = header stamp set right before publish (stamped_publisher) or at the start of "
+                            "cpg_node's tick; applied = AiboSim.set_targets before the next physics step",
+              "goal": {"stamp_to_apply_p99_ms": GOAL_P99_MS, "measured_p99_ms": p99, "met": p99 <= GOAL_P99_MS},
+              "results": results}
+    print(table(results))
+    print(f"goal: stamped_publisher stamp->applied p99 <= {GOAL_P99_MS} ms: measured {p99:.3f} ms -> "
+          f"{'met' if p99 <= GOAL_P99_MS else 'NOT met'}")
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(report, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
