@@ -2,7 +2,8 @@
 # These are the defaults of every parameter (the node reads this file at start-up; one source of truth).
 # Override with `--ros-args -p host:=192.168.0.7` or pass an edited copy with `--ros-args --params-file FILE`.
 # Write floats with a decimal point (ros2 param rejects 1 for a double).
-aibo_node:
+# `/**` matches the node under any name or namespace.
+/**:
   ros__parameters:
     host: 127.0.0.1                  # the robot's (or mock_urbi_server's) address
     port: 54000                      # URBI's TCP port

@@ -28,13 +28,25 @@ NODE_NAME = "aibo_node"
 DEFAULTS_FILE = "aibo_node.yaml"
 
 
+def _as(name: str, value, kind: type):
+    """A parameter value converted to its default's type, or CpgConfigError naming it."""
+    if kind is float and isinstance(value, (int, float)) and not isinstance(value, bool):
+        return float(value)
+    if kind is int and isinstance(value, int) and not isinstance(value, bool):
+        return value
+    if kind in (bool, str) and isinstance(value, kind):
+        return value
+    raise CpgConfigError(name, value, f"a {kind.__name__}")
+
+
 class AiboNode(Node):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
         defaults = node_defaults(NODE_NAME, DEFAULTS_FILE)
         for name, value in defaults.items():
-            self.declare_parameter(name, value, ParameterDescriptor(read_only=True))
-        p = {name: self.get_parameter(name).value for name in defaults}
+            # dynamic typing: `-p frame_period:=1` (an int) is accepted for a double; `_as` checks types.
+            self.declare_parameter(name, value, ParameterDescriptor(read_only=True, dynamic_typing=True))
+        p = {name: _as(name, self.get_parameter(name).value, type(value)) for name, value in defaults.items()}
         self.throttle = float(p["log_throttle"])
         self.profile = load_robot_profile(p["robot_profile"])
         self.encoder = UrbiEncoder(self.profile, int(p["value_decimals"]))

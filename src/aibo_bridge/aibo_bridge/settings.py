@@ -25,14 +25,14 @@ def config_path(name: str) -> Path:
 
 
 def node_defaults(node_name: str, file_name: str) -> dict:
-    """The ``<node>: ros__parameters:`` mapping of a ROS parameter file."""
+    """The ``/**:`` (or ``<node>:``) ``ros__parameters:`` mapping of a ROS parameter file."""
     path = config_path(file_name)
     with open(path, encoding="utf-8") as f:
         data = yaml.safe_load(f) or {}
-    try:
-        params = data[node_name]["ros__parameters"]
-    except (KeyError, TypeError):
-        raise CpgConfigError("parameter file", str(path), f"a mapping '{node_name}: ros__parameters: {{...}}'")
+    section = data.get("/**", data.get(node_name)) if isinstance(data, dict) else None
+    params = section.get("ros__parameters") if isinstance(section, dict) else None
+    if params is None:
+        raise CpgConfigError("parameter file", str(path), f"a mapping '/**: ros__parameters: {{...}}'")
     if not isinstance(params, dict):
         raise CpgConfigError(f"{path}: {node_name}.ros__parameters", params, "a mapping of parameter names")
     return params

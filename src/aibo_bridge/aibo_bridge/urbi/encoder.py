@@ -44,7 +44,7 @@ def _finite(name: str, value) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise LocalProtocolError(f"{name} = {value!r} is not allowed: expected a finite number (radians)")
     v = float(value)
-    if not math.isfinite(v):
+    if not math.isfinite(v) or not math.isfinite(math.degrees(v)):   # 1e308 rad overflows in degrees
         raise LocalProtocolError(f"{name} = {value!r} is not allowed: expected a finite number (radians)")
     return v
 
