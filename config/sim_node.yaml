@@ -1,6 +1,7 @@
 # sim_bridge sim_node: parameter defaults (the one source of truth; the node reads this file for its defaults,
-# and it is also a valid ROS params file: `--ros-args --params-file <this file>`).
-sim_node:
+# and it is also a valid ROS params file: `--ros-args --params-file <this file>`). `/**` matches the node under
+# any name or namespace. Every parameter is read-only (fixed at start-up).
+/**:
   ros__parameters:
     profile: aibo_ers7              # robot profile (config/<name>.yaml): joint names, order, limits
     physics_config: sim_physics.yaml  # PyBullet model settings (time step, gains, friction), see sim_bridge.physics

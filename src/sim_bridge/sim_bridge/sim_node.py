@@ -75,10 +75,10 @@ DESCRIPTIONS = {
 def parameter_defaults() -> dict[str, Any]:
     """The node's parameter defaults, from config/sim_node.yaml."""
     data = load_yaml(DEFAULTS_FILE)
-    try:
-        params = data[NODE_NAME]["ros__parameters"]
-    except (KeyError, TypeError) as exc:
-        raise CpgConfigError(DEFAULTS_FILE, sorted(data), f"a '{NODE_NAME}: ros__parameters:' mapping") from exc
+    section = data.get("/**", data.get(NODE_NAME))
+    params = section.get("ros__parameters") if isinstance(section, dict) else None
+    if not isinstance(params, dict):
+        raise CpgConfigError(DEFAULTS_FILE, sorted(data), "a '/**: ros__parameters:' mapping of sim_node's defaults")
     unknown = sorted(set(params) - set(DESCRIPTIONS))
     if unknown:
         raise CpgConfigError(f"{DEFAULTS_FILE} parameter", unknown[0], f"one of {sorted(DESCRIPTIONS)}")

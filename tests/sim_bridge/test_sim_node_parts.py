@@ -1,0 +1,110 @@
+"""sim_node's pure parts: targets by name, step pacing, REP 105 twist frame, parameter defaults, launch file."""
+from __future__ import annotations
+
+import ast
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cpg_core.config import load_yaml
+from sim_bridge.ros_messages import quaternion_to_matrix, world_twist_to_body
+from sim_bridge.ros_pacing import StepPacer
+from sim_bridge.ros_targets import TargetMerger, TargetRejected
+
+NAMES = ("a", "b", "c")
+
+
+def test_merge_by_name_in_any_order_and_subsets_keep_the_rest():
+    merger = TargetMerger(NAMES)
+    prev = np.array([1.0, 2.0, 3.0])
+    up = merger.merge(prev, ["c", "a"], [30.0, 10.0])
+    assert up.positions.tolist() == [10.0, 2.0, 30.0] and up.updated == 2 and up.unknown_names == ()
+    assert prev.tolist() == [1.0, 2.0, 3.0]          # the caller's array is not modified
+
+
+def test_unknown_names_are_reported_and_ignored():
+    up = TargetMerger(NAMES).merge(np.zeros(3), ["b", "tail"], [5.0, 9.0])
+    assert up.positions.tolist() == [0.0, 5.0, 0.0] and up.unknown_names == ("tail",)
+
+
+@pytest.mark.parametrize("names, positions, kind, text", [
+    (["a", "b"], [1.0], "length", "2 names but 1 positions"),
+    (["a", "b"], [1.0, math.nan], "non_finite", "'b' = nan"),
+    (["a"], [math.inf], "non_finite", "'a' = inf"),
+    (["tail"], [-math.inf], "non_finite", "'tail' = -inf"),      # even on a name we would ignore
+    (["a", "a"], [1.0, 2.0], "duplicate", "'a' twice"),
+    ([], [], "empty", "no names"),
+])
+def test_bad_messages_are_rejected_whole_with_a_reason(names, positions, kind, text):
+    with pytest.raises(TargetRejected) as err:
+        TargetMerger(NAMES).merge(np.zeros(3), names, positions)
+    assert err.value.kind == kind and text in err.value.reason
+
+
+def test_pacer_runs_steps_as_wall_time_passes():
+    p = StepPacer(dt=0.001, real_time_factor=1.0, max_lag_s=0.05)
+    p.start(100.0)
+    assert p.steps_due(100.0, 0) == 0 and p.wait_s(100.0, 0) == pytest.approx(0.001)
+    assert p.steps_due(100.0035, 0) == 3          # steps 1..3 are due by 3.5 ms
+    assert p.steps_due(100.0035, 3) == 0
+    assert p.wait_s(100.0035, 3) == pytest.approx(0.0005)
+
+
+def test_pacer_real_time_factor_scales_the_wall_period():
+    p = StepPacer(dt=0.001, real_time_factor=4.0, max_lag_s=0.05)
+    p.start(0.0)
+    assert p.steps_due(0.001, 0) == 4
+
+
+def test_pacer_drops_a_backlog_after_a_stall_and_counts_it():
+    p = StepPacer(dt=0.001, real_time_factor=1.0, max_lag_s=0.05)
+    p.start(0.0)
+    assert p.steps_due(1.0, 0) == 1 and p.lag_resets == 1 and p.dropped_s > 0.9
+    assert p.steps_due(1.0, 1) == 0                # back on schedule from now on
+    assert p.steps_due(1.0021, 1) == 2
+
+
+def test_pacer_unpaced_runs_batches():
+    p = StepPacer(dt=0.001, real_time_factor=0.0, max_lag_s=0.05, batch_steps=5)
+    p.start(0.0)
+    assert p.steps_due(0.0, 0) == 5 and p.wait_s(0.0, 0) == 0.0
+
+
+@pytest.mark.parametrize("bad", [dict(dt=0.0), dict(real_time_factor=-1.0), dict(max_lag_s=math.nan)])
+def test_pacer_rejects_bad_settings(bad):
+    kwargs = dict(dt=0.001, real_time_factor=1.0, max_lag_s=0.05) | bad
+    with pytest.raises(ValueError, match=next(iter(bad))):
+        StepPacer(**kwargs)
+
+
+def test_odom_twist_is_expressed_in_the_body_frame():
+    yaw = math.pi / 2                                  # body x points along world y
+    q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+    v_body, w_body = world_twist_to_body(q, (0.0, 1.0, 0.0), (0.0, 0.0, 0.5))
+    np.testing.assert_allclose(v_body, [1.0, 0.0, 0.0], atol=1e-12)   # moving forward
+    np.testing.assert_allclose(w_body, [0.0, 0.0, 0.5], atol=1e-12)
+    r = quaternion_to_matrix((0.1, -0.2, 0.3, 0.9))
+    np.testing.assert_allclose(r @ r.T, np.eye(3), atol=1e-12)
+
+
+def test_every_default_is_documented_and_typed():
+    from sim_bridge.sim_node import DESCRIPTIONS, parameter_defaults
+    defaults = parameter_defaults()
+    assert set(defaults) == set(DESCRIPTIONS)
+    assert defaults["sim_time"] is False and defaults["gui"] is False     # real time, headless by default
+    assert isinstance(defaults["state_rate_hz"], float)
+
+
+def test_launch_file_declares_its_arguments_and_reads_defaults_from_config(repo_root: Path):
+    path = repo_root / "src" / "sim_bridge" / "launch" / "sim.launch.py"
+    tree = ast.parse(path.read_text())
+    declared = {node.args[0].value for node in ast.walk(tree)
+                if isinstance(node, ast.Call) and getattr(node.func, "id", "") == "DeclareLaunchArgument"}
+    assert declared == {"gui", "sim_time", "real_time_factor", "with_cpg", "gait", "mapping"}
+    assert any(isinstance(n, ast.FunctionDef) and n.name == "generate_launch_description" for n in tree.body)
+    # The keys the launch file reads exist.
+    assert "gait" in load_yaml("cpg_node.yaml")["/**"]["ros__parameters"]
+    assert load_yaml("sim_physics.yaml")["runner"]["mapping"]
+    assert "sim_time" in load_yaml("sim_node.yaml")["/**"]["ros__parameters"]
