@@ -31,10 +31,11 @@ aibo_network:
 
 # Gait switches move the target phase pattern from the current one to the new gait (see cpg_core.transitions).
 transition:
-  duration_s: 0.15        # the set point's travel time
+  duration_s: 0.3         # the set point's travel time (the switch completes when it arrives)
   profile: smoothstep     # linear | smoothstep | cosine
   tolerance_rad: 0.05     # complete when the worst pairwise J1 phase error is below this
   tie_tolerance_rad: 0.1  # half-cycle moves within this of pi all go forward (symmetry breaking)
+  feed_forward: true      # offset each frequency by its set point's rate, so the network tracks it exactly
 
 # Online commands.
 commands:

@@ -1,5 +1,6 @@
 """Coupled amplitude-controlled phase oscillator (CPG) network for quadruped gaits: gaits, transitions, joint mapping. Pure Python + numpy."""
 from .config import find_config, load_yaml
+from .body import BodyGaitNetwork
 from .controller import ControllerState, JointTargets, LocomotionController
 from .errors import CpgConfigError
 from .gaits import Gait, GaitTable, gait_table_from_dict, load_gait_table
@@ -12,7 +13,7 @@ from .topology import AiboTopology, aibo_network, body_network
 from .transitions import PatternScheduler, PatternTransition, TransitionSettings
 
 __all__ = [
-    "AiboTopology", "ButcherTableau", "ControllerState", "CpgConfigError", "EULER", "Gait", "GaitTable",
+    "AiboTopology", "BodyGaitNetwork", "ButcherTableau", "ControllerState", "CpgConfigError", "EULER", "Gait", "GaitTable",
     "Joint", "JointTargets", "LocomotionController", "METHODS", "MIDPOINT", "MappingProfile", "NetworkConfig",
     "OscillatorNetwork", "PatternScheduler", "PatternTransition", "RK4", "ResolvedMapping", "RobotProfile",
     "RungeKuttaStepper", "TransitionSettings", "UrbiDevice", "aibo_network", "body_network", "find_config",

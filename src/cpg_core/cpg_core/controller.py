@@ -136,7 +136,8 @@ class LocomotionController:
         self._lower, self._upper = self.profile.lower, self.profile.upper
         self.clamp_count = 0
         self.time = 0.0
-        self._deriv = np.zeros_like(self.network.y)
+        self._scratch = tuple(np.zeros(self.network.n) for _ in range(4))
+        self._inv_rref = 1.0 / self._rref
         self._last = self._targets()
         self.clamp_count = 0   # count clamps of steps only
 
@@ -254,7 +255,7 @@ class LocomotionController:
                 delta = omega_target - self._omega
                 limit = self._omega_rate * h
                 self._omega = omega_target if abs(delta) <= limit else self._omega + math.copysign(limit, delta)
-                net.set_omega(self._omega)
+                sched.set_base_omega(self._omega)
             net.step(h)
             if self._hold_remaining > 0.0:
                 self._hold_remaining -= h
@@ -266,21 +267,27 @@ class LocomotionController:
         return self._last
 
     def _targets(self) -> JointTargets:
-        net, n = self.network, self.network.n
-        y = net.y
-        net.derivatives_into(y, self._deriv)
-        theta, r, rdot = y[0, :n], y[0, n:2 * n], y[0, 2 * n:]
-        thdot = self._deriv[0, :n]
-        sin, cos = np.sin(theta), np.cos(theta)
-        inv = 1.0 / self._rref
-        s = r * sin * inv
-        sdot = (rdot * sin + r * cos * thdot) * inv
+        net, n, sc = self.network, self.network.n, self._scratch
+        y = net.y[0]
+        thdot = net.state_derivative()[0, :n]      # reused as the next step's first RK stage
+        theta, r, rdot = y[:n], y[n:2 * n], y[2 * n:]
+        sin, cos, s, sdot = sc
+        np.sin(theta, out=sin)
+        np.cos(theta, out=cos)
+        np.multiply(r, sin, out=s)
+        s *= self._inv_rref                        # s = r sin(theta) / R_ref
+        np.multiply(r, cos, out=sdot)
+        sdot *= thdot
+        sdot += rdot * sin
+        sdot *= self._inv_rref                     # ds/dt
         b = self._blend
-        raw = b.centre + b.gain * s
+        raw = b.gain * s
+        raw += b.centre
         vel = b.gain * sdot
         if self.scheduler.transition is not None:
-            vel = vel + self.scheduler.blend_rate * (b.dcentre + b.dgain * s)
-        pos = np.clip(raw, self._lower, self._upper)
+            vel += self.scheduler.blend_rate * (b.dcentre + b.dgain * s)
+        pos = np.minimum(raw, self._upper)
+        np.maximum(pos, self._lower, out=pos)
         clamped = int(np.count_nonzero(pos != raw))
         self.clamp_count += clamped
         return JointTargets(pos, vel, clamped)

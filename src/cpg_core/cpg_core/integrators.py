@@ -58,28 +58,38 @@ class RungeKuttaStepper:
         s = self.method.stages
         self._k = np.zeros((s,) + tuple(shape))
         self._k_flat = self._k.reshape(s, -1)
+        self._stages = tuple(self._k)                      # views, made once
         self._y_stage = np.zeros(shape)
-        self._increment = np.zeros(int(np.prod(shape)))
+        self._increment = np.zeros(shape)
+        self._increment_flat = self._increment.reshape(-1)
         self._term = np.zeros(shape)
-        # Non-zero stage coefficients only (RK4's a is sparse): list of [(j, a_sj), ...] per stage.
-        self._stage_terms = [[(j, a) for j, a in enumerate(row) if a != 0.0] for row in self.method.a]
+        # Non-zero stage coefficients only (RK4's a is sparse): ((j, a_sj), ...) per stage.
+        self._stage_terms = tuple(tuple((self._stages[j], a) for j, a in enumerate(row) if a != 0.0)
+                                  for row in self.method.a)
         self._b = np.array(self.method.b)
         self._hb = np.zeros(s)
+        self.stage_buffers = (self._y_stage,) + self._stages   # arrays f is called with (besides y)
 
-    def step(self, f: Derivative, y: np.ndarray, h: float) -> None:
+    @property
+    def first_stage(self) -> np.ndarray:
+        """The buffer of k_1 = f(y): a caller that already evaluated f(y) there may pass ``first_stage_ready``."""
+        return self._stages[0]
+
+    def step(self, f: Derivative, y: np.ndarray, h: float, first_stage_ready: bool = False) -> None:
         """y <- y + h * sum_s b_s k_s (in place). ``f(y, out)`` writes dy/dt into ``out``."""
-        k, ys, term = self._k, self._y_stage, self._term
-        for s, terms in enumerate(self._stage_terms):
+        ys, term = self._y_stage, self._term
+        for ks, terms in zip(self._stages, self._stage_terms):
             if not terms:
-                f(y, k[s])
+                if not (ks is self._stages[0] and first_stage_ready):
+                    f(y, ks)
                 continue
-            j, a = terms[0]
-            np.multiply(k[j], h * a, out=ys)
-            for j, a in terms[1:]:
-                np.multiply(k[j], h * a, out=term)
+            kj, a = terms[0]
+            np.multiply(kj, h * a, out=ys)
+            for kj, a in terms[1:]:
+                np.multiply(kj, h * a, out=term)
                 np.add(ys, term, out=ys)
             np.add(ys, y, out=ys)
-            f(ys, k[s])
+            f(ys, ks)
         np.multiply(self._b, h, out=self._hb)
-        np.dot(self._hb, self._k_flat, out=self._increment)
-        np.add(y, self._increment.reshape(y.shape), out=y)
+        np.dot(self._hb, self._k_flat, out=self._increment_flat)
+        np.add(y, self._increment, out=y)

@@ -143,9 +143,12 @@ class OscillatorNetwork:
     def set_method(self, method: str | ButcherTableau) -> None:
         self.method = get_method(method)
         self._stepper = RungeKuttaStepper(self.method, self.y.shape)
+        self._theta_all = self.y[:, : self.n]
+        self._cache_views()
 
     def set_omega(self, omega: Any) -> None:
         self.omega[:] = _vector("omega", omega, self.n)
+        self._k1_valid = False
 
     def set_amplitude(self, amplitude: Any) -> None:
         """Target amplitudes R_i (>= 0); r_i follows eq. (2)."""
@@ -182,6 +185,7 @@ class OscillatorNetwork:
         m[:n, n:] = ks.T
         m[n:, :n] = -ks.T
         m[n:, n:] = kc.T
+        self._k1_valid = False
 
     def _update_amplitude_terms(self) -> None:
         n = self.n
@@ -194,6 +198,7 @@ class OscillatorNetwork:
         a[n + idx, n + idx] = -self.damping * self.mu    # ... - damping mu r'
         self._amp_bias[:n] = 0.0
         self._amp_bias[n:] = mu2 * self.amplitude        # ... + mu^2 R
+        self._k1_valid = False
 
     def set_state(self, theta: Any = None, r: Any = None, rdot: Any = None) -> None:
         """Set the state; each of theta, r, dr/dt is (N,) or (B, N) (broadcast over the batch); None = default."""
@@ -217,6 +222,7 @@ class OscillatorNetwork:
         self.y[:, :n] = np.mod(th, TWO_PI)
         self.y[:, n:2 * n] = rr
         self.y[:, 2 * n:] = rd
+        self._k1_valid = False
 
     def hold(self, mask: Any) -> None:
         """Freeze the state of the oscillators where ``mask`` is true (paper Fig. 5); all-false releases."""
@@ -225,6 +231,7 @@ class OscillatorNetwork:
             raise CpgConfigError("hold mask", mask, f"a boolean sequence of length {self.n}")
         self._active[:] = np.tile(~m, 3).astype(float)
         self._any_held = bool(m.any())
+        self._k1_valid = False
 
     @property
     def held(self) -> np.ndarray:
@@ -253,25 +260,52 @@ class OscillatorNetwork:
         return self.r * (1.0 + np.sin(self.theta))
 
     # ---- kernel ----------------------------------------------------------------------------------------
+    def _split(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        n = self.n
+        return y[:, :n], y[:, n:]
+
+    def _cache_views(self) -> None:
+        """Pre-split views of every buffer the stepper calls the kernel with (slicing costs as much as a ufunc)."""
+        n = self.n
+        self._views = {id(a): self._split(a) for a in (self.y, self._out) + self._stepper.stage_buffers}
+        self._sc_views = self._sc[:, :n], self._sc[:, n:]
+        self._pq_views = self._pq[:, :n], self._pq[:, n:]
+        self._k1_valid = False
+
+    def invalidate(self) -> None:
+        """Forget the cached f(y): call after changing parameters or the state directly."""
+        self._k1_valid = False
+
     def derivatives_into(self, y: np.ndarray, out: np.ndarray) -> None:
         """Write d/dt of the stacked state ``y`` (B, 3N) into ``out`` (B, 3N). No checks, no allocation."""
-        n = self.n
-        sc, pq, tmp = self._sc, self._pq, self._tmp
-        theta = y[:, :n]
-        s, c = sc[:, :n], sc[:, n:]
+        views = self._views
+        theta, amp_state = views.get(id(y)) or self._split(y)
+        dtheta, damp = views.get(id(out)) or self._split(out)
+        s, c = self._sc_views
+        p, q = self._pq_views
+        tmp = self._tmp
         np.sin(theta, out=s)
         np.cos(theta, out=c)
-        np.matmul(sc, self._coupling_matrix, out=pq)
-        dtheta = out[:, :n]
-        np.multiply(c, pq[:, :n], out=dtheta)
-        np.multiply(s, pq[:, n:], out=tmp)
+        np.matmul(self._sc, self._coupling_matrix, out=self._pq)
+        np.multiply(c, p, out=dtheta)
+        np.multiply(s, q, out=tmp)
         np.subtract(dtheta, tmp, out=dtheta)
         np.add(dtheta, self.omega, out=dtheta)
-        amp = out[:, n:]
-        np.matmul(y[:, n:], self._amp_matrix, out=amp)
-        np.add(amp, self._amp_bias, out=amp)
+        np.matmul(amp_state, self._amp_matrix, out=damp)
+        np.add(damp, self._amp_bias, out=damp)
         if self._any_held:
             np.multiply(out, self._active, out=out)
+
+    def state_derivative(self) -> np.ndarray:
+        """f(y) at the current state, (B, 3N) = [dtheta/dt | dr/dt | d2r/dt2]; cached for the next step's k1.
+
+        A view into scratch: read it before the next step.
+        """
+        k1 = self._stepper.first_stage
+        if not self._k1_valid:
+            self.derivatives_into(self.y, k1)
+            self._k1_valid = True
+        return k1
 
     def derivatives(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(dtheta/dt, dr/dt, d2r/dt2) at the current state, shapes like `theta`."""
@@ -283,9 +317,9 @@ class OscillatorNetwork:
 
     def step(self, dt: float) -> None:
         """Advance by dt seconds (one step of the method; dt may change from call to call). dt is not checked."""
-        self._stepper.step(self.derivatives_into, self.y, dt)
-        theta = self.y[:, : self.n]
-        np.remainder(theta, TWO_PI, out=theta)
+        self._stepper.step(self.derivatives_into, self.y, dt, self._k1_valid)
+        self._k1_valid = False
+        np.remainder(self._theta_all, TWO_PI, out=self._theta_all)
         self.t += dt
 
     def run(self, duration: float, dt: float) -> None:

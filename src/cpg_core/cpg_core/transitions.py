@@ -14,6 +14,14 @@ At every instant the dphi matrix is the one of a consistent pattern, whose lock 
 linearisation is -lambda times the Laplacian of the coupling graph), so the network tracks a moving, stable set
 point and can never be left on a saddle. Phases and outputs stay continuous because only parameters change,
 and the caller can blend anything else (the joint mapping, the frequency) with the same s(t).
+
+Feed-forward: while the set point moves, each oscillator's frequency is offset by the set point's own rate,
+w_i + dpsi_i/dt - mean_k(dpsi_k/dt) (the mean is removed so the shift is shared out and the gait's mean rhythm is
+kept). A network on the pattern then follows the moving set point exactly instead of lagging behind it, so a
+switch completes when the set point arrives, whatever the coupling structure (the two-way leg chains of the AIBO
+network make the purely coupling-driven tracking several times slower). The coupling corrects what is left
+(discretisation, perturbations, a start off the pattern). With a smooth profile, ds/dt starts and ends at 0,
+so the frequencies, like the phases, change continuously.
 """
 from __future__ import annotations
 
@@ -52,14 +60,15 @@ class TransitionSettings:
     profile: str = "smoothstep"      # shape of s(t), one of PROFILES
     tolerance_rad: float = 0.05      # a transition is complete when the pattern error is below this
     tie_tolerance_rad: float = 0.1   # coordinate moves within this of half a cycle count as ties (go forward)
+    feed_forward: bool = True        # offset the frequencies by the set point's rate while it moves
 
     @staticmethod
     def from_dict(data: Mapping[str, Any] | None) -> "TransitionSettings":
         data = dict(data or {})
-        unknown = set(data) - {"duration_s", "profile", "tolerance_rad", "tie_tolerance_rad"}
+        keys = ("duration_s", "profile", "tolerance_rad", "tie_tolerance_rad", "feed_forward")
+        unknown = set(data) - set(keys)
         if unknown:
-            raise CpgConfigError("transition", sorted(unknown),
-                                 "only duration_s, profile, tolerance_rad, tie_tolerance_rad")
+            raise CpgConfigError("transition", sorted(unknown), f"only the keys {list(keys)}")
         out = TransitionSettings(**data)
         out.validate()
         return out
@@ -71,6 +80,8 @@ class TransitionSettings:
                 raise CpgConfigError(f"transition.{name}", v, "a finite number >= 0")
         if self.tie_tolerance_rad >= math.pi / 2:
             raise CpgConfigError("transition.tie_tolerance_rad", self.tie_tolerance_rad, "a number < pi/2")
+        if not isinstance(self.feed_forward, bool):
+            raise CpgConfigError("transition.feed_forward", self.feed_forward, "true or false")
         if self.profile not in PROFILES:
             raise CpgConfigError("transition.profile", self.profile, f"one of {sorted(PROFILES)}")
 
@@ -117,6 +128,8 @@ class PatternTransition:
         dq = wrap_pi(tree.coordinates(target) - q0)
         dq = np.where(dq < -math.pi + settings.tie_tolerance_rad, dq + TWO_PI, dq)  # ties go forward
         self._q0, self._dq = q0, dq
+        shift = tree.phases(dq)                      # total travel of each oscillator's set point
+        self.shift = shift - shift.mean()            # shared out: the mean rhythm is kept
         self.target = np.asarray(target, dtype=float).copy()
 
     def at(self, elapsed: float) -> tuple[np.ndarray, float, float]:
@@ -144,7 +157,16 @@ class PatternScheduler:
         self.elapsed = 0.0
         self.blend = 1.0          # s(t) of the current transition (1 when none)
         self.blend_rate = 0.0     # ds/dt
+        self.base_omega = network.omega.copy()
         self.network.set_coupling(phase_offsets=pattern_offsets(self.pattern))
+
+    def set_base_omega(self, omega: Any) -> None:
+        """Set the frequencies without feed-forward (a float or (N,) array the caller validated); applies at once."""
+        self.base_omega[:] = omega
+        self.network.omega[:] = self.base_omega
+        if self.transition is not None and self.settings.feed_forward:
+            self.network.omega[:] += self.transition.shift * self.blend_rate
+        self.network.invalidate()
 
     def _check_pattern(self, pattern: Any) -> np.ndarray:
         p = np.array(pattern, dtype=float)
@@ -167,6 +189,9 @@ class PatternScheduler:
         self.pattern = pattern
         self.blend, self.blend_rate = s, ds
         self.network.set_phase_offsets_unchecked(pattern_offsets(pattern))
+        if self.settings.feed_forward and self.transition is not None:
+            np.add(self.base_omega, self.transition.shift * ds, out=self.network.omega)
+            self.network.invalidate()
 
     @property
     def moving(self) -> bool:
@@ -181,6 +206,8 @@ class PatternScheduler:
         self._apply(*self.transition.at(self.elapsed))
         if self.elapsed >= self.settings.duration_s:
             self.transition = None
+            self.network.omega[:] = self.base_omega
+            self.network.invalidate()
 
     def error(self, indices: Sequence[int] | None = None) -> Any:
         """Worst pairwise phase error of the given oscillators (default: body) to the TARGET pattern."""

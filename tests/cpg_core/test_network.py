@@ -1,0 +1,199 @@
+"""The oscillator network (paper eqs. 1-3) against closed forms and invariants."""
+import math
+
+import numpy as np
+import pytest
+
+from cpg_core import (CpgConfigError, OscillatorNetwork, body_network, load_gait_table, load_network_config,
+                      pattern_error)
+
+GAITS = load_gait_table()
+BODY = load_network_config().body
+PAPER = dict(omega=10.0, coupling=4.0, amplitude=2.0)
+
+
+def test_paper_body_parameters_are_the_config_defaults():
+    assert (BODY.omega, BODY.coupling, BODY.amplitude, BODY.damping) == (10.0, 4.0, 2.0, 1.5)
+
+
+@pytest.mark.parametrize("gait", GAITS.names)
+def test_locks_from_random_phases_within_one_second(gait):
+    g = GAITS[gait]
+    rng = np.random.default_rng(20240 + len(gait))
+    starts = rng.uniform(0.0, 2 * math.pi, size=(1000, 4))
+    net = body_network(g, BODY, batch=1000, theta0=starts)
+    dt = 2e-3
+    for _ in range(500):
+        net.step(dt)
+    err_1s = pattern_error(net.theta, g.pattern)
+    for _ in range(250):
+        net.step(dt)
+    err_15s = pattern_error(net.theta, g.pattern)
+    assert np.mean(err_1s < 0.05) >= 0.99
+    assert np.all(err_15s < 0.05)
+
+
+@pytest.mark.parametrize("gait", GAITS.names)
+def test_linearisation_eigenvalues(gait):
+    g = GAITS[gait]
+    net = body_network(g, BODY)
+    theta0 = np.mod(g.pattern, 2 * math.pi)
+    h = 1e-6
+    jac = np.zeros((4, 4))
+    for k in range(4):
+        cols = []
+        for sign in (+1, -1):
+            th = theta0.copy()
+            th[k] += sign * h
+            net.set_state(th)
+            cols.append(net.derivatives()[0])
+        jac[:, k] = (cols[0] - cols[1]) / (2 * h)
+    eig = np.sort(np.linalg.eigvals(jac).real)
+    assert np.allclose(np.linalg.eigvals(jac).imag, 0.0, atol=1e-6)
+    np.testing.assert_allclose(eig, [-16.0, -16.0, -16.0, 0.0], atol=1e-6)
+
+
+@pytest.mark.parametrize("dw", [1.0, 4.0, 8.0])
+def test_detuning_leaves_asin_error(dw):
+    g = GAITS["walk"]
+    net = body_network(g, BODY)
+    net.set_omega([BODY.omega + dw, BODY.omega, BODY.omega, BODY.omega])
+    net.run(3.0, 1e-3)
+    u = net.theta - g.pattern
+    d = (u[0] - u[1] + math.pi) % (2 * math.pi) - math.pi
+    expected = math.asin(dw / 16.0)
+    assert abs(d - expected) <= 0.05 * expected
+    assert pattern_error(net.theta, g.pattern) == pytest.approx(expected, rel=0.05)
+
+
+def _amplitude_step(damping):
+    net = OscillatorNetwork([10.0], 0.0, [[0.0]], amplitude=1.0, mu=5.0, damping=damping, r0=0.0)
+    peak = 0.0
+    for _ in range(4000):
+        net.step(1e-3)
+        peak = max(peak, float(net.r[0]))
+    return peak, float(net.r[0])
+
+
+def test_amplitude_step_overshoot_paper_damping():
+    peak, final = _amplitude_step(1.5)
+    assert (peak - 1.0) * 100 == pytest.approx(2.8, abs=0.3)
+    assert final == pytest.approx(1.0, abs=1e-6)
+
+
+def test_amplitude_step_critical_damping_has_no_overshoot():
+    peak, final = _amplitude_step(2.0)
+    assert peak <= 1.0 + 1e-9
+    assert final == pytest.approx(1.0, abs=1e-5)
+
+
+def test_batch_equals_single_networks():
+    g = GAITS["trot"]
+    rng = np.random.default_rng(7)
+    theta0 = rng.uniform(0, 2 * math.pi, size=(16, 4))
+    r0 = rng.uniform(0.5, 3.0, size=(16, 4))
+    batch = body_network(g, BODY, batch=16, theta0=theta0)
+    batch.set_state(theta0, r0)
+    singles = []
+    for b in range(16):
+        s = body_network(g, BODY, theta0=theta0[b])
+        s.set_state(theta0[b], r0[b])
+        singles.append(s)
+    for k in range(500):
+        dt = 1e-3 * (1 + (k % 3))          # variable dt
+        batch.step(dt)
+        for s in singles:
+            s.step(dt)
+    th = np.array([s.theta for s in singles])
+    r = np.array([s.r for s in singles])
+    diff = np.abs((batch.theta - th + math.pi) % (2 * math.pi) - math.pi)
+    assert np.max(diff) <= 1e-12 and np.max(np.abs(batch.r - r)) <= 1e-12
+
+
+@pytest.mark.parametrize("method,order", [("rk4", 4), ("euler", 1), ("midpoint", 2)])
+def test_integrator_convergence_order(method, order):
+    g = GAITS["walk"]
+    theta0 = np.array([0.0, 2.0, 4.0, 1.0])
+
+    def run(dt, m):
+        net = body_network(g, BODY, method=m, theta0=theta0)
+        net.set_state(theta0, r=1.0)
+        net.run(0.4, dt)
+        return np.unwrap(net.theta), net.r.copy()
+
+    ref_th, ref_r = run(1e-4, "rk4")
+    errs = []
+    for dt in (0.02, 0.01):
+        th, r = run(dt, method)
+        errs.append(max(np.max(np.abs((th - ref_th + math.pi) % (2 * math.pi) - math.pi)),
+                        np.max(np.abs(r - ref_r))))
+    observed = math.log2(errs[0] / errs[1])
+    assert observed == pytest.approx(order, abs=0.35)
+
+
+def test_phases_stay_bounded_and_locked_over_an_hour():
+    g = GAITS["walk"]
+    net = body_network(g, BODY, batch=2)
+    net.set_omega(12.6)
+    dt = 0.1
+    for _ in range(int(3600 / dt)):
+        net.step(dt)
+    assert net.t == pytest.approx(3600.0)
+    assert np.all((net.theta >= 0.0) & (net.theta <= 2 * math.pi))
+    assert np.all(pattern_error(net.theta, g.pattern) < 1e-6)
+
+
+def test_variable_dt_is_accepted_and_consistent():
+    g = GAITS["walk"]
+    a, b = body_network(g, BODY), body_network(g, BODY)
+    for _ in range(100):
+        a.step(0.004)
+    for k in range(100):
+        b.step(0.003 if k % 2 else 0.005)
+    assert a.t == pytest.approx(b.t)
+    assert np.max(np.abs(a.theta - b.theta)) < 1e-6
+
+
+def test_output_equation_three():
+    net = OscillatorNetwork([1.0, 1.0], 0.0, np.zeros((2, 2)), amplitude=2.0, theta0=[0.0, math.pi / 2])
+    np.testing.assert_allclose(net.output(), [2.0, 4.0])
+
+
+@pytest.mark.parametrize("kwargs,parameter", [
+    (dict(omega=[10.0, float("nan"), 10.0, 10.0]), "omega"),
+    (dict(mu=-1.0), "mu"),
+    (dict(mu=0.0), "mu"),
+    (dict(amplitude=-2.0), "amplitude R"),
+    (dict(coupling=np.ones((3, 3))), "coupling lambda"),
+    (dict(coupling=-1.0), "coupling lambda"),
+    (dict(phase_offsets=np.zeros((4, 5))), "phase offsets dphi"),
+    (dict(phase_offsets=np.full((4, 4), np.inf)), "phase offsets dphi"),
+    (dict(damping=-0.5), "damping"),
+    (dict(method="rk45"), "integration method"),
+])
+def test_bad_parameters_raise_naming_the_parameter(kwargs, parameter):
+    params = dict(omega=[10.0] * 4, coupling=4.0, phase_offsets=np.zeros((4, 4)), amplitude=2.0, mu=1.0)
+    params.update(kwargs)
+    with pytest.raises(CpgConfigError) as exc:
+        OscillatorNetwork(**params)
+    assert exc.value.parameter == parameter
+    assert parameter in str(exc.value) and "expected" in str(exc.value)
+
+
+def test_rejected_setter_leaves_parameters_unchanged():
+    net = body_network(GAITS["walk"], BODY)
+    before = net.omega.copy()
+    with pytest.raises(CpgConfigError, match="omega"):
+        net.set_omega([1.0, 2.0])
+    with pytest.raises(CpgConfigError, match=r"shape \(2, 2\)"):
+        net.set_coupling(np.zeros((2, 2)))
+    np.testing.assert_array_equal(net.omega, before)
+
+
+def test_hold_freezes_an_oscillator():
+    net = body_network(GAITS["walk"], BODY)
+    net.run(0.2, 1e-3)
+    net.hold([True, False, False, False])
+    th0 = net.theta.copy()
+    net.run(0.1, 1e-3)
+    assert net.theta[0] == th0[0] and net.theta[1] != th0[1]

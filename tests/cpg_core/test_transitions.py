@@ -1,0 +1,120 @@
+"""Gait transitions by moving the phase-difference set point; perturbation recovery (paper Figs. 5, 6)."""
+import itertools
+import math
+
+import numpy as np
+import pytest
+
+from cpg_core import BodyGaitNetwork, LocomotionController, TransitionSettings, load_gait_table
+
+GAITS = load_gait_table()
+PAIRS = list(itertools.permutations(GAITS.names, 2))
+BODY_CYCLE = 2 * math.pi / 10.0      # paper body network: w = 10 rad/s
+DT = 1e-3
+
+
+def _switch_time(net, target, limit=3.0):
+    """Seconds until the switch to ``target`` completes (body error < 0.05 and set point arrived)."""
+    net.set_gait(target)
+    t, prev = 0.0, np.unwrap(net.network.theta.copy())
+    max_phase_step = 0.0
+    while net.in_progress and t < limit:
+        net.step(DT)
+        t += DT
+        cur = net.network.theta
+        dphase = np.abs((cur - prev + math.pi) % (2 * math.pi) - math.pi)
+        max_phase_step = max(max_phase_step, float(dphase.max()))
+        prev = cur.copy()
+    return t, max_phase_step
+
+
+@pytest.mark.parametrize("old,new", PAIRS)
+def test_body_switch_completes_within_one_cycle_from_exactly_the_old_gait(old, new):
+    net = BodyGaitNetwork(gait=old)          # starts EXACTLY on the old pattern (no asymmetry to escape on)
+    assert net.error() < 1e-12
+    t, max_step = _switch_time(net, new)
+    assert t < BODY_CYCLE, f"{old}->{new} took {t:.3f} s"
+    assert net.error() < 0.05
+    # Phases continuous: no step moves a phase by more than a few times w*dt.
+    assert max_step < 5 * 10.0 * DT
+
+
+def test_instant_matrix_swap_stalls_on_the_saddle():
+    """Why the set point moves: swapping trot's matrix for pace's leaves an exact trot stuck (a saddle)."""
+    instant = TransitionSettings(duration_s=0.0, feed_forward=False)
+    net = BodyGaitNetwork(gait="trot", transition=instant)
+    net.set_gait("pace")
+    for _ in range(2000):
+        net.step(DT)
+    assert net.error() > 3.0                  # still trotting after 2 s
+
+
+def test_switch_started_mid_transition_still_completes():
+    net = BodyGaitNetwork(gait="trot")
+    net.set_gait("pace")
+    for _ in range(120):
+        net.step(DT)
+    t, _ = _switch_time(net, "bound")
+    assert t < BODY_CYCLE and net.error() < 0.05
+
+
+def test_body_perturbation_recovers_within_one_cycle():
+    net = BodyGaitNetwork(gait="walk")
+    for _ in range(300):
+        net.step(DT)
+    net.perturb(0, 0.1)                       # LF held for 0.1 s, as in paper Fig. 5
+    held = net.network.theta[0]
+    for _ in range(100):
+        net.step(DT)
+    assert net.network.theta[0] == held
+    assert net.error() > 0.5                  # it really fell behind
+    t = 0.0
+    while net.error() >= 0.05 and t < 2.0:
+        net.step(DT)
+        t += DT
+    assert t < BODY_CYCLE
+
+
+def _controller_switch(ctrl, new, dt=0.002):
+    ctrl.set_gait(new)
+    cycle = 1.0 / ctrl.frequency_hz
+    prev = ctrl.targets
+    t, max_jump, max_vel_err = 0.0, 0.0, 0.0
+    while ctrl.transition_in_progress and t < 3.0:
+        cur = ctrl.step(dt)
+        t += dt
+        max_jump = max(max_jump, float(np.max(np.abs(cur.positions - prev.positions))))
+        # The analytic velocity integrates to the position change (trapezoid), also during the blend.
+        est = 0.5 * (cur.velocities + prev.velocities) * dt
+        max_vel_err = max(max_vel_err, float(np.max(np.abs(cur.positions - prev.positions - est))))
+        prev = cur
+    return t, cycle, max_jump, max_vel_err
+
+
+@pytest.mark.parametrize("old,new", PAIRS)
+def test_controller_switch_completes_within_one_cycle_and_stays_continuous(old, new):
+    ctrl = LocomotionController(gait=old)
+    ctrl.step(0.002)
+    t, cycle, max_jump, vel_err = _controller_switch(ctrl, new)
+    assert t < cycle, f"{old}->{new} took {t:.3f} s"
+    st = ctrl.state()
+    assert st.gait == new and not st.transition_in_progress
+    # every oscillator (J2, J3 too) is on the new pattern
+    assert ctrl.scheduler.error(np.arange(12)) < 0.05
+    assert max_jump < 0.04                     # rad per 2 ms step: continuous outputs
+    assert vel_err < 5e-4
+
+
+def test_controller_perturbation_recovers_within_one_cycle():
+    ctrl = LocomotionController(gait="walk")
+    for _ in range(100):
+        ctrl.step(0.005)
+    ctrl.perturb(0, 0.1)
+    for _ in range(20):
+        ctrl.step(0.005)
+    assert ctrl.scheduler.error() > 0.5
+    t = 0.0
+    while ctrl.scheduler.error() >= 0.05 and t < 2.0:
+        ctrl.step(0.005)
+        t += 0.005
+    assert t < 1.0 / ctrl.frequency_hz
