@@ -75,6 +75,11 @@ class Graph:
         self.probe.spin_until(lambda: self.count["diagnostics"] >= n + 2, 5, "two new /diagnostics messages")
         return self.diag()
 
+    def wait_diag(self, condition, what: str, timeout: float = 5.0) -> dict[str, str]:
+        """Spin until the latest diagnostics satisfy `condition`; return them."""
+        self.probe.spin_until(lambda: condition(self.diag()), timeout, what)
+        return self.diag()
+
     def send(self, names, positions) -> None:
         msg = JointState()
         msg.header.stamp = self.probe.node.get_clock().now().to_msg()
@@ -148,7 +153,8 @@ def test_bad_targets_are_rejected_and_previous_targets_kept(sim, graph):
     graph.send(NAMES + ["tail_pan"], list(pose) + [3.0])          # unknown name: ignored, the rest applied
     sim.wait_for_line(lambda s: "unknown joint 'tail_pan'" in s, 5)
 
-    after = graph.fresh_diag()
+    after = graph.wait_diag(lambda d: int(d["rejected_messages"]) >= int(before["rejected_messages"]) + 3
+                            and "tail_pan" in d["unknown_joint_names"], "the rejections counted in diagnostics")
     assert sim.alive()
     assert int(after["rejected_messages"]) == int(before["rejected_messages"]) + 3
     assert int(after["rejected_length"]) >= 1 and int(after["rejected_non_finite"]) >= 2
@@ -166,8 +172,10 @@ def test_targets_beyond_limits_are_clamped_and_counted(graph):
     pose = start_pose()
     pose[knee] = upper + 1.0
     graph.send(NAMES, pose)
-    after = graph.fresh_diag()
+    after = graph.wait_diag(lambda d: int(d["clamped_joints_total"]) > int(before["clamped_joints_total"]),
+                            "the clamped joint counted in diagnostics")
     assert int(after["clamped_joints_total"]) == int(before["clamped_joints_total"]) + 1
+    assert int(after["clamped_joints_last"]) == 1
     graph.probe.spin_until(lambda: graph.measured()["lf_j3_knee"] > upper - 0.1, 5, "lf knee near its upper limit")
     graph.probe.spin_for(0.3)
     assert graph.measured()["lf_j3_knee"] <= upper + 0.02
