@@ -1,0 +1,34 @@
+"""cpg_node with its params file.
+
+    ros2 launch cpg_ros cpg.launch.py
+    ros2 launch cpg_ros cpg.launch.py gait:=trot namespace:=robot1 use_sim_time:=true
+    ros2 launch cpg_ros cpg.launch.py params_file:=/path/to/my_cpg_node.yaml
+
+Every default lives in config/cpg_node.yaml (installed as share/cpg_ros/config/cpg_node.yaml); the `gait`
+argument's default is read from that file, so this launch file adds no defaults of its own.
+"""
+from cpg_core.config import load_yaml
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument
+from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
+from launch_ros.actions import Node
+from launch_ros.parameter_descriptions import ParameterValue
+from launch_ros.substitutions import FindPackageShare
+
+
+def generate_launch_description() -> LaunchDescription:
+    defaults = load_yaml("cpg_node.yaml")["/**"]["ros__parameters"]
+    params_file = LaunchConfiguration("params_file")
+    return LaunchDescription([
+        DeclareLaunchArgument(
+            "params_file", default_value=PathJoinSubstitution([FindPackageShare("cpg_ros"), "config", "cpg_node.yaml"]),
+            description="cpg_node's parameters (ROS params-file format)"),
+        DeclareLaunchArgument("namespace", default_value="", description="namespace of the node and its topics"),
+        DeclareLaunchArgument("gait", default_value=str(defaults["gait"]), description="initial gait"),
+        DeclareLaunchArgument("use_sim_time", default_value="false", description="follow a simulator's /clock"),
+        Node(package="cpg_ros", executable="cpg_node", name="cpg_node", output="screen",
+             namespace=LaunchConfiguration("namespace"),
+             parameters=[params_file, {
+                 "gait": LaunchConfiguration("gait"),
+                 "use_sim_time": ParameterValue(LaunchConfiguration("use_sim_time"), value_type=bool)}]),
+    ])
