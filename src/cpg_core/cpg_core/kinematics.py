@@ -134,12 +134,17 @@ def forward_kinematics(geom: LegGeometry, angles: np.ndarray, frame: str = "body
     q = np.asarray(angles, dtype=float)
     if q.shape[-1:] != (3,):
         raise CpgConfigError("joint angles shape", q.shape, "(..., 3): j1, j2, j3 in radians")
-    q1, q2, q3 = q[..., 0], q[..., 1], q[..., 2]
-    phi = q3 + geom.shank_angle
+    phi = q[..., 2] + geom.shank_angle
     # Foot in the thigh frame (after J1 and J2): knee offset plus the shank, which turns about y.
     a = geom.thigh_fore_aft + geom.shank_length * np.sin(phi)
-    b = np.full_like(a, geom.thigh_outward)
     c = -geom.thigh_length - geom.shank_length * np.cos(phi)
+    return _thigh_to_frame(geom, q, a, np.full_like(a, geom.thigh_outward), c, frame)
+
+
+def _thigh_to_frame(geom: LegGeometry, q: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray,
+                    frame: str) -> np.ndarray:
+    """A point (a, b, c) of the thigh frame, through J2 then J1, into the leg or body frame."""
+    q1, q2 = q[..., 0], q[..., 1]
     # J2 about x (positive: a downward vector moves outward), then J1 about y (positive: toward +x).
     y = b * np.cos(q2) - c * np.sin(q2)
     z2 = b * np.sin(q2) + c * np.cos(q2)
@@ -151,6 +156,16 @@ def forward_kinematics(geom: LegGeometry, angles: np.ndarray, frame: str = "body
     if frame == "body":
         return np.asarray(geom.hip) + geom.mirror * p_leg
     raise CpgConfigError("frame", frame, "'body' or 'leg'")
+
+
+def knee_position(geom: LegGeometry, angles: np.ndarray, frame: str = "body") -> np.ndarray:
+    """Knee axis point for joint angles ``(..., 3)`` rad -> ``(..., 3)`` metres (for drawing the leg)."""
+    q = np.asarray(angles, dtype=float)
+    if q.shape[-1:] != (3,):
+        raise CpgConfigError("joint angles shape", q.shape, "(..., 3): j1, j2, j3 in radians")
+    shape = q.shape[:-1]
+    return _thigh_to_frame(geom, q, np.full(shape, geom.thigh_fore_aft), np.full(shape, geom.thigh_outward),
+                           np.full(shape, -geom.thigh_length), frame)
 
 
 def _describe(points: np.ndarray, bad: np.ndarray) -> str:
