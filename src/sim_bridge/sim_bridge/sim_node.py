@@ -118,6 +118,11 @@ class SimNode(Node):
         rtf = float(p["real_time_factor"]) if self.sim_time_mode else 1.0
         self.pacer = StepPacer(self.dt, rtf, p["max_lag_s"], batch_steps=self.publish_every)
 
+        # In real time the stamps are the system clock's, even if someone sets use_sim_time on the clock source.
+        self._system_clock = Clock(clock_type=ClockType.SYSTEM_TIME)
+        if self.get_parameter("use_sim_time").value:
+            self.get_logger().warning("use_sim_time is ignored: sim_node is the clock source "
+                                      "(set sim_time:=true to publish /clock)")
         self.merger = TargetMerger(self.joint_names)
         self.counters = SimCounters()
         self.receive_to_apply = LatencyWindow()
@@ -275,7 +280,7 @@ class SimNode(Node):
         if self.sim_time_mode:
             ns = steps * self.dt_ns
             return TimeMsg(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
-        return self.get_clock().now().to_msg()
+        return self._system_clock.now().to_msg()
 
     def _apply_pending(self) -> None:
         """Hand the newest targets to the physics engine (called with the sim lock held, right before a step)."""
