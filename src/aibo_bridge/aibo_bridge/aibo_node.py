@@ -86,12 +86,13 @@ class AiboNode(Node):
     def on_poll(self) -> None:
         """Log the link's notices, publish new read-back."""
         while self.link.notices:
-            level, text = self.link.notices.popleft()
+            kind, text = self.link.notices.popleft()
             log = self.get_logger()
-            if level == "info":
+            # rclpy throttles per call site: link and robot warnings each get their own
+            if kind == "info":
                 log.info(text)
-            elif level == "error":
-                log.error(text, throttle_duration_sec=self.throttle)
+            elif kind == "link":
+                log.warn(text, throttle_duration_sec=self.throttle)
             else:
                 log.warn(text, throttle_duration_sec=self.throttle)
         seq, values = self.link.readback()

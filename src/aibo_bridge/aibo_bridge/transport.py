@@ -69,7 +69,8 @@ class UrbiLink:
         self._readback_seq = 0
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, name="urbi_link", daemon=True)
-        self.notices: collections.deque = collections.deque(maxlen=1000)   # (level, text) for the node's log
+        self.notices: collections.deque = collections.deque(maxlen=1000)
+        # (kind, text) for the node's log; kind: info (link up), link (down/retrying), robot (errors, garbage)
         # statistics (written by the link thread only)
         self.connected = False
         self.connections = 0
@@ -137,7 +138,7 @@ class UrbiLink:
                     except OSError:
                         pass
             self.retry_in_s = backoff
-            self._notice("warn", f"{self.last_error}; retrying in {backoff:.2f} s")
+            self._notice("link", f"{self.last_error}; retrying in {backoff:.2f} s")
             if self._stop.wait(backoff):
                 return
             backoff = min(backoff * 2.0, cfg.reconnect_backoff_max)
@@ -227,7 +228,7 @@ class UrbiLink:
         try:
             frame, clamped = self.encoder.joint_frame(targets)
         except LocalProtocolError as exc:            # cannot happen with validated targets; never crash
-            self._notice("error", f"frame not sent: {exc}")
+            self._notice("robot", f"frame not sent: {exc}")
             return
         sock.sendall(frame)
         done = self.clock()
@@ -246,8 +247,8 @@ class UrbiLink:
         elif isinstance(ev, ServerError):
             self.robot_errors += 1
             self.last_error = f"robot error [{ev.tag}]: {ev.message}"
-            self._notice("warn", self.last_error)
+            self._notice("robot", self.last_error)
         elif isinstance(ev, MalformedLine):
             self.malformed_lines += 1
             self.last_error = f"malformed line from the robot: {ev.reason}: {ev.raw!r}"
-            self._notice("warn", self.last_error)
+            self._notice("robot", self.last_error)

@@ -1,0 +1,174 @@
+"""Benchmark the AIBO bridge: URBI frame timing of the bridge's link and the mock server's throughput.
+
+1. Frame timing: the bridge's `UrbiLink` (the transport aibo_node runs) drives a mock_urbi_server PROCESS over
+   loopback TCP for 60 s (--quick: 5 s): frames per second, missed frames, and tick-to-socket-write latency
+   (scheduled tick -> sendall() returned) p50/p99. Baseline, same run: a bare select()-timed loop with no
+   socket, no encoding (the scheduler's own jitter), so the ratio shows what the bridge adds.
+2. Mock throughput: one client sends joint frames (12 assignments each) as fast as the server takes them,
+   then a tagged query; statements per second = statements / time until the query's reply.
+Goals (issue 4): 31.25 Hz +- 1 %, zero missed frames, write latency p99 <= 1 ms.
+Usage: python benchmarks/bench_aibo.py [--json PATH] [--quick]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import re
+import select
+import socket
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+from graph_processes import NodeProcess  # noqa: E402
+
+from cpg_core.profile import load_robot_profile  # noqa: E402
+from aibo_bridge.settings import node_defaults  # noqa: E402
+from aibo_bridge.transport import LinkConfig, UrbiLink  # noqa: E402
+from aibo_bridge.urbi import UrbiEncoder, UrbiParser  # noqa: E402
+
+RATE_GOAL_HZ = 31.25
+RATE_TOLERANCE = 0.01
+P99_GOAL_MS = 1.0
+
+
+def percentile(xs, q):
+    xs = sorted(xs)
+    return xs[min(len(xs) - 1, int(round(q / 100.0 * (len(xs) - 1))))] if xs else float("nan")
+
+
+def start_mock():
+    mock = NodeProcess("aibo_bridge", "mock_urbi_server", ["--port", "0"])
+    line = mock.wait_for_line("mock_urbi_server listening on", 15)
+    return mock, int(re.search(r":(\d+)$", line).group(1))
+
+
+def baseline_timer(period: float, duration: float) -> dict:
+    """select()-timed ticks with nothing to do: lateness of the wake-up itself."""
+    late, t0 = [], time.monotonic()
+    next_tick = t0
+    while next_tick - t0 < duration:
+        wait = next_tick - time.monotonic()
+        if wait > 0:
+            select.select([], [], [], wait)
+        late.append(time.monotonic() - next_tick)
+        next_tick += period
+    return {"ticks": len(late), "p50_ms": percentile(late, 50) * 1e3, "p99_ms": percentile(late, 99) * 1e3}
+
+
+def frame_timing(port: int, duration: float) -> dict:
+    p = node_defaults("aibo_node", "aibo_node.yaml")
+    profile = load_robot_profile(p["robot_profile"])
+    encoder = UrbiEncoder(profile, int(p["value_decimals"]))
+    period = float(p["frame_period"])
+    cfg = LinkConfig("127.0.0.1", port, period, float(p["connect_timeout"]), float(p["reconnect_backoff_initial"]),
+                     float(p["reconnect_backoff_max"]), float(p["silence_timeout"]), float(p["ping_period"]), True)
+    expected = int(duration / period) + 100
+    link = UrbiLink(cfg, encoder, keep_write_latencies=expected)
+    link.set_targets({n: 0.2 for n in encoder.joint_names})
+    link.start()
+    deadline = time.monotonic() + 15
+    while not link.connected:
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"bridge did not connect: {link.last_error}")
+        time.sleep(0.01)
+    start_frames, start_missed = link.frames_sent, link.frames_missed
+    t_start = time.monotonic()
+    time.sleep(duration)                       # measurement window
+    t_end = time.monotonic()
+    frames = link.frames_sent - start_frames
+    missed = link.frames_missed - start_missed
+    times = [t for t in link.frame_times if t_start <= t <= t_end]
+    lat = list(link.write_latencies)[-len(times):] if times else []
+    gaps = [b - a for a, b in zip(times, times[1:])]
+    rtt = link.rtt_s
+    link.close()
+    rate = (len(times) - 1) / (times[-1] - times[0]) if len(times) > 1 else 0.0
+    return {"duration_s": duration, "frames": frames, "frames_per_s": rate, "missed_frames": missed,
+            "late_gaps_over_1.5_periods": sum(1 for g in gaps if g > 1.5 * period),
+            "write_latency_p50_ms": percentile(lat, 50) * 1e3, "write_latency_p99_ms": percentile(lat, 99) * 1e3,
+            "write_latency_max_ms": max(lat) * 1e3 if lat else float("nan"),
+            "round_trip_ms": rtt * 1e3 if rtt is not None else None, "robot_errors": link.robot_errors}
+
+
+def mock_throughput(port: int, duration: float) -> dict:
+    profile = load_robot_profile("aibo_ers7")
+    enc = UrbiEncoder(profile)
+    frame, _ = enc.joint_frame({n: 0.1 for n in enc.joint_names})
+    per_frame = len(enc.joint_names)
+    batch = frame * 50
+    sock = socket.create_connection(("127.0.0.1", port), timeout=10)
+    parser = UrbiParser()
+    statements, t0, done = 0, time.monotonic(), False
+    sock.setblocking(False)
+    pending = b""
+    while not done:
+        if not pending and time.monotonic() - t0 < duration:
+            pending = batch
+            statements += 50 * per_frame
+        elif not pending and statements >= 0:
+            pending, statements, done = b"end: 1;\n", statements + 1, True
+        r, w, _ = select.select([sock], [sock] if pending else [], [], 1.0)
+        if r:
+            data = sock.recv(1 << 20)
+            parser.feed(data) if data else None
+        if w and pending:
+            sent = sock.send(pending)
+            pending = pending[sent:]
+    sock.setblocking(True)
+    while True:
+        events = parser.feed(sock.recv(1 << 20))
+        if any(getattr(e, "tag", "") == "end" for e in events):
+            break
+    elapsed = time.monotonic() - t0
+    sock.close()
+    return {"statements": statements, "elapsed_s": elapsed, "statements_per_s": statements / elapsed}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--json", default=None, help="write results here")
+    ap.add_argument("--quick", action="store_true", help="5 s frame run instead of 60 s")
+    args = ap.parse_args(argv)
+    duration = 5.0 if args.quick else 60.0
+    period = float(node_defaults("aibo_node", "aibo_node.yaml")["frame_period"])
+    mock, port = start_mock()
+    try:
+        base = baseline_timer(period, min(duration, 10.0))
+        timing = frame_timing(port, duration)
+        throughput = mock_throughput(port, 2.0 if args.quick else 5.0)
+    finally:
+        mock.interrupt()
+    rate_ok = abs(timing["frames_per_s"] - RATE_GOAL_HZ) <= RATE_GOAL_HZ * RATE_TOLERANCE
+    goals = {"rate_within_1pct": rate_ok, "zero_missed_frames": timing["missed_frames"] == 0,
+             "p99_write_latency_le_1ms": timing["write_latency_p99_ms"] <= P99_GOAL_MS}
+    rows = [
+        ("frames per second", f"{timing['frames_per_s']:.3f}", f"{RATE_GOAL_HZ} +- 1 %", rate_ok),
+        ("missed frames", str(timing["missed_frames"]), "0", goals["zero_missed_frames"]),
+        ("tick->write latency p50 (ms)", f"{timing['write_latency_p50_ms']:.3f}", "", None),
+        ("tick->write latency p99 (ms)", f"{timing['write_latency_p99_ms']:.3f}", f"<= {P99_GOAL_MS}",
+         goals["p99_write_latency_le_1ms"]),
+        ("baseline bare timer p99 (ms)", f"{base['p99_ms']:.3f}", "", None),
+        ("p99 ratio bridge / bare timer", f"{timing['write_latency_p99_ms'] / max(base['p99_ms'], 1e-6):.2f}", "", None),
+        ("round trip (ms)", f"{timing['round_trip_ms']:.2f}" if timing["round_trip_ms"] else "-", "", None),
+        ("mock throughput (statements/s)", f"{throughput['statements_per_s']:.0f}", "", None),
+    ]
+    print(f"bench_aibo: {duration:.0f} s of frames against mock_urbi_server on loopback")
+    print(f"{'metric':34s} {'value':>12s}  {'goal':14s} ok")
+    for name, value, goal, ok in rows:
+        print(f"{name:34s} {value:>12s}  {goal:14s} {'' if ok is None else ('yes' if ok else 'NO')}")
+    result = {"benchmark": "aibo", "quick": args.quick, "machine": platform.platform(),
+              "python": platform.python_version(), "frame_timing": timing, "baseline_timer": base,
+              "mock_throughput": throughput, "goals": goals}
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(result, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
