@@ -248,9 +248,14 @@ def test_sim_time_publishes_clock_faster_than_real_time_and_ctrl_c_exits_0(probe
     assert "Traceback" not in proc.output
 
 
-def test_bad_parameter_is_reported_and_exits_nonzero():
-    with NodeProcess("sim_bridge", "sim_node", ["--ros-args", "-p", "real_time_factor:=3.0"]) as proc:
-        proc.wait_for_line("real_time_factor = 3.0 is not allowed", timeout=20)
+@pytest.mark.parametrize("setting, error", [
+    ("real_time_factor:=3.0", "real_time_factor = 3.0 is not allowed: expected 1.0 in real-time mode"),
+    ("state_rate_hz:=300", "state_rate_hz = 300.0 is not allowed: expected the physics rate 1000 Hz divided by"),
+    ("gui:=1", "gui = "),
+])
+def test_bad_parameter_is_reported_and_exits_nonzero(setting, error):
+    with NodeProcess("sim_bridge", "sim_node", ["--ros-args", "-p", setting]) as proc:
+        proc.wait_for_line(error, timeout=20)
         assert proc.proc.wait(10) == 2
     assert "Traceback" not in proc.output
 

@@ -35,6 +35,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
+from rclpy.exceptions import InvalidParameterTypeException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
@@ -175,7 +176,10 @@ class SimNode(Node):
             is_float = isinstance(default, float)
             # Floats accept an integer on the command line (state_rate_hz:=100); checked and converted below.
             desc = ParameterDescriptor(description=DESCRIPTIONS[name], read_only=True, dynamic_typing=is_float)
-            value = self.declare_parameter(name, default, desc).value
+            try:
+                value = self.declare_parameter(name, default, desc).value
+            except InvalidParameterTypeException as exc:
+                raise CpgConfigError(name, str(exc), f"a {type(default).__name__}") from None
             if is_float:
                 if isinstance(value, bool) or not isinstance(value, (int, float)):
                     raise CpgConfigError(name, value, "a number")
@@ -199,8 +203,8 @@ class SimNode(Node):
 
     def _steps_per(self, name: str, rate_hz: float) -> int:
         steps = int(round(1.0 / (rate_hz * self.dt)))
-        if steps < 1:
-            raise CpgConfigError(name, rate_hz, f"at most the physics rate, {1.0 / self.dt:g} Hz")
+        if steps < 1 or abs(1.0 / (steps * self.dt) - rate_hz) > 0.01 * rate_hz:
+            raise CpgConfigError(name, rate_hz, f"the physics rate {1.0 / self.dt:g} Hz divided by a whole number")
         return steps
 
     # --------------------------------------------------------------------------------------- executor callbacks
@@ -373,9 +377,12 @@ def main(args: Optional[list[str]] = None) -> int:
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
-    except CpgConfigError as exc:
+    except CpgConfigError as exc:          # a bad parameter or config file: say which, no traceback
         rclpy.logging.get_logger(NODE_NAME).error(str(exc))
         code = 2
+    except RuntimeError as exc:            # e.g. PyBullet cannot open its GUI (no display)
+        rclpy.logging.get_logger(NODE_NAME).error(f"cannot start the simulator: {exc}")
+        code = 1
     finally:
         if node is not None:
             node.close()
