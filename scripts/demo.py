@@ -1,0 +1,130 @@
+"""The demo: the whole node graph as separate processes, driven the way a user drives it from the command line.
+
+    make demo                      cpg_node + sim_node (headless PyBullet)
+    make demo-aibo                 cpg_node + aibo_node + mock_urbi_server (the hardware path, rehearsed)
+
+It starts the executables exactly as `ros2 run` finds them, then plays a script of user commands (the same
+String/Float64 topic messages and Trigger service calls as `ros2 topic pub` / `ros2 service call`):
+walk -> trot -> pace -> bound -> walk, with a frequency and an amplitude change, then a stop. It prints progress,
+a per-gait table at the end, and writes a report folder (PNG plots + summary.md).
+The CPG node and its commands are identical for both bridges: only the bridge processes differ.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+
+import rclpy  # noqa: E402
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+
+from demo_plan import Step, load_plan, settle_seconds  # noqa: E402
+from demo_recorder import Recorder  # noqa: E402
+from graph_processes import NodeProcess  # noqa: E402
+
+
+@dataclass
+class Graph:
+    """The processes of one demo run (started in order, stopped in reverse)."""
+    processes: list[NodeProcess] = field(default_factory=list)
+
+    def start(self, package: str, executable: str, args: list[str]) -> NodeProcess:
+        print(f"  ros2 run {package} {executable} {' '.join(args)}".rstrip(), flush=True)
+        proc = NodeProcess(package, executable, args)
+        self.processes.append(proc)
+        return proc
+
+    def stop(self) -> dict[str, int]:
+        codes = {}
+        for proc in reversed(self.processes):
+            try:
+                codes[proc.executable] = proc.interrupt(timeout=15)
+            except Exception:  # a node that will not stop is killed; its code is reported as -9
+                proc.kill()
+                codes[proc.executable] = -9
+        return codes
+
+
+MOCK_PORT_LINE = "mock_urbi_server listening on"  # the mock server's one start-up line: "... on HOST:PORT"
+
+
+def mock_port(line: str) -> int:
+    return int(line.rsplit(":", 1)[1])
+
+
+def start_graph(graph: Graph, bridge: str) -> None:
+    print("Starting the node graph (each line is what you would type in its own terminal):", flush=True)
+    graph.start("cpg_ros", "cpg_node", [])
+    if bridge == "sim":
+        graph.start("sim_bridge", "sim_node", [])
+    else:
+        mock = graph.start("aibo_bridge", "mock_urbi_server", ["--port", "0"])
+        port = mock_port(mock.wait_for_line(MOCK_PORT_LINE, 20))
+        graph.start("aibo_bridge", "aibo_node", ["--ros-args", "-p", f"port:={port}"])
+
+
+def run_plan(recorder: Recorder, executor: SingleThreadedExecutor, plan: list[Step]) -> None:
+    t0 = time.monotonic()
+    for step in plan:
+        while time.monotonic() - t0 < step.at_s:
+            executor.spin_once(timeout_sec=0.02)
+        print(f"[{time.monotonic() - t0:5.1f} s] {step.command}    {recorder.progress_line()}", flush=True)
+        recorder.send(step)
+        recorder.mark(step)
+    # Let the last segment run to the plan's end.
+    end = t0 + plan[-1].at_s + plan[-1].hold_s
+    while time.monotonic() < end:
+        executor.spin_once(timeout_sec=0.02)
+    print(f"[{time.monotonic() - t0:5.1f} s] done    {recorder.progress_line()}", flush=True)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--bridge", choices=("sim", "aibo"), default="sim")
+    parser.add_argument("--out", type=Path, default=None, help="report folder (default reports/demo_<bridge>)")
+    parser.add_argument("--plan", default="demo_plan.yaml", help="command script (config/demo_plan.yaml)")
+    parser.add_argument("--time-scale", type=float, default=1.0, help="shrink the plan's durations (e.g. 0.3)")
+    args = parser.parse_args(argv)
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    out = args.out or ROOT / "reports" / f"demo_{args.bridge}"
+    plan = load_plan(args.plan, args.time_scale)
+
+    graph = Graph()
+    rclpy.init()
+    node = rclpy.create_node("demo_driver")
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    recorder = Recorder(node, bridge=args.bridge)
+    exit_codes: dict[str, int] = {}
+    try:
+        start_graph(graph, args.bridge)
+        recorder.wait_for_data(executor, timeout=30.0)
+        print(f"Driving the robot ({plan[-1].at_s + plan[-1].hold_s:.0f} s):", flush=True)
+        run_plan(recorder, executor, plan)
+    finally:
+        exit_codes = graph.stop()
+        executor.remove_node(node)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    from demo_report import write_report  # matplotlib is imported only once the run is over
+    summary = write_report(recorder.data(), plan, out, bridge=args.bridge, exit_codes=exit_codes,
+                           settle_s=settle_seconds(args.plan, args.time_scale))
+    print(summary["table"])
+    print(f"\nReport: {out}/summary.md  (plots: {', '.join(summary['plots'])})")
+    (out / "summary.json").write_text(json.dumps(summary["json"], indent=2))
+    bad = {k: v for k, v in exit_codes.items() if v != 0}
+    if bad:
+        print(f"Nodes that did not exit cleanly: {bad}")
+    return 0 if not bad and summary["ok"] else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

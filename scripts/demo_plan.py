@@ -1,0 +1,49 @@
+"""The demo's command script, read from config/demo_plan.yaml: literal `ros2` command lines with start times."""
+from __future__ import annotations
+
+import shlex
+from dataclasses import dataclass
+
+import yaml
+
+from cpg_core.config import load_yaml
+
+
+@dataclass(frozen=True)
+class Step:
+    at_s: float          # seconds after driving starts
+    command: str         # a `ros2 ...` command line
+    hold_s: float = 0.0  # how long the run goes on after the last step
+    gait: str | None = None  # the gait this step selects, if it is a gait command
+
+    @property
+    def label(self) -> str:
+        """Short name for plots and tables: `gait: trot`, `frequency: 1.5`, `stop`."""
+        args = shlex.split(self.command)
+        if args[1:3] == ["topic", "pub"]:
+            topic, payload = [a for a in args[3:] if not a.startswith("-")][0], yaml.safe_load(args[-1])
+            return f"{topic.rsplit('/', 1)[-1]}: {payload.get('data', payload)}"
+        if args[1:3] == ["service", "call"]:
+            return args[3].rsplit("/", 1)[-1]
+        return self.command
+
+
+def _gait_of(command: str) -> str | None:
+    args = shlex.split(command)
+    if args[1:3] == ["topic", "pub"] and any(a.endswith("/gait") for a in args):
+        return str(yaml.safe_load(args[-1])["data"])
+    return None
+
+
+def load_plan(name: str = "demo_plan.yaml", time_scale: float = 1.0) -> list[Step]:
+    data = load_yaml(name)
+    steps = [Step(float(s["at_s"]) * time_scale, str(s["command"]), float(s.get("hold_s", 0.0)) * time_scale,
+                  _gait_of(str(s["command"])))
+             for s in data["steps"]]
+    if not steps or steps[0].gait is None:
+        raise ValueError(f"{name}: the first step must select a gait (got {steps[:1]})")
+    return steps
+
+
+def settle_seconds(name: str = "demo_plan.yaml", time_scale: float = 1.0) -> float:
+    return float(load_yaml(name).get("settle_s", 2.0)) * time_scale

@@ -1,0 +1,119 @@
+"""Records what the demo's graph publishes, and sends the plan's commands through `ros2`-equivalent calls."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from nav_msgs.msg import Odometry
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import qos_profile_sensor_data
+from sensor_msgs.msg import JointState
+
+from demo_plan import Step
+from ros2_commands import Ros2Cli
+
+
+def _stamp(msg) -> float:
+    return msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec
+
+
+@dataclass
+class Recording:
+    """Time series of one demo run. Times are seconds on the graph's clock (header stamps)."""
+    joint_names: list[str] = field(default_factory=list)
+    target_t: list[float] = field(default_factory=list)
+    target_q: list[list[float]] = field(default_factory=list)
+    state_t: list[float] = field(default_factory=list)
+    state_q: list[list[float]] = field(default_factory=list)
+    state_power: list[float] = field(default_factory=list)
+    odom_t: list[float] = field(default_factory=list)
+    odom_xyz: list[list[float]] = field(default_factory=list)
+    odom_quat: list[list[float]] = field(default_factory=list)
+    contact_t: list[float] = field(default_factory=list)
+    contacts: list[list[bool]] = field(default_factory=list)
+    marks: list[tuple[float, Step, float]] = field(default_factory=list)  # (graph time, step, frequency_hz after)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        return {k: np.asarray(v) for k, v in self.__dict__.items() if k not in ("joint_names", "marks")}
+
+
+class Recorder:
+    def __init__(self, node: Node, bridge: str) -> None:
+        self.node = node
+        self.bridge = bridge
+        self.rec = Recording()
+        self.cli: Ros2Cli | None = None
+        self._state_names: list[str] | None = None
+        node.create_subscription(JointState, "joint_targets", self._on_targets, 50)
+        node.create_subscription(JointState, "joint_states", self._on_states, qos_profile_sensor_data)
+        if bridge == "sim":
+            node.create_subscription(Odometry, "odom", self._on_odom, qos_profile_sensor_data)
+            node.create_subscription(JointState, "foot_contacts", self._on_contacts, qos_profile_sensor_data)
+
+    # --- subscriptions --------------------------------------------------------------------------------------
+    def _on_targets(self, msg: JointState) -> None:
+        if not self.rec.joint_names:
+            self.rec.joint_names = list(msg.name)
+        self.rec.target_t.append(_stamp(msg))
+        self.rec.target_q.append(list(msg.position))
+
+    def _on_states(self, msg: JointState) -> None:
+        if not self.rec.joint_names:
+            return
+        if self._state_names != list(msg.name):
+            self._state_names = list(msg.name)
+            self._order = [msg.name.index(n) for n in self.rec.joint_names]
+        q = np.asarray(msg.position)[self._order]
+        self.rec.state_t.append(_stamp(msg))
+        self.rec.state_q.append(q.tolist())
+        if len(msg.velocity) == len(msg.name) and len(msg.effort) == len(msg.name):
+            self.rec.state_power.append(float(np.sum(np.abs(np.asarray(msg.effort) * np.asarray(msg.velocity)))))
+        else:
+            self.rec.state_power.append(float("nan"))
+
+    def _on_odom(self, msg: Odometry) -> None:
+        p, o = msg.pose.pose.position, msg.pose.pose.orientation
+        self.rec.odom_t.append(_stamp(msg))
+        self.rec.odom_xyz.append([p.x, p.y, p.z])
+        self.rec.odom_quat.append([o.x, o.y, o.z, o.w])
+
+    def _on_contacts(self, msg: JointState) -> None:
+        self.rec.contact_t.append(_stamp(msg))
+        self.rec.contacts.append([p > 0.5 for p in msg.position])
+
+    # --- driving --------------------------------------------------------------------------------------------
+    def wait_for_data(self, executor: SingleThreadedExecutor, timeout: float) -> None:
+        """Block until targets and the bridge's joint states both flow (the graph is up)."""
+        self.cli = Ros2Cli(self.node, executor, timeout=timeout)
+        need = [("joint_targets", lambda: self.rec.target_t), ("joint_states", lambda: self.rec.state_t)]
+        if self.bridge == "sim":
+            need.append(("odom", lambda: self.rec.odom_t))
+        for topic, got in need:
+            self.cli.spin_until(lambda: bool(got()), timeout, f"messages on {topic}")
+        print("Graph is up: " + ", ".join(t for t, _ in need) + " flowing.", flush=True)
+
+    def send(self, step: Step) -> None:
+        assert self.cli is not None
+        result = self.cli.run(step.command)
+        if not getattr(result, "ok", True):
+            raise RuntimeError(f"command failed: {step.command}: {result.text}")
+
+    def mark(self, step: Step) -> None:
+        """Remember when a command was sent and the gait frequency in force after it (`ros2 param get`)."""
+        assert self.cli is not None
+        t = self.rec.target_t[-1] if self.rec.target_t else 0.0
+        frequency = self.cli.run("ros2 param get /cpg_node frequency_hz").value
+        self.rec.marks.append((t, step, float(frequency)))
+
+    def progress_line(self) -> str:
+        if self.bridge == "sim" and self.rec.odom_t:
+            x = np.asarray(self.rec.odom_xyz[-1])
+            return f"trunk at x={x[0]:+.2f} m y={x[1]:+.2f} m z={x[2]:.3f} m"
+        if self.rec.state_q and self.rec.target_q:
+            err = np.degrees(np.abs(np.asarray(self.rec.state_q[-1]) - np.asarray(self.rec.target_q[-1])))
+            return f"joint tracking |err| max {err.max():.1f} deg"
+        return ""
+
+    def data(self) -> Recording:
+        return self.rec

@@ -1,0 +1,253 @@
+"""The demo's report: per-gait metrics table, PNG plots and a markdown summary that links them."""
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from dataclasses import dataclass
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from cpg_core.config import load_yaml  # noqa: E402
+from demo_plan import Step  # noqa: E402
+from demo_recorder import Recording  # noqa: E402
+
+LEGS = ("LF", "RF", "RH", "LH")
+GAIT_COLOURS = {"walk": "tab:blue", "trot": "tab:orange", "pace": "tab:green", "bound": "tab:red"}
+
+
+@dataclass
+class Segment:
+    """A stretch of the run between two commands, with the gait and frequency in force."""
+    gait: str
+    start: float
+    end: float
+    frequency_hz: float
+    command: str
+
+
+def segments(rec: Recording, end_t: float) -> list[Segment]:
+    out: list[Segment] = []
+    gait = None
+    for t, step, frequency in rec.marks:
+        gait = step.gait or gait
+        if out:
+            out[-1].end = t
+        out.append(Segment(gait, t, end_t, frequency, step.label))
+    return out
+
+
+def robot_mass_kg() -> float:
+    from sim_bridge.physics import find_urdf
+    root = ET.parse(find_urdf()).getroot()
+    return sum(float(m.get("value")) for m in root.iter("mass"))
+
+
+def sim_metrics(rec: Recording, segs, settle_s: float) -> list[dict[str, Any]]:
+    from sim_bridge.metrics import compute_metrics
+    a = rec.arrays()
+    gaits = load_yaml("gaits.yaml")["gaits"]
+    if a["odom_t"].size < 10 or a["contact_t"].size < 10:
+        return []
+    nominal_height = float(a["odom_xyz"][0, 2])
+    mass = robot_mass_kg()
+    power = np.interp(a["odom_t"], a["state_t"], np.nan_to_num(a["state_power"])) if a["state_t"].size else \
+        np.zeros_like(a["odom_t"])
+    rows = []
+    for seg in segs:
+        o = (a["odom_t"] >= seg.start) & (a["odom_t"] < seg.end)
+        c = (a["contact_t"] >= seg.start) & (a["contact_t"] < seg.end)
+        if np.count_nonzero(o) < 10 or np.count_nonzero(c) < 10 or seg.end - seg.start <= settle_s:
+            continue
+        m = compute_metrics(gait=seg.gait, mapping="(cpg_node's)", frequency_hz=seg.frequency_hz,
+                            expected_lags=gaits[seg.gait]["lags"], t=a["odom_t"][o] - seg.start,
+                            xyz=a["odom_xyz"][o], quat=a["odom_quat"][o], power_w=power[o],
+                            contact_t=a["contact_t"][c] - seg.start, contacts=a["contacts"][c],
+                            nominal_height=nominal_height, mass_kg=mass, warmup_s=settle_s, friction=float("nan"))
+        d = m.to_dict()
+        d.update(start_s=seg.start, end_s=seg.end, command=seg.command)
+        rows.append(d)
+    return rows
+
+
+def _fmt(x: Any, spec: str) -> str:
+    return "n/a" if x is None or (isinstance(x, float) and not math.isfinite(x)) else format(x, spec)
+
+
+def sim_table(rows: list[dict[str, Any]], t0: float) -> str:
+    head = ("| segment | gait | speed m/s | lateral drift m | heading drift deg | duty LF/RF/RH/LH | "
+            "lags RF/RH/LH measured (table) | fell |\n|---|---|---|---|---|---|---|---|")
+    lines = [head]
+    for r in rows:
+        duty = "/".join(_fmt(r["duty_factor"][leg], ".2f") for leg in LEGS)
+        lags = "/".join(f"{_fmt(r['footfall_lag'][leg], '.2f')} ({r['expected_lag'][leg]:.2f})" for leg in LEGS[1:])
+        seg = f"{r['start_s'] - t0:.0f}-{r['end_s'] - t0:.0f} s: {r['command']} ({r['frequency_hz']:.2f} Hz)"
+        lines.append(f"| {seg} | {r['gait']} | {_fmt(r['forward_speed_mps'], '+.3f')} | "
+                     f"{_fmt(r['lateral_drift_m'], '+.3f')} | {_fmt(r['heading_drift_deg'], '+.1f')} | {duty} | "
+                     f"{lags} | {'yes' if r['fell'] else 'no'} |")
+    return "\n".join(lines)
+
+
+def tracking_rows(rec: Recording, segs) -> list[dict[str, Any]]:
+    """Per segment and joint: RMS of measured - target (target interpolated at the measurement times)."""
+    a = rec.arrays()
+    if a["state_t"].size < 10 or a["target_t"].size < 10:
+        return []
+    rows = []
+    for seg in segs:
+        s = (a["state_t"] >= seg.start) & (a["state_t"] < seg.end)
+        if np.count_nonzero(s) < 5:
+            continue
+        tgt = np.column_stack([np.interp(a["state_t"][s], a["target_t"], a["target_q"][:, j])
+                               for j in range(a["target_q"].shape[1])])
+        err = np.degrees(a["state_q"][s] - tgt)
+        rows.append({"gait": seg.gait, "start_s": seg.start, "end_s": seg.end, "command": seg.command,
+                     "rms_error_deg": np.sqrt(np.mean(err ** 2, axis=0)).tolist(),
+                     "max_error_deg": float(np.max(np.abs(err)))})
+    return rows
+
+
+def tracking_table(rows: list[dict[str, Any]], names: list[str], t0: float) -> str:
+    lines = ["| segment | gait | RMS tracking error, worst joint (deg) | max error (deg) |", "|---|---|---|---|"]
+    for r in rows:
+        j = int(np.argmax(r["rms_error_deg"]))
+        lines.append(f"| {r['start_s'] - t0:.0f}-{r['end_s'] - t0:.0f} s: {r['command']} | {r['gait']} | {r['rms_error_deg'][j]:.1f} "
+                     f"({names[j]}) | {r['max_error_deg']:.1f} |")
+    return "\n".join(lines)
+
+
+def _mark_segments(ax, segs: list[Segment], t0: float) -> None:
+    for seg in segs:
+        ax.axvspan(seg.start - t0, seg.end - t0, color=GAIT_COLOURS.get(seg.gait, "grey"), alpha=0.08)
+        ax.axvline(seg.start - t0, color="k", lw=0.6, ls=":")
+
+
+def plot_joints(rec: Recording, segs, out: Path, t0: float) -> str:
+    a = rec.arrays()
+    names = rec.joint_names
+    picks = [n for n in names if n.startswith("lf_")] + [n for n in names if n.startswith("lh_j1")]
+    fig, axes = plt.subplots(len(picks), 2, figsize=(13, 2.2 * len(picks)), sharex="col",
+                             gridspec_kw={"width_ratios": [3, 1]})
+    mid = segs[1].start + 4 if len(segs) > 1 else t0 + 4
+    for row, name in enumerate(picks):
+        j = names.index(name)
+        for col, (lo, hi) in enumerate([(a["target_t"][0], a["target_t"][-1]), (mid, mid + 2.0)]):
+            ax = axes[row, col]
+            tm = (a["target_t"] >= lo) & (a["target_t"] <= hi)
+            ax.plot(a["target_t"][tm] - t0, np.degrees(a["target_q"][tm, j]), lw=0.8, label="target (joint_targets)")
+            if a["state_t"].size:
+                sm = (a["state_t"] >= lo) & (a["state_t"] <= hi)
+                ax.plot(a["state_t"][sm] - t0, np.degrees(a["state_q"][sm, j]), lw=0.8,
+                        label="measured (joint_states)")
+            if col == 0:
+                _mark_segments(ax, segs, t0)
+                ax.set_ylabel(f"{name}\n(deg)")
+            ax.grid(alpha=0.3)
+    axes[0, 0].legend(loc="upper right", fontsize=8)
+    axes[0, 0].set_title("Joint targets vs measured joints (whole run; gait segments shaded)")
+    axes[0, 1].set_title("zoom: 2 s of the second segment")
+    axes[-1, 0].set_xlabel("time (s)")
+    axes[-1, 1].set_xlabel("time (s)")
+    fig.tight_layout()
+    fig.savefig(out / "joints.png", dpi=110)
+    plt.close(fig)
+    return "joints.png"
+
+
+def plot_gait_diagram(rec: Recording, segs, out: Path, t0: float) -> str:
+    a = rec.arrays()
+    fig, ax = plt.subplots(figsize=(13, 2.8))
+    t = a["contact_t"] - t0
+    dt = float(np.median(np.diff(t))) if t.size > 1 else 0.01
+    for k, leg in enumerate(LEGS):
+        c = a["contacts"][:, k].astype(bool)
+        edges = np.flatnonzero(np.diff(np.r_[0, c.astype(np.int8), 0]))
+        spans = [(t[s], (t[e - 1] - t[s]) + dt) for s, e in zip(edges[::2], edges[1::2])]
+        ax.broken_barh(spans, (k - 0.4, 0.8), color="k")
+    for seg in segs:
+        ax.axvline(seg.start - t0, color=GAIT_COLOURS.get(seg.gait, "grey"), lw=1.5)
+        ax.text(seg.start - t0 + 0.2, -0.45, seg.gait, color=GAIT_COLOURS.get(seg.gait, "grey"), fontsize=9)
+    ax.set_yticks(range(len(LEGS)), LEGS)
+    ax.set_ylim(-0.6, len(LEGS) + 0.2)
+    ax.invert_yaxis()
+    ax.set_xlabel("time (s)")
+    ax.set_title("Gait diagram from simulated foot contacts (black = foot on the ground)")
+    fig.tight_layout()
+    fig.savefig(out / "gait_diagram.png", dpi=110)
+    plt.close(fig)
+    return "gait_diagram.png"
+
+
+def plot_path_and_speed(rec: Recording, segs, out: Path, t0: float) -> list[str]:
+    a = rec.arrays()
+    t, xyz = a["odom_t"], a["odom_xyz"]
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for seg in segs:
+        m = (t >= seg.start) & (t <= seg.end)
+        ax.plot(xyz[m, 0], xyz[m, 1], color=GAIT_COLOURS.get(seg.gait, "grey"), lw=2, label=seg.gait)
+    ax.plot(xyz[0, 0], xyz[0, 1], "ko", label="start")
+    ax.set_aspect("equal", adjustable="datalim")
+    handles, labels = ax.get_legend_handles_labels()
+    uniq = dict(zip(labels, handles))
+    ax.legend(uniq.values(), uniq.keys())
+    ax.set_xlabel("x (m, odom)")
+    ax.set_ylabel("y (m, odom)")
+    ax.set_title("Body path (trunk position from odom), coloured by gait")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "body_path.png", dpi=110)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(13, 3.2))
+    window = 1.0  # s: speed as displacement over one second, so the stride's oscillation averages out
+    if t.size > 2:
+        tt = np.arange(t[0] + window, t[-1], 0.1)
+        x_now, x_then = np.interp(tt, t, xyz[:, 0]), np.interp(tt - window, t, xyz[:, 0])
+        ax.plot(tt - t0, (x_now - x_then) / window, color="k", lw=1.2)
+    _mark_segments(ax, segs, t0)
+    top = ax.get_ylim()[1]
+    for seg in segs:
+        ax.text(seg.start - t0 + 0.2, top * 0.85, seg.command, fontsize=8, rotation=20,
+                color=GAIT_COLOURS.get(seg.gait, "grey"))
+    ax.axhline(0, color="grey", lw=0.6)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("forward speed (m/s)")
+    ax.set_title("Forward speed over 1 s windows, gait changes marked")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "speed.png", dpi=110)
+    plt.close(fig)
+    return ["body_path.png", "speed.png"]
+
+
+def write_report(rec: Recording, plan: list[Step], out: Path, bridge: str,
+                 exit_codes: dict[str, int], settle_s: float) -> dict[str, Any]:
+    out.mkdir(parents=True, exist_ok=True)
+    end_t = rec.target_t[-1] if rec.target_t else 0.0
+    segs = segments(rec, end_t)
+    t0 = segs[0].start if segs else 0.0
+    plots = [plot_joints(rec, segs, out, t0)] if rec.target_t else []
+    ok = bool(rec.target_t) and bool(rec.state_t)
+    if bridge == "sim":
+        plots.append(plot_gait_diagram(rec, segs, out, t0))
+        plots += plot_path_and_speed(rec, segs, out, t0)
+        rows = sim_metrics(rec, segs, settle_s)
+        table = sim_table(rows, t0)
+    else:
+        rows = tracking_rows(rec, segs)
+        table = tracking_table(rows, rec.joint_names, t0)
+    title = {"sim": "cpg_node + sim_node (PyBullet)", "aibo": "cpg_node + aibo_node + mock_urbi_server (URBI)"}[bridge]
+    md = [f"# Demo report: {title}", "",
+          f"{len(rec.target_t)} joint target messages, {len(rec.state_t)} joint state messages recorded.", "",
+          "## Commands sent", ""] + [f"- `{s.command}` at {s.at_s:.0f} s" for s in plan] + [
+          "", "## Per-segment results", "", table, "",
+          "## Plots", ""] + [f"![{p}]({p})" for p in plots] + [
+          "", f"Node exit codes: {exit_codes}", ""]
+    (out / "summary.md").write_text("\n".join(md))
+    return {"table": table, "plots": plots, "ok": ok,
+            "json": {"bridge": bridge, "segments": rows, "exit_codes": exit_codes}}
