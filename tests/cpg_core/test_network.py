@@ -133,9 +133,9 @@ def test_integrator_convergence_order(method, order):
 
 def test_phases_stay_bounded_and_locked_over_an_hour():
     g = GAITS["walk"]
-    net = body_network(g, BODY, batch=2)
+    net = body_network(g, BODY)
     net.set_omega(12.6)
-    dt = 0.1
+    dt = 0.1                                  # RK4 stays stable (|lambda dt| = 1.6 < 2.78)
     for _ in range(int(3600 / dt)):
         net.step(dt)
     assert net.t == pytest.approx(3600.0)

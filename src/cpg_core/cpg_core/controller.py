@@ -138,6 +138,7 @@ class LocomotionController:
         self.time = 0.0
         self._scratch = tuple(np.zeros(self.network.n) for _ in range(4))
         self._inv_rref = 1.0 / self._rref
+        self._state_views = tuple(self.network.y[:, 0])   # theta, r, dr/dt of the (only) network
         self._last = self._targets()
         self.clamp_count = 0   # count clamps of steps only
 
@@ -267,10 +268,9 @@ class LocomotionController:
         return self._last
 
     def _targets(self) -> JointTargets:
-        net, n, sc = self.network, self.network.n, self._scratch
-        y = net.y[0]
-        thdot = net.state_derivative()[0, :n]      # reused as the next step's first RK stage
-        theta, r, rdot = y[:n], y[n:2 * n], y[2 * n:]
+        net, sc = self.network, self._scratch
+        theta, r, rdot = self._state_views
+        thdot = net.state_derivative()[0, 0]       # reused as the next step's first RK stage
         sin, cos, s, sdot = sc
         np.sin(theta, out=sin)
         np.cos(theta, out=cos)

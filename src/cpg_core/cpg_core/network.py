@@ -9,16 +9,17 @@ For oscillators i = 0..N-1::
 Eq. (2) is second order (the paper prints a first derivative, which cannot be right by units); ``damping`` is
 the paper's 3/2 by default (damping ratio 0.75, 2.8 % overshoot); 2 is critical damping (Ijspeert 2007).
 
-State layout: one float array ``y`` of shape (B, 3N) = [theta | r | dr/dt] per network, so the same kernel
-advances one network (B = 1) or B independent networks sharing the parameters. The coupling sum is evaluated
-without an N x N sine: with s = sin(theta), c = cos(theta), Kc = lambda cos(dphi), Ks = lambda sin(dphi),
+State layout: one float array ``y`` of shape (3, B, N) = (theta, r, dr/dt), each (B, N) block contiguous, so
+the same kernel advances one network (B = 1) or B independent networks sharing the parameters, and every
+elementwise operation runs as one flat loop. The coupling sum is one small complex matrix product per stage:
+with z = exp(i theta) and K_ij = lambda_ij exp(-i dphi_ij),
 
-    sum_j lambda_ij sin(theta_j - theta_i - dphi_ij) = c_i P_i - s_i Q_i,
-    P = Kc s - Ks c,  Q = Kc c + Ks s,
+    sum_j lambda_ij sin(theta_j - theta_i - dphi_ij) = Im(conj(z_i) (z K^T)_i)
+                                                     = Re(z_i) Im((zK^T)_i) - Im(z_i) Re((zK^T)_i).
 
-one small matrix product per stage. Parameters are validated when set; `derivatives_into` and `step` check
-nothing and write into scratch allocated at construction. Phases are wrapped to [0, 2 pi) after every step,
-so they stay bounded over any run length.
+Parameters are validated when set; `derivatives_into` and `step` check nothing and write into scratch
+allocated at construction. Phases are wrapped to [0, 2 pi) after every step, so they stay bounded over any run
+length.
 """
 from __future__ import annotations
 
@@ -111,8 +112,8 @@ class OscillatorNetwork:
         self.n = n
         self.batched = batch is not None
         self.batch_size = int(batch) if batch is not None else 1
-        b, n3 = self.batch_size, 3 * n
-        self.y = np.zeros((b, n3))
+        b = self.batch_size
+        self.y = np.zeros((3, b, n))
         self.t = 0.0
         # Parameters (validated setters fill these).
         self.omega = np.zeros(n)
@@ -121,16 +122,17 @@ class OscillatorNetwork:
         self.damping = np.zeros(n)
         self.coupling = np.zeros((n, n))
         self.phase_offsets = np.zeros((n, n))
-        self._coupling_matrix = np.zeros((2 * n, 2 * n))   # [s | c] @ M = [P | Q]
-        self._amp_matrix = np.zeros((2 * n, 2 * n))        # [r | r'] @ A + bias = [r' | r'']
-        self._amp_bias = np.zeros(2 * n)
-        self._active = np.ones(n3)                         # 0 where an oscillator is held
+        self._kt = np.zeros((n, n), dtype=complex)     # K^T, K_ij = lambda_ij exp(-i dphi_ij)
+        self._mu2 = np.zeros(n)                        # mu^2
+        self._mu2_r = np.zeros(n)                      # mu^2 R
+        self._dmu = np.zeros(n)                        # damping mu
+        self._active = np.ones((3, 1, n))              # 0 where an oscillator is held
         self._any_held = False
         # Kernel scratch.
-        self._sc = np.zeros((b, 2 * n))
-        self._pq = np.zeros((b, 2 * n))
+        self._z = np.zeros((b, n), dtype=complex)
+        self._kz = np.zeros((b, n), dtype=complex)
         self._tmp = np.zeros((b, n))
-        self._out = np.zeros((b, n3))
+        self._out = np.zeros((3, b, n))
         self.set_method(method)
         self.set_omega(omega)
         self.set_amplitude(amplitude)
@@ -143,7 +145,7 @@ class OscillatorNetwork:
     def set_method(self, method: str | ButcherTableau) -> None:
         self.method = get_method(method)
         self._stepper = RungeKuttaStepper(self.method, self.y.shape)
-        self._theta_all = self.y[:, : self.n]
+        self._theta_all = self.y[0]
         self._cache_views()
 
     def set_omega(self, omega: Any) -> None:
@@ -177,27 +179,13 @@ class OscillatorNetwork:
         self._update_coupling_terms()
 
     def _update_coupling_terms(self) -> None:
-        n = self.n
-        kc = self.coupling * np.cos(self.phase_offsets)
-        ks = self.coupling * np.sin(self.phase_offsets)
-        m = self._coupling_matrix
-        m[:n, :n] = kc.T
-        m[:n, n:] = ks.T
-        m[n:, :n] = -ks.T
-        m[n:, n:] = kc.T
+        self._kt[:] = (self.coupling * np.exp(-1j * self.phase_offsets)).T
         self._k1_valid = False
 
     def _update_amplitude_terms(self) -> None:
-        n = self.n
-        mu2 = self.mu * self.mu
-        a = self._amp_matrix
-        a[:] = 0.0
-        idx = np.arange(n)
-        a[n + idx, idx] = 1.0                            # dr/dt = r'
-        a[idx, n + idx] = -mu2                           # r'' = -mu^2 r ...
-        a[n + idx, n + idx] = -self.damping * self.mu    # ... - damping mu r'
-        self._amp_bias[:n] = 0.0
-        self._amp_bias[n:] = mu2 * self.amplitude        # ... + mu^2 R
+        np.multiply(self.mu, self.mu, out=self._mu2)
+        np.multiply(self._mu2, self.amplitude, out=self._mu2_r)
+        np.multiply(self.damping, self.mu, out=self._dmu)
         self._k1_valid = False
 
     def set_state(self, theta: Any = None, r: Any = None, rdot: Any = None) -> None:
@@ -219,9 +207,9 @@ class OscillatorNetwork:
         th = arr("theta", theta, np.zeros(n))
         rr = arr("r", r, self.amplitude)
         rd = arr("rdot", rdot, np.zeros(n))
-        self.y[:, :n] = np.mod(th, TWO_PI)
-        self.y[:, n:2 * n] = rr
-        self.y[:, 2 * n:] = rd
+        self.y[0] = np.mod(th, TWO_PI)
+        self.y[1] = rr
+        self.y[2] = rd
         self._k1_valid = False
 
     def hold(self, mask: Any) -> None:
@@ -229,17 +217,17 @@ class OscillatorNetwork:
         m = np.asarray(mask, dtype=bool)
         if m.shape != (self.n,):
             raise CpgConfigError("hold mask", mask, f"a boolean sequence of length {self.n}")
-        self._active[:] = np.tile(~m, 3).astype(float)
+        self._active[:] = (~m).astype(float)
         self._any_held = bool(m.any())
         self._k1_valid = False
 
     @property
     def held(self) -> np.ndarray:
-        return self._active[: self.n] == 0.0
+        return self._active[0, 0] == 0.0
 
     # ---- state views ----------------------------------------------------------------------------------
     def _view(self, k: int) -> np.ndarray:
-        v = self.y[:, k * self.n:(k + 1) * self.n]
+        v = self.y[k]
         return v if self.batched else v[0]
 
     @property
@@ -260,16 +248,11 @@ class OscillatorNetwork:
         return self.r * (1.0 + np.sin(self.theta))
 
     # ---- kernel ----------------------------------------------------------------------------------------
-    def _split(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        n = self.n
-        return y[:, :n], y[:, n:]
-
     def _cache_views(self) -> None:
-        """Pre-split views of every buffer the stepper calls the kernel with (slicing costs as much as a ufunc)."""
-        n = self.n
-        self._views = {id(a): self._split(a) for a in (self.y, self._out) + self._stepper.stage_buffers}
-        self._sc_views = self._sc[:, :n], self._sc[:, n:]
-        self._pq_views = self._pq[:, :n], self._pq[:, n:]
+        """Pre-split views of every buffer the stepper calls the kernel with (indexing costs like a ufunc)."""
+        self._views = {id(a): tuple(a) for a in (self.y, self._out) + self._stepper.stage_buffers}
+        self._z_parts = self._z.real, self._z.imag
+        self._kz_parts = self._kz.real, self._kz.imag
         self._k1_valid = False
 
     def invalidate(self) -> None:
@@ -277,27 +260,32 @@ class OscillatorNetwork:
         self._k1_valid = False
 
     def derivatives_into(self, y: np.ndarray, out: np.ndarray) -> None:
-        """Write d/dt of the stacked state ``y`` (B, 3N) into ``out`` (B, 3N). No checks, no allocation."""
+        """Write d/dt of the stacked state ``y`` (3, B, N) into ``out`` (3, B, N). No checks, no allocation."""
         views = self._views
-        theta, amp_state = views.get(id(y)) or self._split(y)
-        dtheta, damp = views.get(id(out)) or self._split(out)
-        s, c = self._sc_views
-        p, q = self._pq_views
+        theta, r, rdot = views.get(id(y)) or tuple(y)
+        dtheta, dr, drdot = views.get(id(out)) or tuple(out)
+        zr, zi = self._z_parts
+        kzr, kzi = self._kz_parts
         tmp = self._tmp
-        np.sin(theta, out=s)
-        np.cos(theta, out=c)
-        np.matmul(self._sc, self._coupling_matrix, out=self._pq)
-        np.multiply(c, p, out=dtheta)
-        np.multiply(s, q, out=tmp)
+        # eq. (1)
+        np.cos(theta, out=zr)
+        np.sin(theta, out=zi)
+        np.matmul(self._z, self._kt, out=self._kz)
+        np.multiply(zr, kzi, out=dtheta)
+        np.multiply(zi, kzr, out=tmp)
         np.subtract(dtheta, tmp, out=dtheta)
         np.add(dtheta, self.omega, out=dtheta)
-        np.matmul(amp_state, self._amp_matrix, out=damp)
-        np.add(damp, self._amp_bias, out=damp)
+        # eq. (2) as two first-order equations: r' = rdot, rdot' = mu^2 R - mu^2 r - damping mu rdot
+        np.copyto(dr, rdot)
+        np.multiply(r, self._mu2, out=drdot)
+        np.subtract(self._mu2_r, drdot, out=drdot)
+        np.multiply(rdot, self._dmu, out=tmp)
+        np.subtract(drdot, tmp, out=drdot)
         if self._any_held:
             np.multiply(out, self._active, out=out)
 
     def state_derivative(self) -> np.ndarray:
-        """f(y) at the current state, (B, 3N) = [dtheta/dt | dr/dt | d2r/dt2]; cached for the next step's k1.
+        """f(y) at the current state, (3, B, N) = (dtheta/dt, dr/dt, d2r/dt2); cached for the next step's k1.
 
         A view into scratch: read it before the next step.
         """
@@ -311,9 +299,7 @@ class OscillatorNetwork:
         """(dtheta/dt, dr/dt, d2r/dt2) at the current state, shapes like `theta`."""
         self.derivatives_into(self.y, self._out)
         o = self._out.copy()
-        n = self.n
-        parts = o[:, :n], o[:, n:2 * n], o[:, 2 * n:]
-        return tuple(p if self.batched else p[0] for p in parts)  # type: ignore[return-value]
+        return tuple(p if self.batched else p[0] for p in o)  # type: ignore[return-value]
 
     def step(self, dt: float) -> None:
         """Advance by dt seconds (one step of the method; dt may change from call to call). dt is not checked."""
