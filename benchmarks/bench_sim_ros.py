@@ -11,6 +11,8 @@ Scenarios (each in the same invocation, so the numbers compare):
   timer callback, so stamp->applied also includes the CPG's own computation.
 Reported per scenario: stamp->applied, receive->applied (the simulator's own share: waiting for the next step) and
 their difference (transport + executor). Goal: stamp->applied p99 <= 2 ms with the stamped publisher.
+Also the simulated-time speed: sim seconds per wall second on /clock with sim_time:=true, unpaced
+(real_time_factor:=0) and asked for 2x with cpg_node on use_sim_time driving it.
 
 Usage: python benchmarks/bench_sim_ros.py [--quick] [--json PATH]   (inside scripts/in_workspace.sh)
 """
@@ -103,9 +105,37 @@ def run(seconds: float) -> dict:
             samples.clear()
             _collect(probe, samples, seconds)
             results["cpg_node"] = _summarise(samples, seconds)
-        probe.close()
-        rclpy.try_shutdown()
+    results["sim_time_speed"] = {
+        "unpaced": _sim_speed(probe, seconds, ["-p", "real_time_factor:=0.0"], with_cpg=False),
+        "asked_2x_with_cpg_node": _sim_speed(probe, seconds, ["-p", "real_time_factor:=2.0"], with_cpg=True)}
+    probe.close()
+    rclpy.try_shutdown()
     return results
+
+
+def _sim_speed(probe, seconds: float, args: list[str], with_cpg: bool) -> dict:
+    """Sim seconds per wall second seen on /clock over a window."""
+    from contextlib import ExitStack
+
+    from graph_processes import NodeProcess
+    from rosgraph_msgs.msg import Clock
+
+    clocks: list[tuple[float, float]] = []
+    sub = probe.node.create_subscription(Clock, "/clock", lambda m: clocks.append(
+        (time.monotonic(), m.clock.sec + 1e-9 * m.clock.nanosec)), 100)
+    with ExitStack() as stack:
+        sim = stack.enter_context(NodeProcess("sim_bridge", "sim_node", ["--ros-args", "-p", "sim_time:=true", *args]))
+        sim.wait_for_line("sim_node ready", timeout=30)
+        if with_cpg:
+            cpg = stack.enter_context(NodeProcess("cpg_ros", "cpg_node", ["--ros-args", "-p", "gait:=trot",
+                                                                          "-p", "use_sim_time:=true"]))
+            cpg.wait_for_line("publishing", timeout=30)
+        probe.spin_until(lambda: len(clocks) > 10, 20, "/clock")
+        clocks.clear()
+        _collect(probe, clocks, seconds)
+    probe.node.destroy_subscription(sub)
+    (w0, s0), (w1, s1) = clocks[0], clocks[-1]
+    return {"sim_s": s1 - s0, "wall_s": w1 - w0, "real_time_factor": (s1 - s0) / (w1 - w0)}
 
 
 def _summarise(samples: list[tuple[float, float]], seconds: float) -> dict:
@@ -118,11 +148,16 @@ def _summarise(samples: list[tuple[float, float]], seconds: float) -> dict:
 def table(results: dict) -> str:
     rows = [f"{'scenario':<18} {'measure':<24} {'n':>6} {'p50 ms':>8} {'p99 ms':>8} {'max ms':>8}"]
     for scenario, r in results.items():
+        if scenario == "sim_time_speed":
+            continue
         for key in ("stamp_to_apply", "receive_to_apply", "transport_and_executor"):
             s = r[key]
             if s.get("n"):
                 rows.append(f"{scenario:<18} {key:<24} {s['n']:>6} {s['p50_ms']:>8.3f} {s['p99_ms']:>8.3f} "
                             f"{s['max_ms']:>8.3f}")
+    for case, r in results.get("sim_time_speed", {}).items():
+        rows.append(f"sim_time speed     {case:<24} {r['sim_s']:.2f} sim s in {r['wall_s']:.2f} wall s = "
+                    f"{r['real_time_factor']:.2f}x real time")
     return "\n".join(rows)
 
 
