@@ -7,7 +7,9 @@ Parameters and their defaults: config/aibo_node.yaml. The socket lives in `trans
 """
 from __future__ import annotations
 
+import math
 import signal
+import sys
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
@@ -59,12 +61,14 @@ class AiboNode(Node):
         self.targets: dict[str, float] = {}
         self.rejected = 0
         self._published_seq = -1
-        self.link = UrbiLink(self.link_config, self.encoder)
+        self.diagnostics_period = float(p["diagnostics_period"])
+        window = math.ceil(max(self.diagnostics_period, 1.0) / self.link_config.frame_period) + 2
+        self.link = UrbiLink(self.link_config, self.encoder, keep_write_latencies=window)
         self.state_pub = self.create_publisher(JointState, "joint_states", 10)
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.create_subscription(JointState, "joint_targets", self.on_targets, 10)
         self.create_timer(self.link_config.frame_period, self.on_poll)
-        self.create_timer(float(p["diagnostics_period"]), self.on_diagnostics)
+        self.create_timer(self.diagnostics_period, self.on_diagnostics)
         self.link.start()
         self.get_logger().info(
             f"driving {self.profile.name} at {self.link_config.host}:{self.link_config.port}, one frame every "
@@ -125,6 +129,7 @@ class AiboNode(Node):
             "malformed_lines": link.malformed_lines,
             "rejected_targets": self.rejected,
             "round_trip_ms": f"{link.rtt_s * 1000:.3f}" if link.rtt_s is not None else "",
+            **{k: f"{v:.3f}" for k, v in link.frame_stats(max(self.diagnostics_period, 1.0)).items()},
             "last_error": link.last_error,
         }
         st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
@@ -148,6 +153,8 @@ def main(args=None) -> int:
     # Python's own SIGINT handling (KeyboardInterrupt) keeps the ROS context valid while the link is closed
     # and its last log lines go out; SIGTERM takes the same clean path.
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    # The link thread must get the GIL soon after its frame tick; by default a busy callback keeps it 5 ms.
+    sys.setswitchinterval(0.0005)
     signal.signal(signal.SIGINT, _interrupt)      # also when started with SIGINT ignored (background job)
     signal.signal(signal.SIGTERM, _interrupt)
     try:

@@ -59,7 +59,7 @@ class UrbiLink:
     """Drive one URBI robot from a background thread. Thread-safe: `set_targets`, `snapshot`, `notices`."""
 
     def __init__(self, config: LinkConfig, encoder: UrbiEncoder, clock=time.monotonic,
-                 keep_write_latencies: int = 0) -> None:
+                 keep_write_latencies: int = 64) -> None:
         self.config = config
         self.encoder = encoder
         self.clock = clock
@@ -84,8 +84,9 @@ class UrbiLink:
         self.retry_in_s: Optional[float] = None
         self._established = False
         self._last_rx = 0.0
-        self.write_latencies: collections.deque = collections.deque(maxlen=keep_write_latencies or 1)
-        self.frame_times: collections.deque = collections.deque(maxlen=keep_write_latencies or 1)
+        # the last frames: (tick -> write returned) latency and write time, for /diagnostics and the benchmark
+        self.write_latencies: collections.deque = collections.deque(maxlen=max(1, keep_write_latencies))
+        self.frame_times: collections.deque = collections.deque(maxlen=max(1, keep_write_latencies))
 
     # -- API ------------------------------------------------------------------------------------------------
     def start(self) -> "UrbiLink":
@@ -101,6 +102,17 @@ class UrbiLink:
         """(sequence number, {joint: radians}) of the latest streamed read-back."""
         with self._lock:
             return self._readback_seq, dict(self._readback)
+
+    def frame_stats(self, window_s: float) -> dict:
+        """Frames per second and tick-to-write latency p50/p99 (ms) over the last `window_s` seconds."""
+        now = self.clock()
+        pairs = [(t, lat) for t, lat in zip(list(self.frame_times), list(self.write_latencies)) if now - t <= window_s]
+        if len(pairs) < 2:
+            return {}
+        lat = sorted(p[1] for p in pairs)
+        pick = lambda q: lat[min(len(lat) - 1, int(round(q * (len(lat) - 1))))] * 1000.0
+        return {"frame_rate_hz": (len(pairs) - 1) / (pairs[-1][0] - pairs[0][0]),
+                "write_latency_p50_ms": pick(0.5), "write_latency_p99_ms": pick(0.99)}
 
     def close(self, timeout: float = 5.0) -> None:
         """Stop the streams, optionally switch the motors off, close the socket and end the thread."""
