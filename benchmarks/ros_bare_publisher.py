@@ -1,0 +1,54 @@
+"""Baseline for bench_ros: a bare rclpy timer publishing the same 12-joint JointState as cpg_node, nothing else.
+
+Same QoS (reliable, depth 10), same names, positions and velocities filled with cheap values, header stamp from
+the node clock, single-threaded executor: the difference to cpg_node is exactly the CPG's work.
+Usage: python benchmarks/ros_bare_publisher.py --rate 500 [--topic bare/joint_targets]
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.utilities import remove_ros_args
+from sensor_msgs.msg import JointState
+
+from cpg_core import load_robot_profile
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv if argv is None else argv
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rate", type=float, default=200.0, help="publish rate, Hz")
+    parser.add_argument("--topic", default="bare/joint_targets")
+    args = parser.parse_args(remove_ros_args(argv)[1:])
+    rclpy.init(args=argv)
+    node = rclpy.create_node("ros_bare_publisher")
+    pub = node.create_publisher(JointState, args.topic, QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+    msg = JointState(name=list(load_robot_profile("aibo_ers7").joint_names))
+
+    def tick() -> None:
+        now = node.get_clock().now()
+        x = math.sin(now.nanoseconds * 1e-9)
+        msg.header.stamp = now.to_msg()
+        msg.position = [x] * 12
+        msg.velocity = [x] * 12
+        pub.publish(msg)
+
+    node.create_timer(1.0 / args.rate, tick)
+    node.get_logger().info(f"publishing on {pub.topic_name} at {args.rate:g} Hz")
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
