@@ -26,7 +26,7 @@ build: venv
 	$(WS) flock .build.lock colcon build --base-paths src --event-handlers console_cohesion- summary-
 
 test: build
-	ROS_DOMAIN_ID=$(TEST_DOMAIN) $(WS) python -m pytest tests $(PYTEST_ARGS)
+	ROS_DOMAIN_ID=$(TEST_DOMAIN) $(WS) python -m pytest $(or $(PYTEST_ARGS),tests)
 
 demo: build
 	ROS_DOMAIN_ID=$(DEMO_DOMAIN) $(WS) python scripts/demo.py $(DEMO_ARGS)
