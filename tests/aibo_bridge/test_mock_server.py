@@ -255,3 +255,24 @@ def test_session_never_raises_and_answers_valid_urbi_lines(chunks):
         out += session.cycle()
     events = parser.feed(out)
     assert not any(isinstance(e, MalformedLine) for e in events), events
+
+
+def test_executable_prints_its_port_applies_fault_flags_and_exits_0_on_ctrl_c():
+    import re
+    from support.processes import NodeProcess
+    with NodeProcess("aibo_bridge", "mock_urbi_server",
+                     ["--port", "0", "--servo", "instant", "--garble-after", "0.5", "--latency-ms", "100"]) as mock:
+        line = mock.wait_for_line("mock_urbi_server listening on", 10)
+        port = int(re.fullmatch(r"mock_urbi_server listening on 127\.0\.0\.1:(\d+)", line).group(1))
+        c = UrbiTestClient(port)
+        try:
+            t = time.monotonic()
+            c.send("legLF1.val = 7;\n")
+            assert c.ask("legLF1.val;\n").value == 7.0
+            assert time.monotonic() - t >= 0.09                        # --latency-ms 100
+            assert isinstance(c.wait_for(lambda e: isinstance(e, MalformedLine), 3.0), MalformedLine)
+        finally:
+            c.close()
+        assert mock.interrupt() == 0
+    with NodeProcess("aibo_bridge", "mock_urbi_server", ["--port", "0", "--drop-after", "-1"]) as bad:
+        assert bad.proc.wait(10) == 2 and "--drop-after" in bad.output

@@ -229,6 +229,13 @@ class UrbiLink:
         try:
             sock.sendall(bye)
             sock.shutdown(socket.SHUT_WR)
+            # Read until the robot closes its side: closing with unread input would send a reset, and a reset
+            # can make the robot drop our last commands (motors off) before executing them.
+            deadline = self.clock() + min(cfg.connect_timeout, 1.0)
+            while self.clock() < deadline:
+                ready, _, _ = select.select([sock], [], [], 0.05)
+                if ready and not sock.recv(65536):
+                    break
         except OSError:
             pass
 
