@@ -9,30 +9,28 @@
 # (neutral_x, lateral + swing_outward, -stance_height + step_height) and touch-down.
 # Leg cycle phase 0 = touch-down; the stance lasts duty_factor of the cycle. Geometry: aibo_ers7_geometry.yaml.
 #
-# Choice of values: step length, height and duty factor were fixed to a plausible walk (60 mm stride, 35 mm
-# lift, 60 % stance), then stance height, neutral_x, lateral and swing_outward of the front legs were searched
-# (Nelder-Mead, rounded) to bring the derived LF centres and first-harmonic gains near the paper's eq. (4). The
-# hind legs stand at the same height with their feet 40 mm behind the hips. How close it lands is printed by the
-# command above (and recorded in the header of mapping_reference.yaml). On this geometry a flat-stance locus
-# cannot give the paper's J1 gain (28.3 deg) and knee range together: the bigger the stride, the straighter the
-# knee at the stroke ends; loci that came closer to eq. (4) were high-stepping shuffles (30 mm stride, 55 mm lift)
-# whose J1 follows the swing rather than the stride.
+# Choice of values. The front locus was searched (Nelder-Mead, then rounded) so that the LF joint RANGES match
+# the ranges the paper measured on its trajectory-based gait (Sec. III.B: J1 -40.40..16.13, J2 -1.85..26.00,
+# J3 23.94..90.99 deg), which is how the paper obtained eq. (4) (centre +- gain). Ranges do not depend on timing;
+# the duty factor 0.5 is the one whose joints the CPG's single sinusoid fits best (a sine spends equal time
+# going forward and back). The hind legs stand at the same height, feet 30 mm behind the hips. The printout of
+# the command above (also in the header of mapping_reference.yaml) compares the result with eq. (4).
 name: parabola_walk
 gait: walk                 # the gait (config/gaits.yaml) this reference stands for
 frequency_hz: 2.0          # paper: w = 12.6 rad/s
-duty_factor: 0.6           # stance fraction of the cycle
+duty_factor: 0.5           # stance fraction of the cycle
 samples_per_cycle: 512     # IK samples per cycle (uniform in phase; the FFT uses them directly)
 front:
-  step_length_m: 0.060
-  step_height_m: 0.035
-  stance_height_m: 0.116
-  neutral_x_m: 0.035
-  lateral_m: 0.021
-  swing_outward_m: 0.017
+  step_length_m: 0.070
+  step_height_m: 0.023
+  stance_height_m: 0.1175
+  neutral_x_m: 0.031
+  lateral_m: 0.0055
+  swing_outward_m: 0.030
 hind:
-  step_length_m: 0.060
-  step_height_m: 0.035
-  stance_height_m: 0.116
-  neutral_x_m: -0.040
-  lateral_m: 0.021
-  swing_outward_m: 0.017
+  step_length_m: 0.070
+  step_height_m: 0.023
+  stance_height_m: 0.1175
+  neutral_x_m: -0.030
+  lateral_m: 0.0055
+  swing_outward_m: 0.030

@@ -173,3 +173,32 @@ def test_unknown_locus_key_is_rejected():
     data["front"] = dict(data["front"], step_lenght_m=0.05)
     with pytest.raises(CpgConfigError, match="step_lenght_m"):
         parse_reference_gait(data)
+
+
+def test_half_range_reading_reproduces_paper_eq4_from_the_reference(ref, geoms):
+    """The reference locus was chosen so that its LF ranges are the paper's; read as the paper did (mid-range,
+    half-range) it gives eq. (4) back; the first-harmonic gains are smaller (a non-sine's first term)."""
+    traj = joint_trajectories(ref, geoms)
+    paper = load_yaml("mapping_paper.yaml")["joints"]
+    half = derive_cpg_mapping(traj, gain_method="half_range")
+    first = derive_cpg_mapping(traj)
+    for role in ("j1", "j2", "j3"):
+        h, f, p = half.fits["LF"][role], first.fits["LF"][role], paper[role]
+        assert h.centre_deg == pytest.approx(p["centre_deg"], abs=1.0), role
+        assert h.gain_deg == pytest.approx(p["gain_deg"], abs=2.0), role
+        assert h.range_deg[0] == pytest.approx(p["centre_deg"] - p["gain_deg"], abs=2.5), role
+        assert h.range_deg[1] == pytest.approx(p["centre_deg"] + p["gain_deg"], abs=2.5), role
+        assert f.gain_deg < h.gain_deg
+        assert f.fit_error < 0.2
+        assert f.lead_cycles == h.lead_cycles
+    with pytest.raises(CpgConfigError, match="gain_method"):
+        derive_cpg_mapping(traj, gain_method="peak")
+
+
+def test_half_range_of_a_pure_sine_is_its_amplitude():
+    m = derive_cpg_mapping(_synthetic((5.0, 10.0, 50.0), (20.0, 10.0, 30.0), (0.0, 0.25, 0.25), n=512),
+                           gain_method="half_range")
+    fit = m.fits["LF"]["j3"]
+    assert fit.centre_deg == pytest.approx(50.0, abs=0.01)
+    assert fit.gain_deg == pytest.approx(30.0, abs=0.01)
+    assert m.mapping_dict()["description"].startswith("Derived from the reference gait (mid-range")

@@ -31,13 +31,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .config import load_yaml  # noqa: E402
 from .controller import LocomotionController  # noqa: E402
 from .errors import CpgConfigError  # noqa: E402
 from .gaits import GaitTable, load_gait_table  # noqa: E402
 from .network import OscillatorNetwork, wrap_pi  # noqa: E402
 from .network_config import NetworkConfig, load_network_config  # noqa: E402
 from .kinematics import forward_kinematics, knee_position, load_leg_geometries  # noqa: E402
-from .reference import (amplitude_spectrum, derive_cpg_mapping, fourier_series, joint_trajectories,  # noqa: E402
+from .reference import (PAPER_MAPPING_FILE, amplitude_spectrum, derive_cpg_mapping, fourier_series, joint_trajectories,  # noqa: E402
                         load_reference_gait, swing_nodes, to_body_frame, uniform_phase)
 from .topology import body_network  # noqa: E402
 from .transitions import PatternScheduler  # noqa: E402
@@ -335,6 +336,10 @@ def fig10(out: Path, cfg: NetworkConfig, gaits: GaitTable) -> Path:
     ref = load_reference_gait()
     traj = joint_trajectories(ref)
     derived = derive_cpg_mapping(traj)
+    try:
+        paper = load_yaml(PAPER_MAPPING_FILE)
+    except CpgConfigError:
+        paper = None
     q = np.degrees(traj.angles["LF"])
     n, f0 = len(traj.phase), ref.frequency_hz
     fs = n * f0
@@ -348,11 +353,18 @@ def fig10(out: Path, cfg: NetworkConfig, gaits: GaitTable) -> Path:
         ax.plot(t2, np.tile(q[:, k], 2), color="k", lw=1.8, label="reference (IK)")
         ax.plot(t2, series.evaluate(ph2, harmonics=1), color="tab:red", lw=1.3, ls="--",
                 label="first Fourier term")
+        if paper is not None:
+            c, g = paper["joints"][role]["centre_deg"], paper["joints"][role]["gain_deg"]
+            for v in (c - g, c + g):
+                ax.axhline(v, color="tab:green", ls=":", lw=1.4, label="paper range (eq. 4: centre -+ gain)"
+                           if v == c - g else None)
         ax.set_ylabel(f"{JOINT_LABELS[role]} (deg)")
-        ax.set_title(f"LF {role}: centre {fit.centre_deg:.1f}, gain {fit.gain_deg:.1f} deg, lead "
-                     f"{fit.lead_cycles:.3f} cycles, fit error {100 * fit.fit_error:.1f} %")
+        lo, hi = fit.range_deg
+        ax.set_title(f"LF {role}: mean {fit.centre_deg:.1f}, first-term gain {fit.gain_deg:.1f} deg (half-range "
+                     f"{(hi - lo) / 2:.1f}), lead {fit.lead_cycles:.3f} cycles, fit error {100 * fit.fit_error:.1f} %",
+                     fontsize=9)
         if k == 0:
-            ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.1), ncols=2)
+            ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.1), ncols=3)
         freqs, amp = amplitude_spectrum(np.tile(q[:, k], sc["cycles"]), fs)
         keep = freqs <= (sc["harmonics_shown"] + 0.5) * f0
         axs.bar(freqs[keep], amp[keep], width=0.35 * f0 / 1.0, color="tab:blue")

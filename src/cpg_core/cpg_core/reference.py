@@ -35,6 +35,10 @@ from .profile import ROLES
 
 REFERENCE_FILE = "reference_gait.yaml"
 PAPER_MAPPING_FILE = "mapping_paper.yaml"
+# How a joint's centre and gain are read off its trajectory:
+#   first_harmonic: centre = mean, gain = first Fourier amplitude (the best one-term fit; the default)
+#   half_range:     centre = (min + max) / 2, gain = (max - min) / 2 (the paper's reading of its measured ranges)
+GAIN_METHODS = ("first_harmonic", "half_range")
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -271,7 +275,7 @@ class JointFit:
     lead_cycles: float      # lead over the leg's J1 oscillator (0 for J1 itself)
     polarity: int           # +1, or -1 where the joint runs in anti-phase to its oscillator (hind J1)
     phase_rad: float        # first-harmonic phase psi over the leg's own cycle
-    fit_error: float        # RMS residual of the one-term fit / the signal's range
+    fit_error: float        # RMS residual of the one-term model (these centre/gain/phase) / the signal's range
     second_harmonic: float  # second-harmonic amplitude / first-harmonic amplitude
     range_deg: tuple[float, float]  # min, max of the trajectory
 
@@ -283,6 +287,7 @@ class DerivedMapping:
     reference_leg: str
     fits: dict[str, dict[str, JointFit]]    # leg -> role -> fit
     j1_timing_error_cycles: dict[str, float]  # per leg: how far its J1 phase is off the gait timing (see below)
+    gain_method: str = "first_harmonic"       # one of GAIN_METHODS
 
     def mapping_dict(self, name: str = "reference", description: str = "", tolerance_deg: float = 1e-6) -> dict:
         """The mapping in the schema of ``config/mapping_<name>.yaml`` (joints from the reference leg, per-leg
@@ -292,8 +297,10 @@ class DerivedMapping:
                     "lead_cycles": round(fit.lead_cycles, 4), "polarity": fit.polarity}
 
         base = self.fits[self.reference_leg]
+        how = ("mean and first Fourier term" if self.gain_method == "first_harmonic"
+               else "mid-range and half-range, phases from the first Fourier term")
         out: dict[str, Any] = {"name": name, "description": description or
-                               f"Derived from the reference gait's first Fourier terms (leg {self.reference_leg})",
+                               f"Derived from the reference gait ({how}; leg {self.reference_leg})",
                                "frequency_hz": round(self.frequency_hz, 6),
                                "joints": {role: entry(base[role]) for role in ROLES}}
         legs: dict[str, Any] = {}
@@ -321,25 +328,35 @@ class DerivedMapping:
         return path
 
 
-def _fit(signal_rad: np.ndarray) -> tuple[FourierSeries, float, float]:
-    series = fourier_series(np.degrees(signal_rad))
-    phase = uniform_phase(len(signal_rad))
-    residual = np.degrees(signal_rad) - series.evaluate(phase, harmonics=1)
-    span = float(np.ptp(np.degrees(signal_rad)))
+def _fit(signal_rad: np.ndarray, method: str) -> tuple[float, float, float, float, float]:
+    """(centre, gain, phase, fit error, second/first harmonic) of one joint, degrees."""
+    q = np.degrees(signal_rad)
+    series = fourier_series(q)
+    if method == "first_harmonic":
+        centre, gain = series.mean, float(series.amplitude[1])
+    else:
+        centre, gain = float(q.max() + q.min()) / 2, float(q.max() - q.min()) / 2
+    psi = float(series.phase_rad[1])
+    residual = q - (centre + gain * np.sin(2 * np.pi * uniform_phase(len(q)) + psi))
+    span = float(np.ptp(q))
     error = float(np.sqrt(np.mean(residual ** 2)) / span) if span > 0 else 0.0
     second = float(series.amplitude[2] / series.amplitude[1]) if series.amplitude[1] > 0 else 0.0
-    return series, error, second
+    return centre, gain, psi, error, second
 
 
-def derive_cpg_mapping(trajectories: JointTrajectories, reference_leg: str = "LF") -> DerivedMapping:
+def derive_cpg_mapping(trajectories: JointTrajectories, reference_leg: str = "LF",
+                       gain_method: str = "first_harmonic") -> DerivedMapping:
     """Derive the CPG mapping (paper eq. 4 and the intra-leg offsets) from joint trajectories.
 
-    Per leg and joint: centre = mean, gain = first-harmonic amplitude, phase = first-harmonic phase. Each leg's J1
+    Per leg and joint: centre = mean, gain = first-harmonic amplitude (``gain_method="half_range"``: the paper's
+    reading, centre = mid-range and gain = half the range), phase = first-harmonic phase. Each leg's J1
     oscillator is placed on its J1 joint; J2/J3 ``lead_cycles`` is their phase lead over it. A leg whose J1 runs
     in anti-phase to the reference leg's (the hind legs, whose J1 sense is reversed) gets J1 polarity -1; what is
     left of its J1 phase difference after that half cycle cannot be expressed by the mapping (the gait table sets
     the legs' J1 phases) and is reported as ``j1_timing_error_cycles`` (positive: the leg's J1 runs early).
     """
+    if gain_method not in GAIN_METHODS:
+        raise CpgConfigError("gain_method", gain_method, f"one of {list(GAIN_METHODS)}")
     if reference_leg not in trajectories.angles:
         raise CpgConfigError("reference_leg", reference_leg, f"one of {sorted(trajectories.angles)}")
     n = len(trajectories.phase)
@@ -348,12 +365,12 @@ def derive_cpg_mapping(trajectories: JointTrajectories, reference_leg: str = "LF
     if not (math.isfinite(trajectories.frequency_hz) and trajectories.frequency_hz > 0):
         raise CpgConfigError("frequency_hz", trajectories.frequency_hz, "a positive finite frequency")
 
-    series = {leg: [_fit(q[:, k]) for k in range(3)] for leg, q in trajectories.angles.items()}
-    psi_ref = series[reference_leg][0][0].phase_rad[1]
+    series = {leg: [_fit(q[:, k], gain_method) for k in range(3)] for leg, q in trajectories.angles.items()}
+    psi_ref = series[reference_leg][0][2]
     fits: dict[str, dict[str, JointFit]] = {}
     timing: dict[str, float] = {}
     for leg, per_joint in series.items():
-        psi1 = per_joint[0][0].phase_rad[1]
+        psi1 = per_joint[0][2]
         delta = float(np.mod(psi1 - psi_ref + np.pi, 2 * np.pi) - np.pi)       # (-pi, pi]
         anti = abs(delta) > np.pi / 2
         polarity = -1 if anti else 1
@@ -362,35 +379,39 @@ def derive_cpg_mapping(trajectories: JointTrajectories, reference_leg: str = "LF
         timing[leg] = float(np.mod(theta_offset - psi_ref + np.pi, 2 * np.pi) - np.pi) / (2 * np.pi)
         fits[leg] = {}
         for k, role in enumerate(ROLES):
-            s, error, second = per_joint[k]
+            centre, gain, psi, error, second = per_joint[k]
             q = np.degrees(trajectories.angles[leg][:, k])
-            lead = 0.0 if k == 0 else float(np.mod(s.phase_rad[1] - theta_offset, 2 * np.pi) / (2 * np.pi))
+            lead = 0.0 if k == 0 else float(np.mod(psi - theta_offset, 2 * np.pi) / (2 * np.pi))
             if lead > 1.0 - 1e-9:
                 lead = 0.0
             fits[leg][role] = JointFit(
-                centre_deg=s.mean, gain_deg=float(s.amplitude[1]), lead_cycles=lead,
-                polarity=polarity if k == 0 else 1, phase_rad=float(s.phase_rad[1]), fit_error=error,
-                second_harmonic=second, range_deg=(float(q.min()), float(q.max())))
-    return DerivedMapping(trajectories.frequency_hz, reference_leg, fits, timing)
+                centre_deg=centre, gain_deg=gain, lead_cycles=lead, polarity=polarity if k == 0 else 1,
+                phase_rad=psi, fit_error=error, second_harmonic=second, range_deg=(float(q.min()), float(q.max())))
+    return DerivedMapping(trajectories.frequency_hz, reference_leg, fits, timing, gain_method)
 
 
 def paper_comparison(derived: DerivedMapping, paper: str | os.PathLike | dict = PAPER_MAPPING_FILE) -> dict:
-    """Derived reference-leg centres/gains/leads minus the paper's (eq. 4; ``mapping_paper.yaml``), degrees."""
+    """(derived, paper) pairs for the reference leg against eq. 4 (``mapping_paper.yaml``), degrees / cycles.
+
+    ``range_min_deg`` / ``range_max_deg`` compare the trajectory's range with eq. 4's centre -+ gain, which is
+    how the paper obtained eq. 4 (from the measured ranges of its trajectories).
+    """
     data = paper if isinstance(paper, dict) else load_yaml(paper)
     out = {}
     for role in ROLES:
         want = data["joints"][role]
         got = derived.fits[derived.reference_leg][role]
-        out[role] = {"centre_deg": (got.centre_deg, float(want["centre_deg"])),
-                     "gain_deg": (got.gain_deg, float(want["gain_deg"])),
-                     "lead_cycles": (got.lead_cycles, float(want.get("lead_cycles", 0.0)))}
+        c, g = float(want["centre_deg"]), float(want["gain_deg"])
+        out[role] = {"centre_deg": (got.centre_deg, c), "gain_deg": (got.gain_deg, g),
+                     "lead_cycles": (got.lead_cycles, float(want.get("lead_cycles", 0.0))),
+                     "range_min_deg": (got.range_deg[0], c - g), "range_max_deg": (got.range_deg[1], c + g)}
     return out
 
 
 def report(derived: DerivedMapping, paper: dict | None = None) -> str:
     """A readable table of the derived mapping, its fit errors and (optionally) the paper comparison."""
-    lines = [f"frequency {derived.frequency_hz:.3f} Hz; J1 oscillators on each leg's J1, reference leg "
-             f"{derived.reference_leg}",
+    lines = [f"frequency {derived.frequency_hz:.3f} Hz; gains: {derived.gain_method}; J1 oscillators on each "
+             f"leg's J1, reference leg {derived.reference_leg}",
              f"{'leg':4}{'joint':6}{'centre':>9}{'gain':>9}{'lead':>8}{'pol':>5}{'range (deg)':>20}"
              f"{'fit err':>9}{'h2/h1':>7}"]
     for leg, roles in derived.fits.items():
@@ -403,7 +424,8 @@ def report(derived: DerivedMapping, paper: dict | None = None) -> str:
     if paper is not None:
         lines.append("vs paper eq. (4), reference leg (derived / paper / difference):")
         for role, row in paper_comparison(derived, paper).items():
-            lines.append(f"  {role}: " + "; ".join(f"{k} {a:.3f} / {b:.3f} / {a - b:+.3f}" for k, (a, b) in row.items()))
+            lines.append(f"  {role}: " + "; ".join(f"{k.replace('_deg', '')} {a:.2f} / {b:.2f} / {a - b:+.2f}"
+                                                  for k, (a, b) in row.items()))
     return "\n".join(lines)
 
 
@@ -413,10 +435,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--reference", default=REFERENCE_FILE, help="reference gait YAML (name or path)")
     parser.add_argument("--out", help="write the derived mapping YAML here (e.g. config/mapping_reference.yaml)")
     parser.add_argument("--name", default="reference", help="mapping profile name written into the YAML")
+    parser.add_argument("--gain", choices=GAIN_METHODS, default="first_harmonic",
+                        help="how centres and gains are read off the trajectories (default: first_harmonic)")
     args = parser.parse_args(argv)
     try:
         ref = load_reference_gait(args.reference)
-        derived = derive_cpg_mapping(joint_trajectories(ref))
+        derived = derive_cpg_mapping(joint_trajectories(ref), gain_method=args.gain)
     except CpgConfigError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -428,8 +452,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(text)
     if args.out:
         header = (f"Mapping profile '{args.name}': derived automatically from the reference gait "
-                  f"'{ref.name}' ({REFERENCE_FILE}).\nGENERATED FILE, do not edit by hand. Regenerate with:\n"
-                  f"  scripts/in_workspace.sh python -m cpg_core.reference --out config/mapping_{args.name}.yaml\n\n"
+                  f"'{ref.name}' ({args.reference}).\nGENERATED FILE, do not edit by hand. Regenerate with:\n"
+                  f"  scripts/in_workspace.sh python -m cpg_core.reference"
+                  f"{'' if args.gain == 'first_harmonic' else ' --gain ' + args.gain}"
+                  f"{'' if args.name == 'reference' else ' --name ' + args.name}"
+                  f" --out config/mapping_{args.name}.yaml\n\n"
                   + text)
         print(f"wrote {derived.write_yaml(args.out, args.name, header)}")
     return 0
