@@ -66,7 +66,8 @@ def test_joint_senses_follow_the_profile(geoms, leg):
 def test_unreachable_points_raise_named_errors(geoms):
     lf = geoms["LF"]
     far = np.array(lf.hip) + [0.0, 0.0, -0.2]
-    with pytest.raises(UnreachableTargetError, match=r"LF foot position.*hip-to-foot distance in \[0\.00\d+, 0\.13\d+\] m"):
+    with pytest.raises(UnreachableTargetError,
+                       match=r"LF foot position.*hip-to-foot distance in \[0\.00\d+, 0\.13\d+\] m"):
         inverse_kinematics(lf, far)
     near = np.array(lf.hip) + [0.0, 0.0, -0.001]
     with pytest.raises(UnreachableTargetError, match="LF foot position"):

@@ -4,7 +4,6 @@ import math
 
 import numpy as np
 import pytest
-import yaml
 
 from cpg_core.errors import CpgConfigError
 from cpg_core.kinematics import UnreachableTargetError, forward_kinematics, load_leg_geometries
@@ -30,7 +29,8 @@ def test_lagrange_passes_its_nodes_and_is_exact_for_a_parabola():
     np.testing.assert_allclose(lagrange_interpolate(t, y, np.array(t)), y, atol=1e-15)
     s = np.linspace(-1, 2, 7)
     par = 2 * s ** 2 - 3 * s + 1
-    np.testing.assert_allclose(lagrange_interpolate([0, 1, 3], 2 * np.array([0, 1, 3.0]) ** 2 - 3 * np.array([0, 1, 3.0]) + 1, s), par, atol=1e-12)
+    nodes = np.array([0, 1, 3.0])
+    np.testing.assert_allclose(lagrange_interpolate(nodes, 2 * nodes ** 2 - 3 * nodes + 1, s), par, atol=1e-12)
     with pytest.raises(CpgConfigError, match="distinct"):
         lagrange_interpolate([0, 0, 1], [1, 2, 3], s)
 

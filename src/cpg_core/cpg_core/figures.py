@@ -38,8 +38,9 @@ from .gaits import GaitTable, load_gait_table  # noqa: E402
 from .network import OscillatorNetwork, wrap_pi  # noqa: E402
 from .network_config import NetworkConfig, load_network_config  # noqa: E402
 from .kinematics import forward_kinematics, knee_position, load_leg_geometries  # noqa: E402
-from .reference import (PAPER_MAPPING_FILE, amplitude_spectrum, derive_cpg_mapping, fourier_series, joint_trajectories,  # noqa: E402
-                        load_reference_gait, swing_nodes, to_body_frame, uniform_phase)
+from .reference import (PAPER_MAPPING_FILE, amplitude_spectrum, derive_cpg_mapping,  # noqa: E402
+                        fourier_series, joint_trajectories, load_reference_gait, swing_nodes, to_body_frame,
+                        uniform_phase)
 from .topology import body_network  # noqa: E402
 from .transitions import PatternScheduler  # noqa: E402
 
