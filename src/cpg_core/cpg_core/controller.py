@@ -33,7 +33,7 @@ from .transitions import PatternScheduler
 TWO_PI = 2.0 * math.pi
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)
 class JointTargets:
     positions: np.ndarray    # (12,) rad, clamped to the profile limits
     velocities: np.ndarray   # (12,) rad/s, analytic derivative of the unclamped target
@@ -271,21 +271,20 @@ class LocomotionController:
         net, sc = self.network, self._scratch
         theta, r, rdot = self._state_views
         thdot = net.state_derivative()[0, 0]       # reused as the next step's first RK stage
-        sin, cos, s, sdot = sc
+        sin, cos, rs, rsdot = sc
         np.sin(theta, out=sin)
         np.cos(theta, out=cos)
-        np.multiply(r, sin, out=s)
-        s *= self._inv_rref                        # s = r sin(theta) / R_ref
-        np.multiply(r, cos, out=sdot)
-        sdot *= thdot
-        sdot += rdot * sin
-        sdot *= self._inv_rref                     # ds/dt
+        np.multiply(r, sin, out=rs)                # r sin(theta) = R_ref s
+        np.multiply(r, cos, out=rsdot)
+        rsdot *= thdot
+        rsdot += rdot * sin                        # d/dt (r sin theta)
         b = self._blend
-        raw = b.gain * s
+        gain = b.gain * self._inv_rref             # per unit of r sin(theta)
+        raw = gain * rs
         raw += b.centre
-        vel = b.gain * sdot
+        vel = gain * rsdot
         if self.scheduler.transition is not None:
-            vel += self.scheduler.blend_rate * (b.dcentre + b.dgain * s)
+            vel += self.scheduler.blend_rate * (b.dcentre + b.dgain * (rs * self._inv_rref))
         pos = np.minimum(raw, self._upper)
         np.maximum(pos, self._lower, out=pos)
         clamped = int(np.count_nonzero(pos != raw))

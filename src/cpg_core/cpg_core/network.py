@@ -98,13 +98,21 @@ class OscillatorNetwork:
     method : 'rk4' (default), 'euler', 'midpoint' or a ButcherTableau
     batch : None for one network (state arrays of shape (N,)), or B for B networks (state (B, N))
     theta0, r0, rdot0 : initial state, shape (N,) or (B, N); default theta 0, r = R, dr/dt = 0
+    n : number of oscillators, if omega, phase_offsets and coupling are all scalars
+
+    After construction the arrays ``omega``, ``coupling``, ... are the validated parameters; change them with
+    the ``set_*`` methods (which validate and refresh the kernel's derived terms), not in place.
     """
 
     def __init__(self, omega: Any, coupling: Any, phase_offsets: Any, amplitude: Any = 1.0, mu: Any = 1.0,
                  damping: Any = PAPER_DAMPING, *, method: str | ButcherTableau = "rk4", batch: int | None = None,
                  theta0: Any = None, r0: Any = None, rdot0: Any = None, n: int | None = None) -> None:
-        if n is None:
-            n = int(np.size(omega)) if np.ndim(omega) == 1 else int(np.shape(np.asarray(phase_offsets))[0])
+        if n is None:   # the size of the first non-scalar of omega, phase_offsets, coupling
+            shapes = [np.shape(v) for v in (omega, phase_offsets, coupling) if np.ndim(v) > 0]
+            if not shapes:
+                raise CpgConfigError("number of oscillators", None,
+                                     "n, or omega / phase_offsets / coupling given as arrays")
+            n = int(shapes[0][0])
         if n < 1:
             raise CpgConfigError("number of oscillators", n, "an integer >= 1")
         if batch is not None and (isinstance(batch, bool) or not isinstance(batch, (int, np.integer)) or batch < 1):
