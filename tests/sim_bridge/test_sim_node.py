@@ -230,9 +230,10 @@ def test_sim_time_publishes_clock_and_ctrl_c_exits_0(probe):
     stamps: list[float] = []
     probe.node.create_subscription(Clock, "/clock", lambda m: clocks.append(
         (time.monotonic(), m.clock.sec + 1e-9 * m.clock.nanosec)), 10)
-    probe.node.create_subscription(JointState, "joint_states", lambda m: stamps.append(
+    # In a namespace of its own: the module's real-time sim_node is still running (its /clock-free topics).
+    probe.node.create_subscription(JointState, "/simtime/joint_states", lambda m: stamps.append(
         m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec), 10)
-    with _sim_time_node(["-p", "real_time_factor:=2.0"]) as proc:
+    with _sim_time_node(["-p", "real_time_factor:=2.0", "-r", "__ns:=/simtime"]) as proc:
         proc.wait_for_line("sim_node ready", timeout=30)
         probe.spin_until(lambda: len(clocks) > 20 and stamps, 20, "/clock and joint_states in sim time")
         first = clocks[-1]

@@ -52,6 +52,15 @@ def test_pacer_runs_steps_as_wall_time_passes():
     assert p.wait_s(100.0035, 3) == pytest.approx(0.0005)
 
 
+def test_pacer_eager_runs_the_next_step_at_most_one_step_early():
+    p = StepPacer(dt=0.001, real_time_factor=1.0, max_lag_s=0.05)
+    p.start(0.0)
+    assert p.steps_due(0.0004, 0, eager=True) == 1          # step 1 (due at 1 ms) runs now for fresh targets
+    assert p.steps_due(0.0004, 1, eager=True) == 0          # step 2 is 1.6 ms away: more than one step early
+    assert p.wait_s(0.0004, 1, eager=True) == pytest.approx(0.0006)
+    assert p.steps_due(0.0021, 1) == 1                       # the schedule itself did not move
+
+
 def test_pacer_real_time_factor_scales_the_wall_period():
     p = StepPacer(dt=0.001, real_time_factor=4.0, max_lag_s=0.05)
     p.start(0.0)

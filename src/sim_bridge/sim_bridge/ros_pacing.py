@@ -5,6 +5,10 @@ simulated state is never ahead of the wall clock. If the loop falls behind by mo
 machine was busy, a debugger paused us) the backlog is dropped instead of being run flat out, the reference is moved
 to "now" and the event is counted: after a stall the simulation resumes at the target pace rather than racing.
 A real_time_factor of 0 means unpaced: run as fast as the machine allows, in batches of `batch_steps`.
+
+`eager=True` (new targets are waiting) lets the next step run up to one step early, so fresh targets reach the
+physics without waiting for the next step boundary; the simulation is then at most one step ahead of the wall
+clock, and the schedule itself does not move.
 """
 from __future__ import annotations
 
@@ -50,13 +54,13 @@ class StepPacer:
             raise RuntimeError("StepPacer.start() was not called")
         return self._t0 + (steps_done + 1 - self._k0) * self.wall_period
 
-    def steps_due(self, wall_now: float, steps_done: int) -> int:
+    def steps_due(self, wall_now: float, steps_done: int, eager: bool = False) -> int:
         """How many steps to run now; drops the backlog (and counts it) if we are more than max_lag_s behind."""
         if not self.paced:
             return self.batch_steps
         lag = wall_now - self.due_at(steps_done)
         if lag < 0:
-            return 0
+            return 1 if eager and lag >= -self.wall_period else 0
         if lag > self.max_lag_s:
             self.lag_resets += 1
             self.dropped_s += lag
@@ -64,8 +68,9 @@ class StepPacer:
             return 1
         return int(lag // self.wall_period) + 1
 
-    def wait_s(self, wall_now: float, steps_done: int) -> float:
-        """Seconds until the next step is due (0 when it is due or unpaced)."""
+    def wait_s(self, wall_now: float, steps_done: int, eager: bool = False) -> float:
+        """Seconds until the next step may run (0 when it is due or unpaced); see `steps_due` for eager."""
         if not self.paced:
             return 0.0
-        return max(0.0, self.due_at(steps_done) - wall_now)
+        early = self.wall_period if eager else 0.0
+        return max(0.0, self.due_at(steps_done) - early - wall_now)

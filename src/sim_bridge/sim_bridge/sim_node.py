@@ -15,7 +15,8 @@ Interfaces (all names relative, so they can be remapped):
 
 Timing: a dedicated physics thread steps the simulation in fixed steps paced against the wall clock
 (sim_bridge.ros_pacing); ROS callbacks run in the executor (main thread) and only hand validated targets over.
-The newest targets are applied right before the next physics step; "applied" = handed to the physics engine
+The newest targets are applied right before the next physics step, which arriving targets may pull forward by
+up to one step (the simulation is then at most one step ahead of the wall clock); "applied" = handed to the engine
 (set_targets) before the step that first uses them, and the node measures receive->applied and header
 stamp->applied for every target message. The watchdog works in simulated time.
 """
@@ -137,6 +138,7 @@ class SimNode(Node):
         self._reject_log_at: dict[str, float] = {}
         self._reject_suppressed: dict[str, int] = {}
         self._stop = threading.Event()
+        self._wake = threading.Event()             # set when targets arrive: the physics thread stops waiting
         self.failed: Optional[BaseException] = None
 
         with self._sim_lock:
@@ -157,9 +159,9 @@ class SimNode(Node):
         self.create_timer(1.0 / p["diagnostics_rate_hz"], self._publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
 
-        # The executor and the physics thread share the GIL: hand it over within 0.5 ms (default 5 ms) so a
-        # target's callback never waits long behind a publishing burst of the physics thread.
-        sys.setswitchinterval(min(sys.getswitchinterval(), 0.0005))
+        # The executor and the physics thread share the GIL: hand it over within 0.1 ms (default 5 ms) so neither
+        # a target's callback nor the step that applies it waits behind the other thread's Python work.
+        sys.setswitchinterval(min(sys.getswitchinterval(), 0.0001))
         self._thread = threading.Thread(target=self._physics_loop, name="physics", daemon=True)
         self._thread.start()
         mode = (f"simulated time on /clock, real_time_factor {rtf:g}" if self.sim_time_mode
@@ -228,6 +230,7 @@ class SimNode(Node):
         stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
         with self._pending_lock:
             self._pending = _Pending(update.positions, received, stamp_ns)
+        self._wake.set()
 
     def _log_rejected(self, exc: TargetRejected) -> None:
         now = time.monotonic()
@@ -331,11 +334,13 @@ class SimNode(Node):
         try:
             self.pacer.start(time.monotonic(), self._steps)
             while not self._stop.is_set():
+                self._wake.clear()
                 now = time.monotonic()
-                due = self.pacer.steps_due(now, self._steps)
+                eager = self._pending is not None      # fresh targets: run the next step now if it is near
+                due = self.pacer.steps_due(now, self._steps, eager)
                 if due == 0:
-                    # Sleep in short slices so a target that arrives meanwhile waits at most one step.
-                    time.sleep(min(self.pacer.wait_s(now, self._steps), 0.002))
+                    # Woken early by a target callback; short slices keep the stop flag responsive.
+                    self._wake.wait(min(self.pacer.wait_s(now, self._steps, eager), 0.002))
                     continue
                 for _ in range(due):
                     with self._sim_lock:
