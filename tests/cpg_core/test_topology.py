@@ -46,7 +46,7 @@ def test_linearisation_of_the_aibo_network_is_stable(direction):
 
 
 @pytest.mark.parametrize("direction", ["two_way", "one_way"])
-def test_controller_starts_locked_and_switches_with_either_leg_coupling(direction, tmp_path):
+def test_controller_starts_locked_and_switches_with_either_leg_coupling(direction):
     data = load_yaml("cpg_network.yaml")
     data["aibo_network"]["leg_coupling_direction"] = direction
     cfg = network_config_from_dict(data)

@@ -8,8 +8,9 @@ What is done instead: the target pattern (the phase of every oscillator relative
 continuously from where the network IS to the new gait, over ``duration_s`` with a smooth profile s(t) in
 [0, 1]. The pattern is written as tree coordinates (each oscillator's phase relative to a parent: the body
 oscillators relative to oscillator 0, each leg oscillator relative to its leg's J1) and every coordinate moves
-along its shortest way round the circle. A coordinate that must move by exactly half a cycle (a tie) moves
-forward (+pi), the same way for all of them; for trot -> pace that passes through the walk, the paper's own route.
+along its shortest way round the circle. A coordinate that must move by (nearly) half a cycle, a tie, moves
+forward (+pi), the same way for all of them: that is the deliberate symmetry breaking. For trot <-> pace the
+halfway pattern is then a four-beat walk (the paper routes its examples through the walk as well).
 At every instant the dphi matrix is the one of a consistent pattern, whose lock is a stable equilibrium (the
 linearisation is -lambda times the Laplacian of the coupling graph), so the network tracks a moving, stable set
 point and can never be left on a saddle. Phases and outputs stay continuous because only parameters change,
