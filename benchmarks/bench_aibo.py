@@ -60,13 +60,14 @@ def baseline_timer(period: float, duration: float) -> dict:
     return {"ticks": len(late), "p50_ms": percentile(late, 50) * 1e3, "p99_ms": percentile(late, 99) * 1e3}
 
 
-def frame_timing(port: int, duration: float) -> dict:
+def frame_timing(port: int, duration: float, realtime_priority: int = 0) -> dict:
     p = node_defaults("aibo_node", "aibo_node.yaml")
     profile = load_robot_profile(p["robot_profile"])
     encoder = UrbiEncoder(profile, int(p["value_decimals"]))
     period = float(p["frame_period"])
     cfg = LinkConfig("127.0.0.1", port, period, float(p["connect_timeout"]), float(p["reconnect_backoff_initial"]),
-                     float(p["reconnect_backoff_max"]), float(p["silence_timeout"]), float(p["ping_period"]), True)
+                     float(p["reconnect_backoff_max"]), float(p["silence_timeout"]), float(p["ping_period"]), True,
+                     realtime_priority)
     expected = int(duration / period) + 100
     link = UrbiLink(cfg, encoder, keep_write_latencies=expected)
     link.set_targets({n: 0.2 for n in encoder.joint_names})
@@ -92,7 +93,8 @@ def frame_timing(port: int, duration: float) -> dict:
             "late_gaps_over_1.5_periods": sum(1 for g in gaps if g > 1.5 * period),
             "write_latency_p50_ms": percentile(lat, 50) * 1e3, "write_latency_p99_ms": percentile(lat, 99) * 1e3,
             "write_latency_max_ms": max(lat) * 1e3 if lat else float("nan"),
-            "round_trip_ms": rtt * 1e3 if rtt is not None else None, "robot_errors": link.robot_errors}
+            "round_trip_ms": rtt * 1e3 if rtt is not None else None, "robot_errors": link.robot_errors,
+            "link_notices": [text for _, text in link.notices]}
 
 
 def mock_throughput(port: int, duration: float) -> dict:
@@ -133,13 +135,15 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", default=None, help="write results here")
     ap.add_argument("--quick", action="store_true", help="5 s frame run instead of 60 s")
+    ap.add_argument("--realtime-priority", type=int, default=0, metavar="N",
+                    help="run the frame thread SCHED_FIFO at priority N (as aibo_node's realtime_priority)")
     args = ap.parse_args(argv)
     duration = 5.0 if args.quick else 60.0
     period = float(node_defaults("aibo_node", "aibo_node.yaml")["frame_period"])
     mock, port = start_mock()
     try:
         base = baseline_timer(period, min(duration, 10.0))
-        timing = frame_timing(port, duration)
+        timing = frame_timing(port, duration, args.realtime_priority)
         throughput = mock_throughput(port, 2.0 if args.quick else 5.0)
     finally:
         mock.interrupt()
@@ -161,7 +165,7 @@ def main(argv=None) -> int:
     print(f"{'metric':34s} {'value':>12s}  {'goal':14s} ok")
     for name, value, goal, ok in rows:
         print(f"{name:34s} {value:>12s}  {goal:14s} {'' if ok is None else ('yes' if ok else 'NO')}")
-    result = {"benchmark": "aibo", "quick": args.quick, "machine": platform.platform(),
+    result = {"benchmark": "aibo", "quick": args.quick, "realtime_priority": args.realtime_priority, "machine": platform.platform(),
               "python": platform.python_version(), "frame_timing": timing, "baseline_timer": base,
               "mock_throughput": throughput, "goals": goals}
     if args.json:

@@ -17,4 +17,5 @@
     ping_period: 1.0                 # s between tagged round-trip queries (latency on /diagnostics)
     diagnostics_period: 1.0          # s between /diagnostics messages
     motors_off_on_shutdown: true     # send `motors off;` before closing (the robot goes limp)
+    realtime_priority: 0             # > 0: SCHED_FIFO priority of the frame thread (needs CAP_SYS_NICE); 0 = off
     log_throttle: 2.0                # s, at most one warning per kind in this time (bad targets, robot errors)

@@ -57,7 +57,8 @@ class AiboNode(Node):
             connect_timeout=float(p["connect_timeout"]),
             reconnect_backoff_initial=float(p["reconnect_backoff_initial"]),
             reconnect_backoff_max=float(p["reconnect_backoff_max"]), silence_timeout=float(p["silence_timeout"]),
-            ping_period=float(p["ping_period"]), motors_off_on_shutdown=bool(p["motors_off_on_shutdown"]))
+            ping_period=float(p["ping_period"]), motors_off_on_shutdown=bool(p["motors_off_on_shutdown"]),
+            realtime_priority=int(p["realtime_priority"]))
         self.targets: dict[str, float] = {}
         self.rejected = 0
         self._published_seq = -1

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import collections
 import math
+import os
 import select
 import socket
 import threading
@@ -34,6 +35,7 @@ class LinkConfig:
     silence_timeout: float
     ping_period: float
     motors_off_on_shutdown: bool
+    realtime_priority: int = 0        # > 0: run the link thread SCHED_FIFO at this priority (needs CAP_SYS_NICE)
 
     def __post_init__(self) -> None:
         from cpg_core.errors import CpgConfigError
@@ -46,6 +48,9 @@ class LinkConfig:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
                 raise CpgConfigError(name, v, "a finite number of seconds > 0")
+        if isinstance(self.realtime_priority, bool) or not isinstance(self.realtime_priority, int) \
+                or not 0 <= self.realtime_priority <= 99:
+            raise CpgConfigError("realtime_priority", self.realtime_priority, "an int in 0..99 (0 = normal)")
         if self.reconnect_backoff_max < self.reconnect_backoff_initial:
             raise CpgConfigError("reconnect_backoff_max", self.reconnect_backoff_max,
                                  f">= reconnect_backoff_initial ({self.reconnect_backoff_initial})")
@@ -126,6 +131,13 @@ class UrbiLink:
 
     def _run(self) -> None:
         cfg = self.config
+        if cfg.realtime_priority > 0:
+            try:   # pid 0 = this thread on Linux
+                os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(cfg.realtime_priority))
+                self._notice("info", f"frame thread runs SCHED_FIFO priority {cfg.realtime_priority}")
+            except (OSError, AttributeError) as exc:
+                self._notice("link", f"realtime_priority {cfg.realtime_priority} not applied ({exc}); "
+                                     f"running with normal priority")
         backoff = cfg.reconnect_backoff_initial
         while not self._stop.is_set():
             self.retry_in_s = None
