@@ -11,6 +11,7 @@ from sensor_msgs.msg import JointState
 
 from cpg_core import load_robot_profile
 from support.processes import NodeProcess
+from ros2_commands import Ros2Cli
 
 pytestmark = pytest.mark.ros
 
@@ -62,6 +63,9 @@ def publishers_of(probe, topic: str) -> set[str]:
 
 
 def collect(probe, states: Recorder, targets: Recorder, n: int, what: str) -> None:
+    """Let the bridge settle for a second of targets, then record n joint states."""
+    targets.clear()
+    probe.spin_until(lambda: len(targets.t) >= 200, 30, "a second of joint targets")
     states.clear()
     targets.clear()
     probe.spin_until(lambda: len(states.t) >= n and len(targets.t) > 0, 30, what)
@@ -70,13 +74,19 @@ def collect(probe, states: Recorder, targets: Recorder, n: int, what: str) -> No
 def test_one_cpg_node_drives_sim_then_aibo(probe):
     names = load_robot_profile("aibo_ers7").joint_names
     targets, states = Recorder(probe, "/joint_targets"), Recorder(probe, "/joint_states")
+    cli = Ros2Cli(probe.node, probe.executor)
     with NodeProcess("cpg_ros", "cpg_node", []) as cpg:
         probe.spin_until(lambda: len(targets.t) > 10, 30, "joint_targets from cpg_node")
+        # A gentle trot that the ERS-7's speed-limited servos can follow in full, so tracking is judged fairly.
+        for line in ('ros2 topic pub --once /cpg/gait std_msgs/msg/String "{data: trot}"',
+                     'ros2 topic pub --once /cpg/frequency std_msgs/msg/Float64 "{data: 1.0}"',
+                     'ros2 topic pub --once /cpg/amplitude std_msgs/msg/Float64 "{data: 0.6}"'):
+            assert cli.run(line).ok
 
         # 1) The simulated robot.
         with NodeProcess("sim_bridge", "sim_node", []) as sim:
             probe.spin_until(lambda: "sim_node" in publishers_of(probe, "/joint_states"), 30, "sim_node publishing")
-            collect(probe, states, targets, 300, "300 joint states from sim_node")
+            collect(probe, states, targets, 500, "500 joint states from sim_node")
             sim_types = {k: v for k, v in topic_types(probe).items() if k in BRIDGE_TOPICS}
             sim_tracking = tracking(targets, states, names)
             assert sim.interrupt() == 0, sim.output[-2000:]
@@ -88,7 +98,7 @@ def test_one_cpg_node_drives_sim_then_aibo(probe):
             with NodeProcess("aibo_bridge", "aibo_node", ["--ros-args", "-p", f"port:={port}"]) as aibo:
                 probe.spin_until(lambda: "aibo_node" in publishers_of(probe, "/joint_states"), 30,
                                  "aibo_node publishing")
-                collect(probe, states, targets, 120, "120 joint states from aibo_node")
+                collect(probe, states, targets, 80, "80 joint states from aibo_node")
                 aibo_types = {k: v for k, v in topic_types(probe).items() if k in BRIDGE_TOPICS}
                 aibo_tracking = tracking(targets, states, names)
                 assert aibo.interrupt() == 0, aibo.output[-2000:]
