@@ -35,6 +35,7 @@ class Topics:
         self.states: list = []
         self.diag: dict = {}
         self.diag_level = None
+        self.diag_history: list = []
         self.targets_pub = probe.node.create_publisher(JointState, "joint_targets", 10)
         probe.node.create_subscription(JointState, "joint_states", self._on_state, 10)
         probe.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diag, 10)
@@ -47,6 +48,7 @@ class Topics:
             if st.name == "aibo_bridge: URBI link":
                 self.diag = {kv.key: kv.value for kv in st.values}
                 self.diag_level = st.level
+                self.diag_history.append((time.monotonic(), self.diag))
 
     def publish(self, positions, names=NAMES, velocity=()):
         msg = JointState()
@@ -217,9 +219,15 @@ def test_whole_ros_path_cpg_node_to_aibo_node_to_mock_robot_and_back(server, pro
         bridge.wait_for_line("connected to 127.0.0.1", 15)
         probe.spin_until(lambda: len(targets) > 10 and len(topics.states) > 10, 20,
                          "joint_targets from cpg_node and joint_states from aibo_node")
-        start = len(topics.states)
+        start, t0 = len(topics.states), time.monotonic()
         probe.spin_for(2.0)                                      # measurement window: 4 gait cycles at 2 Hz
+        probe.spin_until(lambda: sum(1 for t, _ in topics.diag_history if t >= t0) >= 2, 5, "2 diagnostics")
         window = topics.states[start:]
+        # resampling: cpg_node publishes at 200 Hz, the robot gets at most one frame per 32 ms period
+        (ta, da), (tb, db) = [h for h in topics.diag_history if h[0] >= t0][:1] + topics.diag_history[-1:]
+        frame_rate = (int(db["frames_sent"]) - int(da["frames_sent"])) / (tb - ta)
+        target_rate = sum(1 for t in targets if t[0] >= t0) / (time.monotonic() - t0)
+        assert 0 < frame_rate <= 40.0 and target_rate > 1.5 * 40.0, (frame_rate, target_rate)
         lf_j1 = [math.degrees(s[2][0]) for s in window]
         commanded = [math.degrees(t[1][0]) for t in targets if t[0] >= window[0][0]]
         assert len(window) > 40                                   # streamed at ~31 Hz
