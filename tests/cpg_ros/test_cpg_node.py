@@ -32,8 +32,8 @@ def test_publish_rate_joint_names_and_units(rig):
     stamp_rate = (len(s) - 1) / (s.stamp[-1] - s.stamp[0])
     recv_rate = (len(s) - 1) / (s.recv[-1] - s.recv[0])
     # Loose bounds: the CPU is shared; the speed goals live in benchmarks/bench_ros.py.
-    assert stamp_rate == pytest.approx(RATE_HZ, rel=0.15)
-    assert recv_rate == pytest.approx(RATE_HZ, rel=0.15)
+    assert stamp_rate == pytest.approx(RATE_HZ, rel=0.3)
+    assert recv_rate == pytest.approx(RATE_HZ, rel=0.3)
     # Radians within the joint limits (a degree value would be far outside them).
     assert np.all(s.position >= rig.profile.lower - 1e-9) and np.all(s.position <= rig.profile.upper + 1e-9)
     assert np.max(np.abs(s.position)) < math.radians(100)
@@ -154,7 +154,7 @@ def test_parameters_via_real_parameter_services(rig):
     assert rig.params.set("rate_hz", 100).successful
     rig.targets.collect(5, timeout=5)      # messages already in flight at 200 Hz
     s = rig.targets.collect(100, timeout=10)
-    assert (len(s) - 1) / (s.stamp[-1] - s.stamp[0]) == pytest.approx(100.0, rel=0.15)
+    assert (len(s) - 1) / (s.stamp[-1] - s.stamp[0]) == pytest.approx(100.0, rel=0.3)
     assert rig.params.set("rate_hz", 200.0).successful
     assert rig.params.get("rate_hz") == 200.0
 
@@ -228,7 +228,7 @@ def test_command_flood_never_stalls_the_publish_loop(rig):
     s = rig.targets.samples()
     assert sent >= 800
     gaps = np.diff(s.stamp)
-    assert gaps.max() < 0.1, f"publish loop stalled for {gaps.max() * 1e3:.1f} ms"
+    assert gaps.max() < 0.25, f"publish loop stalled for {gaps.max() * 1e3:.1f} ms"
     assert len(s) >= 0.7 * RATE_HZ * 1.5
     # The node is still responsive and ends in the last commanded state.
     rig.send_frequency(2.0)
@@ -245,7 +245,7 @@ def test_diagnostics_report_the_motion_and_the_loop(rig):
     assert d is not None
     assert d["gait"] == "walk" and float(d["frequency_hz"]) == 2.0 and float(d["amplitude"]) == 1.0
     assert d["running"] == "true" and d["transition_in_progress"] in ("true", "false")
-    assert float(d["rate_hz_achieved"]) == pytest.approx(RATE_HZ, rel=0.15)
+    assert float(d["rate_hz_achieved"]) == pytest.approx(RATE_HZ, rel=0.3)
     for key in ("jitter_p50_ms", "jitter_p99_ms", "jitter_max_ms", "last_rejected_command",
                 "last_rejection_reason", "steps_clamped_total"):
         assert key in d

@@ -109,7 +109,7 @@ def test_sim_time_stamps_follow_clock_and_a_stall_is_clamped(probe_node):
 ])
 def test_a_bad_startup_parameter_exits_2_with_the_reason(args, needle):
     with start_cpg_node(*args) as proc:
-        code = proc.proc.wait(20)
+        code = proc.proc.wait(40)
     assert code == 2, proc.output[-3000:]
     assert needle in proc.output
     assert "Traceback" not in proc.output

@@ -34,6 +34,7 @@ clamped to ``max_step_s`` after a stall, so the network never jumps.
 """
 from __future__ import annotations
 
+import math
 import sys
 import time
 from typing import Any, Optional
@@ -51,7 +52,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, String
 from std_srvs.srv import Trigger
 
-from cpg_core import CpgConfigError, LocomotionController
+from cpg_core import CpgConfigError, LocomotionController, load_gait_table
 
 from .defaults import load_node_defaults
 from .timing import RateMonitor, StepClock
@@ -62,6 +63,9 @@ RUNTIME_PARAMETERS = ("gait", "frequency_hz", "amplitude", "rate_hz")
 # Floating-point parameters: an integer (`ros2 param set /cpg_node frequency_hz 2`) is stored as a double.
 FLOAT_PARAMETERS = ("frequency_hz", "amplitude", "rate_hz", "state_rate_hz", "max_step_s",
                     "diagnostics_period_s")
+
+# The same rejected command repeated within this time is logged once (a flood must not flood the log).
+REPEAT_LOG_PERIOD_S = 1.0
 
 RELIABLE_10 = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -78,6 +82,8 @@ class CpgNode(Node):
         self._syncing = False   # True while the node itself writes parameters (no validation, no re-apply)
         self._last_rejection: Optional[tuple[str, str, float]] = None   # (source, reason, monotonic time)
         self._rejections = 0
+        self._suppressed_rejections = 0
+        self._last_logged_rejection = -math.inf
         self._rejected_since_report = False
 
         defaults = load_node_defaults()
@@ -100,12 +106,15 @@ class CpgNode(Node):
         if frequency_hz is not None:
             frequency_hz = check_number("frequency_hz", frequency_hz, self.frequency_range_hz, "Hz")
         amplitude = check_number("amplitude", p["amplitude"], self.amplitude_range)
+        check_gait(p["gait"], load_gait_table(p["gaits_file"]).names)
 
         self.ctrl = LocomotionController(
             profile=p["profile"], gaits=p["gaits_file"], mapping=p["mapping"], network=p["network_file"],
             gait=str(p["gait"]), frequency_hz=frequency_hz, amplitude=amplitude,
             frequency_range_hz=self.frequency_range_hz, amplitude_range=self.amplitude_range)
-        check_gait(p["gait"], self.ctrl.gait_names)
+        max_dt_s = getattr(getattr(self.ctrl, "config", None), "max_dt_s", None)
+        if max_dt_s is not None and max_step_s > max_dt_s:
+            raise CpgConfigError("max_step_s", max_step_s, f"at most the network's max_dt_s ({max_dt_s:g} s)")
         self.profile_name = str(p["profile"])
         # Parameters hold the values in force, as doubles where a double is meant.
         self._write_parameters([Parameter(n, value=float(p[n])) for n in FLOAT_PARAMETERS
@@ -223,10 +232,20 @@ class CpgNode(Node):
 
     def _reject(self, source: str, exc: Exception) -> None:
         reason = str(exc)
-        self._last_rejection = (source, reason, time.monotonic())
+        now = time.monotonic()
+        repeated = self._last_rejection is not None and self._last_rejection[:2] == (source, reason) \
+            and now - self._last_logged_rejection < REPEAT_LOG_PERIOD_S
+        self._last_rejection = (source, reason, now)
         self._rejections += 1
         self._rejected_since_report = True
-        self.get_logger().error(f"rejected {source}: {reason}; motion unchanged")
+        if repeated:   # a flood of the same bad command: one line per period, the count in /diagnostics
+            self._suppressed_rejections += 1
+            return
+        suffix = f" ({self._suppressed_rejections} identical rejections not logged)" \
+            if self._suppressed_rejections else ""
+        self._suppressed_rejections = 0
+        self._last_logged_rejection = now
+        self.get_logger().error(f"rejected {source}: {reason}; motion unchanged{suffix}")
 
     def _on_gait(self, msg: String) -> None:
         self._command(f"{self._subscription_name('cpg/gait')} command", "gait", msg.data)
