@@ -68,6 +68,7 @@ class RungeKuttaStepper:
                                   for row in self.method.a)
         self._b = np.array(self.method.b)
         self._hb = np.zeros(s)
+        self._last_h = 0.0             # h of the last step (h * b is reused while h does not change)
         self.stage_buffers = (self._y_stage,) + self._stages   # arrays f is called with (besides y)
 
     @property
@@ -77,11 +78,13 @@ class RungeKuttaStepper:
 
     def step(self, f: Derivative, y: np.ndarray, h: float, first_stage_ready: bool = False) -> None:
         """y <- y + h * sum_s b_s k_s (in place). ``f(y, out)`` writes dy/dt into ``out``."""
-        ys, term = self._y_stage, self._term
-        for ks, terms in zip(self._stages, self._stage_terms):
+        ys, term, stages = self._y_stage, self._term, self._stages
+        if not first_stage_ready:
+            f(y, stages[0])            # a[0] is empty for every explicit method
+        for s in range(1, len(stages)):
+            terms = self._stage_terms[s]
             if not terms:
-                if not (ks is self._stages[0] and first_stage_ready):
-                    f(y, ks)
+                f(y, stages[s])
                 continue
             kj, a = terms[0]
             np.multiply(kj, h * a, out=ys)
@@ -89,7 +92,9 @@ class RungeKuttaStepper:
                 np.multiply(kj, h * a, out=term)
                 np.add(ys, term, out=ys)
             np.add(ys, y, out=ys)
-            f(ys, ks)
-        np.multiply(self._b, h, out=self._hb)
+            f(ys, stages[s])
+        if h != self._last_h:
+            np.multiply(self._b, h, out=self._hb)
+            self._last_h = h
         np.dot(self._hb, self._k_flat, out=self._increment_flat)
         np.add(y, self._increment, out=y)

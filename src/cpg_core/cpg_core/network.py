@@ -134,12 +134,14 @@ class OscillatorNetwork:
         self._mu2 = np.zeros(n)                        # mu^2
         self._mu2_r = np.zeros(n)                      # mu^2 R
         self._dmu = np.zeros(n)                        # damping mu
+        self._amp_coef = np.zeros((2, 1, n))           # (-mu^2, -damping mu)
         self._active = np.ones((3, 1, n))              # 0 where an oscillator is held
         self._any_held = False
         # Kernel scratch.
         self._z = np.zeros((b, n), dtype=complex)
         self._kz = np.zeros((b, n), dtype=complex)
         self._tmp = np.zeros((b, n))
+        self._amp_tmp = np.zeros((2, b, n))
         self._out = np.zeros((3, b, n))
         self.set_method(method)
         self.set_omega(omega)
@@ -194,6 +196,8 @@ class OscillatorNetwork:
         np.multiply(self.mu, self.mu, out=self._mu2)
         np.multiply(self._mu2, self.amplitude, out=self._mu2_r)
         np.multiply(self.damping, self.mu, out=self._dmu)
+        self._amp_coef[0, 0] = -self._mu2
+        self._amp_coef[1, 0] = -self._dmu
         self._k1_valid = False
 
     def set_state(self, theta: Any = None, r: Any = None, rdot: Any = None) -> None:
@@ -256,9 +260,15 @@ class OscillatorNetwork:
         return self.r * (1.0 + np.sin(self.theta))
 
     # ---- kernel ----------------------------------------------------------------------------------------
+    @staticmethod
+    def _split(a: np.ndarray) -> tuple[np.ndarray, ...]:
+        """theta, r, dr/dt and the (r, dr/dt) pair of a stacked (3, B, N) array, as views."""
+        return a[0], a[1], a[2], a[1:]
+
     def _cache_views(self) -> None:
         """Pre-split views of every buffer the stepper calls the kernel with (indexing costs like a ufunc)."""
-        self._views = {id(a): tuple(a) for a in (self.y, self._out) + self._stepper.stage_buffers}
+        self._views = {id(a): self._split(a) for a in (self.y, self._out) + self._stepper.stage_buffers}
+        self._amp_tmp0, self._amp_tmp1 = self._amp_tmp
         self._z_parts = self._z.real, self._z.imag
         self._kz_parts = self._kz.real, self._kz.imag
         self._k1_valid = False
@@ -270,8 +280,8 @@ class OscillatorNetwork:
     def derivatives_into(self, y: np.ndarray, out: np.ndarray) -> None:
         """Write d/dt of the stacked state ``y`` (3, B, N) into ``out`` (3, B, N). No checks, no allocation."""
         views = self._views
-        theta, r, rdot = views.get(id(y)) or tuple(y)
-        dtheta, dr, drdot = views.get(id(out)) or tuple(out)
+        theta, r, rdot, amp_state = views.get(id(y)) or self._split(y)
+        dtheta, dr, drdot, _ = views.get(id(out)) or self._split(out)
         zr, zi = self._z_parts
         kzr, kzi = self._kz_parts
         tmp = self._tmp
@@ -285,10 +295,9 @@ class OscillatorNetwork:
         np.add(dtheta, self.omega, out=dtheta)
         # eq. (2) as two first-order equations: r' = rdot, rdot' = mu^2 R - mu^2 r - damping mu rdot
         np.copyto(dr, rdot)
-        np.multiply(r, self._mu2, out=drdot)
-        np.subtract(self._mu2_r, drdot, out=drdot)
-        np.multiply(rdot, self._dmu, out=tmp)
-        np.subtract(drdot, tmp, out=drdot)
+        np.multiply(amp_state, self._amp_coef, out=self._amp_tmp)   # (-mu^2 r, -damping mu rdot)
+        np.add(self._amp_tmp0, self._amp_tmp1, out=drdot)
+        np.add(drdot, self._mu2_r, out=drdot)
         if self._any_held:
             np.multiply(out, self._active, out=out)
 
