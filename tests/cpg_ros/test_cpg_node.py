@@ -155,6 +155,10 @@ def test_parameters_via_real_parameter_services(rig):
     rig.targets.collect(5, timeout=5)      # messages already in flight at 200 Hz
     s = rig.targets.collect(100, timeout=10)
     assert (len(s) - 1) / (s.stamp[-1] - s.stamp[0]) == pytest.approx(100.0, rel=0.3)
+    assert rig.params.set("rate_hz", 10).successful            # the low end of the allowed range
+    rig.targets.collect(2, timeout=5)
+    s = rig.targets.collect(8, timeout=10)
+    assert (len(s) - 1) / (s.stamp[-1] - s.stamp[0]) == pytest.approx(10.0, rel=0.1)
     assert rig.params.set("rate_hz", 200.0).successful
     assert rig.params.get("rate_hz") == 200.0
 

@@ -100,7 +100,7 @@ class CpgNode(Node):
         rate_hz = check_number("rate_hz", p["rate_hz"], self.rate_range_hz, "Hz")
         self.rate_hz = rate_hz
         state_rate_hz = check_number("state_rate_hz", p["state_rate_hz"], (0.1, rate_hz), "Hz")
-        max_step_s = check_number("max_step_s", p["max_step_s"], (1.0 / rate_hz, 1.0), "s")
+        max_step_s = check_number("max_step_s", p["max_step_s"], (0.001, 1.0), "s")
         diag_period_s = check_number("diagnostics_period_s", p["diagnostics_period_s"], (0.1, 60.0), "s")
         frequency_hz = p["frequency_hz"]
         if frequency_hz is not None:
@@ -142,7 +142,7 @@ class CpgNode(Node):
         self._last_phases: Optional[np.ndarray] = None
         self._last_state_ns = 0
         self._max_step_s = max_step_s
-        self._step_clock = StepClock(1.0 / rate_hz, max_step_s)
+        self._step_clock = StepClock(1.0 / rate_hz, self._effective_max_step(rate_hz))
         self._rate = RateMonitor(rate_hz)
         self._timer = self.create_timer(1.0 / rate_hz, self._on_tick)
         # Diagnostics run on wall (steady) time so they keep reporting while a simulator's /clock is paused.
@@ -188,13 +188,17 @@ class CpgNode(Node):
         outputs.header.stamp = state.header.stamp
         self._outputs_pub.publish(outputs)
 
+    def _effective_max_step(self, rate_hz: float) -> float:
+        """max_step_s, but never less than two periods: a normal tick at a low rate is not a stall."""
+        return max(self._max_step_s, 2.0 / rate_hz)
+
     def _set_rate(self, rate_hz: float) -> None:
         if rate_hz == self.rate_hz:
             return
         self.destroy_timer(self._timer)
         self.rate_hz = rate_hz
         self._step_clock.nominal_step_s = 1.0 / rate_hz
-        self._step_clock.max_step_s = max(self._max_step_s, 1.0 / rate_hz)
+        self._step_clock.max_step_s = self._effective_max_step(rate_hz)
         self._rate.reset(rate_hz)
         self._timer = self.create_timer(1.0 / rate_hz, self._on_tick)
 
