@@ -77,3 +77,17 @@ def test_bad_network_config_values_raise():
         with pytest.raises(CpgConfigError) as exc:
             network_config_from_dict(bad)
         assert key in exc.value.parameter or section in exc.value.parameter
+
+
+@pytest.mark.parametrize("method", ["euler", "midpoint"])
+def test_integration_method_is_configurable(method):
+    data = load_yaml("cpg_network.yaml")
+    data["integration"]["method"] = method
+    data["integration"]["max_step_s"] = 0.002
+    ctrl = LocomotionController(network=network_config_from_dict(data))
+    assert ctrl.network.method.name == method
+    ref = LocomotionController()
+    for _ in range(100):
+        a, b = ctrl.step(0.01), ref.step(0.01)
+    # a locked network at constant w is integrated exactly by any method; the outputs agree
+    np.testing.assert_allclose(a.positions, b.positions, atol=1e-6)
