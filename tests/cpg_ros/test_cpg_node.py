@@ -262,3 +262,24 @@ def test_state_topic_carries_phases_rates_and_amplitudes(rig):
     # Phase rate = 2 pi f at lock; amplitude (effort) = the nominal radius, the same for every oscillator.
     assert np.median(s.velocity[1:]) == pytest.approx(2 * math.pi * 2.0, rel=0.05)
     assert np.ptp(s.effort[-1]) < 1e-6 and s.effort[-1][0] > 0
+
+
+def test_the_documented_command_lines_work_verbatim(rig):
+    """The brief's/README's `ros2` lines, carried out as the CLI would (scripts/ros2_commands.py)."""
+    from ros2_commands import Ros2Cli
+    cli = Ros2Cli(rig.probe.node, rig.probe.executor)
+    try:
+        assert cli.run('ros2 topic pub --once /cpg/gait std_msgs/msg/String "{data: trot}"').ok
+        rig.wait_param("gait", "trot")
+        assert cli.run('ros2 topic pub --once /cpg/frequency std_msgs/msg/Float64 "{data: 2.5}"').ok
+        rig.wait_param("frequency_hz", 2.5)
+        rig.wait_gait("trot", frequency_hz=2.5)
+        assert cli.run("ros2 param set /cpg_node frequency_hz 2").ok          # an integer for a double
+        got = cli.run("ros2 param get /cpg_node frequency_hz").value
+        assert got == 2.0 and isinstance(got, float)
+        bad = cli.run("ros2 param set /cpg_node frequency_hz 9")
+        assert not bad.ok and "frequency_hz = 9.0 is not allowed" in bad.text
+        assert cli.run("ros2 service call /cpg/stop std_srvs/srv/Trigger").ok
+        assert cli.run("ros2 service call /cpg/start std_srvs/srv/Trigger").ok
+    finally:
+        cli.close()
