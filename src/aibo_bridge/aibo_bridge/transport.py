@@ -149,12 +149,10 @@ class UrbiLink:
                 try:
                     self._serve(sock)
                     return                               # clean stop
-                except LinkLost as exc:
+                except (LinkLost, OSError) as exc:
                     self.last_error = f"connection to {cfg.host}:{cfg.port} lost: {exc}"
-                    if self._established:
+                    if self._established:                # it worked for a while: start the back-off afresh
                         backoff = cfg.reconnect_backoff_initial
-                except OSError as exc:
-                    self.last_error = f"connection to {cfg.host}:{cfg.port} lost: {exc}"
                 finally:
                     self.connected = False
                     try:
@@ -198,7 +196,7 @@ class UrbiLink:
             for ev in self._recv(sock, parser, min(deadline - now, 0.05)):
                 if isinstance(ev, SystemEvent) and ev.ident:
                     ident = ev.ident
-                elif isinstance(ev, MalformedLine):
+                else:
                     self._on_event(ev)
         sock.sendall(self.encoder.motors(True) + self.encoder.start_streams())
         self.connected = True

@@ -5,7 +5,6 @@ A URBI 1 server line is ``[%08d:tag] body``; liburbi classifies the body by its 
 """
 from __future__ import annotations
 
-import math
 import re
 from dataclasses import dataclass
 from typing import Union
@@ -101,6 +100,3 @@ class MalformedLine:
 
 AnyEvent = Union[NumberEvent, StringEvent, ListEvent, SystemEvent, ServerError, BinaryEvent, MalformedLine]
 
-
-def finite(value: float) -> bool:
-    return isinstance(value, float) and math.isfinite(value)
