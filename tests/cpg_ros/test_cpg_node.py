@@ -262,6 +262,10 @@ def test_state_topic_carries_phases_rates_and_amplitudes(rig):
     # Phase rate = 2 pi f at lock; amplitude (effort) = the nominal radius, the same for every oscillator.
     assert np.median(s.velocity[1:]) == pytest.approx(2 * math.pi * 2.0, rel=0.05)
     assert np.ptp(s.effort[-1]) < 1e-6 and s.effort[-1][0] > 0
+    # cpg/outputs: the normalised outputs s_i = r_i sin(theta_i) / R_ref, +-1 at the nominal amplitude.
+    out = rig.outputs.collect(30, timeout=5)
+    assert out.names == s.names
+    assert 0.9 < np.max(np.abs(out.position)) <= 1.05
 
 
 def test_the_documented_command_lines_work_verbatim(rig):

@@ -46,6 +46,7 @@ class CpgRig:
         self.gaits = load_yaml("gaits.yaml")["gaits"]
         self.targets = JointStream(probe, f"{namespace}/joint_targets")
         self.state = JointStream(probe, f"{namespace}/cpg/state")
+        self.outputs = JointStream(probe, f"{namespace}/cpg/outputs")
         self.diagnostics: list = []
         node.create_subscription(DiagnosticArray, "/diagnostics", self.diagnostics.append, 10)
         self.gait_pub = node.create_publisher(String, f"{namespace}/cpg/gait", 10)
