@@ -17,6 +17,9 @@ with z = exp(i theta) and K_ij = lambda_ij exp(-i dphi_ij),
     sum_j lambda_ij sin(theta_j - theta_i - dphi_ij) = Im(conj(z_i) (z K^T)_i)
                                                      = Re(z_i) Im((zK^T)_i) - Im(z_i) Re((zK^T)_i).
 
+The frequency rides along on the diagonal: adding i w_i to K_ii adds Im(conj(z_i) i w_i z_i) = w_i |z_i|^2 = w_i
+(to rounding), so the whole right-hand side of eq. (1) is that one product.
+
 Parameters are validated when set; `derivatives_into` and `step` check nothing and write into scratch
 allocated at construction. Phases are wrapped to [0, 2 pi) after every step, so they stay bounded over any run
 length.
@@ -130,7 +133,8 @@ class OscillatorNetwork:
         self.damping = np.zeros(n)
         self.coupling = np.zeros((n, n))
         self.phase_offsets = np.zeros((n, n))
-        self._kt = np.zeros((n, n), dtype=complex)     # K^T, K_ij = lambda_ij exp(-i dphi_ij)
+        self._kt = np.zeros((n, n), dtype=complex)     # K^T, K_ij = lambda_ij exp(-i dphi_ij) + i w_i [i = j]
+        self._kt_coupling_diag = np.zeros(n, dtype=complex)
         self._mu2 = np.zeros(n)                        # mu^2
         self._mu2_r = np.zeros(n)                      # mu^2 R
         self._dmu = np.zeros(n)                        # damping mu
@@ -159,7 +163,12 @@ class OscillatorNetwork:
         self._cache_views()
 
     def set_omega(self, omega: Any) -> None:
-        self.omega[:] = _vector("omega", omega, self.n)
+        self.set_omega_unchecked(_vector("omega", omega, self.n))
+
+    def set_omega_unchecked(self, omega: Any) -> None:
+        """Set w (a float or (N,) array of finite values) without validation: for callers that validated it."""
+        self.omega[:] = omega
+        self._kt.flat[:: self.n + 1] = self._kt_coupling_diag + 1j * self.omega
         self._k1_valid = False
 
     def set_amplitude(self, amplitude: Any) -> None:
@@ -190,6 +199,8 @@ class OscillatorNetwork:
 
     def _update_coupling_terms(self) -> None:
         self._kt[:] = (self.coupling * np.exp(-1j * self.phase_offsets)).T
+        self._kt_coupling_diag[:] = np.diagonal(self._kt)
+        self._kt.flat[:: self.n + 1] += 1j * self.omega
         self._k1_valid = False
 
     def _update_amplitude_terms(self) -> None:
@@ -285,14 +296,13 @@ class OscillatorNetwork:
         zr, zi = self._z_parts
         kzr, kzi = self._kz_parts
         tmp = self._tmp
-        # eq. (1)
+        # eq. (1): Im(conj(z) (z K^T))
         np.cos(theta, out=zr)
         np.sin(theta, out=zi)
         np.matmul(self._z, self._kt, out=self._kz)
         np.multiply(zr, kzi, out=dtheta)
         np.multiply(zi, kzr, out=tmp)
-        np.subtract(dtheta, tmp, out=dtheta)
-        np.add(dtheta, self.omega, out=dtheta)
+        np.subtract(dtheta, tmp, out=dtheta)             # w_i + coupling (w sits on K's diagonal)
         # eq. (2) as two first-order equations: r' = rdot, rdot' = mu^2 R - mu^2 r - damping mu rdot
         np.copyto(dr, rdot)
         np.multiply(amp_state, self._amp_coef, out=self._amp_tmp)   # (-mu^2 r, -damping mu rdot)

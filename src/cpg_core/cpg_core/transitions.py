@@ -164,10 +164,10 @@ class PatternScheduler:
     def set_base_omega(self, omega: Any) -> None:
         """Set the frequencies without feed-forward (a float or (N,) array the caller validated); applies at once."""
         self.base_omega[:] = omega
-        self.network.omega[:] = self.base_omega
         if self.transition is not None and self.settings.feed_forward:
-            self.network.omega[:] += self.transition.shift * self.blend_rate
-        self.network.invalidate()
+            self.network.set_omega_unchecked(self.base_omega + self.transition.shift * self.blend_rate)
+        else:
+            self.network.set_omega_unchecked(self.base_omega)
 
     def _check_pattern(self, pattern: Any) -> np.ndarray:
         p = np.array(pattern, dtype=float)
@@ -191,8 +191,7 @@ class PatternScheduler:
         self.blend, self.blend_rate = s, ds
         self.network.set_phase_offsets_unchecked(pattern_offsets(pattern))
         if self.settings.feed_forward and self.transition is not None:
-            np.add(self.base_omega, self.transition.shift * ds, out=self.network.omega)
-            self.network.invalidate()
+            self.network.set_omega_unchecked(self.base_omega + self.transition.shift * ds)
 
     @property
     def moving(self) -> bool:
@@ -207,8 +206,7 @@ class PatternScheduler:
         self._apply(*self.transition.at(self.elapsed))
         if self.elapsed >= self.settings.duration_s:
             self.transition = None
-            self.network.omega[:] = self.base_omega
-            self.network.invalidate()
+            self.network.set_omega_unchecked(self.base_omega)
 
     def error(self, indices: Sequence[int] | None = None) -> Any:
         """Worst pairwise phase error of the given oscillators (default: body) to the TARGET pattern."""
