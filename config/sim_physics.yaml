@@ -30,3 +30,11 @@ reset:
 fall:
   max_tilt_rad: 0.5             # |roll| or |pitch| above this is a fall
   min_height_fraction: 0.5      # trunk below this fraction of the settled height is a fall
+runner:
+  # sim_gait_metrics / sim_bridge.runner.run_gait: the CPG controller and the simulation in one process.
+  controller_rate_hz: 200.0     # LocomotionController.step and set_targets rate (physics runs at 1/timestep_s)
+  duration_s: 60.0              # simulated time per gait (the report command)
+  warmup_s: 3.0                 # metrics ignore this start-up (except falls)
+  contact_debounce_cycles: 0.1  # contact/flight runs shorter than this fraction of a cycle are chatter, not steps
+  mapping: sim_tuned            # default mapping profile of the runner and the tests (config/mapping_<name>.yaml)
+  frictions: [0.6, 0.9, 1.2]    # foot friction values of the straightness check in the report

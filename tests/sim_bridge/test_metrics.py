@@ -37,8 +37,8 @@ def test_footfall_lags_recover_the_pattern(gait):
     lags = [GAIT_LAGS[gait][leg] for leg in m.LEGS]
     c = synthetic_contacts(t, 2.0, lags, 0.6)
     tds = [m.touchdown_times(c[:, k], t) for k in range(4)]
-    got, coherence, strides = m.footfall_lags(tds)
-    assert strides >= 14
+    got, coherence, strides = m.footfall_lags(tds, 2.0)
+    assert strides >= 15
     assert np.all(np.abs(m.wrap_cycles(got - np.array(lags))) < 0.005)
     assert np.all(coherence > 0.99)
 
@@ -46,9 +46,20 @@ def test_footfall_lags_recover_the_pattern(gait):
 def test_footfall_lags_detect_a_wrong_pattern():
     t = np.arange(0, 8, 0.001)
     c = synthetic_contacts(t, 2.0, [0.0, 0.5, 0.1, 0.6], 0.6)  # hind legs 0.15 cycle late for a walk
-    got, _, _ = m.footfall_lags([m.touchdown_times(c[:, k], t) for k in range(4)])
+    got, _, _ = m.footfall_lags([m.touchdown_times(c[:, k], t) for k in range(4)], 2.0)
     err = m.wrap_cycles(got - np.array([0.0, 0.5, 0.25, 0.75]))
     assert err[2] == pytest.approx(-0.15, abs=0.005) and err[3] == pytest.approx(-0.15, abs=0.005)
+
+
+def test_footfall_lags_ignore_a_missed_and_an_extra_step():
+    t = np.arange(0, 8, 0.001)
+    lags = [0.0, 0.5, 0.25, 0.75]
+    c = synthetic_contacts(t, 2.0, lags, 0.6)
+    c[(t > 3.0) & (t < 3.5), 1] = True         # RF misses a lift-off: one step less
+    c[(t > 5.1) & (t < 5.12), 2] = False        # RH chatter: a 20 ms flight inside stance
+    clean = [m.debounce(c[:, k], 50) for k in range(4)]  # 0.1 cycle at 1 kHz, 2 Hz
+    got, coherence, _ = m.footfall_lags([m.touchdown_times(x, t) for x in clean], 2.0)
+    assert np.all(np.abs(m.wrap_cycles(got - np.array(lags))) < 0.005)
 
 
 def test_circular_mean_wraps_around_zero():

@@ -55,25 +55,23 @@ def wrap_cycles(x: float | np.ndarray) -> float | np.ndarray:
     return (np.asarray(x) + 0.5) % 1.0 - 0.5
 
 
-def footfall_lags(touchdowns: list[np.ndarray], reference: int = 0) -> tuple[np.ndarray, np.ndarray, int]:
-    """Each leg's touchdown phase behind the reference leg's, in cycles, averaged over the reference's strides.
+def footfall_lags(touchdowns: list[np.ndarray], frequency_hz: float,
+                  reference: int = 0) -> tuple[np.ndarray, np.ndarray, int]:
+    """Each leg's touchdown phase behind the reference leg's, in cycles of the gait clock.
 
-    A stride is the interval between two consecutive reference touchdowns; a leg's touchdown inside it has lag
-    (t - t_start) / (t_end - t_start). Returns (lags (n_legs,), resultant lengths (n_legs,), strides used).
+    The CPG runs at a known frequency f, so a touchdown at time t has clock phase f t (mod 1); a leg's footfall
+    phase is the circular mean over all its touchdowns (robust to a missed or an extra step), and its lag is its phase minus the
+    reference's (later touchdown = larger lag). Returns (lags (n_legs,), resultant lengths (n_legs,) = how consistent each
+    leg's touchdown phase is (1 = identical every stride), strides = reference touchdowns).
     """
-    ref = np.asarray(touchdowns[reference], dtype=float)
     n = len(touchdowns)
-    lags, coherence = np.full(n, np.nan), np.zeros(n)
-    strides = max(len(ref) - 1, 0)
-    if strides == 0:
-        return lags, coherence, 0
+    phases, coherence = np.full(n, np.nan), np.zeros(n)
     for leg, td in enumerate(touchdowns):
-        td = np.asarray(td, dtype=float)
-        td = td[(td >= ref[0]) & (td < ref[-1])]
-        k = np.searchsorted(ref, td, side="right") - 1
-        fractions = (td - ref[k]) / (ref[k + 1] - ref[k])
-        lags[leg], coherence[leg] = circular_mean_cycles(fractions)
-    return lags, coherence, strides
+        phases[leg], coherence[leg] = circular_mean_cycles(frequency_hz * np.asarray(td, dtype=float) % 1.0)
+    strides = len(touchdowns[reference])
+    if strides == 0:
+        return np.full(n, np.nan), coherence, 0
+    return (phases - phases[reference]) % 1.0, coherence, strides
 
 
 def tilt_from_quaternions(quat_xyzw: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -134,7 +132,7 @@ class GaitMetrics:
     expected_lag: dict[str, float]        # from the gait table
     lag_error: dict[str, float]           # measured - expected, wrapped to [-0.5, 0.5)
     lag_coherence: dict[str, float]       # 1 = every stride the same lag
-    strides: int
+    strides: int                          # LF touchdowns in the window
     cost_of_transport: float
     froude: float
     clamped_targets: int
@@ -171,14 +169,15 @@ def _json_safe(x: Any) -> Any:
 def compute_metrics(*, gait: str, mapping: str, frequency_hz: float, expected_lags: dict[str, float],
                     t: np.ndarray, xyz: np.ndarray, quat: np.ndarray, power_w: np.ndarray,
                     contact_t: np.ndarray, contacts: np.ndarray, nominal_height: float, mass_kg: float,
-                    warmup_s: float, friction: float, clamped_targets: int = 0, debounce_s: float = 0.01,
+                    warmup_s: float, friction: float, clamped_targets: int = 0, debounce_cycles: float = 0.1,
                     max_tilt_rad: float = 0.5, min_height_fraction: float = 0.5,
                     keep_series: bool = False) -> GaitMetrics:
     """All gait metrics from a run's recording.
 
     t, xyz (T, 3), quat (T, 4) xyzw, power_w (T,) = sum|tau*qdot| sampled at t (uniform spacing);
     contact_t (C,), contacts (C, 4) bool sampled at contact_t (uniform). Samples before warmup_s are ignored
-    except for fall detection.
+    except for fall detection. Contact and flight runs shorter than debounce_cycles of the gait cycle are chatter
+    (a bouncing foot), not steps.
     """
     t, xyz, quat = np.asarray(t, float), np.asarray(xyz, float), np.asarray(quat, float)
     roll, pitch, yaw = tilt_from_quaternions(quat)
@@ -198,9 +197,10 @@ def compute_metrics(*, gait: str, mapping: str, frequency_hz: float, expected_la
     contact_t = np.asarray(contact_t, float)
     cw = (contact_t >= (warmup_s if np.count_nonzero(t >= warmup_s) else 0.0)) & (contact_t <= end_t)
     cdt = float(np.median(np.diff(contact_t))) if contact_t.size > 1 else 1.0
-    clean = [debounce(np.asarray(contacts)[cw, k], max(1, int(round(debounce_s / cdt)))) for k in range(len(LEGS))]
+    min_run = max(1, int(round(debounce_cycles / (frequency_hz * cdt))))
+    clean = [debounce(np.asarray(contacts)[cw, k], min_run) for k in range(len(LEGS))]
     tds = [touchdown_times(c, contact_t[cw]) for c in clean]
-    lags, coherence, strides = footfall_lags(tds, reference=0)
+    lags, coherence, strides = footfall_lags(tds, frequency_hz, reference=0)
     expected = np.array([float(expected_lags[leg]) for leg in LEGS])
     err = wrap_cycles(lags - expected)
     series = {}

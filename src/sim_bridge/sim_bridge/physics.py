@@ -74,8 +74,8 @@ class AiboSim:
         cfg = load_yaml(config)
         phys, servo, reset, fall = cfg["physics"], cfg["servo"], cfg["reset"], cfg["fall"]
         self.dt = _positive(phys, "timestep_s", "physics")
-        self._foot_friction = float(phys["foot_friction"]) if friction is None else float(friction)
-        if not np.isfinite(self._foot_friction) or self._foot_friction < 0:
+        self.friction = float(phys["foot_friction"]) if friction is None else float(friction)
+        if not np.isfinite(self.friction) or self.friction < 0:
             raise CpgConfigError("friction", friction, "a finite friction coefficient >= 0")
         self.torque_limit_nm = (_positive(servo, "torque_limit_nm", "servo") if torque_limit_nm is None
                                 else float(torque_limit_nm))
@@ -129,7 +129,7 @@ class AiboSim:
         inertial = pb.getDynamicsInfo(self.robot, -1, physicsClientId=c)
         self._base_inertial_inv = pb.invertTransform(inertial[3], inertial[4])
         for link in self._foot_links:
-            pb.changeDynamics(self.robot, link, lateralFriction=self._foot_friction,
+            pb.changeDynamics(self.robot, link, lateralFriction=self.friction,
                               spinningFriction=float(phys.get("foot_spinning_friction", 0.0)),
                               rollingFriction=float(phys.get("foot_rolling_friction", 0.0)),
                               restitution=float(phys.get("restitution", 0.0)), physicsClientId=c)

@@ -1,0 +1,84 @@
+"""Benchmark the simulated AIBO without ROS: real-time factor of the gait runner next to the bare physics.
+
+1. Bare physics (baseline, same run): the ERS-7 model standing with its servo targets held, stepSimulation only
+   (1 kHz steps), no Python work between steps. Steps per second and the real-time factor it allows.
+2. Gait runner: sim_bridge.runner.run_gait (trot, tuned mapping): LocomotionController at 200 Hz, 12 servo
+   targets every 5 ms, foot contacts read every physics step, trunk pose and joint power every tick.
+   Real-time factor = simulated time / wall time, and its ratio to the bare physics.
+3. The controller alone (LocomotionController.step at 200 Hz), for the breakdown.
+Goal (issue 5): gait runner >= 20x real time.
+Usage: python benchmarks/bench_sim.py [--json PATH] [--quick]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+import time
+
+from cpg_core.controller import LocomotionController
+from sim_bridge.physics import AiboSim
+from sim_bridge.runner import run_gait, runner_defaults
+
+RTF_GOAL = 20.0
+
+
+def bare_physics(steps: int) -> dict:
+    with AiboSim() as sim:
+        sim.reset()
+        start = time.perf_counter()
+        sim.step(steps)
+        wall = time.perf_counter() - start
+        return {"steps": steps, "wall_s": wall, "steps_per_s": steps / wall, "rtf": steps * sim.dt / wall}
+
+
+def gait_runner(duration_s: float, gait: str = "trot") -> dict:
+    m = run_gait(gait, duration_s)
+    return {"gait": gait, "mapping": m.mapping, "sim_s": m.duration_s, "wall_s": m.wall_time_s,
+            "rtf": m.duration_s / m.wall_time_s, "fell": m.fell}
+
+
+def controller_only(ticks: int, rate_hz: float) -> dict:
+    ctrl = LocomotionController(gait="trot", mapping=runner_defaults()["mapping"])
+    start = time.perf_counter()
+    for _ in range(ticks):
+        ctrl.step(1.0 / rate_hz)
+    wall = time.perf_counter() - start
+    return {"ticks": ticks, "us_per_tick": wall / ticks * 1e6, "rtf": ticks / rate_hz / wall}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", metavar="PATH")
+    parser.add_argument("--quick", action="store_true", help="shorter runs (a smoke check)")
+    args = parser.parse_args(argv)
+    sim_s = 5.0 if args.quick else 30.0
+    rate = float(runner_defaults()["controller_rate_hz"])
+    bare = bare_physics(int(sim_s * 1000))
+    runner = gait_runner(sim_s)
+    ctrl = controller_only(int(sim_s * rate), rate)
+    result = {
+        "benchmark": "sim", "quick": args.quick, "python": platform.python_version(),
+        "bare_physics": bare, "gait_runner": runner, "controller_only": ctrl,
+        "runner_vs_bare": runner["rtf"] / bare["rtf"],
+        "goal_rtf": RTF_GOAL, "goal_met": runner["rtf"] >= RTF_GOAL,
+    }
+    rows = [("bare physics (baseline), 1 kHz", f"{bare['steps_per_s']:.0f} steps/s", f"{bare['rtf']:.1f}x"),
+            (f"gait runner ({runner['gait']}, CPG {rate:.0f} Hz)", f"{runner['sim_s']:.0f} s in {runner['wall_s']:.1f} s",
+             f"{runner['rtf']:.1f}x"),
+            ("controller alone", f"{ctrl['us_per_tick']:.0f} us/tick", f"{ctrl['rtf']:.0f}x")]
+    width = max(len(r[0]) for r in rows)
+    print(f"{'':{width}}  {'rate':>22}  {'real-time factor':>16}")
+    for name, rate_s, rtf in rows:
+        print(f"{name:{width}}  {rate_s:>22}  {rtf:>16}")
+    print(f"runner / bare physics = {result['runner_vs_bare']:.2f}; goal runner >= {RTF_GOAL:.0f}x: "
+          f"{'met' if result['goal_met'] else 'NOT met'}")
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump(result, f, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

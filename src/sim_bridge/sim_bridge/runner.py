@@ -1,0 +1,194 @@
+"""Run a gait open loop without ROS: cpg_core's LocomotionController and the PyBullet AIBO in one process.
+
+    from sim_bridge.runner import run_gait
+    m = run_gait("trot", 20.0, mapping="sim_tuned")
+    m.forward_speed_mps, m.footfall_lag, m.fell
+
+Command ``sim_gait_metrics``: a table of the metrics per gait (``--json`` for JSON, ``--report DIR`` for the
+README's table and pictures). Defaults come from the ``runner`` section of config/sim_physics.yaml.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from typing import Any, Sequence
+
+import numpy as np
+
+from cpg_core.config import load_yaml
+from cpg_core.controller import LocomotionController
+from cpg_core.errors import CpgConfigError
+from cpg_core.gaits import load_gait_table
+from cpg_core.mapping import MappingProfile, load_mapping
+
+from .metrics import LEGS, GaitMetrics, compute_metrics
+from .physics import AiboSim
+
+
+def runner_defaults(config: str = "sim_physics.yaml") -> dict[str, Any]:
+    """The runner section of the physics config (controller rate, duration, warm-up, default mapping...)."""
+    return dict(load_yaml(config)["runner"])
+
+
+def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingProfile | None = None,
+             controller_rate_hz: float | None = None, seed: int | None = 0, friction: float | None = None,
+             torque_limit_nm: float | None = None, frequency_hz: float | None = None, amplitude: float = 1.0,
+             warmup_s: float | None = None, record_series: bool = False, stop_on_fall: bool = True,
+             profile: str = "aibo_ers7", config: str = "sim_physics.yaml", gaits: str = "gaits.yaml",
+             sim: AiboSim | None = None) -> GaitMetrics:
+    """Simulate one gait for duration_s (simulated seconds) as fast as possible and measure it.
+
+    The controller runs at controller_rate_hz; between two controller ticks the physics runs
+    1 / (rate * timestep) steps with the targets held, as a servo bus would. Contacts are sampled every physics
+    step, the trunk pose and the joint power every controller tick. ``mapping`` is a profile name
+    (config/mapping_<name>.yaml), a path or a MappingProfile. ``seed`` adds small start-pose noise (None: none).
+    A fall ends the run early (``stop_on_fall``); metrics cover the time up to the fall.
+    Pass ``sim`` to reuse a simulator (it is reset, and not closed).
+    """
+    defaults = runner_defaults(config)
+    duration_s = float(defaults["duration_s"] if duration_s is None else duration_s)
+    mapping = defaults["mapping"] if mapping is None else mapping
+    rate = float(defaults["controller_rate_hz"] if controller_rate_hz is None else controller_rate_hz)
+    warmup_s = float(defaults["warmup_s"] if warmup_s is None else warmup_s)
+    if not np.isfinite(duration_s) or duration_s <= 0:
+        raise CpgConfigError("duration_s", duration_s, "a positive simulated time in seconds")
+    if not np.isfinite(rate) or rate <= 0:
+        raise CpgConfigError("controller_rate_hz", rate, "a positive rate in Hz")
+
+    own_sim = sim is None
+    if sim is None:
+        sim = AiboSim(profile=profile, config=config, friction=friction, torque_limit_nm=torque_limit_nm)
+    try:
+        substeps = int(round(1.0 / (rate * sim.dt)))
+        if substeps < 1 or abs(substeps * sim.dt * rate - 1.0) > 1e-6:
+            raise CpgConfigError("controller_rate_hz", rate,
+                                 f"a rate whose period is a whole number of physics steps of {sim.dt} s")
+        map_profile = mapping if isinstance(mapping, MappingProfile) else load_mapping(mapping, sim.profile)
+        ctrl = LocomotionController(profile=sim.profile, gaits=gaits, mapping=map_profile, gait=gait,
+                                    frequency_hz=frequency_hz, amplitude=amplitude)
+        table = load_gait_table(gaits)
+        control_dt = substeps * sim.dt
+        started = time.perf_counter()
+        first = ctrl.step(control_dt)
+        sim.reset(positions=first.positions, seed=seed)
+
+        n_ticks = int(round(duration_s / control_dt))
+        t = np.empty(n_ticks)
+        xyz, quat, power = np.empty((n_ticks, 3)), np.empty((n_ticks, 4)), np.empty(n_ticks)
+        contact_t = np.empty(n_ticks * substeps)
+        contacts = np.empty((n_ticks * substeps, 4), dtype=bool)
+        clamped = first.clamped
+        targets = first
+        done = 0
+        for k in range(n_ticks):
+            clamped += sim.set_targets(targets.positions)
+            for s in range(substeps):
+                sim.step()
+                i = k * substeps + s
+                contacts[i] = sim.foot_contacts()[0]
+                contact_t[i] = sim.sim_time
+            _, vel, eff = sim.joint_states()
+            pos, orn = sim.base_pose()
+            t[k], xyz[k], quat[k], power[k] = sim.sim_time, pos, orn, float(np.sum(np.abs(eff * vel)))
+            done = k + 1
+            if stop_on_fall and sim.fallen():
+                break
+            targets = ctrl.step(control_dt)
+        wall = time.perf_counter() - started
+        cfg_friction = sim.friction
+        metrics = compute_metrics(
+            gait=gait, mapping=map_profile.name, frequency_hz=ctrl.frequency_hz,
+            expected_lags={leg: table[gait].lag(leg) for leg in LEGS},
+            t=t[:done], xyz=xyz[:done], quat=quat[:done], power_w=power[:done],
+            contact_t=contact_t[:done * substeps], contacts=contacts[:done * substeps],
+            nominal_height=sim.nominal_height, mass_kg=sim.total_mass, warmup_s=warmup_s,
+            friction=cfg_friction, clamped_targets=clamped, debounce_cycles=float(defaults["contact_debounce_cycles"]),
+            max_tilt_rad=sim.max_tilt_rad, min_height_fraction=sim.min_height_fraction,
+            keep_series=record_series)
+        metrics.wall_time_s = wall
+        return metrics
+    finally:
+        if own_sim:
+            sim.close()
+
+
+# ------------------------------------------------------------------ table output
+_COLUMNS = (("gait", "gait", "{}"), ("mapping", "mapping", "{}"), ("f Hz", "frequency_hz", "{:.2f}"),
+            ("mu", "friction", "{:.2f}"), ("v m/s", "forward_speed_mps", "{:+.3f}"),
+            ("lat m", "lateral_drift_m", "{:+.3f}"), ("yaw deg", "heading_drift_deg", "{:+.1f}"),
+            ("roll rms", "roll_rms_rad", "{:.3f}"), ("pitch rms", "pitch_rms_rad", "{:.3f}"),
+            ("fell", "fall_time_s", None), ("lags RF/RH/LH", "footfall_lag", None),
+            ("max lag err", "max_lag_error", "{:.3f}"), ("duty LF/RF/RH/LH", "duty_factor", None),
+            ("strides", "strides", "{}"), ("CoT", "cost_of_transport", "{:.2f}"))
+
+
+def _cell(m: GaitMetrics, key: str, fmt: str | None) -> str:
+    if key == "fall_time_s":
+        return f"at {m.fall_time_s:.1f} s" if m.fell else "no"
+    if key == "footfall_lag":
+        return "/".join("-" if v != v else f"{v:.2f}" for v in (m.footfall_lag[leg] for leg in LEGS[1:]))
+    if key == "duty_factor":
+        return "/".join(f"{m.duty_factor[leg]:.2f}" for leg in LEGS)
+    value = getattr(m, key)
+    if isinstance(value, float) and value != value:
+        return "-"
+    return fmt.format(value)
+
+
+def metrics_table(rows: Sequence[GaitMetrics], markdown: bool = False) -> str:
+    """The metrics as an aligned text table, or a markdown table."""
+    header = [c[0] for c in _COLUMNS]
+    cells = [[_cell(m, key, fmt) for _, key, fmt in _COLUMNS] for m in rows]
+    if markdown:
+        lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+        return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in cells])
+    widths = [max(len(h), *(len(r[i]) for r in cells)) if cells else len(h) for i, h in enumerate(header)]
+    fmt_row = "  ".join("{:>%d}" % w for w in widths).format
+    return "\n".join([fmt_row(*header)] + [fmt_row(*r) for r in cells])
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    defaults = runner_defaults()
+    parser = argparse.ArgumentParser(description="Simulate CPG gaits on the PyBullet AIBO ERS-7 and print metrics.")
+    parser.add_argument("--gaits", nargs="+", default=["walk", "trot", "pace", "bound"])
+    parser.add_argument("--mappings", nargs="+", default=[defaults["mapping"]],
+                        help="mapping profiles (config/mapping_<name>.yaml), e.g. paper sim_tuned")
+    parser.add_argument("--duration", type=float, default=float(defaults["duration_s"]), help="simulated s per run")
+    parser.add_argument("--friction", type=float, nargs="+", default=[None], help="foot friction value(s)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--json", metavar="PATH", help="also write the metrics as JSON ('-' for stdout only)")
+    parser.add_argument("--report", metavar="DIR", help="write table.md and PNG figures for the README to DIR")
+    args = parser.parse_args(argv)
+    if args.report:
+        from .report import write_report
+        write_report(args.report, gaits=args.gaits, mappings=args.mappings, duration_s=args.duration,
+                     seed=args.seed)
+        return 0
+    rows = []
+    try:
+        for mapping in args.mappings:
+            for gait in args.gaits:
+                for mu in args.friction:
+                    m = run_gait(gait, args.duration, mapping=mapping, seed=args.seed, friction=mu)
+                    rows.append(m)
+                    if args.json != "-":
+                        print(f"# {gait} / {mapping}: {m.duration_s:.1f} s simulated in {m.wall_time_s:.1f} s",
+                              file=sys.stderr, flush=True)
+    except CpgConfigError as exc:
+        print(f"sim_gait_metrics: {exc}", file=sys.stderr)
+        return 2
+    data = [m.to_dict() for m in rows]
+    if args.json == "-":
+        print(json.dumps(data, indent=2))
+        return 0
+    print(metrics_table(rows))
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump(data, f, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
