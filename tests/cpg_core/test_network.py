@@ -197,3 +197,12 @@ def test_hold_freezes_an_oscillator():
     th0 = net.theta.copy()
     net.run(0.1, 1e-3)
     assert net.theta[0] == th0[0] and net.theta[1] != th0[1]
+
+
+@pytest.mark.parametrize("duration,dt,parameter", [(1.0, 0.0, "dt"), (1.0, float("nan"), "dt"), (1.0, -1e-3, "dt"),
+                                                   (-1.0, 1e-3, "duration"), (float("inf"), 1e-3, "duration")])
+def test_bad_run_arguments_raise(duration, dt, parameter):
+    net = body_network(GAITS["walk"], BODY)
+    with pytest.raises(CpgConfigError) as exc:
+        net.run(duration, dt)
+    assert exc.value.parameter == parameter and net.t == 0.0

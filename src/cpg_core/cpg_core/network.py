@@ -338,6 +338,11 @@ class OscillatorNetwork:
     def run(self, duration: float, dt: float) -> None:
         """Advance by ``duration`` seconds in steps of at most ``dt`` (validated)."""
         dt = check_dt(dt)
+        if isinstance(duration, bool) or not isinstance(duration, (int, float)) or not math.isfinite(duration) \
+                or duration < 0:
+            raise CpgConfigError("duration", duration, "a finite number of seconds >= 0")
+        if duration == 0:
+            return
         steps = max(1, int(math.ceil(duration / dt - 1e-9)))
         h = duration / steps
         for _ in range(steps):
