@@ -116,7 +116,7 @@ class OscillatorNetwork:
                 raise CpgConfigError("number of oscillators", None,
                                      "n, or omega / phase_offsets / coupling given as arrays")
             n = int(shapes[0][0])
-        if n < 1:
+        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
             raise CpgConfigError("number of oscillators", n, "an integer >= 1")
         if batch is not None and (isinstance(batch, bool) or not isinstance(batch, (int, np.integer)) or batch < 1):
             raise CpgConfigError("batch", batch, "None or an integer >= 1")
