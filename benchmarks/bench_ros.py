@@ -8,9 +8,11 @@ Reported: achieved rate as received, publish-interval jitter |interval - period|
 latency (header stamp -> receipt, system clock, same machine; the bare publisher's is the transport's own), and
 the command latency: from publishing a std_msgs/String gait command to receiving the first joint target that
 reflects it. "Reflects" is detected without any help from the node: every target is compared with a cubic
-extrapolation of the four before it (over their header stamps, i.e. the node's integration times); the smooth
-trajectory predicts itself to ~1e-8 rad, and the first target that departs from it by more than 10x the largest
-departure seen in the 0.2 s before the command is the first one computed after the command took effect.
+extrapolation of the four before it (over their header stamps, i.e. the node's integration times). A smooth
+trajectory predicts itself with an error that scales as h^4 (h = the widest stamp spacing involved: ~1e-8 rad at
+1 kHz), so the departure is divided by h^4; the first target whose scaled departure exceeds 10x the 90th
+percentile seen in the 0.2 s before the command is the first one computed after the command took effect (checked
+offline against LocomotionController: the first step after set_gait departs 60-900x above the floor).
 Goals: rate >= 99.5 % of nominal; cpg p99 jitter <= 1.25x the bare publisher's; command latency p99 <=
 2 control periods + the bare publisher's DDS latency p99 measured in the same run.
 
@@ -38,7 +40,7 @@ GOAL_LATENCY_PERIODS = 2.0
 SETTLE_S = 0.6          # after a gait command: the 0.3 s transition plus margin before the next command
 HISTORY_S = 0.2         # trajectory seen before a command, to set the detection threshold
 DETECT_FACTOR = 10.0
-DETECT_FLOOR_RAD = 1e-9
+DETECT_PERCENTILE = 90.0   # of the pre-command departures: robust to a rare stall in the history
 
 
 def _ms_stats(values_s) -> dict:
@@ -50,7 +52,8 @@ def _ms_stats(values_s) -> dict:
 
 
 class Recorder:
-    """Every JointState of one topic: receive time (monotonic and system), header stamp, positions."""
+    """Every JointState of one topic: receive time (monotonic and system, s), header stamp (integer ns: a float
+    of epoch seconds keeps only ~0.2 us, too coarse for 1 kHz extrapolation), positions."""
 
     def __init__(self, node, topic: str) -> None:
         from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -60,8 +63,8 @@ class Recorder:
                                  QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE))
 
     def _on_msg(self, msg) -> None:
-        self.rows.append((time.monotonic(), time.time(), msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9,
-                          msg.position))
+        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        self.rows.append((time.monotonic(), time.time(), stamp_ns, msg.position))
 
     def clear(self) -> None:
         self.rows = []
@@ -113,7 +116,7 @@ class Bench:
         self.spin_for(seconds)
         rows = rec.rows
         recv = np.array([r[0] for r in rows])
-        latency = np.array([r[1] - r[2] for r in rows])
+        latency = np.array([r[1] - r[2] * 1e-9 for r in rows])
         intervals = np.diff(recv)
         achieved = (len(recv) - 1) / (recv[-1] - recv[0]) if len(recv) > 1 else 0.0
         jitter = _ms_stats(np.abs(intervals - 1.0 / rate_hz))
@@ -129,7 +132,10 @@ class Bench:
             self.spin_for(HISTORY_S)
             history = list(self.cpg.rows)
             residuals = _extrapolation_residuals(history)
-            threshold = max(DETECT_FACTOR * (residuals.max() if residuals.size else 0.0), DETECT_FLOOR_RAD)
+            if residuals.size < 10:
+                misses += 1
+                continue
+            threshold = DETECT_FACTOR * float(np.percentile(residuals, DETECT_PERCENTILE))
             t_pub = time.monotonic()
             self.gait_pub.publish(self._String(data=gaits[k % 2]))
             checked = len(self.cpg.rows)
@@ -151,12 +157,13 @@ class Bench:
 
 
 def _residual(before: list, row: tuple) -> float:
-    """Departure of `row` from the cubic through the four rows `before` (over header stamps), rad."""
-    t = np.array([r[2] for r in before]) - row[2]
+    """Departure of `row` from the cubic through the four rows `before` (over header stamps), divided by h^4."""
+    t = np.array([r[2] - row[2] for r in before], dtype=float) * 1e-9
     x = np.array([r[3] for r in before])
     # Lagrange extrapolation to t = 0.
     w = np.array([np.prod([-t[m] / (t[j] - t[m]) for m in range(4) if m != j]) for j in range(4)])
-    return float(np.max(np.abs(w @ x - np.asarray(row[3]))))
+    h = float(np.max(np.diff(np.append(t, 0.0))))
+    return float(np.max(np.abs(w @ x - np.asarray(row[3])))) / h ** 4
 
 
 def _extrapolation_residuals(rows: list) -> np.ndarray:
