@@ -58,3 +58,16 @@ def test_command_prints_json_for_a_short_run():
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)
     assert data[0]["gait"] == "trot" and set(data[0]["footfall_lag"]) == {"LF", "RF", "RH", "LH"}
+
+
+def test_report_writes_the_table_and_a_gait_diagram_per_run(tmp_path):
+    from sim_bridge.report import write_report
+    rows = write_report(tmp_path, gaits=["trot"], mappings=["paper", "sim_tuned"], duration_s=2.0)
+    assert [m.mapping for m in rows] == ["paper", "sim_tuned"]
+    table = (tmp_path / "table.md").read_text()
+    assert "| trot | paper |" in table and "| trot | sim_tuned |" in table
+    for mapping in ("paper", "sim_tuned"):
+        png = tmp_path / f"gait_{mapping}_trot.png"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+    assert len(json.loads((tmp_path / "metrics.json").read_text())) == 2 + len(runner_defaults()["frictions"])
+    assert "straightness" in (tmp_path / "straightness.md").read_text().lower()

@@ -136,7 +136,7 @@ class GaitMetrics:
     cost_of_transport: float
     froude: float
     clamped_targets: int
-    wall_time_s: float = 0.0
+    wall_time_s: float = 0.0             # wall time of the simulation loop (runner)
     series: dict[str, Any] = field(default_factory=dict, repr=False)
 
     @property

@@ -70,9 +70,9 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
                                     frequency_hz=frequency_hz, amplitude=amplitude)
         table = load_gait_table(gaits)
         control_dt = substeps * sim.dt
-        started = time.perf_counter()
         first = ctrl.step(control_dt)
         sim.reset(positions=first.positions, seed=seed)
+        started = time.perf_counter()  # wall time of the gait loop (set-up and settling excluded)
 
         n_ticks = int(round(duration_s / control_dt))
         t = np.empty(n_ticks)
