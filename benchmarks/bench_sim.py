@@ -6,6 +6,7 @@
    targets every 5 ms, foot contacts read every physics step, trunk pose and joint power every tick.
    Real-time factor = simulated time / wall time, and its ratio to the bare physics.
 3. The controller alone (LocomotionController.step at 200 Hz), for the breakdown.
+Wall-clock rates are noisy on a shared machine; the CPU-time column (process_time) is less so.
 Goal (issue 5): gait runner >= 20x real time.
 Usage: python benchmarks/bench_sim.py [--json PATH] [--quick]
 """
@@ -27,16 +28,19 @@ RTF_GOAL = 20.0
 def bare_physics(steps: int) -> dict:
     with AiboSim() as sim:
         sim.reset()
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         sim.step(steps)
-        wall = time.perf_counter() - start
-        return {"steps": steps, "wall_s": wall, "steps_per_s": steps / wall, "rtf": steps * sim.dt / wall}
+        wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+        return {"steps": steps, "wall_s": wall, "cpu_s": cpu, "steps_per_s": steps / wall,
+                "cpu_us_per_step": cpu / steps * 1e6, "rtf": steps * sim.dt / wall, "rtf_cpu": steps * sim.dt / cpu}
 
 
 def gait_runner(duration_s: float, gait: str = "trot") -> dict:
+    cpu = time.process_time()
     m = run_gait(gait, duration_s)
-    return {"gait": gait, "mapping": m.mapping, "sim_s": m.duration_s, "wall_s": m.wall_time_s,
-            "rtf": m.duration_s / m.wall_time_s, "fell": m.fell}
+    cpu = time.process_time() - cpu  # includes set-up and settling; wall_s is the gait loop alone
+    return {"gait": gait, "mapping": m.mapping, "sim_s": m.duration_s, "wall_s": m.wall_time_s, "cpu_s": cpu,
+            "rtf": m.duration_s / m.wall_time_s, "rtf_cpu": m.duration_s / cpu, "fell": m.fell}
 
 
 def controller_only(ticks: int, rate_hz: float) -> dict:
@@ -64,14 +68,15 @@ def main(argv: list[str] | None = None) -> int:
         "runner_vs_bare": runner["rtf"] / bare["rtf"],
         "goal_rtf": RTF_GOAL, "goal_met": runner["rtf"] >= RTF_GOAL,
     }
-    rows = [("bare physics (baseline), 1 kHz", f"{bare['steps_per_s']:.0f} steps/s", f"{bare['rtf']:.1f}x"),
+    rows = [("bare physics (baseline), 1 kHz", f"{bare['steps_per_s']:.0f} steps/s", f"{bare['rtf']:.1f}x",
+             f"{bare['rtf_cpu']:.1f}x ({bare['cpu_us_per_step']:.0f} us/step)"),
             (f"gait runner ({runner['gait']}, CPG {rate:.0f} Hz)", f"{runner['sim_s']:.0f} s in {runner['wall_s']:.1f} s",
-             f"{runner['rtf']:.1f}x"),
-            ("controller alone", f"{ctrl['us_per_tick']:.0f} us/tick", f"{ctrl['rtf']:.0f}x")]
+             f"{runner['rtf']:.1f}x", f"{runner['rtf_cpu']:.1f}x"),
+            ("controller alone", f"{ctrl['us_per_tick']:.0f} us/tick", f"{ctrl['rtf']:.0f}x", "")]
     width = max(len(r[0]) for r in rows)
-    print(f"{'':{width}}  {'rate':>22}  {'real-time factor':>16}")
-    for name, rate_s, rtf in rows:
-        print(f"{name:{width}}  {rate_s:>22}  {rtf:>16}")
+    print(f"{'':{width}}  {'rate':>22}  {'real-time (wall)':>16}  {'real-time (CPU)':>24}")
+    for name, rate_s, rtf, rtf_cpu in rows:
+        print(f"{name:{width}}  {rate_s:>22}  {rtf:>16}  {rtf_cpu:>24}")
     print(f"runner / bare physics = {result['runner_vs_bare']:.2f}; goal runner >= {RTF_GOAL:.0f}x: "
           f"{'met' if result['goal_met'] else 'NOT met'}")
     if args.json:
