@@ -25,7 +25,7 @@ WARMUP_S = 2.0          # start-up and gait settling, not judged
 WINDOW_S = 5.0          # judged (simulated seconds)
 MAX_LAG_S = 0.15        # servo lag allowed between a target and the measured joint
 MIN_CORRELATION = 0.8   # per joint, measured vs target at the best lag
-MIN_FORWARD_M = 0.03    # trunk progress in the window
+MIN_FORWARD_M = 0.25    # trunk progress in the window (0.05 m/s; measured 0.9-1.5 m with sim_tuned)
 
 
 def tracking(targets: Samples, measured: Samples) -> dict[str, tuple[float, float]]:
