@@ -4,11 +4,12 @@ For each rate (200, 500, 1000 Hz), measured by a subscriber in THIS process (cpg
 processes, started as `ros2 run` would):
 - bare: benchmarks/ros_bare_publisher.py, an rclpy timer publishing the same 12-joint JointState, nothing else;
 - cpg: cpg_node with rate_hz set through its parameter service (one node for all rates).
-Reported: achieved rate as received, publish-interval jitter |interval - period| (p50/p99/max), one-way DDS
-latency (header stamp -> receipt, system clock, same machine; the bare publisher's is the transport's own), and
-the command latency: from publishing a std_msgs/String gait command to receiving the first joint target that
-reflects it. "Reflects" is detected without any help from the node: every target is compared with a cubic
-extrapolation of the four before it (over their header stamps, i.e. the node's integration times). A smooth
+Receipt times are the middleware's reception timestamps (rmw message info, system clock, one machine), so the
+subscriber's own Python executor does not colour the numbers. Reported: achieved rate as received,
+publish-interval jitter |interval - period| (p50/p99/max), one-way DDS latency (writer source timestamp ->
+reception), and the command latency: from publishing a std_msgs/String gait command to the reception of the first
+joint target that reflects it. "Reflects" is detected without any help from the node: every target is compared
+with a cubic extrapolation of the four before it (over their header stamps, i.e. the node's integration times). A smooth
 trajectory predicts itself with an error that scales as h^4 (h = the widest stamp spacing involved: ~1e-8 rad at
 1 kHz), so the departure is divided by h^4; the first target whose scaled departure exceeds 10x the 90th
 percentile seen in the 0.2 s before the command is the first one computed after the command took effect (checked
@@ -39,6 +40,7 @@ GOAL_JITTER_RATIO = 1.25
 GOAL_LATENCY_PERIODS = 2.0
 SETTLE_S = 0.6          # after a gait command: the 0.3 s transition plus margin before the next command
 HISTORY_S = 0.2         # trajectory seen before a command, to set the detection threshold
+DETECT_WINDOW_S = 0.3     # a command must show in the targets within this time
 DETECT_FACTOR = 10.0
 DETECT_PERCENTILE = 90.0   # of the pre-command departures: robust to a rare stall in the history
 
@@ -52,19 +54,21 @@ def _ms_stats(values_s) -> dict:
 
 
 class Recorder:
-    """Every JointState of one topic: receive time (monotonic and system, s), header stamp (integer ns: a float
-    of epoch seconds keeps only ~0.2 us, too coarse for 1 kHz extrapolation), positions."""
+    """Every JointState of one topic, with the middleware's reception time (system clock, ns: taken when DDS
+    received the sample, so this process's own executor delays do not count), the writer's source timestamp,
+    the header stamp (integer ns: a float of epoch seconds keeps only ~0.2 us, too coarse for 1 kHz
+    extrapolation) and the positions."""
 
     def __init__(self, node, topic: str) -> None:
         from rclpy.qos import QoSProfile, ReliabilityPolicy
         from sensor_msgs.msg import JointState
-        self.rows: list[tuple[float, float, float, tuple]] = []
+        self.rows: list[tuple[int, int, int, tuple]] = []
         node.create_subscription(JointState, topic, self._on_msg,
-                                 QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE))
+                                 QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
 
-    def _on_msg(self, msg) -> None:
+    def _on_msg(self, msg, info) -> None:
         stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-        self.rows.append((time.monotonic(), time.time(), stamp_ns, msg.position))
+        self.rows.append((info["received_timestamp"], info["source_timestamp"], stamp_ns, msg.position))
 
     def clear(self) -> None:
         self.rows = []
@@ -114,45 +118,38 @@ class Bench:
     def stream(self, rec: Recorder, rate_hz: float, seconds: float) -> dict:
         rec.clear()
         self.spin_for(seconds)
-        rows = rec.rows
-        recv = np.array([r[0] for r in rows])
-        latency = np.array([r[1] - r[2] * 1e-9 for r in rows])
-        intervals = np.diff(recv)
-        achieved = (len(recv) - 1) / (recv[-1] - recv[0]) if len(recv) > 1 else 0.0
-        jitter = _ms_stats(np.abs(intervals - 1.0 / rate_hz))
+        rows = np.array([r[:3] for r in rec.rows], dtype=np.int64)
+        recv_s = (rows[:, 0] - rows[0, 0]) * 1e-9
+        intervals = np.diff(recv_s)
+        achieved = (len(recv_s) - 1) / recv_s[-1] if len(recv_s) > 1 else 0.0
         return {"messages": len(rows), "achieved_hz": float(achieved), "achieved_fraction": float(achieved / rate_hz),
-                "jitter": jitter, "dds_latency": _ms_stats(latency)}
+                "jitter": _ms_stats(np.abs(intervals - 1.0 / rate_hz)),
+                "dds_latency": _ms_stats((rows[:, 0] - rows[:, 1]) * 1e-9),       # writer -> reader
+                "stamp_to_receipt": _ms_stats((rows[:, 0] - rows[:, 2]) * 1e-9)}  # + the node's own tick work
 
-    def command_latency(self, rate_hz: float, commands: int) -> dict:
+    def command_latency(self, commands: int) -> dict:
         latencies, misses = [], 0
         gaits = ("trot", "walk")
         for k in range(commands):
             self.spin_for(SETTLE_S - HISTORY_S)
             self.cpg.clear()
             self.spin_for(HISTORY_S)
-            history = list(self.cpg.rows)
-            residuals = _extrapolation_residuals(history)
+            history = len(self.cpg.rows)
+            t_pub_ns = time.time_ns()
+            self.gait_pub.publish(self._String(data=gaits[k % 2]))
+            self.spin_for(DETECT_WINDOW_S)
+            rows = list(self.cpg.rows)
+            residuals = _extrapolation_residuals(rows[:history])
             if residuals.size < 10:
                 misses += 1
                 continue
             threshold = DETECT_FACTOR * float(np.percentile(residuals, DETECT_PERCENTILE))
-            t_pub = time.monotonic()
-            self.gait_pub.publish(self._String(data=gaits[k % 2]))
-            checked = len(self.cpg.rows)
-            found = None
-            end = t_pub + 0.5
-            while found is None and time.monotonic() < end:
-                self.executor.spin_once(timeout_sec=0.002)
-                rows = self.cpg.rows
-                for i in range(max(checked, 4), len(rows)):
-                    if rows[i][0] > t_pub and _residual(rows[i - 4:i], rows[i]) > threshold:
-                        found = rows[i][0] - t_pub
-                        break
-                checked = len(rows)
+            found = next((rows[i][0] - t_pub_ns for i in range(max(history, 4), len(rows))
+                          if rows[i][0] > t_pub_ns and _residual(rows[i - 4:i], rows[i]) > threshold), None)
             if found is None:
                 misses += 1
             else:
-                latencies.append(found)
+                latencies.append(found * 1e-9)
         return {**_ms_stats(latencies), "missed": misses}
 
 
@@ -209,7 +206,7 @@ def run(rates: tuple[float, ...], seconds: float, commands: int) -> dict:
             bench.set_rate(rate)
             bench.spin_for(0.5)
             cpg_stats = bench.stream(bench.cpg, rate, seconds)
-            latency = bench.command_latency(rate, commands)
+            latency = bench.command_latency(commands)
             limit_ms = GOAL_LATENCY_PERIODS * 1e3 / rate + bare_stats["dds_latency"]["p99_ms"]
             ratio = cpg_stats["jitter"]["p99_ms"] / bare_stats["jitter"]["p99_ms"]
             results[f"{rate:g}"] = {
