@@ -7,8 +7,9 @@ that first uses them. sim_node (with debug_latency:=true) publishes, per applied
 Scenarios (each in the same invocation, so the numbers compare):
 - stamped_publisher: this benchmark process publishes joint_targets at 200 Hz, stamping each message right before
   publish: stamp->applied is publish->applied (DDS + sim_node's executor + waiting for the next 1 kHz step).
-- cpg_node: cpg_node (another process) publishes at its default rate; its stamp is taken at the start of its
-  timer callback, so stamp->applied also includes the CPG's own computation.
+- cpg_node: cpg_node (another process, trotting with the simulator's walking mapping) publishes at its default
+  rate; its stamp is taken at the start of its timer callback, so stamp->applied also includes the CPG's own
+  computation.
 Reported per scenario: stamp->applied, receive->applied (the simulator's own share: waiting for the next step) and
 their difference (transport + executor). Goal: stamp->applied p99 <= 2 ms with the stamped publisher.
 Also the simulated-time speed: sim seconds per wall second on /clock with sim_time:=true, unpaced
@@ -99,7 +100,7 @@ def run(seconds: float) -> dict:
         results["stamped_publisher"] = _summarise(samples, seconds)
         probe.node.destroy_publisher(pub)
 
-        with NodeProcess("cpg_ros", "cpg_node", ["--ros-args", "-p", "gait:=walk"]) as cpg:
+        with NodeProcess("cpg_ros", "cpg_node", _cpg_args()) as cpg:
             cpg.wait_for_line("publishing", timeout=30)
             probe.spin_until(lambda: len(samples) > 10, 20, "apply_latency samples from cpg_node's targets")
             samples.clear()
@@ -127,8 +128,7 @@ def _sim_speed(probe, seconds: float, args: list[str], with_cpg: bool) -> dict:
         sim = stack.enter_context(NodeProcess("sim_bridge", "sim_node", ["--ros-args", "-p", "sim_time:=true", *args]))
         sim.wait_for_line("sim_node ready", timeout=30)
         if with_cpg:
-            cpg = stack.enter_context(NodeProcess("cpg_ros", "cpg_node", ["--ros-args", "-p", "gait:=trot",
-                                                                          "-p", "use_sim_time:=true"]))
+            cpg = stack.enter_context(NodeProcess("cpg_ros", "cpg_node", _cpg_args("-p", "use_sim_time:=true")))
             cpg.wait_for_line("publishing", timeout=30)
         probe.spin_until(lambda: len(clocks) > 10, 20, "/clock")
         clocks.clear()
@@ -136,6 +136,13 @@ def _sim_speed(probe, seconds: float, args: list[str], with_cpg: bool) -> dict:
     probe.node.destroy_subscription(sub)
     (w0, s0), (w1, s1) = clocks[0], clocks[-1]
     return {"sim_s": s1 - s0, "wall_s": w1 - w0, "real_time_factor": (s1 - s0) / (w1 - w0)}
+
+
+def _cpg_args(*extra: str) -> list[str]:
+    """cpg_node trotting with the simulator's walking mapping (config/sim_physics.yaml, runner.mapping)."""
+    from cpg_core.config import load_yaml
+    mapping = load_yaml("sim_physics.yaml")["runner"]["mapping"]
+    return ["--ros-args", "-p", "gait:=trot", "-p", f"mapping:={mapping}", *extra]
 
 
 def _summarise(samples: list[tuple[float, float]], seconds: float) -> dict:
