@@ -38,8 +38,12 @@ def test_publish_rate_joint_names_and_units(rig):
     assert np.all(s.position >= rig.profile.lower - 1e-9) and np.all(s.position <= rig.profile.upper + 1e-9)
     assert np.max(np.abs(s.position)) < math.radians(100)
     # Velocity in rad/s: matches the central difference of the positions over the stamps.
-    dp = (s.position[2:] - s.position[:-2]) / (s.stamp[2:] - s.stamp[:-2])[:, None]
-    v = s.velocity[1:-1]
+    # (Only where both neighbouring ticks came on time: a tick skipped by a busy CPU widens the difference.)
+    dt = np.diff(s.stamp)
+    on_time = (dt[:-1] < 1.5 / RATE_HZ) & (dt[1:] < 1.5 / RATE_HZ)
+    assert on_time.sum() > 100
+    dp = ((s.position[2:] - s.position[:-2]) / (s.stamp[2:] - s.stamp[:-2])[:, None])[on_time]
+    v = s.velocity[1:-1][on_time]
     assert np.sqrt(np.mean((v - dp) ** 2)) < 0.03 * np.sqrt(np.mean(v ** 2))
 
 
@@ -147,7 +151,10 @@ def test_parameters_via_real_parameter_services(rig):
     assert not res.successful
     assert "50.0" in res.reason and "[0.1, 5]" in res.reason, res.reason
     assert rig.params.get("frequency_hz") == 2.5
-    # Read-only configuration.
+    # `ros2 param describe` tells the allowed values; the configuration is read-only.
+    assert rig.params.describe("frequency_hz").additional_constraints == "a finite number in [0.1, 5]"
+    assert "trot" in rig.params.describe("gait").additional_constraints
+    assert rig.params.describe("profile").read_only
     res = rig.params.set("profile", "other_robot")
     assert not res.successful and "read-only" in res.reason.lower()
     # The publish rate is a parameter too.

@@ -13,7 +13,7 @@ from typing import Any, Optional, Sequence
 import numpy as np
 from rcl_interfaces.msg import Parameter as ParameterMsg
 from rcl_interfaces.msg import ParameterType, ParameterValue
-from rcl_interfaces.srv import GetParameters, SetParameters
+from rcl_interfaces.srv import DescribeParameters, GetParameters, SetParameters
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
@@ -116,10 +116,15 @@ class ParamClient:
         self.probe = probe
         self.get_client = probe.node.create_client(GetParameters, f"{node_fqn}/get_parameters")
         self.set_client = probe.node.create_client(SetParameters, f"{node_fqn}/set_parameters")
+        self.describe_client = probe.node.create_client(DescribeParameters, f"{node_fqn}/describe_parameters")
 
     def get(self, name: str) -> Any:
         resp = self.probe.call(self.get_client, GetParameters.Request(names=[name]))
         return from_value(resp.values[0])
+
+    def describe(self, name: str):
+        """The ParameterDescriptor (`ros2 param describe`)."""
+        return self.probe.call(self.describe_client, DescribeParameters.Request(names=[name])).descriptors[0]
 
     def set(self, name: str, value: Any):
         """Returns the SetParametersResult (successful, reason)."""

@@ -120,6 +120,7 @@ class CpgNode(Node):
         self._write_parameters([Parameter(n, value=float(p[n])) for n in FLOAT_PARAMETERS
                                 if n in p and p[n] is not None and not isinstance(p[n], float)])
         self._sync_parameters()
+        self._describe_runtime_parameters()
 
         self.add_pre_set_parameters_callback(self._coerce_parameters)
         self.add_on_set_parameters_callback(self._validate_parameters)
@@ -279,6 +280,20 @@ class CpgNode(Node):
         return response
 
     # ----------------------------------------------------------------------------------------- parameters
+    def _describe_runtime_parameters(self) -> None:
+        """What `ros2 param describe` shows for the settable parameters: meaning and allowed values."""
+        (flo, fhi), (alo, ahi), (rlo, rhi) = self.frequency_range_hz, self.amplitude_range, self.rate_range_hz
+        texts = {
+            "gait": ("gait pattern (topic cpg/gait)", f"one of {list(self.ctrl.gait_names)}"),
+            "frequency_hz": ("gait cycle frequency, Hz (topic cpg/frequency)",
+                             f"a finite number in [{flo:g}, {fhi:g}]"),
+            "amplitude": ("swing scale, 1.0 = nominal (topic cpg/amplitude)", f"a finite number in [{alo:g}, {ahi:g}]"),
+            "rate_hz": ("joint_targets publish rate, Hz", f"a finite number in [{rlo:g}, {rhi:g}]"),
+        }
+        for name, (description, constraints) in texts.items():
+            self.set_descriptor(name, ParameterDescriptor(
+                dynamic_typing=True, description=description, additional_constraints=constraints))
+
     def _coerce_parameters(self, parameters: list[Parameter]) -> list[Parameter]:
         """Pre-set: store an integer given for a floating-point parameter as a double."""
         return [Parameter(q.name, Parameter.Type.DOUBLE, float(q.value))
