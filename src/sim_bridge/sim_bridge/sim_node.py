@@ -289,29 +289,37 @@ class SimNode(Node):
             return TimeMsg(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
         return self._system_clock.now().to_msg()
 
-    def _apply_pending(self) -> None:
-        """Hand the newest targets to the physics engine (called with the sim lock held, right before a step)."""
+    def _apply_pending(self) -> Optional[tuple[_Pending, int, int, int]]:
+        """Hand the newest targets to the physics engine (sim lock held, right before a step).
+
+        Returns (pending, clamped joints, applied monotonic ns, applied system ns), or None if nothing was waiting;
+        the bookkeeping (`_record_applied`) happens after the step, outside the lock.
+        """
         with self._pending_lock:
             pending, self._pending = self._pending, None
         if pending is None:
-            return
+            return None
         clamped = int(self.sim.set_targets(pending.positions))
-        applied_mono, applied_wall = time.monotonic_ns(), time.time_ns()
+        return pending, clamped, time.monotonic_ns(), time.time_ns()
+
+    def _record_applied(self, applied: tuple[_Pending, int, int, int], step: int) -> None:
+        """Counters, watchdog and latency of targets applied before physics step number `step`."""
+        pending, clamped, applied_mono, applied_wall = applied
         self.counters.targets_applied += 1
         self.counters.clamped_last = clamped
         self.counters.clamped_total += clamped
-        if self._last_target_step is not None and self._is_stale(self._steps):
+        if self._last_target_step is not None and self._is_stale(step):
             self.get_logger().info("joint_targets resumed")
         self._stale_logged = False
-        self._last_target_step = self._steps
+        self._last_target_step = step
         receive_s = (applied_mono - pending.received_mono_ns) * 1e-9
-        now_ns = self._steps * self.dt_ns if self.sim_time_mode else applied_wall
+        now_ns = step * self.dt_ns if self.sim_time_mode else applied_wall
         stamp_s = (now_ns - pending.stamp_ns) * 1e-9 if pending.stamp_ns else float("nan")
         self.receive_to_apply.add(receive_s)
         if pending.stamp_ns:
             self.stamp_to_apply.add(stamp_s)
         if self.pub_latency is not None:
-            self.pub_latency.publish(Float64MultiArray(data=[stamp_s, receive_s, self._steps * self.dt]))
+            self.pub_latency.publish(Float64MultiArray(data=[stamp_s, receive_s, step * self.dt]))
 
     def _publish_states(self) -> None:
         with self._sim_lock:
@@ -344,9 +352,11 @@ class SimNode(Node):
                     continue
                 for _ in range(due):
                     with self._sim_lock:
-                        self._apply_pending()
+                        applied = self._apply_pending()
                         self.sim.step()
                         self._steps += 1
+                    if applied is not None:
+                        self._record_applied(applied, self._steps - 1)
                     if self._steps % self.publish_every == 0:
                         self._publish_states()
                     if self.clock_every and self._steps % self.clock_every == 0:
