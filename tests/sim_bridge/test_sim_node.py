@@ -15,6 +15,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 
+from cpg_core.config import load_yaml
 from cpg_core.profile import load_robot_profile
 from support.processes import NodeProcess
 
@@ -128,6 +129,10 @@ def test_joint_states_follow_targets_by_name(graph):
     pose = start_pose() + np.tile([0.25, 0.1, 0.4], 4)
     order = NAMES[::-1]  # reversed: only the names say which value is whose
     graph.send(order, [pose[NAMES.index(n)] for n in order])
+    # The diagnostics window that saw the message reports its receive->applied and stamp->applied latency.
+    diag = graph.wait_diag(lambda d: "receive_to_apply_p50_ms" in d, "latency of the applied targets in diagnostics")
+    assert 0 <= float(diag["receive_to_apply_p50_ms"]) < 1000 and "stamp_to_apply_p50_ms" in diag
+    assert float(diag["physics_dt_s"]) == pytest.approx(load_yaml("sim_physics.yaml")["physics"]["timestep_s"])
     graph.wait_tracking(dict(zip(NAMES, pose)), "measured joints at the targets (sent in reversed order)")
     # A message naming one joint moves only that joint; the others keep their targets.
     graph.send(["rf_j3_knee"], [1.2])
