@@ -113,3 +113,16 @@ def test_a_bad_startup_parameter_exits_2_with_the_reason(args, needle):
     assert code == 2, proc.output[-3000:]
     assert needle in proc.output
     assert "Traceback" not in proc.output
+
+
+def test_shutdown_during_a_1khz_publish_is_still_clean():
+    """At 1 kHz a signal often lands while a callback publishes (the context is invalid then): still exit 0."""
+    for k in range(8):
+        with start_cpg_node("-p", "rate_hz:=1000") as proc:
+            proc.wait_for_line("publishing 12 joint targets", timeout=20)
+            if k % 2:
+                proc.proc.send_signal(signal.SIGTERM)
+                code = proc.proc.wait(10)
+            else:
+                code = proc.interrupt()
+        assert code == 0 and "Traceback" not in proc.output, proc.output[-3000:]

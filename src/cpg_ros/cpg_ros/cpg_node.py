@@ -394,6 +394,11 @@ def main(args: Optional[list[str]] = None) -> int:
     except CpgConfigError as exc:   # a bad params file: say what is wrong, no traceback
         print(f"cpg_node: configuration error: {exc}", file=sys.stderr)
         code = 2
+    except Exception:
+        # Ctrl-C / SIGTERM shut the context down while a callback was publishing ("publisher's context is
+        # invalid"): that is the requested shutdown, not an error. Anything else is a bug and is raised.
+        if node is None or node.context.ok():
+            raise
     finally:
         if node is not None:
             node.destroy_node()
