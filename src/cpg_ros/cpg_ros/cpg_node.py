@@ -44,7 +44,7 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -387,8 +387,12 @@ def main(args: Optional[list[str]] = None) -> int:
     node: Optional[CpgNode] = None
     code = 0
     try:
+        # The executor exists before the node announces itself, so a Ctrl-C right after the "publishing" line
+        # cannot interrupt the executor's construction (rclpy then prints an ignored-exception traceback).
+        executor = SingleThreadedExecutor()
         node = CpgNode()
-        rclpy.spin(node)
+        executor.add_node(node)
+        executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except CpgConfigError as exc:   # a bad params file: say what is wrong, no traceback
