@@ -39,9 +39,10 @@ def _suspend(sim):
     """Hold the trunk fixed 0.4 m above the floor (a test stand), legs free."""
     import pybullet as pb
     sim.reset()
-    pb.resetBasePositionAndOrientation(sim.robot, [0, 0, 0.4], [0, 0, 0, 1], physicsClientId=sim.client_id)
-    return pb.createConstraint(sim.robot, -1, -1, -1, pb.JOINT_FIXED, [0, 0, 0], [0, 0, 0], [0, 0, 0.4],
-                               physicsClientId=sim.client_id)
+    sim.set_base_pose([0, 0, 0.4])
+    pos, orn = pb.getBasePositionAndOrientation(sim.robot, physicsClientId=sim.client_id)  # trunk level
+    return pb.createConstraint(sim.robot, -1, -1, -1, pb.JOINT_FIXED, [0, 0, 0], [0, 0, 0], pos,
+                               childFrameOrientation=orn, physicsClientId=sim.client_id)
 
 
 def _release(sim, constraint):

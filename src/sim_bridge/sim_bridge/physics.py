@@ -122,11 +122,23 @@ class AiboSim:
         if missing:
             raise CpgConfigError("urdf joints", missing, f"joints named as in the profile (URDF {self._urdf_path})")
         self._jidx = [by_name[n] for n in self.joint_names]
-        self._foot_links = [by_name[f"{leg.lower()}_foot_fixed"] for leg in FOOT_LEGS]
+        n = len(self._jidx)
+        self._zeros, self._ones = [0.0] * n, [1.0] * n
+        self._gains, self._forces = [self._bandwidth * self.dt] * n, [self.torque_limit_nm] * n
+        for j, vmax in zip(self._jidx, self.max_velocity):  # the servo speed limits, once (see set_targets)
+            pb.setJointMotorControl2(self.robot, j, pb.POSITION_CONTROL, targetPosition=0.0, force=0.0,
+                                     maxVelocity=float(vmax), physicsClientId=c)
+        self._foot_links = [self._foot_link(by_name, leg) for leg in FOOT_LEGS]
         self._foot_slot = {link: k for k, link in enumerate(self._foot_links)}
+        # The foot-ball centre in its link's inertial frame (the collision shape's local frame).
+        self._foot_local = [pb.getCollisionShapeData(self.robot, link, physicsClientId=c)[0][5:7]
+                            for link in self._foot_links]
+        self._foot_radius = float(pb.getCollisionShapeData(self.robot, self._foot_links[0], physicsClientId=c)[0][3][0])
         self.total_mass = sum(pb.getDynamicsInfo(self.robot, j, physicsClientId=c)[0]
                               for j in range(-1, pb.getNumJoints(self.robot, physicsClientId=c)))
         inertial = pb.getDynamicsInfo(self.robot, -1, physicsClientId=c)
+        # PyBullet's base frame is the trunk's principal inertia frame (offset and, with the head's mass, tilted).
+        self._base_inertial = (inertial[3], inertial[4])
         self._base_inertial_inv = pb.invertTransform(inertial[3], inertial[4])
         for link in self._foot_links:
             pb.changeDynamics(self.robot, link, lateralFriction=self.friction,
@@ -135,6 +147,16 @@ class AiboSim:
                               restitution=float(phys.get("restitution", 0.0)), physicsClientId=c)
         for j in self._jidx:
             pb.changeDynamics(self.robot, j, jointDamping=self._joint_damping, physicsClientId=c)
+
+    def _foot_link(self, by_name: dict[str, int], leg: str) -> int:
+        """The link holding a leg's foot ball: a separate ``<leg>_foot`` link, or (generated URDF) the shank."""
+        c = self.client_id
+        link = by_name.get(f"{leg.lower()}_foot_fixed", by_name[self.profile.joint(leg, "j3").name])
+        shapes = pb.getCollisionShapeData(self.robot, link, physicsClientId=c)
+        if len(shapes) != 1 or shapes[0][2] != pb.GEOM_SPHERE:
+            raise CpgConfigError(f"urdf foot of {leg}", [s[2] for s in shapes],
+                                 f"exactly one sphere collision shape (URDF {self._urdf_path})")
+        return link
 
     def stand_pose(self) -> np.ndarray:
         """The start pose from the config (reset.stand_pose_deg), (12,) rad."""
@@ -156,13 +178,12 @@ class AiboSim:
             noise = float(self._reset_cfg.get("noise_rad", 0.0))
             q0 = q0 + np.random.default_rng(seed).uniform(-noise, noise, q0.shape)
         q0 = np.clip(q0, self.lower, self.upper)
-        pb.resetBasePositionAndOrientation(self.robot, [0, 0, 0.3], [0, 0, 0, 1], physicsClientId=c)
+        self.set_base_pose([0, 0, 0.3], [0, 0, 0, 1])
         pb.resetBaseVelocity(self.robot, [0, 0, 0], [0, 0, 0], physicsClientId=c)
         for j, q in zip(self._jidx, q0):
             pb.resetJointState(self.robot, j, float(q), 0.0, physicsClientId=c)
         # Lower the robot until the lowest foot ball is drop_clearance_m above the floor.
-        radius = pb.getCollisionShapeData(self.robot, self._foot_links[0], physicsClientId=c)[0][3][0]
-        lowest = min(s[0][2] for s in pb.getLinkStates(self.robot, self._foot_links, physicsClientId=c)) - radius
+        lowest = float(np.min(self.foot_positions()[:, 2])) - self._foot_radius
         pos, orn = pb.getBasePositionAndOrientation(self.robot, physicsClientId=c)
         drop = float(self._reset_cfg.get("drop_clearance_m", 0.0))
         pb.resetBasePositionAndOrientation(self.robot, [pos[0], pos[1], pos[2] - lowest + drop], orn,
@@ -191,11 +212,11 @@ class AiboSim:
         clamped_q = np.clip(q, self.lower, self.upper)
         clamped = int(np.count_nonzero(clamped_q != q))
         self._targets = clamped_q
-        gain = self._bandwidth * self.dt  # PyBullet's position gain: v = gain * error / dt
-        for j, target, vmax in zip(self._jidx, clamped_q, self.max_velocity):
-            pb.setJointMotorControl2(self.robot, j, pb.POSITION_CONTROL, targetPosition=float(target),
-                                     targetVelocity=0.0, positionGain=gain, velocityGain=1.0,
-                                     maxVelocity=float(vmax), force=self.torque_limit_nm, physicsClientId=self.client_id)
+        # One call for the 12 motors (PyBullet's position gain: v = gain * error / dt, capped at maxVelocity).
+        # The speed limits (maxVelocity) stay from _build_world: the array call cannot set them and leaves them be.
+        pb.setJointMotorControlArray(self.robot, self._jidx, pb.POSITION_CONTROL, targetPositions=clamped_q.tolist(),
+                                     targetVelocities=self._zeros, positionGains=self._gains,
+                                     velocityGains=self._ones, forces=self._forces, physicsClientId=self.client_id)
         return clamped
 
     @property
@@ -224,6 +245,11 @@ class AiboSim:
         pos, orn = pb.multiplyTransforms(com_pos, com_orn, *self._base_inertial_inv)
         return np.array(pos), np.array(orn)
 
+    def set_base_pose(self, position: Sequence[float], orientation: Sequence[float] = (0, 0, 0, 1)) -> None:
+        """Teleport the trunk frame (see `base_pose`) to position (m) and quaternion (x, y, z, w); joints unchanged."""
+        pos, orn = pb.multiplyTransforms(position, orientation, *self._base_inertial)
+        pb.resetBasePositionAndOrientation(self.robot, pos, orn, physicsClientId=self.client_id)
+
     def base_velocity(self) -> tuple[np.ndarray, np.ndarray]:
         """Trunk centre-of-mass velocity in the world frame: linear (m/s), angular (rad/s)."""
         v, w = pb.getBaseVelocity(self.robot, physicsClientId=self.client_id)
@@ -240,9 +266,10 @@ class AiboSim:
 
     def foot_positions(self) -> np.ndarray:
         """World positions of the foot-ball centres (4, 3), legs LF, RF, RH, LH."""
-        states = pb.getLinkStates(self.robot, self._foot_links, computeForwardKinematics=True,
-                                  physicsClientId=self.client_id)
-        return np.array([s[4] for s in states])
+        c = self.client_id
+        states = pb.getLinkStates(self.robot, self._foot_links, computeForwardKinematics=True, physicsClientId=c)
+        return np.array([pb.multiplyTransforms(s[0], s[1], *local)[0]
+                         for s, local in zip(states, self._foot_local)])
 
     def roll_pitch_yaw(self) -> np.ndarray:
         """Trunk orientation as roll, pitch, yaw (rad)."""

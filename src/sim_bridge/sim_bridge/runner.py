@@ -41,8 +41,9 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     """Simulate one gait for duration_s (simulated seconds) as fast as possible and measure it.
 
     The controller runs at controller_rate_hz; between two controller ticks the physics runs
-    1 / (rate * timestep) steps with the targets held, as a servo bus would. Contacts are sampled every physics
-    step, the trunk pose and the joint power every controller tick. ``mapping`` is a profile name
+    1 / (rate * timestep) steps with the targets held, as a servo bus would. Foot contacts, the trunk pose and the
+    joint power are sampled once per controller tick (5 ms at 200 Hz = 0.01 cycle at 2 Hz: fine enough for
+    footfall lags, and contact runs shorter than contact_debounce_cycles are chatter anyway). ``mapping`` is a profile name
     (config/mapping_<name>.yaml), a path or a MappingProfile. ``seed`` adds small start-pose noise (None: none).
     A fall ends the run early (``stop_on_fall``); metrics cover the time up to the fall.
     Pass ``sim`` to reuse a simulator (it is reset, and not closed).
@@ -77,18 +78,14 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
         n_ticks = int(round(duration_s / control_dt))
         t = np.empty(n_ticks)
         xyz, quat, power = np.empty((n_ticks, 3)), np.empty((n_ticks, 4)), np.empty(n_ticks)
-        contact_t = np.empty(n_ticks * substeps)
-        contacts = np.empty((n_ticks * substeps, 4), dtype=bool)
+        contacts = np.empty((n_ticks, 4), dtype=bool)
         clamped = first.clamped
         targets = first
         done = 0
         for k in range(n_ticks):
             clamped += sim.set_targets(targets.positions)
-            for s in range(substeps):
-                sim.step()
-                i = k * substeps + s
-                contacts[i] = sim.foot_contacts()[0]
-                contact_t[i] = sim.sim_time
+            sim.step(substeps)
+            contacts[k] = sim.foot_contacts()[0]
             _, vel, eff = sim.joint_states()
             pos, orn = sim.base_pose()
             t[k], xyz[k], quat[k], power[k] = sim.sim_time, pos, orn, float(np.sum(np.abs(eff * vel)))
@@ -102,7 +99,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
             gait=gait, mapping=map_profile.name, frequency_hz=ctrl.frequency_hz,
             expected_lags={leg: table[gait].lag(leg) for leg in LEGS},
             t=t[:done], xyz=xyz[:done], quat=quat[:done], power_w=power[:done],
-            contact_t=contact_t[:done * substeps], contacts=contacts[:done * substeps],
+            contact_t=t[:done], contacts=contacts[:done],
             nominal_height=sim.nominal_height, mass_kg=sim.total_mass, warmup_s=warmup_s,
             friction=cfg_friction, clamped_targets=clamped, debounce_cycles=float(defaults["contact_debounce_cycles"]),
             max_tilt_rad=sim.max_tilt_rad, min_height_fraction=sim.min_height_fraction,

@@ -43,6 +43,31 @@ def _rod_inertia(m: float, r: float, length: float) -> tuple[float, float, float
     return (ixx, ixx, 0.5 * m * r**2)
 
 
+class _Part:
+    """A rigid piece of a link: mass at com with a diagonal inertia (about com, link axes) and an optional shape."""
+
+    def __init__(self, mass: float, com: tuple[float, float, float], inertia: tuple[float, float, float],
+                 geometry: str | None = None, xyz: tuple[float, float, float] = (0, 0, 0),
+                 rpy: tuple[float, float, float] = (0, 0, 0), collide: bool = False) -> None:
+        self.mass, self.com, self.inertia = float(mass), tuple(float(c) for c in com), inertia
+        self.geometry, self.xyz, self.rpy, self.collide = geometry, xyz, rpy, collide
+
+
+def _combined_inertial(parts: list[_Part]) -> tuple[float, tuple[float, ...], list[list[float]]]:
+    """Total mass, centre of mass and 3x3 inertia about it (parallel-axis theorem) of rigidly joined parts."""
+    mass = sum(p.mass for p in parts)
+    com = tuple(sum(p.mass * p.com[i] for p in parts) / mass for i in range(3))
+    inertia = [[0.0] * 3 for _ in range(3)]
+    for p in parts:
+        d = [p.com[i] - com[i] for i in range(3)]
+        d2 = sum(x * x for x in d)
+        for i in range(3):
+            inertia[i][i] += p.inertia[i]
+            for j in range(3):
+                inertia[i][j] += p.mass * ((d2 if i == j else 0.0) - d[i] * d[j])
+    return mass, com, inertia
+
+
 class _Writer:
     def __init__(self, name: str) -> None:
         self.lines = ['<?xml version="1.0"?>',
@@ -50,21 +75,25 @@ class _Writer:
                       " and config/sim_physics.yaml: do not edit by hand. -->",
                       f"<robot name={quoteattr(name)}>"]
 
-    def link(self, name: str, mass: float, com: tuple[float, float, float], inertia: tuple[float, float, float],
-             collision: str | None = None, col_xyz: tuple[float, float, float] = (0, 0, 0),
-             col_rpy: tuple[float, float, float] = (0, 0, 0)) -> None:
-        ixx, iyy, izz = inertia
+    def link(self, name: str, parts: list[_Part]) -> None:
+        """One rigid link made of parts: a single inertial (their combined mass), a visual per shaped part and a
+        collision shape only for the parts that touch the floor (fewer contact pairs, a faster physics step)."""
+        mass, com, inertia = _combined_inertial(parts)
+        (ixx, ixy, ixz), (_, iyy, iyz), (_, _, izz) = inertia
         self.lines += [f'  <link name="{name}">',
                        "    <inertial>",
                        f'      <origin xyz="{_vec(*com)}" rpy="0 0 0"/>',
                        f'      <mass value="{_f(mass)}"/>',
-                       f'      <inertia ixx="{_f(ixx)}" ixy="0" ixz="0" iyy="{_f(iyy)}" iyz="0" izz="{_f(izz)}"/>',
+                       f'      <inertia ixx="{_f(ixx)}" ixy="{_f(ixy)}" ixz="{_f(ixz)}" iyy="{_f(iyy)}" '
+                       f'iyz="{_f(iyz)}" izz="{_f(izz)}"/>',
                        "    </inertial>"]
-        if collision:
-            for tag in ("visual", "collision"):
+        for part in parts:
+            if part.geometry is None:
+                continue
+            for tag in ("visual", "collision") if part.collide else ("visual",):
                 self.lines += [f"    <{tag}>",
-                               f'      <origin xyz="{_vec(*col_xyz)}" rpy="{_vec(*col_rpy)}"/>',
-                               f"      <geometry>{collision}</geometry>",
+                               f'      <origin xyz="{_vec(*part.xyz)}" rpy="{_vec(*part.rpy)}"/>',
+                               f"      <geometry>{part.geometry}</geometry>",
                                f"    </{tag}>"]
         self.lines.append("  </link>")
 
@@ -107,15 +136,20 @@ def generate_urdf(profile: RobotProfile | str = "aibo_ers7", geometry: str = "ai
     servo = load_yaml(physics)["servo"]
     w = _Writer(geo.get("name", prof.name))
 
+    # The head, neck and tail are rigid parts of the trunk link and the foot ball is part of the shank link:
+    # no fixed joints, so PyBullet's articulated body has only the 12 actuated joints (a faster step).
+    # Only the trunk box and the foot balls collide with the floor; the legs' rods and the head are visual only
+    # (with self-collision off they could touch nothing but the floor, which a walking AIBO's shanks never do).
     trunk = geo["trunk"]
     size = tuple(float(s) for s in trunk["size"])
     centre = tuple(float(c) for c in trunk["centre"])
-    w.link("trunk", trunk["mass"], centre, _box_inertia(trunk["mass"], *size),
-           f'<box size="{_vec(*size)}"/>', centre)
-    for part, spec in geo.get("fixed_parts", {}).items():
+    trunk_parts = [_Part(trunk["mass"], centre, _box_inertia(trunk["mass"], *size), f'<box size="{_vec(*size)}"/>',
+                         centre, collide=True)]
+    for spec in geo.get("fixed_parts", {}).values():
         geom, unit_inertia = _shape(spec["shape"], spec["size"])
-        w.link(part, spec["mass"], (0, 0, 0), tuple(spec["mass"] * i for i in unit_inertia), geom)
-        w.joint(f"{part}_fixed", "fixed", "trunk", part, tuple(spec["xyz"]))
+        xyz = tuple(float(x) for x in spec["xyz"])
+        trunk_parts.append(_Part(spec["mass"], xyz, tuple(spec["mass"] * i for i in unit_inertia), geom, xyz))
+    w.link("trunk", trunk_parts)
 
     hx, hy = geo["hip_offset"]["x"], geo["hip_offset"]["y"]
     th, sh, ft, sd = geo["thigh"], geo["shank"], geo["foot"], geo["shoulder"]
@@ -132,7 +166,7 @@ def generate_urdf(profile: RobotProfile | str = "aibo_ers7", geometry: str = "ai
         def limit(j):  # noqa: ANN001, ANN202 - local helper
             return {"lower": j.lower, "upper": j.upper, "effort": servo["torque_limit_nm"], "velocity": j.max_velocity}
 
-        w.link(f"{prefix}_shoulder", sd["mass"], (0, 0, 0), _sphere_inertia(sd["mass"], sd["radius"]))
+        w.link(f"{prefix}_shoulder", [_Part(sd["mass"], (0, 0, 0), _sphere_inertia(sd["mass"], sd["radius"]))])
         w.joint(j1.name, "revolute", "trunk", f"{prefix}_shoulder", (fore * hx, side * hy, 0.0),
                 pitch_axis, limit(j1), dynamics)
 
@@ -141,8 +175,9 @@ def generate_urdf(profile: RobotProfile | str = "aibo_ers7", geometry: str = "ai
         thigh_pitch = math.atan2(knee[0], -knee[2])
         mid = tuple(k / 2 for k in knee)
         # A cylinder's axis is z; rotating it about y by -thigh_pitch lines it up with the knee offset.
-        w.link(f"{prefix}_thigh", th["mass"], mid, _rod_inertia(th["mass"], th["radius"], thigh_len),
-               f'<cylinder radius="{_f(th["radius"])}" length="{_f(thigh_len)}"/>', mid, (0.0, -thigh_pitch, 0.0))
+        w.link(f"{prefix}_thigh", [_Part(th["mass"], mid, _rod_inertia(th["mass"], th["radius"], thigh_len),
+                                         f'<cylinder radius="{_f(th["radius"])}" length="{_f(thigh_len)}"/>',
+                                         mid, (0.0, -thigh_pitch, 0.0))])
         w.joint(j2.name, "revolute", f"{prefix}_shoulder", f"{prefix}_thigh", (0.0, 0.0, 0.0),
                 roll_axis, limit(j2), dynamics)
 
@@ -152,13 +187,14 @@ def generate_urdf(profile: RobotProfile | str = "aibo_ers7", geometry: str = "ai
         foot = (fore * shank["length"] * math.sin(a), 0.0, -shank["length"] * math.cos(a))
         shank_pitch = math.atan2(foot[0], -foot[2])
         mid = tuple(f / 2 for f in foot)
-        w.link(f"{prefix}_shank", sh["mass"], mid, _rod_inertia(sh["mass"], sh["radius"], shank["length"]),
-               f'<cylinder radius="{_f(sh["radius"])}" length="{_f(shank["length"])}"/>', mid, (0.0, -shank_pitch, 0.0))
+        w.link(f"{prefix}_shank", [
+            _Part(sh["mass"], mid, _rod_inertia(sh["mass"], sh["radius"], shank["length"]),
+                  f'<cylinder radius="{_f(sh["radius"])}" length="{_f(shank["length"])}"/>', mid,
+                  (0.0, -shank_pitch, 0.0)),
+            # The foot ball: the shank link's only collision shape (the sim finds the foot by it).
+            _Part(ft["mass"], foot, _sphere_inertia(ft["mass"], ft["radius"]), f'<sphere radius="{_f(ft["radius"])}"/>',
+                  foot, collide=True)])
         w.joint(j3.name, "revolute", f"{prefix}_thigh", f"{prefix}_shank", knee, pitch_axis, limit(j3), dynamics)
-
-        w.link(f"{prefix}_foot", ft["mass"], (0, 0, 0), _sphere_inertia(ft["mass"], ft["radius"]),
-               f'<sphere radius="{_f(ft["radius"])}"/>')
-        w.joint(f"{prefix}_foot_fixed", "fixed", f"{prefix}_shank", f"{prefix}_foot", foot)
     return w.text()
 
 

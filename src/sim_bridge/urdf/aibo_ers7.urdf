@@ -3,9 +3,9 @@
 <robot name="aibo_ers7">
   <link name="trunk">
     <inertial>
-      <origin xyz="0 0 0.012" rpy="0 0 0"/>
-      <mass value="0.613"/>
-      <inertia ixx="0.000890127" ixy="0" ixz="0" iyy="0.00217104" iyz="0" izz="0.0024073"/>
+      <origin xyz="0.023621 0 0.0303897" rpy="0 0 0"/>
+      <mass value="0.843"/>
+      <inertia ixx="0.00196077" ixy="0" ixz="-0.00114565" iyy="0.00520528" iyz="0" izz="0.00457668"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.012" rpy="0 0 0"/>
@@ -15,67 +15,19 @@
       <origin xyz="0 0 0.012" rpy="0 0 0"/>
       <geometry><box size="0.19 0.105 0.08"/></geometry>
     </collision>
-  </link>
-  <link name="neck">
-    <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.025"/>
-      <inertia ixx="2.25e-06" ixy="0" ixz="0" iyy="2.25e-06" iyz="0" izz="2.25e-06"/>
-    </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <origin xyz="0.0675 0 0.0195" rpy="0 0 0"/>
       <geometry><sphere radius="0.015"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.015"/></geometry>
-    </collision>
-  </link>
-  <joint name="neck_fixed" type="fixed">
-    <parent link="trunk"/>
-    <child link="neck"/>
-    <origin xyz="0.0675 0 0.0195" rpy="0 0 0"/>
-  </joint>
-  <link name="head">
-    <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.19"/>
-      <inertia ixx="0.000178917" ixy="0" ixz="0" iyy="0.000205833" iyz="0" izz="0.000229583"/>
-    </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <origin xyz="0.105 0 0.09" rpy="0 0 0"/>
       <geometry><box size="0.09 0.08 0.07"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.09 0.08 0.07"/></geometry>
-    </collision>
-  </link>
-  <joint name="head_fixed" type="fixed">
-    <parent link="trunk"/>
-    <child link="head"/>
-    <origin xyz="0.105 0 0.09" rpy="0 0 0"/>
-  </joint>
-  <link name="tail">
-    <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.015"/>
-      <inertia ixx="8.64e-07" ixy="0" ixz="0" iyy="8.64e-07" iyz="0" izz="8.64e-07"/>
-    </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <origin xyz="-0.115 0 0.045" rpy="0 0 0"/>
       <geometry><sphere radius="0.012"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.012"/></geometry>
-    </collision>
   </link>
-  <joint name="tail_fixed" type="fixed">
-    <parent link="trunk"/>
-    <child link="tail"/>
-    <origin xyz="-0.115 0 0.045" rpy="0 0 0"/>
-  </joint>
   <link name="lf_shoulder">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -101,10 +53,6 @@
       <origin xyz="0.0045 0.00235 -0.03475" rpy="0 -0.12878 0"/>
       <geometry><cylinder radius="0.012" length="0.0700803"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="0.0045 0.00235 -0.03475" rpy="0 -0.12878 0"/>
-      <geometry><cylinder radius="0.012" length="0.0700803"/></geometry>
-    </collision>
   </link>
   <joint name="lf_j2_abductor" type="revolute">
     <parent link="lf_shoulder"/>
@@ -116,17 +64,21 @@
   </joint>
   <link name="lf_shank">
     <inertial>
-      <origin xyz="-0.0025144 0 -0.0326032" rpy="0 0 0"/>
-      <mass value="0.068"/>
-      <inertia ixx="2.56142e-05" ixy="0" ixz="0" iyy="2.56142e-05" iyz="0" izz="2.754e-06"/>
+      <origin xyz="-0.00268662 0 -0.0348363" rpy="0 0 0"/>
+      <mass value="0.073"/>
+      <inertia ixx="3.08388e-05" ixy="0" ixz="-3.81813e-07" iyy="3.08683e-05" iyz="0" izz="3.05723e-06"/>
     </inertial>
     <visual>
       <origin xyz="-0.0025144 0 -0.0326032" rpy="0 0.076969 0"/>
       <geometry><cylinder radius="0.009" length="0.0654"/></geometry>
     </visual>
+    <visual>
+      <origin xyz="-0.00502881 0 -0.0652064" rpy="0 0 0"/>
+      <geometry><sphere radius="0.0117"/></geometry>
+    </visual>
     <collision>
-      <origin xyz="-0.0025144 0 -0.0326032" rpy="0 0.076969 0"/>
-      <geometry><cylinder radius="0.009" length="0.0654"/></geometry>
+      <origin xyz="-0.00502881 0 -0.0652064" rpy="0 0 0"/>
+      <geometry><sphere radius="0.0117"/></geometry>
     </collision>
   </link>
   <joint name="lf_j3_knee" type="revolute">
@@ -136,26 +88,6 @@
     <axis xyz="0 -1 0"/>
     <limit lower="-0.523599" upper="2.21657" effort="1" velocity="5.28"/>
     <dynamics damping="0.002"/>
-  </joint>
-  <link name="lf_foot">
-    <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.005"/>
-      <inertia ixx="2.7378e-07" ixy="0" ixz="0" iyy="2.7378e-07" iyz="0" izz="2.7378e-07"/>
-    </inertial>
-    <visual>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.0117"/></geometry>
-    </visual>
-    <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.0117"/></geometry>
-    </collision>
-  </link>
-  <joint name="lf_foot_fixed" type="fixed">
-    <parent link="lf_shank"/>
-    <child link="lf_foot"/>
-    <origin xyz="-0.00502881 0 -0.0652064" rpy="0 0 0"/>
   </joint>
   <link name="rf_shoulder">
     <inertial>
@@ -182,10 +114,6 @@
       <origin xyz="0.0045 -0.00235 -0.03475" rpy="0 -0.12878 0"/>
       <geometry><cylinder radius="0.012" length="0.0700803"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="0.0045 -0.00235 -0.03475" rpy="0 -0.12878 0"/>
-      <geometry><cylinder radius="0.012" length="0.0700803"/></geometry>
-    </collision>
   </link>
   <joint name="rf_j2_abductor" type="revolute">
     <parent link="rf_shoulder"/>
@@ -197,17 +125,21 @@
   </joint>
   <link name="rf_shank">
     <inertial>
-      <origin xyz="-0.0025144 0 -0.0326032" rpy="0 0 0"/>
-      <mass value="0.068"/>
-      <inertia ixx="2.56142e-05" ixy="0" ixz="0" iyy="2.56142e-05" iyz="0" izz="2.754e-06"/>
+      <origin xyz="-0.00268662 0 -0.0348363" rpy="0 0 0"/>
+      <mass value="0.073"/>
+      <inertia ixx="3.08388e-05" ixy="0" ixz="-3.81813e-07" iyy="3.08683e-05" iyz="0" izz="3.05723e-06"/>
     </inertial>
     <visual>
       <origin xyz="-0.0025144 0 -0.0326032" rpy="0 0.076969 0"/>
       <geometry><cylinder radius="0.009" length="0.0654"/></geometry>
     </visual>
+    <visual>
+      <origin xyz="-0.00502881 0 -0.0652064" rpy="0 0 0"/>
+      <geometry><sphere radius="0.0117"/></geometry>
+    </visual>
     <collision>
-      <origin xyz="-0.0025144 0 -0.0326032" rpy="0 0.076969 0"/>
-      <geometry><cylinder radius="0.009" length="0.0654"/></geometry>
+      <origin xyz="-0.00502881 0 -0.0652064" rpy="0 0 0"/>
+      <geometry><sphere radius="0.0117"/></geometry>
     </collision>
   </link>
   <joint name="rf_j3_knee" type="revolute">
@@ -217,26 +149,6 @@
     <axis xyz="0 -1 0"/>
     <limit lower="-0.523599" upper="2.21657" effort="1" velocity="5.28"/>
     <dynamics damping="0.002"/>
-  </joint>
-  <link name="rf_foot">
-    <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.005"/>
-      <inertia ixx="2.7378e-07" ixy="0" ixz="0" iyy="2.7378e-07" iyz="0" izz="2.7378e-07"/>
-    </inertial>
-    <visual>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.0117"/></geometry>
-    </visual>
-    <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.0117"/></geometry>
-    </collision>
-  </link>
-  <joint name="rf_foot_fixed" type="fixed">
-    <parent link="rf_shank"/>
-    <child link="rf_foot"/>
-    <origin xyz="-0.00502881 0 -0.0652064" rpy="0 0 0"/>
   </joint>
   <link name="rh_shoulder">
     <inertial>
@@ -263,10 +175,6 @@
       <origin xyz="-0.0045 -0.00235 -0.03475" rpy="0 0.12878 0"/>
       <geometry><cylinder radius="0.012" length="0.0700803"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="-0.0045 -0.00235 -0.03475" rpy="0 0.12878 0"/>
-      <geometry><cylinder radius="0.012" length="0.0700803"/></geometry>
-    </collision>
   </link>
   <joint name="rh_j2_abductor" type="revolute">
     <parent link="rh_shoulder"/>
@@ -278,17 +186,21 @@
   </joint>
   <link name="rh_shank">
     <inertial>
-      <origin xyz="0.00676176 0 -0.0331167" rpy="0 0 0"/>
-      <mass value="0.068"/>
-      <inertia ixx="2.72723e-05" ixy="0" ixz="0" iyy="2.72723e-05" iyz="0" izz="2.754e-06"/>
+      <origin xyz="0.00722489 0 -0.035385" rpy="0 0 0"/>
+      <mass value="0.073"/>
+      <inertia ixx="3.26541e-05" ixy="0" ixz="1.04295e-06" iyy="3.2867e-05" iyz="0" izz="3.24073e-06"/>
     </inertial>
     <visual>
       <origin xyz="0.00676176 0 -0.0331167" rpy="0 -0.201411 0"/>
       <geometry><cylinder radius="0.009" length="0.0676"/></geometry>
     </visual>
+    <visual>
+      <origin xyz="0.0135235 0 -0.0662335" rpy="0 0 0"/>
+      <geometry><sphere radius="0.0117"/></geometry>
+    </visual>
     <collision>
-      <origin xyz="0.00676176 0 -0.0331167" rpy="0 -0.201411 0"/>
-      <geometry><cylinder radius="0.009" length="0.0676"/></geometry>
+      <origin xyz="0.0135235 0 -0.0662335" rpy="0 0 0"/>
+      <geometry><sphere radius="0.0117"/></geometry>
     </collision>
   </link>
   <joint name="rh_j3_knee" type="revolute">
@@ -298,26 +210,6 @@
     <axis xyz="0 1 0"/>
     <limit lower="-0.523599" upper="2.21657" effort="1" velocity="5.28"/>
     <dynamics damping="0.002"/>
-  </joint>
-  <link name="rh_foot">
-    <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.005"/>
-      <inertia ixx="2.7378e-07" ixy="0" ixz="0" iyy="2.7378e-07" iyz="0" izz="2.7378e-07"/>
-    </inertial>
-    <visual>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.0117"/></geometry>
-    </visual>
-    <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.0117"/></geometry>
-    </collision>
-  </link>
-  <joint name="rh_foot_fixed" type="fixed">
-    <parent link="rh_shank"/>
-    <child link="rh_foot"/>
-    <origin xyz="0.0135235 0 -0.0662335" rpy="0 0 0"/>
   </joint>
   <link name="lh_shoulder">
     <inertial>
@@ -344,10 +236,6 @@
       <origin xyz="-0.0045 0.00235 -0.03475" rpy="0 0.12878 0"/>
       <geometry><cylinder radius="0.012" length="0.0700803"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="-0.0045 0.00235 -0.03475" rpy="0 0.12878 0"/>
-      <geometry><cylinder radius="0.012" length="0.0700803"/></geometry>
-    </collision>
   </link>
   <joint name="lh_j2_abductor" type="revolute">
     <parent link="lh_shoulder"/>
@@ -359,17 +247,21 @@
   </joint>
   <link name="lh_shank">
     <inertial>
-      <origin xyz="0.00676176 0 -0.0331167" rpy="0 0 0"/>
-      <mass value="0.068"/>
-      <inertia ixx="2.72723e-05" ixy="0" ixz="0" iyy="2.72723e-05" iyz="0" izz="2.754e-06"/>
+      <origin xyz="0.00722489 0 -0.035385" rpy="0 0 0"/>
+      <mass value="0.073"/>
+      <inertia ixx="3.26541e-05" ixy="0" ixz="1.04295e-06" iyy="3.2867e-05" iyz="0" izz="3.24073e-06"/>
     </inertial>
     <visual>
       <origin xyz="0.00676176 0 -0.0331167" rpy="0 -0.201411 0"/>
       <geometry><cylinder radius="0.009" length="0.0676"/></geometry>
     </visual>
+    <visual>
+      <origin xyz="0.0135235 0 -0.0662335" rpy="0 0 0"/>
+      <geometry><sphere radius="0.0117"/></geometry>
+    </visual>
     <collision>
-      <origin xyz="0.00676176 0 -0.0331167" rpy="0 -0.201411 0"/>
-      <geometry><cylinder radius="0.009" length="0.0676"/></geometry>
+      <origin xyz="0.0135235 0 -0.0662335" rpy="0 0 0"/>
+      <geometry><sphere radius="0.0117"/></geometry>
     </collision>
   </link>
   <joint name="lh_j3_knee" type="revolute">
@@ -379,25 +271,5 @@
     <axis xyz="0 1 0"/>
     <limit lower="-0.523599" upper="2.21657" effort="1" velocity="5.28"/>
     <dynamics damping="0.002"/>
-  </joint>
-  <link name="lh_foot">
-    <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.005"/>
-      <inertia ixx="2.7378e-07" ixy="0" ixz="0" iyy="2.7378e-07" iyz="0" izz="2.7378e-07"/>
-    </inertial>
-    <visual>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.0117"/></geometry>
-    </visual>
-    <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.0117"/></geometry>
-    </collision>
-  </link>
-  <joint name="lh_foot_fixed" type="fixed">
-    <parent link="lh_shank"/>
-    <child link="lh_foot"/>
-    <origin xyz="0.0135235 0 -0.0662335" rpy="0 0 0"/>
   </joint>
 </robot>
