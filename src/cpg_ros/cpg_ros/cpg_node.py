@@ -27,10 +27,12 @@ Commands
   (an integer is accepted for the floating-point ones); a topic command updates the parameter too, so
   ``ros2 param get`` always shows the value in force.
 Bad input (unknown gait, NaN, out of range, wrong type) is rejected with one reason text: logged as an error,
-returned by ``ros2 param set`` and shown in /diagnostics; the motion is left unchanged.
+returned by ``ros2 param set`` and shown in /diagnostics; the motion is left unchanged. The same rejection
+repeated within a second is logged once (with a count), so a flood of bad commands cannot flood the log.
 
 Time: the timer follows the node clock; each tick integrates the MEASURED time since the previous tick,
-clamped to ``max_step_s`` after a stall, so the network never jumps.
+clamped to ``max_step_s`` (at least two periods) after a stall, so the network never jumps; a clock that goes
+backwards (simulator reset) skips one tick and restarts the measurement.
 """
 from __future__ import annotations
 
