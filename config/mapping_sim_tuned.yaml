@@ -16,10 +16,12 @@
 # error over the three; the commanded knee swing is faster than the 5.28 rad/s servo limit, so the servo realises
 # a smaller, lagging triangle wave -- which is what the search measured):
 #   trot: hind j3 lead 0.25 -> 0.05 cycles, centre 57.47 -> 70 deg, gain 33.52 -> 55 deg
-#   walk: hind j3 lead 0.25 -> 0.11 cycles, centre 57.47 -> 76 deg, gain 33.52 -> 45 deg
-# Re-tuned after the faster sim model (fixed parts merged into their links, collision only on trunk and feet):
-# the walk's previous 0.09 / 74 deg put LH 0.06 cycle late at mu 0.9 over 15 s; 0.11 / 76 deg, searched with
-# --duration 15 on the new model, gives a worst lag error of 0.041 over mu 0.6 / 0.9 / 1.2. The trot is unchanged.
+#   walk: hind j3 lead 0.25 -> 0.09 cycles, centre 57.47 -> 76 deg, gain 33.52 -> 45 deg
+# Re-tuned after the faster sim model (fixed parts merged into their links, collision only on trunk and feet),
+# whose slightly different numerics moved the walk: its previous centre 74 deg put LH 0.06 cycle late at mu 0.9
+# over 15 s. Centre 76 deg (lead and gain kept) gives worst lag errors 0.045 (15 s) and 0.049 (60 s) over
+# mu 0.6 / 0.9 / 1.2, all walking forward; lead 0.11 was as good at 15 s but turned round (yaw +219 deg) in 60 s
+# at mu 0.9. The walk's lag margin is thin either way. The trot is unchanged.
 name: sim_tuned
 description: Paper eq. (4) mapping with the hind knees re-phased for walk and trot (PyBullet ERS-7).
 frequency_hz: 2.0
@@ -33,8 +35,8 @@ legs:
 gaits:
   walk:
     legs:
-      RH: {j3: {lead_cycles: 0.11, centre_deg: 76.0, gain_deg: 45.0}}
-      LH: {j3: {lead_cycles: 0.11, centre_deg: 76.0, gain_deg: 45.0}}
+      RH: {j3: {lead_cycles: 0.09, centre_deg: 76.0, gain_deg: 45.0}}
+      LH: {j3: {lead_cycles: 0.09, centre_deg: 76.0, gain_deg: 45.0}}
   trot:
     legs:
       RH: {j3: {lead_cycles: 0.05, centre_deg: 70.0, gain_deg: 55.0}}
