@@ -27,7 +27,9 @@ def params_file() -> Path:
 
 
 def start_cpg_node(*ros_args: str, params: bool = True) -> NodeProcess:
-    args = ["--ros-args"] + (["--params-file", str(params_file())] if params else []) + list(ros_args)
+    # These tests check the paper's eq. (4) as published, whatever mapping the params file makes the default.
+    args = ["--ros-args"] + (["--params-file", str(params_file())] if params else []) + \
+        ["-p", "mapping:=paper"] + list(ros_args)
     return NodeProcess("cpg_ros", "cpg_node", args)
 
 
