@@ -27,7 +27,7 @@ import rclpy  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 
 from demo_plan import Step, load_plan, settle_seconds  # noqa: E402
-from demo_recorder import Recorder  # noqa: E402
+from demo_recorder import Recorder, Recording  # noqa: E402
 from graph_processes import NodeProcess  # noqa: E402
 
 
@@ -92,10 +92,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=None, help="report folder (default reports/demo_<bridge>)")
     parser.add_argument("--plan", default="demo_plan.yaml", help="command script (config/demo_plan.yaml)")
     parser.add_argument("--time-scale", type=float, default=1.0, help="shrink the plan's durations (e.g. 0.3)")
+    parser.add_argument("--from-recording", action="store_true",
+                        help="redraw the report from the folder's recording.npz instead of running the graph")
     args = parser.parse_args(argv)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     out = args.out or ROOT / "reports" / f"demo_{args.bridge}"
     plan = load_plan(args.plan, args.time_scale)
+    if args.from_recording:
+        return report(Recording.load(out / "recording.npz"), plan, out, args, exit_codes={})
 
     graph = Graph()
     rclpy.init()
@@ -114,8 +118,14 @@ def main(argv: list[str] | None = None) -> int:
         executor.remove_node(node)
         node.destroy_node()
         rclpy.try_shutdown()
+    out.mkdir(parents=True, exist_ok=True)
+    recorder.data().save(out / "recording.npz")
+    return report(recorder.data(), plan, out, args, exit_codes)
+
+
+def report(rec: Recording, plan: list[Step], out: Path, args: argparse.Namespace, exit_codes: dict[str, int]) -> int:
     from demo_report import write_report  # matplotlib is imported only once the run is over
-    summary = write_report(recorder.data(), plan, out, bridge=args.bridge, exit_codes=exit_codes,
+    summary = write_report(rec, plan, out, bridge=args.bridge, exit_codes=exit_codes,
                            settle_s=settle_seconds(args.plan, args.time_scale))
     print(summary["table"])
     print(f"\nReport: {out}/summary.md  (plots: {', '.join(summary['plots'])})")

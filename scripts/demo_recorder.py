@@ -1,7 +1,9 @@
 """Records what the demo's graph publishes, and sends the plan's commands through `ros2`-equivalent calls."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
 
 import numpy as np
 from nav_msgs.msg import Odometry
@@ -36,6 +38,20 @@ class Recording:
 
     def arrays(self) -> dict[str, np.ndarray]:
         return {k: np.asarray(v) for k, v in self.__dict__.items() if k not in ("joint_names", "marks")}
+
+    def save(self, path: Path) -> None:
+        """Write the run to one .npz (the report can be redrawn from it: demo.py --from-recording)."""
+        marks = json.dumps([[t, asdict(step), f] for t, step, f in self.marks])
+        np.savez_compressed(path, joint_names=np.asarray(self.joint_names), marks=np.asarray(marks), **self.arrays())
+
+    @classmethod
+    def load(cls, path: Path) -> "Recording":
+        data = np.load(path)
+        rec = cls(joint_names=[str(n) for n in data["joint_names"]])
+        for key in rec.arrays():
+            setattr(rec, key, data[key].tolist())
+        rec.marks = [(t, Step(**step), f) for t, step, f in json.loads(str(data["marks"]))]
+        return rec
 
 
 class Recorder:

@@ -159,24 +159,35 @@ def plot_joints(rec: Recording, segs, out: Path, t0: float) -> str:
     return "joints.png"
 
 
-def plot_gait_diagram(rec: Recording, segs, out: Path, t0: float) -> str:
-    a = rec.arrays()
-    fig, ax = plt.subplots(figsize=(13, 2.8))
-    t = a["contact_t"] - t0
+def _contact_bars(ax, t: np.ndarray, contacts: np.ndarray) -> None:
     dt = float(np.median(np.diff(t))) if t.size > 1 else 0.01
-    for k, leg in enumerate(LEGS):
-        c = a["contacts"][:, k].astype(bool)
+    for k in range(len(LEGS)):
+        c = contacts[:, k].astype(bool)
         edges = np.flatnonzero(np.diff(np.r_[0, c.astype(np.int8), 0]))
-        spans = [(t[s], (t[e - 1] - t[s]) + dt) for s, e in zip(edges[::2], edges[1::2])]
-        ax.broken_barh(spans, (k - 0.4, 0.8), color="k")
-    for seg in segs:
-        ax.axvline(seg.start - t0, color=GAIT_COLOURS.get(seg.gait, "grey"), lw=1.5)
-        ax.text(seg.start - t0 + 0.2, -0.45, seg.gait, color=GAIT_COLOURS.get(seg.gait, "grey"), fontsize=9)
+        ax.broken_barh([(t[a], (t[b - 1] - t[a]) + dt) for a, b in zip(edges[::2], edges[1::2])],
+                       (k - 0.4, 0.8), color="k")
     ax.set_yticks(range(len(LEGS)), LEGS)
-    ax.set_ylim(-0.6, len(LEGS) + 0.2)
-    ax.invert_yaxis()
-    ax.set_xlabel("time (s)")
-    ax.set_title("Gait diagram from simulated foot contacts (black = foot on the ground)")
+    ax.set_ylim(len(LEGS) - 0.5, -0.5)
+
+
+def plot_gait_diagram(rec: Recording, segs: list[Segment], out: Path, t0: float) -> str:
+    """The last 2 s of every segment (the settled gait), one small gait diagram each."""
+    a = rec.arrays()
+    cols = 2
+    rows = (len(segs) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(13, 1.9 * rows), squeeze=False)
+    for ax, seg in zip(axes.flat, segs):
+        lo, hi = max(seg.start, seg.end - 2.0), seg.end
+        m = (a["contact_t"] >= lo) & (a["contact_t"] < hi)
+        if np.count_nonzero(m) > 1:
+            _contact_bars(ax, a["contact_t"][m] - t0, a["contacts"][m])
+        ax.set_xlim(lo - t0, hi - t0)
+        ax.set_title(f"{seg.gait} at {seg.frequency_hz:.2f} Hz  ({seg.command}, {seg.start - t0:.0f}-{seg.end - t0:.0f} s)",
+                     fontsize=9, color=GAIT_COLOURS.get(seg.gait, "k"))
+        ax.set_xlabel("time (s)", fontsize=8)
+    for ax in list(axes.flat)[len(segs):]:
+        ax.axis("off")
+    fig.suptitle("Gait diagrams from simulated foot contacts, last 2 s of each segment (black = foot on the ground)")
     fig.tight_layout()
     fig.savefig(out / "gait_diagram.png", dpi=110)
     plt.close(fig)
