@@ -98,3 +98,13 @@ def test_readme_walkthrough(probe, repo_root):
         for proc in reversed(list(running.values())):
             proc.kill()
         cli.close()
+
+
+@pytest.mark.parametrize("params_file", ["cpg_node.yaml", "sim_node.yaml", "aibo_node.yaml"])
+def test_readme_documents_every_parameter(repo_root, params_file):
+    """The README's reference tables name every parameter the nodes declare from their params files."""
+    from cpg_core import load_yaml
+    readme = (repo_root / "README.md").read_text()
+    params = next(iter(load_yaml(params_file).values()))["ros__parameters"]
+    missing = [name for name in params if f"`{name}`" not in readme]
+    assert not missing, f"README.md does not document these {params_file} parameters: {missing}"
