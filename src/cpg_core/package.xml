@@ -9,6 +9,7 @@
 
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>  <!-- cpg_core.figures (cpg_figures) -->
 
   <test_depend>python3-pytest</test_depend>
 

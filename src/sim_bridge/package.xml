@@ -19,6 +19,8 @@
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-pybullet</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>  <!-- sim_bridge.report -->
   <exec_depend>launch</exec_depend>
   <exec_depend>launch_ros</exec_depend>
 
