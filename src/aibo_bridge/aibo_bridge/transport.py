@@ -61,7 +61,7 @@ class LinkLost(Exception):
 
 
 class UrbiLink:
-    """Drive one URBI robot from a background thread. Thread-safe: `set_targets`, `snapshot`, `notices`."""
+    """Drive one URBI robot from a background thread. Thread-safe: `set_targets`, `readback`, `frame_stats`, `notices`."""
 
     def __init__(self, config: LinkConfig, encoder: UrbiEncoder, clock=time.monotonic,
                  keep_write_latencies: int = 64) -> None:
@@ -111,7 +111,9 @@ class UrbiLink:
     def frame_stats(self, window_s: float) -> dict:
         """Frames per second and tick-to-write latency p50/p99 (ms) over the last `window_s` seconds."""
         now = self.clock()
-        pairs = [(t, lat) for t, lat in zip(list(self.frame_times), list(self.write_latencies)) if now - t <= window_s]
+        with self._lock:   # both deques in one snapshot, so each time stays paired with its own latency
+            samples = list(zip(self.frame_times, self.write_latencies))
+        pairs = [(t, lat) for t, lat in samples if now - t <= window_s]
         if len(pairs) < 2:
             return {}
         lat = sorted(p[1] for p in pairs)
@@ -263,8 +265,9 @@ class UrbiLink:
         done = self.clock()
         self.frames_sent += 1
         self.values_clamped += clamped
-        self.write_latencies.append(done - tick)
-        self.frame_times.append(done)
+        with self._lock:
+            self.write_latencies.append(done - tick)
+            self.frame_times.append(done)
 
     def _on_event(self, ev) -> None:
         if isinstance(ev, NumberEvent):
