@@ -69,8 +69,12 @@ class World:
             dev.position = value
 
     def set_clock(self, now_ms: float) -> None:
-        """Advance the server clock without moving the servos (they move only in `step`, once a cycle)."""
-        self.now_ms = max(self.now_ms, now_ms)
+        """Advance the server clock without moving the servos (they move only in `step`, once a cycle).
+
+        The clock runs in whole milliseconds, like the stamps of the output lines: the servos then move by exactly
+        the time the stamps show (a fractional clock made a short cycle under load look up to 1 ms too short).
+        """
+        self.now_ms = max(self.now_ms, float(math.floor(now_ms)))
 
     def step(self, now_ms: float) -> None:
         """One server cycle: advance the servos to server time `now_ms`."""
