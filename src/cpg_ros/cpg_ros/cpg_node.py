@@ -54,7 +54,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, String
 from std_srvs.srv import Trigger
 
-from cpg_core import CpgConfigError, LocomotionController, load_gait_table
+from cpg_core import CpgConfigError, LocomotionController, load_gait_table, wrap_pi
 
 from .defaults import load_node_defaults
 from .timing import RateMonitor, StepClock
@@ -70,10 +70,6 @@ FLOAT_PARAMETERS = ("frequency_hz", "amplitude", "rate_hz", "state_rate_hz", "ma
 REPEAT_LOG_PERIOD_S = 1.0
 
 RELIABLE_10 = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-
-
-def _wrap_pi(x: np.ndarray) -> np.ndarray:
-    return (x + np.pi) % (2.0 * np.pi) - np.pi
 
 
 class CpgNode(Node):
@@ -114,8 +110,8 @@ class CpgNode(Node):
             profile=p["profile"], gaits=p["gaits_file"], mapping=p["mapping"], network=p["network_file"],
             gait=str(p["gait"]), frequency_hz=frequency_hz, amplitude=amplitude,
             frequency_range_hz=self.frequency_range_hz, amplitude_range=self.amplitude_range)
-        max_dt_s = getattr(getattr(self.ctrl, "config", None), "max_dt_s", None)
-        if max_dt_s is not None and max_step_s > max_dt_s:
+        max_dt_s = self.ctrl.config.max_dt_s
+        if max_step_s > max_dt_s:
             raise CpgConfigError("max_step_s", max_step_s, f"at most the network's max_dt_s ({max_dt_s:g} s)")
         self.profile_name = str(p["profile"])
         # Parameters hold the values in force, as doubles where a double is meant.
@@ -178,7 +174,7 @@ class CpgNode(Node):
         st = self.ctrl.state()
         phases = np.asarray(st.phases, dtype=float)
         if self._last_phases is not None and now_ns > self._last_state_ns:
-            rate = _wrap_pi(phases - self._last_phases) / ((now_ns - self._last_state_ns) * 1e-9)
+            rate = wrap_pi(phases - self._last_phases) / ((now_ns - self._last_state_ns) * 1e-9)
         else:
             rate = np.zeros_like(phases)
         self._last_phases, self._last_state_ns = phases, now_ns
@@ -369,7 +365,7 @@ class CpgNode(Node):
             "jitter_max_ms": f"{stats.jitter_max_s * 1e3:.3f}",
             "ticks_in_window": str(stats.ticks),
             "steps_clamped_total": str(self._step_clock.clamped_steps),
-            "joint_clamps_total": str(getattr(ctrl, "clamp_count", 0)),
+            "joint_clamps_total": str(ctrl.clamp_count),
             "use_sim_time": str(bool(self.get_parameter("use_sim_time").value)).lower(),
             "rejected_commands_total": str(self._rejections),
             "last_rejected_command": source,
