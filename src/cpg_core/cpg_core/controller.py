@@ -31,6 +31,7 @@ from .topology import AiboTopology, aibo_network
 from .transitions import PatternScheduler
 
 TWO_PI = 2.0 * math.pi
+MAX_PERTURBATION_S = 60.0   # longest hold `perturb` accepts (a sanity bound on a test input, not a tuning)
 
 
 @dataclass(slots=True)
@@ -55,6 +56,13 @@ def _finite(name: str, value: Any, allowed: str) -> float:
         raise CpgConfigError(name, value, allowed)
     v = float(value)
     if not math.isfinite(v):
+        raise CpgConfigError(name, value, allowed)
+    return v
+
+
+def _bounded(name: str, value: Any, lo: float, hi: float, allowed: str) -> float:
+    v = _finite(name, value, allowed)
+    if not lo <= v <= hi:
         raise CpgConfigError(name, value, allowed)
     return v
 
@@ -181,19 +189,11 @@ class LocomotionController:
     # ---- commands --------------------------------------------------------------------------------------------
     def _check_frequency(self, frequency_hz: Any) -> float:
         lo, hi = self.frequency_range_hz
-        allowed = f"a finite frequency in Hz within [{lo}, {hi}]"
-        f = _finite("frequency_hz", frequency_hz, allowed)
-        if not lo <= f <= hi:
-            raise CpgConfigError("frequency_hz", frequency_hz, allowed)
-        return f
+        return _bounded("frequency_hz", frequency_hz, lo, hi, f"a finite frequency in Hz within [{lo}, {hi}]")
 
     def _check_amplitude(self, amplitude: Any) -> float:
         lo, hi = self.amplitude_range
-        allowed = f"a finite swing scale within [{lo}, {hi}] (1.0 = nominal)"
-        a = _finite("amplitude", amplitude, allowed)
-        if not lo <= a <= hi:
-            raise CpgConfigError("amplitude", amplitude, allowed)
-        return a
+        return _bounded("amplitude", amplitude, lo, hi, f"a finite swing scale within [{lo}, {hi}] (1.0 = nominal)")
 
     def _pattern(self, gait: str) -> np.ndarray:
         return self.topology.pattern(self.gait_table.get(gait), self._maps[gait].lead_cycles)
@@ -232,9 +232,8 @@ class LocomotionController:
         if isinstance(oscillator_index, bool) or not isinstance(oscillator_index, (int, np.integer)) \
                 or not 0 <= oscillator_index < n:
             raise CpgConfigError("oscillator_index", oscillator_index, f"an integer in [0, {n - 1}]")
-        d = _finite("duration_s", duration_s, "a finite duration in seconds within [0, 60]")
-        if not 0.0 <= d <= 60.0:
-            raise CpgConfigError("duration_s", duration_s, "a finite duration in seconds within [0, 60]")
+        d = _bounded("duration_s", duration_s, 0.0, MAX_PERTURBATION_S,
+                     f"a finite duration in seconds within [0, {MAX_PERTURBATION_S:g}]")
         mask = np.zeros(n, dtype=bool)
         mask[int(oscillator_index)] = d > 0.0
         self.network.hold(mask)
