@@ -4,7 +4,12 @@
 physics:
   timestep_s: 0.001             # 1 kHz physics
   gravity: 9.81                 # m/s^2
-  solver_iterations: 30         # PyBullet constraint solver iterations per step
+  # Constraint solver: sequential_impulse (PyBullet's default, iterative) or dantzig (a direct solve of the
+  # contact/motor LCP each step, about 40 % cheaper per step while walking). Measured with dantzig: the pace falls
+  # within 0.5 s and the paper-mapping walk within 3 s at mu 0.9 and 1.2 (both run 60 s with sequential_impulse),
+  # and walk/trot need other front-leg leads; so the default stays sequential_impulse.
+  constraint_solver: sequential_impulse
+  solver_iterations: 30         # iterations of the sequential-impulse solver (also Dantzig's fallback)
   ground_friction: 1.0          # lateral friction of the ground; PyBullet multiplies it with the foot's
   foot_friction: 0.9            # lateral friction coefficient of the ball feet (effective mu = 0.9 x 1.0)
   foot_spinning_friction: 0.001 # torsional friction of a ball foot, m (keeps a point foot from spinning freely)

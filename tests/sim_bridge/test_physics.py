@@ -140,3 +140,34 @@ def test_set_targets_rejects_bad_input_and_keeps_the_old_targets(sim, bad):
 def test_friction_override_is_validated():
     with pytest.raises(CpgConfigError, match="friction"):
         AiboSim(friction=-1.0)
+
+
+def _physics_config(tmp_path, **physics):
+    import yaml
+    from cpg_core.config import load_yaml
+    cfg = load_yaml("sim_physics.yaml")
+    cfg["physics"].update(physics)
+    path = tmp_path / "sim_physics_test.yaml"
+    path.write_text(yaml.safe_dump(cfg), encoding="utf-8")
+    return str(path)
+
+
+def test_constraint_solver_is_validated_and_dantzig_is_selectable(tmp_path, capfd):
+    with pytest.raises(CpgConfigError, match="constraint_solver.*dantzig.*sequential_impulse"):
+        AiboSim(config=_physics_config(tmp_path, constraint_solver="gauss"))
+    with AiboSim(config=_physics_config(tmp_path, constraint_solver="dantzig")) as s:
+        s.reset()
+        s.step(500)
+        assert s.foot_contacts()[0].all() and not s.fallen()
+    assert "Dantzig" not in capfd.readouterr().out  # PyBullet's solver announcement kept off stdout
+
+
+def test_generated_model_has_only_the_actuated_joints_and_foot_balls_collide(sim):
+    """Fixed parts are merged into their links (a faster step): 12 joints; the feet are the shanks' only shapes."""
+    import pybullet as pb
+    c = sim.client_id
+    assert pb.getNumJoints(sim.robot, physicsClientId=c) == 12
+    shapes = {j: [s[2] for s in pb.getCollisionShapeData(sim.robot, j, physicsClientId=c)] for j in range(-1, 12)}
+    assert shapes[-1] == [pb.GEOM_BOX]
+    feet = {sim._jidx[PROFILE.index(PROFILE.joint(leg, "j3").name)] for leg in PROFILE.legs}
+    assert all(shapes[j] == ([pb.GEOM_SPHERE] if j in feet else []) for j in range(12)), shapes

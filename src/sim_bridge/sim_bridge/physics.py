@@ -10,7 +10,9 @@ No ROS here: sim_node (ROS) and the gait runner (no ROS) both drive this class.
 """
 from __future__ import annotations
 
+import contextlib
 import os
+import sys
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -22,6 +24,23 @@ from cpg_core.errors import CpgConfigError
 from cpg_core.profile import RobotProfile, load_robot_profile
 
 FOOT_LEGS = ("LF", "RF", "RH", "LH")  # order of foot_contacts(); same as the profile's legs
+# physics.constraint_solver values: PyBullet's iterative sequential-impulse solver, or a direct (Dantzig) solve of
+# the mixed LCP, which for this small robot is exact and cheaper than 30 SI iterations.
+CONSTRAINT_SOLVERS = {"sequential_impulse": pb.CONSTRAINT_SOLVER_LCP_SI, "dantzig": pb.CONSTRAINT_SOLVER_LCP_DANTZIG}
+
+
+@contextlib.contextmanager
+def _quiet_stdout():
+    """Silence C-level prints on fd 1 (PyBullet announces a solver switch there; our stdout may carry JSON)."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "wb") as null:
+            os.dup2(null.fileno(), 1)
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
 
 
 def urdf_dirs() -> list[Path]:
@@ -106,8 +125,13 @@ class AiboSim:
         c, phys = self.client_id, self._phys
         pb.resetSimulation(physicsClientId=c)
         pb.setGravity(0, 0, -float(phys["gravity"]), physicsClientId=c)
-        pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=int(phys["solver_iterations"]),
-                                     numSubSteps=0, physicsClientId=c)
+        solver = phys.get("constraint_solver", "sequential_impulse")
+        if solver not in CONSTRAINT_SOLVERS:
+            raise CpgConfigError("physics.constraint_solver", solver, f"one of {sorted(CONSTRAINT_SOLVERS)}")
+        with _quiet_stdout():
+            pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=int(phys["solver_iterations"]),
+                                         numSubSteps=0, constraintSolverType=CONSTRAINT_SOLVERS[solver],
+                                         physicsClientId=c)
         plane_shape = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
         self.plane = pb.createMultiBody(0, plane_shape, physicsClientId=c)
         pb.changeDynamics(self.plane, -1, lateralFriction=float(phys["ground_friction"]),
