@@ -43,3 +43,19 @@ def test_pace_and_bound_report_the_same_metrics(gait):
     assert all(math.isfinite(v) for v in (m.forward_speed_mps, m.roll_rms_rad, m.pitch_rms_rad))
     row = [line for line in metrics_table([m]).splitlines() if gait in line]
     assert row, metrics_table([m])
+
+
+def test_installed_command_prints_a_metrics_table_per_gait():
+    import subprocess
+
+    from support.processes import executable_path, ros_env
+    exe = executable_path("sim_bridge", "sim_gait_metrics")
+    out = subprocess.run([str(exe), "--gaits", "walk", "trot", "pace", "bound", "--duration", "2"],
+                         capture_output=True, text=True, timeout=60, env=ros_env())
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.splitlines()
+    header = next(l for l in lines if l.split()[:2] == ["gait", "mapping"])
+    for column in ("v m/s", "lat m", "yaw deg", "roll rms", "pitch rms", "fell", "lags", "duty", "CoT"):
+        assert column in header, header
+    rows = {l.split()[0]: l for l in lines[lines.index(header) + 1:] if l.strip()}
+    assert set(rows) == {"walk", "trot", "pace", "bound"}, rows
