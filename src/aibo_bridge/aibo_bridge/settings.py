@@ -3,10 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import yaml
-
-from cpg_core.config import find_config
-from cpg_core.errors import CpgConfigError
+from cpg_core.config import find_config, load_node_parameters
 
 
 def config_path(name: str) -> Path:
@@ -26,13 +23,4 @@ def config_path(name: str) -> Path:
 
 def node_defaults(node_name: str, file_name: str) -> dict:
     """The ``/**:`` (or ``<node>:``) ``ros__parameters:`` mapping of a ROS parameter file."""
-    path = config_path(file_name)
-    with open(path, encoding="utf-8") as f:
-        data = yaml.safe_load(f) or {}
-    section = data.get("/**", data.get(node_name)) if isinstance(data, dict) else None
-    params = section.get("ros__parameters") if isinstance(section, dict) else None
-    if params is None:
-        raise CpgConfigError("parameter file", str(path), f"a mapping '/**: ros__parameters: {{...}}'")
-    if not isinstance(params, dict):
-        raise CpgConfigError(f"{path}: {node_name}.ros__parameters", params, "a mapping of parameter names")
-    return params
+    return load_node_parameters(config_path(file_name), node_name)

@@ -63,3 +63,21 @@ def load_yaml(name: str | os.PathLike) -> dict[str, Any]:
     if not isinstance(data, dict):
         raise CpgConfigError("config file", str(path), "a YAML mapping at the top level")
     return data
+
+
+def load_node_parameters(name: str | os.PathLike, node_name: str) -> dict[str, Any]:
+    """The ``ros__parameters`` mapping of ``node_name`` in a ROS 2 params file (see `load_yaml`).
+
+    The node's own section (``node_name`` or ``/node_name``) is used if present, else the ``/**`` wildcard;
+    the nodes read their defaults this way, so a params file and the defaults share one format.
+    """
+    data = load_yaml(name)
+    for key in (node_name, "/" + node_name, "/**"):
+        section = data.get(key)
+        if isinstance(section, dict) and "ros__parameters" in section:
+            params = section["ros__parameters"]
+            if not isinstance(params, dict):
+                raise CpgConfigError(f"{name}: {key}.ros__parameters", params, "a mapping of parameter names")
+            return dict(params)
+    raise CpgConfigError(f"{name} sections", sorted(map(str, data)),
+                         f"a '/**' or '{node_name}' section with a 'ros__parameters' mapping")

@@ -44,7 +44,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Trigger
 
-from cpg_core.config import load_yaml
+from cpg_core.config import load_node_parameters
 from cpg_core.errors import CpgConfigError
 from cpg_core.profile import load_robot_profile
 
@@ -76,15 +76,11 @@ DESCRIPTIONS = {
 
 def parameter_defaults() -> dict[str, Any]:
     """The node's parameter defaults, from config/sim_node.yaml."""
-    data = load_yaml(DEFAULTS_FILE)
-    section = data.get("/**", data.get(NODE_NAME))
-    params = section.get("ros__parameters") if isinstance(section, dict) else None
-    if not isinstance(params, dict):
-        raise CpgConfigError(DEFAULTS_FILE, sorted(data), "a '/**: ros__parameters:' mapping of sim_node's defaults")
+    params = load_node_parameters(DEFAULTS_FILE, NODE_NAME)
     unknown = sorted(set(params) - set(DESCRIPTIONS))
     if unknown:
         raise CpgConfigError(f"{DEFAULTS_FILE} parameter", unknown[0], f"one of {sorted(DESCRIPTIONS)}")
-    return dict(params)
+    return params
 
 
 @dataclass
