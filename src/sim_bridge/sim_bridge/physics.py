@@ -299,9 +299,12 @@ class AiboSim:
         """Trunk orientation as roll, pitch, yaw (rad)."""
         return np.array(pb.getEulerFromQuaternion(self.base_pose()[1]))
 
-    def fallen(self) -> bool:
-        """True if |roll| or |pitch| exceeds fall.max_tilt_rad or the trunk is below min_height_fraction of nominal."""
-        pos, orn = self.base_pose()
+    def fallen(self, pose: tuple[np.ndarray, np.ndarray] | None = None) -> bool:
+        """True if |roll| or |pitch| exceeds fall.max_tilt_rad or the trunk is below min_height_fraction of nominal.
+
+        ``pose``: a `base_pose` result the caller already has (saves a query), else the current pose.
+        """
+        pos, orn = self.base_pose() if pose is None else pose
         roll, pitch, _ = pb.getEulerFromQuaternion(orn)
         low = np.isfinite(self.nominal_height) and pos[2] < self.min_height_fraction * self.nominal_height
         return bool(abs(roll) > self.max_tilt_rad or abs(pitch) > self.max_tilt_rad or low)

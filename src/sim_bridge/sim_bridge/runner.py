@@ -90,7 +90,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
             pos, orn = sim.base_pose()
             t[k], xyz[k], quat[k], power[k] = sim.sim_time, pos, orn, float(np.sum(np.abs(eff * vel)))
             done = k + 1
-            if stop_on_fall and sim.fallen():
+            if stop_on_fall and sim.fallen((pos, orn)):
                 break
             targets = ctrl.step(control_dt)
         wall = time.perf_counter() - started
