@@ -99,3 +99,20 @@ def test_unknown_target_names_are_warned_once_and_ignored(probe):
         assert sim.interrupt() == 0
     warnings = [l for l in sim.output.splitlines() if "unknown joint 'tail_pan'" in l]
     assert len(warnings) == 1, warnings
+
+
+def test_every_link_inertia_is_physical():
+    """Positive definite, principal moments obeying the triangle inequality (a real rigid body's inertia)."""
+    root = ET.parse(find_urdf("aibo_ers7.urdf")).getroot()
+    checked = 0
+    for link in root.findall("link"):
+        inertia = link.find("inertial/inertia")
+        if inertia is None:
+            continue
+        g = {k: float(inertia.get(k)) for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")}
+        m = np.array([[g["ixx"], g["ixy"], g["ixz"]], [g["ixy"], g["iyy"], g["iyz"]], [g["ixz"], g["iyz"], g["izz"]]])
+        p = np.sort(np.linalg.eigvalsh(m))
+        assert p[0] > 0, (link.get("name"), p)
+        assert p[0] + p[1] >= p[2] * (1 - 1e-9), (link.get("name"), p)
+        checked += 1
+    assert checked >= 13                                   # trunk + 12 leg links
