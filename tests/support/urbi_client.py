@@ -16,7 +16,11 @@ class UrbiTestClient:
         self.events: list = []
         self.raw = bytearray()
         self.closed = False
-        self.banner = self.wait_for(lambda e: isinstance(e, SystemEvent) and e.ident, timeout, "ident line")
+        try:
+            self.banner = self.wait_for(lambda e: isinstance(e, SystemEvent) and e.ident, timeout, "ident line")
+        except BaseException:   # no banner: close the socket instead of leaking it into the next test
+            self.sock.close()
+            raise
         self.ident = self.banner.ident
 
     def send(self, text: str | bytes) -> None:
