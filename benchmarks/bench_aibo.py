@@ -43,8 +43,12 @@ def percentile(xs, q):
 
 def start_mock():
     mock = NodeProcess("aibo_bridge", "mock_urbi_server", ["--port", "0"])
-    line = mock.wait_for_line("mock_urbi_server listening on", 15)
-    return mock, int(re.search(r":(\d+)$", line).group(1))
+    try:
+        line = mock.wait_for_line("mock_urbi_server listening on", 15)
+        return mock, int(re.search(r":(\d+)$", line).group(1))
+    except BaseException:   # it never came up: don't leave it running
+        mock.interrupt()
+        raise
 
 
 def baseline_timer(period: float, duration: float) -> dict:
@@ -72,22 +76,26 @@ def frame_timing(port: int, duration: float, realtime_priority: int = 0) -> dict
     link = UrbiLink(cfg, encoder, keep_write_latencies=expected)
     link.set_targets({n: 0.2 for n in encoder.joint_names})
     link.start()
-    deadline = time.monotonic() + 15
-    while not link.connected:
-        if time.monotonic() > deadline:
-            raise RuntimeError(f"bridge did not connect: {link.last_error}")
-        time.sleep(0.01)
-    start_frames, start_missed = link.frames_sent, link.frames_missed
-    t_start = time.monotonic()
-    time.sleep(duration)                       # measurement window
-    t_end = time.monotonic()
-    frames = link.frames_sent - start_frames
-    missed = link.frames_missed - start_missed
-    times = [t for t in link.frame_times if t_start <= t <= t_end]
-    lat = list(link.write_latencies)[-len(times):] if times else []
+    try:
+        deadline = time.monotonic() + 15
+        while not link.connected:
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"bridge did not connect: {link.last_error}")
+            time.sleep(0.01)
+        start_frames, start_missed = link.frames_sent, link.frames_missed
+        t_start = time.monotonic()
+        time.sleep(duration)                       # measurement window
+        t_end = time.monotonic()
+        frames = link.frames_sent - start_frames
+        missed = link.frames_missed - start_missed
+        rtt = link.rtt_s
+    finally:
+        link.close()                               # the thread has stopped: its sample deques are final
+    # Each frame's write time with its own latency (frames written after the window are left out).
+    window = [(t, lat) for t, lat in zip(link.frame_times, link.write_latencies) if t_start <= t <= t_end]
+    times = [t for t, _ in window]
+    lat = [lat for _, lat in window]
     gaps = [b - a for a, b in zip(times, times[1:])]
-    rtt = link.rtt_s
-    link.close()
     rate = (len(times) - 1) / (times[-1] - times[0]) if len(times) > 1 else 0.0
     return {"duration_s": duration, "frames": frames, "frames_per_s": rate, "missed_frames": missed,
             "late_gaps_over_1.5_periods": sum(1 for g in gaps if g > 1.5 * period),
