@@ -63,7 +63,8 @@ class AiboNode(Node):
         self.rejected = 0
         self._published_seq = -1
         self.diagnostics_period = float(p["diagnostics_period"])
-        window = math.ceil(max(self.diagnostics_period, 1.0) / self.link_config.frame_period) + 2
+        self.stats_window_s = max(self.diagnostics_period, 1.0)   # frame statistics span at least 1 s
+        window = math.ceil(self.stats_window_s / self.link_config.frame_period) + 2
         self.link = UrbiLink(self.link_config, self.encoder, keep_write_latencies=window)
         self.state_pub = self.create_publisher(JointState, "joint_states", 10)
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
@@ -130,7 +131,7 @@ class AiboNode(Node):
             "malformed_lines": link.malformed_lines,
             "rejected_targets": self.rejected,
             "round_trip_ms": f"{link.rtt_s * 1000:.3f}" if link.rtt_s is not None else "",
-            **{k: f"{v:.3f}" for k, v in link.frame_stats(max(self.diagnostics_period, 1.0)).items()},
+            **{k: f"{v:.3f}" for k, v in link.frame_stats(self.stats_window_s).items()},
             "last_error": link.last_error,
         }
         st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
