@@ -200,6 +200,7 @@ class ServerThread:
             self.loop.run_until_complete(self.server.start())
         except BaseException as exc:  # reported to the starting thread
             self._error = exc
+            self.loop.close()          # nothing runs on it any more: release its selector and sockets
             self._ready.set()
             return
         self._ready.set()
