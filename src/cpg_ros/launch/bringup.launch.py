@@ -10,7 +10,7 @@ cpg_node comes from cpg.launch.py (its params file); sim_node and aibo_node read
 robot's address (aibo_node's `host`) and simulated time (sim_node's `sim_time` drives cpg_node's
 `use_sim_time`). mock_urbi_server is a plain TCP server, not a ROS node, so it starts as a process.
 """
-from cpg_core.config import load_yaml
+from cpg_core.config import load_node_parameters
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument, ExecuteProcess, IncludeLaunchDescription
 from launch.conditions import IfCondition
@@ -22,9 +22,9 @@ from launch_ros.substitutions import FindPackagePrefix, FindPackageShare
 
 
 def generate_launch_description() -> LaunchDescription:
-    cpg_defaults = load_yaml("cpg_node.yaml")["/**"]["ros__parameters"]
-    sim_defaults = load_yaml("sim_node.yaml")["/**"]["ros__parameters"]
-    aibo_defaults = load_yaml("aibo_node.yaml")["/**"]["ros__parameters"]
+    cpg_defaults = load_node_parameters("cpg_node.yaml", "cpg_node")
+    sim_defaults = load_node_parameters("sim_node.yaml", "sim_node")
+    aibo_defaults = load_node_parameters("aibo_node.yaml", "aibo_node")
 
     bridge = LaunchConfiguration("bridge")
     mock = LaunchConfiguration("mock")

@@ -7,7 +7,7 @@
 Every default lives in config/cpg_node.yaml (installed as share/cpg_ros/config/cpg_node.yaml); the `gait`
 argument's default is read from that file, so this launch file adds no defaults of its own.
 """
-from cpg_core.config import load_yaml
+from cpg_core.config import load_node_parameters
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
@@ -17,7 +17,7 @@ from launch_ros.substitutions import FindPackageShare
 
 
 def generate_launch_description() -> LaunchDescription:
-    defaults = load_yaml("cpg_node.yaml")["/**"]["ros__parameters"]
+    defaults = load_node_parameters("cpg_node.yaml", "cpg_node")
     params_file = LaunchConfiguration("params_file")
     return LaunchDescription([
         DeclareLaunchArgument(
