@@ -60,10 +60,13 @@ class RateMonitor:
 
     def summary(self) -> RateStats:
         times = np.fromiter(self._times, dtype=np.int64)
-        # Keep the newest tick so the next window's first interval is measured too.
+        # A full buffer may have dropped the window's oldest ticks: the previous window's last tick is then not
+        # the neighbour of the oldest one kept, and joining them would invent one long interval.
+        overflowed = len(self._times) == self._times.maxlen
         self._times.clear()
         if len(times):
-            if self._last_ns is not None:
+            # Keep the newest tick so the next window's first interval is measured too.
+            if self._last_ns is not None and not overflowed:
                 times = np.concatenate(([self._last_ns], times))
             self._last_ns = int(times[-1])
         if len(times) < 2:
