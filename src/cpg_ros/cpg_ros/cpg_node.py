@@ -7,8 +7,8 @@ below are relative, so ``--ros-args -r __ns:=/robot1`` moves the whole interface
 Published
   ``joint_targets``  sensor_msgs/JointState, reliable, depth 10, at ``rate_hz``: the robot profile's 12 joint
                      names in profile order, position (rad, clamped to the joint limits) and velocity (rad/s, the
-                     analytic time derivative of the target); header.stamp = node clock (sim time under
-                     ``use_sim_time``).
+                     analytic time derivative of the UNCLAMPED target, so not zero while a joint sits at a
+                     limit); header.stamp = node clock (sim time under ``use_sim_time``).
   ``cpg/state``      sensor_msgs/JointState at ``state_rate_hz``, one entry per OSCILLATOR (name = oscillator
                      name): position = phase theta_i wrapped to [0, 2 pi) rad, velocity = phase rate dtheta_i/dt
                      in rad/s (measured between two state messages), effort = amplitude r_i (the oscillator's
