@@ -3,7 +3,7 @@
 1. Bare physics (baseline, same run): the ERS-7 model standing with its servo targets held, stepSimulation only
    (1 kHz steps), no Python work between steps. Steps per second and the real-time factor it allows.
 2. Gait runner: sim_bridge.runner.run_gait (trot, tuned mapping): LocomotionController at 200 Hz, 12 servo
-   targets every 5 ms, foot contacts read every physics step, trunk pose and joint power every tick.
+   targets every 5 ms (one motor-array call), foot contacts, trunk pose and joint power read every tick.
    Real-time factor = simulated time / wall time, and its ratio to the bare physics.
 3. The controller alone (LocomotionController.step at 200 Hz), for the breakdown.
 Wall-clock rates are noisy on a shared machine; the CPU-time column (process_time) is less so.
