@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 import signal
 import sys
+from typing import Optional
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
@@ -151,7 +152,7 @@ def _interrupt(signum, frame) -> None:
     raise KeyboardInterrupt
 
 
-def main(args=None) -> int:
+def main(args: Optional[list[str]] = None) -> int:
     # Python's own SIGINT handling (KeyboardInterrupt) keeps the ROS context valid while the link is closed
     # and its last log lines go out; SIGTERM takes the same clean path.
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)

@@ -14,7 +14,7 @@ import signal
 import sys
 import threading
 from dataclasses import dataclass
-from typing import Optional
+from typing import Any, Callable, Optional
 
 from cpg_core.config import load_yaml
 from cpg_core.profile import load_robot_profile
@@ -222,7 +222,7 @@ class ServerThread:
     def world(self) -> World:
         return self.server.world
 
-    def call(self, fn, timeout: float = 5.0):
+    def call(self, fn: Callable[[MockUrbiServer], Any], timeout: float = 5.0) -> Any:
         """Run fn(server) on the server's loop and return its result (thread-safe)."""
         async def run():
             return fn(self.server)
@@ -240,7 +240,7 @@ class ServerThread:
         self.stop()
 
 
-def parse_args(argv, cfg: dict) -> argparse.Namespace:
+def parse_args(argv: Optional[list[str]], cfg: dict) -> argparse.Namespace:
     f = cfg.get("faults") or {}
     p = argparse.ArgumentParser(prog="mock_urbi_server", description=__doc__.splitlines()[0])
     p.add_argument("--config", default=None, help="YAML file instead of mock_urbi_server.yaml")
@@ -279,7 +279,7 @@ async def _serve(cfg: dict, args: argparse.Namespace) -> None:
     await server.close()
 
 
-def main(argv=None) -> int:
+def main(argv: Optional[list[str]] = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     pre = argparse.ArgumentParser(add_help=False)
     pre.add_argument("--config", default="mock_urbi_server.yaml")

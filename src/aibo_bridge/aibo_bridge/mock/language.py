@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Optional, Union
+from typing import NoReturn, Optional, Union
 
 SEPARATORS = ";,&|"
 _TOKEN = re.compile(r"""
@@ -76,6 +76,9 @@ class BinOp:
 @dataclass(frozen=True)
 class Neg:
     operand: object
+
+
+Expr = Union[Num, Str, Ref, ListExpr, BinOp, Neg]
 
 
 @dataclass(frozen=True)
@@ -159,7 +162,7 @@ class _Parser:
         self.i += 1
         return tok
 
-    def fail(self, tok: Token):
+    def fail(self, tok: Token) -> NoReturn:
         raise ParseError(tok.offset, tok.text if tok.kind != "end" else self.sep)
 
     def expect_op(self, op: str) -> Token:
@@ -229,28 +232,28 @@ class _Parser:
             return Ref(name.text, fld.text)
         return Ref(name.text, None)
 
-    def expr(self):
+    def expr(self) -> Expr:
         left = self.term()
         while self.peek().kind == "op" and self.peek().text in "+-":
             op = self.take().text
             left = BinOp(op, left, self.term())
         return left
 
-    def term(self):
+    def term(self) -> Expr:
         left = self.unary()
         while self.peek().kind == "op" and self.peek().text in "*/":
             op = self.take().text
             left = BinOp(op, left, self.unary())
         return left
 
-    def unary(self):
+    def unary(self) -> Expr:
         if self.peek().kind == "op" and self.peek().text in "+-":
             op = self.take().text
             inner = self.unary()
             return Neg(inner) if op == "-" else inner
         return self.primary()
 
-    def primary(self):
+    def primary(self) -> Expr:
         tok = self.peek()
         if tok.kind == "number":
             self.take()

@@ -9,9 +9,9 @@ whatever the separator; `stop` acts on this connection's loops only.
 from __future__ import annotations
 
 import math
-from typing import Optional
+from typing import Optional, Union
 
-from .language import (BinOp, ListExpr, Neg, Num, ParseError, Ref, Statement, Str, is_blank,
+from .language import (BinOp, Expr, ListExpr, Neg, Num, ParseError, Ref, Statement, Str, is_blank,
                        parse_statement, split_statements)
 from .world import Device, World
 
@@ -20,11 +20,15 @@ MAX_PENDING_CHARS = 64 * 1024     # an unterminated statement longer than this i
 MAX_LOOPS = 256                   # per connection
 
 
+# What a URBI expression evaluates to: a number, a string or a list of values.
+Value = Union[float, str, tuple]
+
+
 class UrbiRuntimeError(Exception):
     pass
 
 
-def format_value(value) -> str:
+def format_value(value: Value) -> str:
     if isinstance(value, float):
         return f"{value:f}"
     if isinstance(value, str):
@@ -155,7 +159,7 @@ class Session:
             raise self._unknown(Ref(ref.name, fld))
         return dev, fld
 
-    def read(self, ref: Ref):
+    def read(self, ref: Ref) -> Value:
         found = self._device_field(ref)
         if found is None:
             key = ref.name if ref.field is None else f"{ref.name}.{ref.field}"
@@ -207,7 +211,7 @@ class Session:
                 duration = abs(dev.clamp(value) - dev.target) / amount * 1000.0
         return duration
 
-    def evaluate(self, expr):
+    def evaluate(self, expr: Expr) -> Value:
         if isinstance(expr, Num):
             return expr.value
         if isinstance(expr, Str):
