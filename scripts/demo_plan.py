@@ -16,23 +16,29 @@ class Step:
     hold_s: float = 0.0  # how long the run goes on after the last step
     gait: str | None = None  # the gait this step selects, if it is a gait command
 
+    def topic_command(self) -> tuple[str, object] | None:
+        """(topic, data) of a `ros2 topic pub` step, else None."""
+        args = shlex.split(self.command)
+        if args[1:3] != ["topic", "pub"]:
+            return None
+        topic, payload = [a for a in args[3:] if not a.startswith("-")][0], yaml.safe_load(args[-1])
+        return topic, payload.get("data") if isinstance(payload, dict) else payload
+
     @property
     def label(self) -> str:
         """Short name for plots and tables: `gait: trot`, `frequency: 1.5`, `stop`."""
+        command = self.topic_command()
+        if command is not None:
+            return f"{command[0].rsplit('/', 1)[-1]}: {command[1]}"
         args = shlex.split(self.command)
-        if args[1:3] == ["topic", "pub"]:
-            topic, payload = [a for a in args[3:] if not a.startswith("-")][0], yaml.safe_load(args[-1])
-            return f"{topic.rsplit('/', 1)[-1]}: {payload.get('data', payload)}"
         if args[1:3] == ["service", "call"]:
             return args[3].rsplit("/", 1)[-1]
         return self.command
 
 
 def _gait_of(command: str) -> str | None:
-    args = shlex.split(command)
-    if args[1:3] == ["topic", "pub"] and any(a.endswith("/gait") for a in args):
-        return str(yaml.safe_load(args[-1])["data"])
-    return None
+    topic_value = Step(0.0, command).topic_command()
+    return str(topic_value[1]) if topic_value and topic_value[0].endswith("/gait") else None
 
 
 def load_plan(name: str = "demo_plan.yaml", time_scale: float = 1.0) -> list[Step]:

@@ -16,6 +16,10 @@ from demo_plan import Step
 from ros2_commands import Ros2Cli
 
 
+# The cpg/* command topics and the cpg_node parameter each one updates.
+COMMAND_PARAMETERS = {"/cpg/gait": "gait", "/cpg/frequency": "frequency_hz", "/cpg/amplitude": "amplitude"}
+
+
 def _stamp(msg) -> float:
     return msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec
 
@@ -110,17 +114,26 @@ class Recorder:
         print("Graph is up: " + ", ".join(t for t, _ in need) + " flowing.", flush=True)
 
     def send(self, step: Step) -> None:
+        """Run the step's command; for a cpg/* topic command, wait until `ros2 param get` shows it in force."""
         assert self.cli is not None
         result = self.cli.run(step.command)
         if not getattr(result, "ok", True):
             raise RuntimeError(f"command failed: {step.command}: {result.text}")
+        topic_value = step.topic_command()
+        if topic_value is not None and topic_value[0] in COMMAND_PARAMETERS:
+            parameter = COMMAND_PARAMETERS[topic_value[0]]
+            self.cli.spin_until(lambda: self._param(parameter) == topic_value[1], 10.0,
+                                f"cpg_node's {parameter} to become {topic_value[1]!r}")
+
+    def _param(self, name: str):
+        assert self.cli is not None
+        return self.cli.run(f"ros2 param get /cpg_node {name}").value
 
     def mark(self, step: Step) -> None:
         """Remember when a command was sent and the gait frequency in force after it (`ros2 param get`)."""
         assert self.cli is not None
         t = self.rec.target_t[-1] if self.rec.target_t else 0.0
-        frequency = self.cli.run("ros2 param get /cpg_node frequency_hz").value
-        self.rec.marks.append((t, step, float(frequency)))
+        self.rec.marks.append((t, step, float(self._param("frequency_hz"))))
 
     def progress_line(self) -> str:
         if self.bridge == "sim" and self.rec.odom_t:
