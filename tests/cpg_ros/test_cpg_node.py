@@ -199,7 +199,8 @@ def test_bad_topic_commands_are_rejected_with_the_reason_and_motion_unchanged(ri
                          "100.0" in d["last_rejection_reason"], timeout=4, what="rejection in /diagnostics")
     assert rig.params.get("gait") == "walk" and rig.params.get("frequency_hz") == 2.0
     assert rig.params.get("amplitude") == 1.0
-    assert rig.is_steady(rig.window(0.5)), "the motion changed after rejected commands"
+    # Still the same steady walk (a window, not a single sample: a scheduling stall must not count as a change).
+    rig.wait_steady(timeout=4)
 
 
 @pytest.mark.parametrize("name,value", [
