@@ -103,12 +103,16 @@ class SimNode(Node):
         self.profile = load_robot_profile(p["profile"])
         self.sim = AiboSim(profile=p["profile"], config=p["physics_config"], gui=p["gui"])
         try:
-            self.dt = float(self.sim.dt)
-            self.publish_every = self._steps_per("state_rate_hz", p["state_rate_hz"])
-            self.clock_every = self._steps_per("clock_rate_hz", p["clock_rate_hz"]) if p["sim_time"] else 0
-        except Exception:
+            self._start(p)
+        except BaseException:   # any start-up failure: disconnect PyBullet, whatever step failed
             self.sim.close()
             raise
+
+    def _start(self, p: dict[str, Any]) -> None:
+        """Everything after the simulator exists: rates, interfaces, the physics thread."""
+        self.dt = float(self.sim.dt)
+        self.publish_every = self._steps_per("state_rate_hz", p["state_rate_hz"])
+        self.clock_every = self._steps_per("clock_rate_hz", p["clock_rate_hz"]) if p["sim_time"] else 0
         self.dt_ns = int(round(self.dt * 1e9))
         self.joint_names = tuple(self.sim.joint_names)
         self.foot_names = tuple(f"{leg.lower()}_foot" for leg in self.profile.legs)
