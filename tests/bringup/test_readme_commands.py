@@ -108,3 +108,19 @@ def test_readme_documents_every_parameter(repo_root, params_file):
     params = next(iter(load_yaml(params_file).values()))["ros__parameters"]
     missing = [name for name in params if f"`{name}`" not in readme]
     assert not missing, f"README.md does not document these {params_file} parameters: {missing}"
+
+
+def test_readme_pypi_environment_block_finds_the_packages(repo_root):
+    """The Install section's per-terminal block, run in a clean bash, finds every package like `ros2 run` does."""
+    import subprocess
+    section = (repo_root / "README.md").read_text().split("## Install", 1)[1].split("\n## ", 1)[0]
+    block = re.findall(r"```bash\n(.*?)```", section, flags=re.S)[0]
+    assert "source .venv/bin/activate" in block, block
+    check = ("python -c 'from ament_index_python.packages import get_package_prefix as p; "
+             "import os; [print(os.path.join(p(k), \"lib\", k)) for k in (\"cpg_ros\", \"sim_bridge\", \"aibo_bridge\")]'")
+    env = {"PATH": "/usr/bin:/bin", "HOME": str(repo_root), "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
+    out = subprocess.run(["bash", "-c", f"{block}\n{check}"], cwd=repo_root, env=env, capture_output=True,
+                         text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    for line, exe in zip(out.stdout.split(), ("cpg_node", "sim_node", "aibo_node")):
+        assert (Path(line) / exe).is_file(), f"{exe} not under {line}"
