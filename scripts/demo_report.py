@@ -217,9 +217,13 @@ def plot_path_and_speed(rec: Recording, segs, out: Path, t0: float) -> list[str]
     fig, ax = plt.subplots(figsize=(13, 3.2))
     window = 1.0  # s: speed as displacement over one second, so the stride's oscillation averages out
     if t.size > 2:
+        from sim_bridge.metrics import tilt_from_quaternions
+        yaw = np.unwrap(tilt_from_quaternions(a["odom_quat"])[2])
         tt = np.arange(t[0] + window, t[-1], 0.1)
-        x_now, x_then = np.interp(tt, t, xyz[:, 0]), np.interp(tt - window, t, xyz[:, 0])
-        ax.plot(tt - t0, (x_now - x_then) / window, color="k", lw=1.2)
+        dx = np.interp(tt, t, xyz[:, 0]) - np.interp(tt - window, t, xyz[:, 0])
+        dy = np.interp(tt, t, xyz[:, 1]) - np.interp(tt - window, t, xyz[:, 1])
+        heading = np.interp(tt - window / 2, t, yaw)   # forward = along the trunk's heading, not odom x
+        ax.plot(tt - t0, (dx * np.cos(heading) + dy * np.sin(heading)) / window, color="k", lw=1.2)
     _mark_segments(ax, segs, t0)
     top = ax.get_ylim()[1]
     for seg in segs:
@@ -228,7 +232,7 @@ def plot_path_and_speed(rec: Recording, segs, out: Path, t0: float) -> list[str]
     ax.axhline(0, color="grey", lw=0.6)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("forward speed (m/s)")
-    ax.set_title("Forward speed over 1 s windows, gait changes marked")
+    ax.set_title("Forward speed (along the trunk heading) over 1 s windows, gait changes marked")
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(out / "speed.png", dpi=110)
