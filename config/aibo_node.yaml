@@ -7,7 +7,7 @@
   ros__parameters:
     host: 127.0.0.1                  # the robot's (or mock_urbi_server's) address
     port: 54000                      # URBI's TCP port
-    robot_profile: aibo_ers7         # joints, URBI devices, sign/offset/range: config/aibo_ers7.yaml
+    profile: aibo_ers7               # joints, URBI devices, sign/offset/range: config/aibo_ers7.yaml
     frame_period: 0.032              # s between joint frames: the ERS-7 servo buffer (31.25 Hz)
     value_decimals: 3                # decimals of every degree value sent (0.001 deg)
     connect_timeout: 2.0             # s for TCP connect, for the banner's ident line, and for a blocked write

@@ -2,7 +2,7 @@
 # Command-line flags override them (see `mock_urbi_server --help`). Leg joints come from the robot profile.
 host: 127.0.0.1            # bind address (loopback only by default)
 port: 54000                # URBI's default TCP port; --port 0 picks a free one and prints it
-robot_profile: aibo_ers7   # the 12 leg joints: URBI device names, ranges, max speed
+profile: aibo_ers7         # the 12 leg joints: URBI device names, ranges, max speed
 cycle_ms: 32               # server cycle: servo update and one iteration of every `loop` (ERS-7: 32 ms buffers)
 # rate_limited: joints move toward their target at most at max_velocity (an ERS-7);
 # instant: .val reads back the assigned value at once (a URBI kernel without a robot, as in the reference log).

@@ -51,7 +51,7 @@ class AiboNode(Node):
             self.declare_parameter(name, value, ParameterDescriptor(read_only=True, dynamic_typing=True))
         p = {name: _as(name, self.get_parameter(name).value, type(value)) for name, value in defaults.items()}
         self.throttle = float(p["log_throttle"])
-        self.profile = load_robot_profile(p["robot_profile"])
+        self.profile = load_robot_profile(p["profile"])
         self.encoder = UrbiEncoder(self.profile, int(p["value_decimals"]))
         self.link_config = LinkConfig(
             host=str(p["host"]), port=int(p["port"]), frame_period=float(p["frame_period"]),

@@ -50,7 +50,7 @@ class MockUrbiServer:
         self.cfg = cfg
         self.host = host or cfg["host"]
         self.requested_port = int(cfg["port"] if port is None else port)
-        self.profile = load_robot_profile(cfg.get("robot_profile", "aibo_ers7"))
+        self.profile = load_robot_profile(cfg.get("profile", "aibo_ers7"))
         self.world: World = world_from_config(self.profile, cfg, servo_model)
         f = cfg.get("faults") or {}
         self.faults = faults or Faults(f.get("drop_after_s"), float(f.get("latency_ms") or 0.0), False,
