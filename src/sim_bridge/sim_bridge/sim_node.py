@@ -395,9 +395,15 @@ def main(args: Optional[list[str]] = None) -> int:
     except CpgConfigError as exc:          # a bad parameter or config file: say which, no traceback
         rclpy.logging.get_logger(NODE_NAME).error(str(exc))
         code = 2
-    except RuntimeError as exc:            # e.g. PyBullet cannot open its GUI (no display)
-        rclpy.logging.get_logger(NODE_NAME).error(f"cannot start the simulator: {exc}")
-        code = 1
+    except RuntimeError as exc:
+        # Ctrl-C / SIGTERM shut the context down while a callback was running (rclpy then raises from inside
+        # spin): that is the requested shutdown. Otherwise, e.g. PyBullet cannot open its GUI (no display).
+        if node is None or node.context.ok():
+            rclpy.logging.get_logger(NODE_NAME).error(f"cannot start the simulator: {exc}")
+            code = 1
+    except Exception:
+        if node is None or node.context.ok():   # the same shutdown race as above, any other error is a bug
+            raise
     finally:
         if node is not None:
             node.close()
