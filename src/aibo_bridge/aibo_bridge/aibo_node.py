@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 import signal
 import sys
+import threading
 from typing import Optional
 
 import rclpy
@@ -148,7 +149,13 @@ class AiboNode(Node):
         super().destroy_node()
 
 
+# Set by Ctrl-C / SIGTERM. The KeyboardInterrupt they raise can land inside an rclpy (pybind11) call, which then
+# raises a RuntimeError instead; with this flag set that is still the requested shutdown.
+_STOP_REQUESTED = threading.Event()
+
+
 def _interrupt(signum, frame) -> None:
+    _STOP_REQUESTED.set()
     raise KeyboardInterrupt
 
 
@@ -170,6 +177,9 @@ def main(args: Optional[list[str]] = None) -> int:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:
+        if not _STOP_REQUESTED.is_set():
+            raise
     finally:
         node.destroy_node()
         rclpy.try_shutdown()

@@ -37,7 +37,9 @@ backwards (simulator reset) skips one tick and restarts the measurement.
 from __future__ import annotations
 
 import math
+import signal
 import sys
+import threading
 import time
 from typing import Any, Optional
 
@@ -380,7 +382,21 @@ class CpgNode(Node):
         self._diag_pub.publish(msg)
 
 
+# Set by Ctrl-C / SIGTERM. The KeyboardInterrupt they raise can land inside an rclpy (pybind11) call, which then
+# raises a RuntimeError instead ("Unable to convert call argument ..."); with this flag set that is still the
+# requested shutdown, not a failure.
+_STOP_REQUESTED = threading.Event()
+
+
+def _request_stop(signum: int, frame: Any) -> None:
+    _STOP_REQUESTED.set()
+    raise KeyboardInterrupt
+
+
 def main(args: Optional[list[str]] = None) -> int:
+    # Installed before rclpy.init, so rclpy's own handler (which wakes the executor) chains to it.
+    signal.signal(signal.SIGINT, _request_stop)
+    signal.signal(signal.SIGTERM, _request_stop)
     rclpy.init(args=args)
     node: Optional[CpgNode] = None
     code = 0
@@ -399,7 +415,7 @@ def main(args: Optional[list[str]] = None) -> int:
     except Exception:
         # Ctrl-C / SIGTERM shut the context down while a callback was publishing ("publisher's context is
         # invalid"): that is the requested shutdown, not an error. Anything else is a bug and is raised.
-        if node is None or node.context.ok():
+        if not _STOP_REQUESTED.is_set() and (node is None or node.context.ok()):
             raise
     finally:
         if node is not None:

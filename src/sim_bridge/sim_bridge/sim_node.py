@@ -23,6 +23,7 @@ stamp->applied for every target message. The watchdog works in simulated time.
 from __future__ import annotations
 
 import math
+import signal
 import sys
 import threading
 import time
@@ -381,7 +382,21 @@ class SimNode(Node):
                 self.sim = None
 
 
+# Set by Ctrl-C / SIGTERM. The KeyboardInterrupt they raise can land inside an rclpy (pybind11) call, which then
+# raises a RuntimeError instead ("Unable to convert call argument ..."); with this flag set that is still the
+# requested shutdown, not a failure.
+_STOP_REQUESTED = threading.Event()
+
+
+def _request_stop(signum: int, frame: Any) -> None:
+    _STOP_REQUESTED.set()
+    raise KeyboardInterrupt
+
+
 def main(args: Optional[list[str]] = None) -> int:
+    # Installed before rclpy.init, so rclpy's own handler (which wakes the executor) chains to it.
+    signal.signal(signal.SIGINT, _request_stop)
+    signal.signal(signal.SIGTERM, _request_stop)
     rclpy.init(args=args)
     node: Optional[SimNode] = None
     code = 0
@@ -398,11 +413,11 @@ def main(args: Optional[list[str]] = None) -> int:
     except RuntimeError as exc:
         # Ctrl-C / SIGTERM shut the context down while a callback was running (rclpy then raises from inside
         # spin): that is the requested shutdown. Otherwise, e.g. PyBullet cannot open its GUI (no display).
-        if node is None or node.context.ok():
+        if not _STOP_REQUESTED.is_set() and (node is None or node.context.ok()):
             rclpy.logging.get_logger(NODE_NAME).error(f"cannot start the simulator: {exc}")
             code = 1
     except Exception:
-        if node is None or node.context.ok():   # the same shutdown race as above, any other error is a bug
+        if not _STOP_REQUESTED.is_set() and (node is None or node.context.ok()):  # otherwise a bug
             raise
     finally:
         if node is not None:
