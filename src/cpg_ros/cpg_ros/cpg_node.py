@@ -382,7 +382,7 @@ class CpgNode(Node):
         self._diag_pub.publish(msg)
 
 
-# Set by Ctrl-C / SIGTERM. The KeyboardInterrupt they raise can land inside an rclpy (pybind11) call, which then
+# Set by Ctrl-C. The KeyboardInterrupt it raises can land inside an rclpy (pybind11) call, which then
 # raises a RuntimeError instead ("Unable to convert call argument ..."); with this flag set that is still the
 # requested shutdown, not a failure.
 _STOP_REQUESTED = threading.Event()
@@ -394,9 +394,9 @@ def _request_stop(signum: int, frame: Any) -> None:
 
 
 def main(args: Optional[list[str]] = None) -> int:
-    # Installed before rclpy.init, so rclpy's own handler (which wakes the executor) chains to it.
+    # Ctrl-C behaves as Python's default (KeyboardInterrupt) but is remembered; installed before rclpy.init so
+    # rclpy's own handler chains to it. SIGTERM stays with rclpy (context shutdown, ExternalShutdownException).
     signal.signal(signal.SIGINT, _request_stop)
-    signal.signal(signal.SIGTERM, _request_stop)
     rclpy.init(args=args)
     node: Optional[CpgNode] = None
     code = 0
