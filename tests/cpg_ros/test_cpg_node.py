@@ -89,8 +89,10 @@ def test_frequency_command_takes_effect_and_updates_the_parameter(rig):
 
     def at_3hz(s) -> bool:
         _, amp, resid = rig.lf_fit_deg(s, "j1", 3.0)
-        return amp == pytest.approx(28.2629, rel=0.03) and resid < 0.5
-    s = rig.wait_until_window(at_3hz, 1.0, timeout=6, what="LF J1 oscillating at 3 Hz")
+        # (resid: at 3 Hz the joint moves 0.5 deg per ms, so a few ms of scheduling jitter in the stamps is
+        # degrees of residual; the 2 Hz check below is what tells the frequencies apart.)
+        return amp == pytest.approx(28.2629, rel=0.03) and resid < 2.0
+    s = rig.wait_until_window(at_3hz, 1.0, timeout=10, what="LF J1 oscillating at 3 Hz")
     _, _, resid_at_2 = rig.lf_fit_deg(s, "j1", 2.0)
     assert resid_at_2 > 5.0          # it is really no longer the 2 Hz motion
     assert rig.lag_error(s, "walk", 3.0) < 0.05   # the gait survives the frequency change

@@ -382,22 +382,25 @@ class CpgNode(Node):
         self._diag_pub.publish(msg)
 
 
-# Set by Ctrl-C. The KeyboardInterrupt it raises can land inside an rclpy (pybind11) call, which then
-# raises a RuntimeError instead ("Unable to convert call argument ..."); with this flag set that is still the
-# requested shutdown, not a failure.
+# Set by Ctrl-C. rclpy's own SIGINT handler shuts the context down (spin then raises ExternalShutdownException at
+# a safe point) and chains to this one, which only remembers the request: raising KeyboardInterrupt here would
+# land at a random point, inside an rclpy call (pybind11 turns it into a RuntimeError) or half-way through
+# building an rclpy Task. A publish that meets the shut-down context while the flag is set is a clean exit.
 _STOP_REQUESTED = threading.Event()
+_RCLPY_HANDLES_SIGINT = threading.Event()   # before rclpy.init nothing else would stop the process
 
 
 def _request_stop(signum: int, frame: Any) -> None:
     _STOP_REQUESTED.set()
-    raise KeyboardInterrupt
+    if not _RCLPY_HANDLES_SIGINT.is_set():
+        raise KeyboardInterrupt
 
 
 def main(args: Optional[list[str]] = None) -> int:
-    # Ctrl-C behaves as Python's default (KeyboardInterrupt) but is remembered; installed before rclpy.init so
-    # rclpy's own handler chains to it. SIGTERM stays with rclpy (context shutdown, ExternalShutdownException).
+    # Installed before rclpy.init, so rclpy's handler chains to it; SIGTERM is rclpy's alone (context shutdown).
     signal.signal(signal.SIGINT, _request_stop)
     rclpy.init(args=args)
+    _RCLPY_HANDLES_SIGINT.set()
     node: Optional[CpgNode] = None
     code = 0
     try:
