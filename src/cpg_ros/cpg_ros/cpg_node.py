@@ -37,9 +37,7 @@ backwards (simulator reset) skips one tick and restarts the measurement.
 from __future__ import annotations
 
 import math
-import signal
 import sys
-import threading
 import time
 from typing import Any, Optional
 
@@ -57,6 +55,7 @@ from std_msgs.msg import Float64, String
 from std_srvs.srv import Trigger
 
 from cpg_core import CpgConfigError, LocomotionController, load_gait_table, wrap_pi
+from cpg_core.stop_request import StopRequest
 
 from .defaults import load_node_defaults
 from .timing import RateMonitor, StepClock
@@ -382,25 +381,11 @@ class CpgNode(Node):
         self._diag_pub.publish(msg)
 
 
-# Set by Ctrl-C. rclpy's own SIGINT handler shuts the context down (spin then raises ExternalShutdownException at
-# a safe point) and chains to this one, which only remembers the request: raising KeyboardInterrupt here would
-# land at a random point, inside an rclpy call (pybind11 turns it into a RuntimeError) or half-way through
-# building an rclpy Task. A publish that meets the shut-down context while the flag is set is a clean exit.
-_STOP_REQUESTED = threading.Event()
-_RCLPY_HANDLES_SIGINT = threading.Event()   # before rclpy.init nothing else would stop the process
-
-
-def _request_stop(signum: int, frame: Any) -> None:
-    _STOP_REQUESTED.set()
-    if not _RCLPY_HANDLES_SIGINT.is_set():
-        raise KeyboardInterrupt
-
-
 def main(args: Optional[list[str]] = None) -> int:
-    # Installed before rclpy.init, so rclpy's handler chains to it; SIGTERM is rclpy's alone (context shutdown).
-    signal.signal(signal.SIGINT, _request_stop)
+    stop = StopRequest()
+    stop.install()            # before rclpy.init, so rclpy's handler chains to it
     rclpy.init(args=args)
-    _RCLPY_HANDLES_SIGINT.set()
+    stop.rclpy_ready()
     node: Optional[CpgNode] = None
     code = 0
     try:
@@ -418,7 +403,7 @@ def main(args: Optional[list[str]] = None) -> int:
     except Exception:
         # Ctrl-C / SIGTERM shut the context down while a callback was publishing ("publisher's context is
         # invalid"): that is the requested shutdown, not an error. Anything else is a bug and is raised.
-        if not _STOP_REQUESTED.is_set() and (node is None or node.context.ok()):
+        if not stop.expected(node is None or node.context.ok()):
             raise
     finally:
         if node is not None:

@@ -23,7 +23,6 @@ stamp->applied for every target message. The watchdog works in simulated time.
 from __future__ import annotations
 
 import math
-import signal
 import sys
 import threading
 import time
@@ -47,6 +46,7 @@ from std_srvs.srv import Trigger
 
 from cpg_core.config import load_node_parameters
 from cpg_core.errors import CpgConfigError
+from cpg_core.stop_request import StopRequest
 from cpg_core.profile import load_robot_profile
 
 from . import ros_messages
@@ -382,25 +382,11 @@ class SimNode(Node):
                 self.sim = None
 
 
-# Set by Ctrl-C. rclpy's own SIGINT handler shuts the context down (spin then raises ExternalShutdownException at
-# a safe point) and chains to this one, which only remembers the request: raising KeyboardInterrupt here would
-# land at a random point, inside an rclpy call (pybind11 turns it into a RuntimeError) or half-way through
-# building an rclpy Task. A publish that meets the shut-down context while the flag is set is a clean exit.
-_STOP_REQUESTED = threading.Event()
-_RCLPY_HANDLES_SIGINT = threading.Event()   # before rclpy.init nothing else would stop the process
-
-
-def _request_stop(signum: int, frame: Any) -> None:
-    _STOP_REQUESTED.set()
-    if not _RCLPY_HANDLES_SIGINT.is_set():
-        raise KeyboardInterrupt
-
-
 def main(args: Optional[list[str]] = None) -> int:
-    # Installed before rclpy.init, so rclpy's handler chains to it; SIGTERM is rclpy's alone (context shutdown).
-    signal.signal(signal.SIGINT, _request_stop)
+    stop = StopRequest()
+    stop.install()            # before rclpy.init, so rclpy's handler chains to it
     rclpy.init(args=args)
-    _RCLPY_HANDLES_SIGINT.set()
+    stop.rclpy_ready()
     node: Optional[SimNode] = None
     code = 0
     try:
@@ -416,11 +402,11 @@ def main(args: Optional[list[str]] = None) -> int:
     except RuntimeError as exc:
         # Ctrl-C / SIGTERM shut the context down while a callback was running (rclpy then raises from inside
         # spin): that is the requested shutdown. Otherwise, e.g. PyBullet cannot open its GUI (no display).
-        if not _STOP_REQUESTED.is_set() and (node is None or node.context.ok()):
+        if not stop.expected(node is None or node.context.ok()):
             rclpy.logging.get_logger(NODE_NAME).error(f"cannot start the simulator: {exc}")
             code = 1
     except Exception:
-        if not _STOP_REQUESTED.is_set() and (node is None or node.context.ok()):  # otherwise a bug
+        if not stop.expected(node is None or node.context.ok()):  # otherwise a bug
             raise
     finally:
         if node is not None:
