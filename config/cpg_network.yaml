@@ -40,3 +40,4 @@ transition:
 # Online commands.
 commands:
   frequency_rate_hz_per_s: 4.0   # the oscillator frequency slews to a new command at this rate
+  amplitude_rate_per_s: 2.0      # the amplitude that mapping schedules see slews at this rate (1/s)

@@ -10,6 +10,9 @@
 #   gaits:  {<gait>: {frequency_hz, joints, legs}}                         per-gait overrides (blended on a switch)
 # Later layers win field by field: joints < legs < gaits.<g>.joints < gaits.<g>.legs.
 # lead_cycles: phase lead of the joint's oscillator over its leg's J1 oscillator (0 for J1 itself).
+# Any field but polarity may be a schedule over the command, linear between knots, clamped beyond the ends:
+#   gain_deg: {frequency_hz: [1.5, 2.0, 2.5], values: [30, 28, 25]}
+#   centre_deg: {frequency_hz: [1.5, 2.5], amplitude: [0.8, 1.2], values: [[60, 62], [64, 66]]}  (row per amplitude)
 # Degrees here (paper comparison units); cpg_core works in radians.
 name: paper
 description: Paper eq. (4) mapping, as published; 2.0 Hz (w = 12.6 rad/s); hind J1 mirrored (paper Fig. 11).

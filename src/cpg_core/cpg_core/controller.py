@@ -7,6 +7,10 @@ dt seconds, sub-stepped so that no integration step exceeds ``integration.max_st
 Commands (all validated first; a rejected command changes nothing):
 - ``set_gait``: moves the phase pattern to the new gait and blends the joint mapping (centre, polarity x gain)
   with the same profile s(t); the intra-leg leads are part of the pattern, so they move with it.
+  Mapping fields given as schedules (cpg_core.mapping) are evaluated at the current, slewing oscillator
+  frequency and at an amplitude that slews to the command at ``commands.amplitude_rate_per_s``, so the targets
+  stay continuous; a scheduled lead moves the phase set point with the command once a switch has arrived.
+  joint_targets velocities include the schedules' and the blend's rates (the derivative of the target).
 - ``set_frequency``: the oscillator frequency slews to the command at ``commands.frequency_rate_hz_per_s``.
   Until a frequency is commanded, the frequency follows the gait's mapping (``frequency_hz`` per gait).
 - ``set_amplitude`` / ``stop`` / ``start``: change R of eq. (2); r follows smoothly (second order), the centres
@@ -23,7 +27,7 @@ import numpy as np
 
 from .errors import CpgConfigError
 from .gaits import GaitTable, load_gait_table
-from .mapping import MappingProfile, ResolvedMapping, load_mapping
+from .mapping import MappingPoint, MappingProfile, ResolvedMapping, load_mapping
 from .network import check_dt
 from .network_config import NetworkConfig, load_network_config
 from .profile import RobotProfile, load_robot_profile
@@ -80,24 +84,42 @@ def _range(name: str, value: Any, minimum: float) -> tuple[float, float]:
 
 
 class _Blend:
-    """Joint mapping arrays blended from one gait's mapping to another's with the transition's s(t)."""
+    """The joint mapping in force: the target gait's (scheduled) mapping plus a decaying offset from a switch.
 
-    def __init__(self, m: ResolvedMapping) -> None:
-        self.centre0 = self.centre1 = m.centre.copy()
-        self.gain0 = self.gain1 = m.signed_gain.copy()
-        self.centre, self.gain = self.centre1, self.gain1
-        self.dcentre = np.zeros_like(self.centre)
-        self.dgain = np.zeros_like(self.gain)
+    On a switch the mapping in force (centre, polarity x gain) is snapshotted and stored as an offset from the
+    new gait's mapping at the same command; the offset is then faded out with (1 - s(t)) of the transition. With
+    fixed commands this is exactly the linear blend old -> new; while the frequency or amplitude also moves, the
+    new gait's schedule is followed and the offset still vanishes at s = 1, so the targets stay continuous.
+    """
 
-    def retarget(self, m: ResolvedMapping) -> None:
-        self.centre0, self.gain0 = self.centre.copy(), self.gain.copy()
-        self.centre1, self.gain1 = m.centre.copy(), m.signed_gain.copy()
-        self.dcentre = self.centre1 - self.centre0
-        self.dgain = self.gain1 - self.gain0
+    def __init__(self, m: ResolvedMapping, frequency_hz: float, amplitude: float) -> None:
+        self.target = m
+        self._key: tuple[float, float] | None = None
+        self.point = m.at(frequency_hz, amplitude)
+        self.offset_centre = np.zeros_like(m.centre)
+        self.offset_gain = np.zeros_like(m.centre)
 
-    def at(self, s: float) -> None:
-        self.centre = self.centre0 + s * self.dcentre
-        self.gain = self.gain0 + s * self.dgain
+    def evaluate(self, frequency_hz: float, amplitude: float) -> MappingPoint:
+        """The target gait's mapping at this command (cached: schedules only cost when the command moves)."""
+        key = (frequency_hz, amplitude)
+        if self.target.scheduled and key != self._key:
+            self.point = self.target.at(frequency_hz, amplitude)
+            self._key = key
+        return self.point
+
+    def in_force(self, weight: float) -> tuple[np.ndarray, np.ndarray]:
+        """(centre, signed gain) with the switch offset weighted by ``weight`` = 1 - s."""
+        p = self.point
+        if weight == 0.0:
+            return p.centre, p.signed_gain
+        return p.centre + weight * self.offset_centre, p.signed_gain + weight * self.offset_gain
+
+    def retarget(self, m: ResolvedMapping, frequency_hz: float, amplitude: float, weight: float) -> None:
+        centre, gain = self.in_force(weight)
+        self.target, self._key = m, None
+        self.point = m.at(frequency_hz, amplitude)
+        self.offset_centre = centre - self.point.centre
+        self.offset_gain = gain - self.point.signed_gain
 
 
 class LocomotionController:
@@ -127,20 +149,25 @@ class LocomotionController:
         self._amplitude = self._check_amplitude(amplitude)
         self._check_frequency(self.frequency_hz)
 
+        self._schedule_amplitude = self._amplitude   # the amplitude the schedules see: slews to the command
         spec = self.config.aibo
         self._rref = spec.amplitude_ref
         self.topology = AiboTopology(self.profile, self.gait_table.legs)
-        pattern = self._pattern(self._gait)
         self._omega = TWO_PI * self.frequency_hz
+        pattern = self._pattern(self._gait)
+        self._lead_key = (self._omega, self._schedule_amplitude)
         self.network = aibo_network(self.topology, spec, self._omega, pattern, self._amplitude,
                                     method=self.config.method)
         self.scheduler = PatternScheduler(self.network, self.topology.parents, pattern, self.config.transition,
                                           body=self.topology.body)
-        self._blend = _Blend(self._maps[self._gait])
+        self._blend = _Blend(self._maps[self._gait], self.frequency_hz, self._amplitude)
         self._running = True
         self._hold_remaining = 0.0
         self._max_step = self.config.max_step_s
         self._omega_rate = TWO_PI * self.config.frequency_rate_hz_per_s
+        self._omega_slew = 0.0            # d omega / dt at the end of the last step (rad/s^2)
+        self._amplitude_rate = self.config.amplitude_rate_per_s
+        self._amplitude_slew = 0.0        # d (schedule amplitude) / dt at the end of the last step
         self._lower, self._upper = self.profile.lower, self.profile.upper
         self.clamp_count = 0
         self.time = 0.0
@@ -196,7 +223,17 @@ class LocomotionController:
         return _bounded("amplitude", amplitude, lo, hi, f"a finite swing scale within [{lo}, {hi}] (1.0 = nominal)")
 
     def _pattern(self, gait: str) -> np.ndarray:
-        return self.topology.pattern(self.gait_table.get(gait), self._maps[gait].lead_cycles)
+        m = self._maps[gait]
+        lead = m.at(self._omega / TWO_PI, self._schedule_amplitude).lead_cycles if m.lead_scheduled \
+            else m.lead_cycles
+        return self.topology.pattern(self.gait_table.get(gait), lead)
+
+    def _follow_lead_schedule(self) -> None:
+        """A scheduled intra-leg lead moves the set point with the command (once any switch has arrived)."""
+        key = (self._omega, self._schedule_amplitude)
+        if key != self._lead_key and self.scheduler.transition is None:
+            self._lead_key = key
+            self.scheduler.move_set_point(self._pattern(self._gait))
 
     def set_gait(self, gait: str) -> None:
         """Start a smooth transition to ``gait`` (no-op if it is already the target gait)."""
@@ -206,8 +243,10 @@ class LocomotionController:
         if self._frequency_command is None:
             self._check_frequency(self._maps[name].frequency_hz)
         self._gait = name
-        self._blend.retarget(self._maps[name])
+        weight = 1.0 - self.scheduler.blend if self.scheduler.transition is not None else 0.0
+        self._blend.retarget(self._maps[name], self._omega / TWO_PI, self._schedule_amplitude, weight)
         self.scheduler.switch(self._pattern(name))
+        self._lead_key = (self._omega, self._schedule_amplitude)
 
     def set_frequency(self, frequency_hz: float) -> None:
         self._frequency_command = self._check_frequency(frequency_hz)
@@ -247,15 +286,20 @@ class LocomotionController:
         h = dt / steps
         net, sched = self.network, self.scheduler
         omega_target = TWO_PI * self.frequency_hz
+        lead_scheduled = self._maps[self._gait].lead_scheduled
         for _ in range(steps):
             if sched.transition is not None:
                 sched.advance(h)
-                self._blend.at(sched.blend)
+            self._omega_slew = 0.0
             if self._omega != omega_target:
                 delta = omega_target - self._omega
                 limit = self._omega_rate * h
                 self._omega = omega_target if abs(delta) <= limit else self._omega + math.copysign(limit, delta)
+                self._omega_slew = math.copysign(self._omega_rate, delta) if abs(delta) > limit else 0.0
                 sched.set_base_omega(self._omega)
+            self._slew_schedule_amplitude(h)
+            if lead_scheduled:
+                self._follow_lead_schedule()
             net.step(h)
             if self._hold_remaining > 0.0:
                 self._hold_remaining -= h
@@ -265,6 +309,17 @@ class LocomotionController:
         self.time += dt
         self._last = self._targets()
         return self._last
+
+    def _slew_schedule_amplitude(self, h: float) -> None:
+        delta = self._amplitude - self._schedule_amplitude
+        limit = self._amplitude_rate * h
+        if delta == 0.0:
+            self._amplitude_slew = 0.0
+        elif abs(delta) <= limit:
+            self._schedule_amplitude, self._amplitude_slew = self._amplitude, 0.0
+        else:
+            self._schedule_amplitude += math.copysign(limit, delta)
+            self._amplitude_slew = math.copysign(self._amplitude_rate, delta)
 
     def _targets(self) -> JointTargets:
         net, sc = self.network, self._scratch
@@ -277,13 +332,20 @@ class LocomotionController:
         np.multiply(r, cos, out=rsdot)
         rsdot *= thdot
         rsdot += rdot * sin                        # d/dt (r sin theta)
-        b = self._blend
-        gain = b.gain * self._inv_rref             # per unit of r sin(theta)
+        b, sched = self._blend, self.scheduler
+        p = b.evaluate(self._omega / TWO_PI, self._schedule_amplitude)
+        weight = 1.0 - sched.blend if sched.transition is not None else 0.0
+        centre, signed_gain = b.in_force(weight)
+        gain = signed_gain * self._inv_rref        # per unit of r sin(theta)
         raw = gain * rs
-        raw += b.centre
+        raw += centre
         vel = gain * rsdot
-        if self.scheduler.transition is not None:
-            vel += self.scheduler.blend_rate * (b.dcentre + b.dgain * (rs * self._inv_rref))
+        if weight != 0.0 or sched.blend_rate != 0.0:   # d/dt of the fading switch offset
+            vel -= sched.blend_rate * (b.offset_centre + b.offset_gain * (rs * self._inv_rref))
+        if self._omega_slew != 0.0 or self._amplitude_slew != 0.0:   # schedules moving with the command
+            fdot = self._omega_slew / TWO_PI
+            vel += fdot * p.dcentre_df + self._amplitude_slew * p.dcentre_da
+            vel += (fdot * p.dgain_df + self._amplitude_slew * p.dgain_da) * (rs * self._inv_rref)
         pos = np.minimum(raw, self._upper)
         np.maximum(pos, self._lower, out=pos)
         clamped = int(np.count_nonzero(pos != raw))

@@ -14,15 +14,19 @@ from .transitions import TransitionSettings
 LEG_COUPLING_DIRECTIONS = ("two_way", "one_way")
 
 
-def _section(data: Mapping[str, Any], name: str, keys: tuple[str, ...]) -> dict[str, Any]:
+def _section(data: Mapping[str, Any], name: str, keys: tuple[str, ...],
+             optional: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """A section with exactly ``keys``, plus any of ``optional`` (filled in with its default when absent)."""
+    optional = dict(optional or {})
     sec = data.get(name)
     if not isinstance(sec, Mapping):
         raise CpgConfigError(f"cpg_network.{name}", sec, f"a mapping with keys {list(keys)}")
-    unknown = set(sec) - set(keys)
+    unknown = set(sec) - set(keys) - set(optional)
     missing = set(keys) - set(sec)
     if unknown or missing:
-        raise CpgConfigError(f"cpg_network.{name}", dict(sec), f"exactly the keys {list(keys)}")
-    return dict(sec)
+        extra = f" (optional: {list(optional)})" if optional else ""
+        raise CpgConfigError(f"cpg_network.{name}", dict(sec), f"exactly the keys {list(keys)}{extra}")
+    return {**optional, **sec}
 
 
 def _num(where: str, value: Any, *, minimum: float = -math.inf, strict: bool = False) -> float:
@@ -61,6 +65,7 @@ class NetworkConfig:
     aibo: AiboNetworkSpec
     transition: TransitionSettings
     frequency_rate_hz_per_s: float
+    amplitude_rate_per_s: float = 2.0
 
 
 def network_config_from_dict(data: Mapping[str, Any]) -> NetworkConfig:
@@ -88,9 +93,10 @@ def network_config_from_dict(data: Mapping[str, Any]) -> NetworkConfig:
         _num("aibo_network.leg_coupling", a["leg_coupling"], minimum=0.0, strict=True),
         str(a["leg_coupling_direction"]))
     transition = TransitionSettings.from_dict(data.get("transition"))
-    cmd = _section(data, "commands", ("frequency_rate_hz_per_s",))
+    cmd = _section(data, "commands", ("frequency_rate_hz_per_s",), {"amplitude_rate_per_s": 2.0})
     rate = _num("commands.frequency_rate_hz_per_s", cmd["frequency_rate_hz_per_s"], minimum=0.0, strict=True)
-    return NetworkConfig(method, max_step, max_dt, body, aibo, transition, rate)
+    amplitude_rate = _num("commands.amplitude_rate_per_s", cmd["amplitude_rate_per_s"], minimum=0.0, strict=True)
+    return NetworkConfig(method, max_step, max_dt, body, aibo, transition, rate, amplitude_rate)
 
 
 def load_network_config(name_or_path: str | os.PathLike | NetworkConfig = "cpg_network.yaml") -> NetworkConfig:

@@ -193,6 +193,16 @@ class PatternScheduler:
         if self.settings.feed_forward and self.transition is not None:
             self.network.set_omega_unchecked(self.base_omega + self.transition.shift * ds)
 
+    def move_set_point(self, pattern: Any) -> None:
+        """Replace the set point at once, outside a transition (a small move, e.g. a lead following the command).
+
+        Phases are states, so the outputs stay continuous; the coupling pulls the network to the new pattern.
+        """
+        if self.transition is not None:
+            raise CpgConfigError("move_set_point", "during a transition", "a call once the set point has arrived")
+        self.pattern = self.target = self._check_pattern(pattern)
+        self.network.set_phase_offsets_unchecked(pattern_offsets(self.pattern))
+
     @property
     def moving(self) -> bool:
         """True while the set point is still on its way."""
