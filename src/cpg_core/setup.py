@@ -16,6 +16,8 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
         (os.path.join('share', package_name, 'config'), sorted(glob.glob(os.path.join(CONFIG_DIR, '*.yaml')))),
+        (os.path.join('share', package_name, 'config', 'tuning'),
+         sorted(glob.glob(os.path.join(CONFIG_DIR, 'tuning', '*.yaml')))),
     ],
     install_requires=['setuptools'],
     zip_safe=True,

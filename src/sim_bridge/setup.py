@@ -26,7 +26,8 @@ setup(
     entry_points={
         'console_scripts': [
             'sim_node = sim_bridge.sim_node:main',
-            'sim_gait_metrics = sim_bridge.runner:main',
+            'sim_gait_metrics = sim_bridge.metrics_cli:main',
+            'tune_gait = sim_bridge.tuning.cli:main',
         ],
     },
 )

@@ -10,7 +10,8 @@ import math
 import pytest
 
 from cpg_core import load_gait_table, load_yaml
-from sim_bridge.runner import metrics_table, run_gait, runner_defaults
+from sim_bridge.metrics_table import metrics_table
+from sim_bridge.runner import run_gait, runner_defaults
 
 pytestmark = pytest.mark.sim
 

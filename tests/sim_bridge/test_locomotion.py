@@ -10,7 +10,8 @@ import sys
 import pytest
 
 from cpg_core.errors import CpgConfigError
-from sim_bridge.runner import metrics_table, run_gait, runner_defaults
+from sim_bridge.metrics_table import metrics_table
+from sim_bridge.runner import run_gait, runner_defaults
 
 DURATION_S = 15.0
 
@@ -53,7 +54,7 @@ def test_bad_requests_are_rejected_with_the_allowed_values():
 
 
 def test_command_prints_json_for_a_short_run():
-    out = subprocess.run([sys.executable, "-m", "sim_bridge.runner", "--gaits", "trot", "--duration", "2",
+    out = subprocess.run([sys.executable, "-m", "sim_bridge.metrics_cli", "--gaits", "trot", "--duration", "2",
                           "--json", "-"], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)

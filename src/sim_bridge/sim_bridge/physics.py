@@ -84,11 +84,12 @@ class AiboSim:
     urdf: URDF file name or path; default ``<profile name>.urdf`` from share/sim_bridge/urdf.
     friction: override of the feet's lateral friction coefficient (physics.foot_friction).
     torque_limit_nm: override of the servo torque limit (servo.torque_limit_nm).
+    mass_scale: every link's mass and inertia times this (1.0 = the URDF), e.g. 0.9 / 1.1 for a +-10 % robot.
     """
 
     def __init__(self, profile: RobotProfile | str = "aibo_ers7", config: str = "sim_physics.yaml",
                  gui: bool = False, urdf: str | None = None, friction: float | None = None,
-                 torque_limit_nm: float | None = None) -> None:
+                 torque_limit_nm: float | None = None, mass_scale: float = 1.0) -> None:
         self.profile = load_robot_profile(profile) if not isinstance(profile, RobotProfile) else profile
         cfg = load_yaml(config)
         phys, servo, reset, fall = cfg["physics"], cfg["servo"], cfg["reset"], cfg["fall"]
@@ -100,6 +101,9 @@ class AiboSim:
                                 else float(torque_limit_nm))
         if not np.isfinite(self.torque_limit_nm) or self.torque_limit_nm <= 0:
             raise CpgConfigError("torque_limit_nm", torque_limit_nm, "a positive torque in N m")
+        self.mass_scale = float(mass_scale) if isinstance(mass_scale, (int, float)) else float("nan")
+        if not np.isfinite(self.mass_scale) or not 0.1 <= self.mass_scale <= 10.0:
+            raise CpgConfigError("mass_scale", mass_scale, "a finite factor within [0.1, 10] (1.0 = the URDF's masses)")
         self._bandwidth = _positive(servo, "bandwidth_per_s", "servo")
         self._joint_damping = float(servo.get("joint_damping", 0.0))
         self._contact_threshold = float(phys.get("contact_threshold_n", 0.0))
@@ -158,6 +162,11 @@ class AiboSim:
         self._foot_local = [pb.getCollisionShapeData(self.robot, link, physicsClientId=c)[0][5:7]
                             for link in self._foot_links]
         self._foot_radius = float(pb.getCollisionShapeData(self.robot, self._foot_links[0], physicsClientId=c)[0][3][0])
+        if self.mass_scale != 1.0:   # a uniformly heavier/lighter robot: same shape, same mass distribution
+            for link in range(-1, pb.getNumJoints(self.robot, physicsClientId=c)):
+                info = pb.getDynamicsInfo(self.robot, link, physicsClientId=c)
+                pb.changeDynamics(self.robot, link, mass=info[0] * self.mass_scale,
+                                  localInertiaDiagonal=[i * self.mass_scale for i in info[2]], physicsClientId=c)
         self.total_mass = sum(pb.getDynamicsInfo(self.robot, j, physicsClientId=c)[0]
                               for j in range(-1, pb.getNumJoints(self.robot, physicsClientId=c)))
         inertial = pb.getDynamicsInfo(self.robot, -1, physicsClientId=c)

@@ -14,7 +14,8 @@ from typing import Sequence
 import numpy as np
 
 from .metrics import LEGS, GaitMetrics
-from .runner import metrics_table, run_gait, runner_defaults
+from .metrics_table import metrics_table
+from .runner import run_gait, runner_defaults
 
 
 def plot_gait(m: GaitMetrics, path: str | Path, cycles: float = 4.0) -> None:

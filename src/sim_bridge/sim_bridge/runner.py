@@ -4,16 +4,14 @@
     m = run_gait("trot", 20.0, mapping="sim_tuned")
     m.forward_speed_mps, m.footfall_lag, m.fell
 
-Command ``sim_gait_metrics``: a table of the metrics per gait (``--json`` for JSON, ``--report DIR`` for the
-README's table and pictures). Defaults come from the ``runner`` section of config/sim_physics.yaml.
+Only the simulation loop lives here; the ``sim_gait_metrics`` command is sim_bridge.metrics_cli, the tables
+sim_bridge.metrics_table and the README pictures sim_bridge.report. Defaults come from the ``runner`` section of
+config/sim_physics.yaml.
 """
 from __future__ import annotations
 
-import argparse
-import json
-import sys
 import time
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -37,7 +35,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
              torque_limit_nm: float | None = None, frequency_hz: float | None = None, amplitude: float = 1.0,
              warmup_s: float | None = None, record_series: bool = False, stop_on_fall: bool = True,
              profile: str = "aibo_ers7", config: str = "sim_physics.yaml", gaits: str = "gaits.yaml",
-             sim: AiboSim | None = None) -> GaitMetrics:
+             sim: AiboSim | None = None, mass_scale: float = 1.0) -> GaitMetrics:
     """Simulate one gait for duration_s (simulated seconds) as fast as possible and measure it.
 
     The controller runs at controller_rate_hz; between two controller ticks the physics runs
@@ -46,7 +44,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     footfall lags, and contact runs shorter than contact_debounce_cycles are chatter anyway). ``mapping`` is a profile name
     (config/mapping_<name>.yaml), a path or a MappingProfile. ``seed`` adds small start-pose noise (None: none).
     A fall ends the run early (``stop_on_fall``); metrics cover the time up to the fall.
-    Pass ``sim`` to reuse a simulator (it is reset, and not closed).
+    Pass ``sim`` to reuse a simulator (it is reset, and not closed; its friction, torque limit and mass scale
+    are the ones it was built with). ``mass_scale`` multiplies every link's mass and inertia.
     """
     defaults = runner_defaults(config)
     duration_s = float(defaults["duration_s"] if duration_s is None else duration_s)
@@ -60,7 +59,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
 
     own_sim = sim is None
     if sim is None:
-        sim = AiboSim(profile=profile, config=config, friction=friction, torque_limit_nm=torque_limit_nm)
+        sim = AiboSim(profile=profile, config=config, friction=friction, torque_limit_nm=torque_limit_nm,
+                      mass_scale=mass_scale)
     try:
         substeps = int(round(1.0 / (rate * sim.dt)))
         if substeps < 1 or abs(substeps * sim.dt * rate - 1.0) > 1e-6:
@@ -109,83 +109,3 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     finally:
         if own_sim:
             sim.close()
-
-
-# ------------------------------------------------------------------ table output
-_COLUMNS = (("gait", "gait", "{}"), ("mapping", "mapping", "{}"), ("f Hz", "frequency_hz", "{:.2f}"),
-            ("mu", "friction", "{:.2f}"), ("v m/s", "forward_speed_mps", "{:+.3f}"),
-            ("lat m", "lateral_drift_m", "{:+.3f}"), ("yaw deg", "heading_drift_deg", "{:+.1f}"),
-            ("roll rms", "roll_rms_rad", "{:.3f}"), ("pitch rms", "pitch_rms_rad", "{:.3f}"),
-            ("fell", "fall_time_s", None), ("lags RF/RH/LH", "footfall_lag", None),
-            ("max lag err", "max_lag_error", "{:.3f}"), ("duty LF/RF/RH/LH", "duty_factor", None),
-            ("strides", "strides", "{}"), ("CoT", "cost_of_transport", "{:.2f}"))
-
-
-def _cell(m: GaitMetrics, key: str, fmt: str | None) -> str:
-    if key == "fall_time_s":
-        return f"at {m.fall_time_s:.1f} s" if m.fell else "no"
-    if key == "footfall_lag":
-        return "/".join("-" if v != v else f"{v:.2f}" for v in (m.footfall_lag[leg] for leg in LEGS[1:]))
-    if key == "duty_factor":
-        return "/".join(f"{m.duty_factor[leg]:.2f}" for leg in LEGS)
-    value = getattr(m, key)
-    if isinstance(value, float) and value != value:
-        return "-"
-    return fmt.format(value)
-
-
-def metrics_table(rows: Sequence[GaitMetrics], markdown: bool = False) -> str:
-    """The metrics as an aligned text table, or a markdown table."""
-    header = [c[0] for c in _COLUMNS]
-    cells = [[_cell(m, key, fmt) for _, key, fmt in _COLUMNS] for m in rows]
-    if markdown:
-        lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
-        return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in cells])
-    widths = [max(len(h), *(len(r[i]) for r in cells)) if cells else len(h) for i, h in enumerate(header)]
-    fmt_row = "  ".join("{:>%d}" % w for w in widths).format
-    return "\n".join([fmt_row(*header)] + [fmt_row(*r) for r in cells])
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    defaults = runner_defaults()
-    parser = argparse.ArgumentParser(description="Simulate CPG gaits on the PyBullet AIBO ERS-7 and print metrics.")
-    parser.add_argument("--gaits", nargs="+", default=["walk", "trot", "pace", "bound"])
-    parser.add_argument("--mappings", nargs="+", default=[defaults["mapping"]],
-                        help="mapping profiles (config/mapping_<name>.yaml), e.g. paper sim_tuned")
-    parser.add_argument("--duration", type=float, default=float(defaults["duration_s"]), help="simulated s per run")
-    parser.add_argument("--friction", type=float, nargs="+", default=[None], help="foot friction value(s)")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--json", metavar="PATH", help="also write the metrics as JSON ('-' for stdout only)")
-    parser.add_argument("--report", metavar="DIR", help="write table.md and PNG figures for the README to DIR")
-    args = parser.parse_args(argv)
-    if args.report:
-        from .report import write_report
-        write_report(args.report, gaits=args.gaits, mappings=args.mappings, duration_s=args.duration,
-                     seed=args.seed)
-        return 0
-    rows = []
-    try:
-        for mapping in args.mappings:
-            for gait in args.gaits:
-                for mu in args.friction:
-                    m = run_gait(gait, args.duration, mapping=mapping, seed=args.seed, friction=mu)
-                    rows.append(m)
-                    if args.json != "-":
-                        print(f"# {gait} / {mapping}: {m.duration_s:.1f} s simulated in {m.wall_time_s:.1f} s",
-                              file=sys.stderr, flush=True)
-    except CpgConfigError as exc:
-        print(f"sim_gait_metrics: {exc}", file=sys.stderr)
-        return 2
-    data = [m.to_dict() for m in rows]
-    if args.json == "-":
-        print(json.dumps(data, indent=2))
-        return 0
-    print(metrics_table(rows))
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
-            json.dump(data, f, indent=2)
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

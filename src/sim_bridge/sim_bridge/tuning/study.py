@@ -1,0 +1,162 @@
+"""The Optuna study of a tuning file: storage, sampler, the worker loop (ask / evaluate / tell), the best trial.
+
+Storage: by default an Optuna journal file under the report folder (several processes on one machine append to
+it under a file lock); with a database URL (``sqlite:///x.db``, ``postgresql://user@host:port/db``, any
+SQLAlchemy URL) an RDBStorage, so workers on several machines join one study (Optuna's distributed mode; a
+heartbeat fails the trials of a worker that died). A study remembers the fingerprint of the tuning file that
+created it; a rerun with another search space is refused instead of mixing the two.
+"""
+from __future__ import annotations
+
+import math
+import signal
+import warnings
+from pathlib import Path
+from typing import Any
+
+import optuna
+from optuna.storages import RDBStorage
+from optuna.storages.journal import JournalFileBackend, JournalStorage
+from optuna.trial import FrozenTrial, TrialState
+
+from cpg_core.errors import CpgConfigError
+
+from .evaluate import Hopeless, SimPool, evaluate_mapping
+from .space import TuningSpec, load_tuning_spec
+
+JOURNAL_NAME = "study.journal"
+FINISHED = (TrialState.COMPLETE, TrialState.PRUNED)
+HEARTBEAT_S = 60          # RDB storages: a worker silent this long (x2 grace) has its running trial failed
+
+
+def storage_location(storage: str | None, report_dir: str | Path) -> str:
+    """What `open_storage` opens: the database URL, or the journal file's path."""
+    return storage if storage else str(Path(report_dir) / JOURNAL_NAME)
+
+
+def open_storage(location: str) -> optuna.storages.BaseStorage:
+    if "://" in location:
+        return RDBStorage(location, heartbeat_interval=HEARTBEAT_S, grace_period=2 * HEARTBEAT_S,
+                          engine_kwargs={"pool_pre_ping": True})
+    Path(location).parent.mkdir(parents=True, exist_ok=True)
+    return JournalStorage(JournalFileBackend(location))
+
+
+def constraints_of(trial: FrozenTrial) -> list[float]:
+    """Optuna's constraints_func: the values stored with the trial (<= 0 feasible); a pruned trial is infeasible."""
+    return list(trial.user_attrs.get("constraints", [1.0]))
+
+
+def make_sampler(seed: int | None) -> optuna.samplers.BaseSampler:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        return optuna.samplers.TPESampler(seed=seed, multivariate=True, constant_liar=True,
+                                          constraints_func=constraints_of, warn_independent_sampling=False)
+
+
+def create_or_load(spec: TuningSpec, location: str, study_name: str | None = None,
+                   seed: int | None = None) -> optuna.Study:
+    """The study (created on first use, with the base mapping's values enqueued as its first trial)."""
+    name = study_name or spec.study
+    study = optuna.create_study(study_name=name, storage=open_storage(location), direction="maximize",
+                                sampler=make_sampler(seed), load_if_exists=True)
+    fp = study.user_attrs.get("fingerprint")
+    if fp is None:
+        study.set_user_attr("fingerprint", spec.fingerprint())
+        study.set_user_attr("tuning_file", spec.source)
+        if not study.trials:
+            study.enqueue_trial(spec.base_params(), user_attrs={"origin": f"base mapping {spec.base_mapping}"})
+    elif fp != spec.fingerprint():
+        raise CpgConfigError("study", name, f"a study made from this tuning file: '{name}' in {location} was "
+                             f"created from another search space or conditions ({study.user_attrs.get('tuning_file')}); "
+                             "use another --study name or report folder")
+    return study
+
+
+def fail_orphans(study: optuna.Study) -> int:
+    """Mark RUNNING trials as FAIL (a local journal is used by one command at a time: they are leftovers)."""
+    n = 0
+    for t in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
+        study.tell(t.number, state=TrialState.FAIL)
+        n += 1
+    return n
+
+
+def suggest(trial: optuna.Trial, spec: TuningSpec) -> dict[str, float]:
+    return {name: trial.suggest_float(name, p.low, p.high) for p in spec.parameters for name in p.optuna_names()}
+
+
+def run_one_trial(study: optuna.Study, spec: TuningSpec, pool: SimPool) -> TrialState:
+    """Ask, evaluate, tell. Ctrl-C during the evaluation fails this trial (it is redone on the next run)."""
+    trial = study.ask()
+    try:
+        params = suggest(trial, spec)
+        try:
+            ev = evaluate_mapping(spec, spec.mapping_data(params), pool,
+                                  progress=lambda k, v: trial.report(v, k))
+        except Hopeless as why:
+            trial.set_user_attr("pruned", str(why))
+            trial.set_user_attr("constraints", [1.0] * (3 + spec.objective.speed_rising_with_frequency))
+            study.tell(trial, state=TrialState.PRUNED)
+            return TrialState.PRUNED
+        for key, value in ev.attrs().items():
+            trial.set_user_attr(key, value)
+        trial.set_user_attr("constraints", ev.constraints(spec))
+        study.tell(trial, ev.speed_worst_mps)
+        return TrialState.COMPLETE
+    except BaseException:
+        study.tell(trial, state=TrialState.FAIL)
+        raise
+
+
+def finished_count(study: optuna.Study, with_running: bool = False) -> int:
+    states = FINISHED + ((TrialState.RUNNING,) if with_running else ())
+    return len(study.get_trials(deepcopy=False, states=states))
+
+
+def worker_main(tuning_file: str, location: str, study_name: str, n_trials: int | None, deadline: float | None,
+                seed: int | None) -> int:
+    """One worker process: trials until the study has n_trials finished ones, the deadline, or Ctrl-C."""
+    import time
+    interrupted = []
+
+    def on_sigint(signum: int, frame: Any) -> None:   # the first Ctrl-C stops this worker; repeats are ignored
+        if not interrupted:
+            interrupted.append(signum)
+            raise KeyboardInterrupt
+
+    signal.signal(signal.SIGINT, on_sigint)
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    spec = load_tuning_spec(tuning_file)
+    study = create_or_load(spec, location, study_name, seed)
+    pool = SimPool(spec.profile)
+    try:
+        while not interrupted:
+            if n_trials is not None and finished_count(study, with_running=True) >= n_trials:
+                break
+            if deadline is not None and time.time() >= deadline:
+                break
+            run_one_trial(study, spec, pool)
+    except KeyboardInterrupt:
+        return 130
+    finally:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        pool.close()
+    return 0
+
+
+def feasible(trial: FrozenTrial) -> bool:
+    return trial.state == TrialState.COMPLETE and all(c <= 0.0 for c in constraints_of(trial))
+
+
+def violation(trial: FrozenTrial) -> float:
+    return sum(max(0.0, c) for c in constraints_of(trial))
+
+
+def best_trial(study: optuna.Study) -> FrozenTrial | None:
+    """The feasible trial with the highest value; with none feasible, the complete one closest to feasible."""
+    done = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    ok = [t for t in done if feasible(t)]
+    if ok:
+        return max(ok, key=lambda t: t.value)
+    return min(done, key=lambda t: (violation(t), -(t.value if t.value is not None else -math.inf)), default=None)
