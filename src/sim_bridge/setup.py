@@ -26,8 +26,9 @@ setup(
     entry_points={
         'console_scripts': [
             'sim_node = sim_bridge.sim_node:main',
-            'sim_gait_metrics = sim_bridge.runner:main',
+            'sim_gait_metrics = sim_bridge.metrics_cli:main',
             'sim_gait_grid = sim_bridge.gait_grid:main',
+            'tune_gait = sim_bridge.tuning.cli:main',
         ],
     },
 )
