@@ -7,16 +7,18 @@ Parameters and their defaults: config/aibo_node.yaml. The socket lives in `trans
 """
 from __future__ import annotations
 
-import math
-import signal
-import sys
-import threading
-from typing import Optional
+from .stop_signals import STOP
 
-import rclpy
+STOP.install()   # before the slow imports below: see stop_signals
+
+import math  # noqa: E402
+import sys  # noqa: E402
+from typing import Optional  # noqa: E402
+
+import rclpy  # noqa: E402
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 from sensor_msgs.msg import JointState
@@ -73,6 +75,10 @@ class AiboNode(Node):
         self.create_subscription(JointState, "joint_targets", self.on_targets, 10)
         self.create_timer(self.link_config.frame_period, self.on_poll)
         self.create_timer(self.diagnostics_period, self.on_diagnostics)
+
+    def start_link(self) -> None:
+        """Start the link thread (connect, motors on, frames). Called by main inside the try whose finally
+        closes the link, never from the constructor: a failure after the motors are on must reach close."""
         self.link.start()
         self.get_logger().info(
             f"driving {self.profile.name} at {self.link_config.host}:{self.link_config.port}, one frame every "
@@ -93,6 +99,18 @@ class AiboNode(Node):
 
     def on_poll(self) -> None:
         """Log the link's notices, publish new read-back."""
+        self._log_notices()
+        seq, values = self.link.readback()
+        if seq == self._published_seq or len(values) < len(self.encoder.devices):
+            return
+        self._published_seq = seq
+        msg = JointState()
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.name = list(self.encoder.joint_names)
+        msg.position = [values[n] for n in msg.name]
+        self.state_pub.publish(msg)
+
+    def _log_notices(self) -> None:
         while self.link.notices:
             kind, text = self.link.notices.popleft()
             log = self.get_logger()
@@ -103,15 +121,6 @@ class AiboNode(Node):
                 log.warn(text, throttle_duration_sec=self.throttle)
             else:
                 log.warn(text, throttle_duration_sec=self.throttle)
-        seq, values = self.link.readback()
-        if seq == self._published_seq or len(values) < len(self.encoder.devices):
-            return
-        self._published_seq = seq
-        msg = JointState()
-        msg.header.stamp = self.get_clock().now().to_msg()
-        msg.name = list(self.encoder.joint_names)
-        msg.position = [values[n] for n in msg.name]
-        self.state_pub.publish(msg)
 
     def on_diagnostics(self) -> None:
         link, cfg = self.link, self.link_config
@@ -143,45 +152,53 @@ class AiboNode(Node):
         self.diag_pub.publish(msg)
 
     def destroy_node(self) -> None:
+        started = self.link.started
         self.link.close()
-        self.get_logger().info("URBI link closed (streams stopped"
-                               + (", motors off)" if self.link_config.motors_off_on_shutdown else ")"))
+        self._log_notices()           # what the link thread said while stopping (e.g. a last connection)
+        if started:
+            if self.link.motors_may_be_on and self.link_config.motors_off_on_shutdown:
+                self.get_logger().error(f"URBI link closed but `motors off` could not be written to "
+                                        f"{self.link_config.host}:{self.link_config.port}: the robot may still "
+                                        f"be powered ({self.link.last_error})")
+            else:
+                self.get_logger().info("URBI link closed (streams stopped"
+                                       + (", motors off)" if self.link_config.motors_off_on_shutdown else ")"))
         super().destroy_node()
 
 
-# Set by Ctrl-C / SIGTERM. The KeyboardInterrupt they raise can land inside an rclpy (pybind11) call, which then
-# raises a RuntimeError instead; with this flag set that is still the requested shutdown.
-_STOP_REQUESTED = threading.Event()
-
-
-def _interrupt(signum, frame) -> None:
-    _STOP_REQUESTED.set()
-    raise KeyboardInterrupt
+SPIN_TIMEOUT_S = 0.05   # longest a stop request waits for the executor
 
 
 def main(args: Optional[list[str]] = None) -> int:
-    # Python's own SIGINT handling (KeyboardInterrupt) keeps the ROS context valid while the link is closed
-    # and its last log lines go out; SIGTERM takes the same clean path.
+    stop = STOP           # installed at import: a signal at any later point only sets the flag
+    if stop.event.is_set():
+        return 0
+    # rclpy installs no handler of its own, so the ROS context stays valid while the link closes and its last
+    # log lines go out.
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     # The link thread must get the GIL soon after its frame tick; by default a busy callback keeps it 5 ms.
     sys.setswitchinterval(0.0005)
-    signal.signal(signal.SIGINT, _interrupt)      # also when started with SIGINT ignored (background job)
-    signal.signal(signal.SIGTERM, _interrupt)
+    node: Optional[AiboNode] = None
     try:
-        node = AiboNode()
-    except (CpgConfigError, LocalProtocolError) as exc:
-        rclpy.logging.get_logger(NODE_NAME).error(f"bad configuration: {exc}")
-        rclpy.try_shutdown()
-        return 2
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
+        try:
+            node = AiboNode()
+        except (CpgConfigError, LocalProtocolError) as exc:
+            rclpy.logging.get_logger(NODE_NAME).error(f"bad configuration: {exc}")
+            return 2
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        if not stop.event.is_set():
+            node.start_link()
+        while not stop.event.is_set() and rclpy.ok():
+            executor.spin_once(timeout_sec=SPIN_TIMEOUT_S)
+    except ExternalShutdownException:
         pass
     except Exception:
-        if not _STOP_REQUESTED.is_set():
+        if not stop.event.is_set():
             raise
     finally:
-        node.destroy_node()
+        if node is not None:
+            node.destroy_node()       # closes the link first: stop streams, motors off
         rclpy.try_shutdown()
     return 0
 

@@ -5,6 +5,11 @@ the read-back streams, then every `frame_period` writes ONE frame with the lates
 are overwritten, never queued), feeds received bytes to the sans-I/O `UrbiParser` and keeps the latest
 read-back. A refused, lost or silent connection is retried with exponential back-off up to a cap. `close()`
 stops the streams, optionally switches the motors off, and closes the socket. Nothing here imports ROS.
+
+Motors-off guarantee: once `motors on` has been written on any connection, the thread does not end without
+writing `motors off` (with `motors_off_on_shutdown`): on the live connection at a clean stop, or, if that
+connection was lost or the thread failed, on one last bounded connection made only for that. `close()` waits
+for this as long as the timeouts can make it take (see `shutdown_budget_s`).
 """
 from __future__ import annotations
 
@@ -88,6 +93,7 @@ class UrbiLink:
         self.last_error = ""
         self.retry_in_s: Optional[float] = None
         self._established = False
+        self._motors_may_be_on = False   # `motors on` written and no `motors off` since (on any connection)
         self._last_rx = 0.0
         # the last frames: (tick -> write returned) latency and write time, for /diagnostics and the benchmark
         self.write_latencies: collections.deque = collections.deque(maxlen=max(1, keep_write_latencies))
@@ -121,17 +127,83 @@ class UrbiLink:
         return {"frame_rate_hz": (len(pairs) - 1) / (pairs[-1][0] - pairs[0][0]),
                 "write_latency_p50_ms": pick(0.5), "write_latency_p99_ms": pick(0.99)}
 
-    def close(self, timeout: float = 5.0) -> None:
-        """Stop the streams, optionally switch the motors off, close the socket and end the thread."""
+    @property
+    def started(self) -> bool:
+        return self._thread.ident is not None
+
+    @property
+    def motors_may_be_on(self) -> bool:
+        """True while `motors on` was written and `motors off` not yet (the robot may be powered)."""
+        return self._motors_may_be_on
+
+    def shutdown_budget_s(self) -> float:
+        """The longest the thread can take to stop after `close()`: a blocked write, the goodbye write and its
+        drain on the live connection, then a last connection for `motors off` (connect, banner, write, drain)."""
+        t = self.config.connect_timeout
+        return 3 * t + 2 * min(t, 1.0) + 1.0
+
+    def close(self, timeout: Optional[float] = None) -> None:
+        """Stop the streams, optionally switch the motors off, close the socket and end the thread.
+
+        Waits `shutdown_budget_s()` by default: returning earlier could end the process (the thread is a
+        daemon) before `motors off` was written."""
         self._stop.set()
         if self._thread.is_alive():
-            self._thread.join(timeout)
+            self._thread.join(self.shutdown_budget_s() if timeout is None else timeout)
 
     # -- thread ---------------------------------------------------------------------------------------------
     def _notice(self, level: str, text: str) -> None:
         self.notices.append((level, text))
 
     def _run(self) -> None:
+        try:
+            self._connect_loop()
+        except Exception as exc:     # a bug here must not leave the robot powered: report, then switch off
+            self.last_error = f"link thread failed: {exc!r}"
+            self._notice("link", self.last_error)
+        finally:
+            self.connected = False
+            if self._motors_may_be_on and self.config.motors_off_on_shutdown:
+                self._last_motors_off()
+
+    def _last_motors_off(self) -> None:
+        """One bounded connection made only to write `stop` + `motors off` (the connection that switched the
+        motors on is gone). Best effort: a robot that cannot be reached cannot be switched off."""
+        cfg = self.config
+        try:
+            with socket.create_connection((cfg.host, cfg.port), timeout=cfg.connect_timeout) as sock:
+                sock.settimeout(cfg.connect_timeout)
+                parser = UrbiParser()
+                deadline = self.clock() + cfg.connect_timeout
+                while self.clock() < deadline:      # wait for the ident line: the robot takes commands after it
+                    if any(isinstance(ev, SystemEvent) and ev.ident
+                           for ev in self._recv(sock, parser, deadline - self.clock())):
+                        break
+                self._goodbye(sock)
+        except (OSError, LinkLost) as exc:
+            self._notice("link", f"could not switch the motors off: {cfg.host}:{cfg.port}: {exc}")
+        else:
+            if not self._motors_may_be_on:
+                self._notice("info", "motors off sent on a last connection (the previous one was lost)")
+
+    def _goodbye(self, sock: socket.socket) -> None:
+        """Write `stop` (+ `motors off`), half-close, and read until the robot closes its side: closing with
+        unread input would send a reset, and a reset can make the robot drop our last commands."""
+        cfg = self.config
+        bye = self.encoder.stop()
+        if cfg.motors_off_on_shutdown:
+            bye += self.encoder.motors(False)
+        sock.sendall(bye)
+        if cfg.motors_off_on_shutdown:
+            self._motors_may_be_on = False
+        sock.shutdown(socket.SHUT_WR)
+        deadline = self.clock() + min(cfg.connect_timeout, 1.0)
+        while self.clock() < deadline:
+            ready, _, _ = select.select([sock], [], [], 0.05)
+            if ready and not sock.recv(65536):
+                break
+
+    def _connect_loop(self) -> None:
         cfg = self.config
         if cfg.realtime_priority > 0:
             try:   # pid 0 = this thread on Linux
@@ -150,7 +222,7 @@ class UrbiLink:
             else:
                 try:
                     self._serve(sock)
-                    return                               # clean stop
+                    return                               # clean stop (motors off written if it could be)
                 except (LinkLost, OSError) as exc:
                     self.last_error = f"connection to {cfg.host}:{cfg.port} lost: {exc}"
                     if self._established:                # it worked for a while: start the back-off afresh
@@ -200,6 +272,7 @@ class UrbiLink:
                     ident = ev.ident
                 else:
                     self._on_event(ev)
+        self._motors_may_be_on = True            # before the write: a partial write may have reached the robot
         sock.sendall(self.encoder.motors(True) + self.encoder.start_streams())
         self.connected = True
         self._established = True
@@ -234,22 +307,10 @@ class UrbiLink:
                 sock.sendall(self.encoder.query(PING_TAG, self.encoder.joint_names[0]))
                 ping_sent = self.clock()
                 next_ping = now + cfg.ping_period
-        # clean shutdown
-        bye = self.encoder.stop()
-        if cfg.motors_off_on_shutdown:
-            bye += self.encoder.motors(False)
         try:
-            sock.sendall(bye)
-            sock.shutdown(socket.SHUT_WR)
-            # Read until the robot closes its side: closing with unread input would send a reset, and a reset
-            # can make the robot drop our last commands (motors off) before executing them.
-            deadline = self.clock() + min(cfg.connect_timeout, 1.0)
-            while self.clock() < deadline:
-                ready, _, _ = select.select([sock], [], [], 0.05)
-                if ready and not sock.recv(65536):
-                    break
+            self._goodbye(sock)       # clean shutdown
         except OSError:
-            pass
+            pass                      # _run tries `motors off` once more on a new connection
 
     def _send_frame(self, sock: socket.socket, tick: float) -> None:
         with self._lock:
