@@ -1,7 +1,7 @@
 """Benchmark the AIBO bridge: URBI frame timing of the bridge's link and the mock server's throughput.
 
 1. Frame timing: the bridge's `UrbiLink` (the transport aibo_node runs) drives a mock_urbi_server PROCESS over
-   loopback TCP for 60 s (--quick: 5 s): frames per second, missed frames, and tick-to-socket-write latency
+   loopback TCP for 60 s (--quick: 2 s): frames per second, missed frames, and tick-to-socket-write latency
    (scheduled tick -> sendall() returned) p50/p99. Baseline, same run: a bare select()-timed loop with no
    socket, no encoding (the scheduler's own jitter), so the ratio shows what the bridge adds.
 2. Mock throughput: one client sends joint frames (12 assignments each) as fast as the server takes them,
@@ -20,14 +20,16 @@ import socket
 import statistics
 import sys
 import time
+from dataclasses import MISSING, fields
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
+sys.path[:0] = [str(ROOT / "scripts"), str(ROOT / "benchmarks")]   # the launcher; the benchmarks' helpers
 from graph_processes import NodeProcess  # noqa: E402
+from node_parameters import node_defaults  # noqa: E402
 
+from cpg_core.config import load_yaml  # noqa: E402
 from cpg_core.profile import load_robot_profile  # noqa: E402
-from aibo_bridge.settings import node_defaults  # noqa: E402
 from aibo_bridge.transport import LinkConfig, UrbiLink  # noqa: E402
 from aibo_bridge.urbi import UrbiEncoder, UrbiParser  # noqa: E402
 
@@ -64,14 +66,19 @@ def baseline_timer(period: float, duration: float) -> dict:
     return {"ticks": len(late), "p50_ms": percentile(late, 50) * 1e3, "p99_ms": percentile(late, 99) * 1e3}
 
 
+def link_config(params: dict, port: int, realtime_priority: int) -> LinkConfig:
+    """aibo_node's LinkConfig from its parameters: every field is the parameter of the same name (as in the
+    node), so a renamed parameter or field is a KeyError here, not a silently different link."""
+    values = {f.name: params[f.name] for f in fields(LinkConfig)
+              if f.default is MISSING or f.name in params}
+    return LinkConfig(**{**values, "host": "127.0.0.1", "port": port, "realtime_priority": realtime_priority})
+
+
 def frame_timing(port: int, duration: float, realtime_priority: int = 0) -> dict:
-    p = node_defaults("aibo_node", "aibo_node.yaml")
-    profile = load_robot_profile(p["robot_profile"])
-    encoder = UrbiEncoder(profile, int(p["value_decimals"]))
-    period = float(p["frame_period"])
-    cfg = LinkConfig("127.0.0.1", port, period, float(p["connect_timeout"]), float(p["reconnect_backoff_initial"]),
-                     float(p["reconnect_backoff_max"]), float(p["silence_timeout"]), float(p["ping_period"]), True,
-                     realtime_priority)
+    p = node_defaults("aibo_node")
+    encoder = UrbiEncoder(load_robot_profile(p["profile"]), int(p["value_decimals"]))
+    cfg = link_config(p, port, realtime_priority)
+    period = cfg.frame_period
     expected = int(duration / period) + 100
     link = UrbiLink(cfg, encoder, keep_write_latencies=expected)
     link.set_targets({n: 0.2 for n in encoder.joint_names})
@@ -106,53 +113,43 @@ def frame_timing(port: int, duration: float, realtime_priority: int = 0) -> dict
 
 
 def mock_throughput(port: int, duration: float) -> dict:
-    profile = load_robot_profile("aibo_ers7")
-    enc = UrbiEncoder(profile)
+    """Joint frames in batches of 50, each followed by a tagged query; at most two batches in flight, so the
+    server's backlog (and the wait after the window) stays at two batches however slow the server is."""
+    enc = UrbiEncoder(load_robot_profile(load_yaml("mock_urbi_server.yaml")["profile"]))   # the mock's joints
     frame, _ = enc.joint_frame({n: 0.1 for n in enc.joint_names})
-    per_frame = len(enc.joint_names)
-    batch = frame * 50
-    sock = socket.create_connection(("127.0.0.1", port), timeout=10)
+    per_batch = 50 * len(enc.joint_names) + 1
     parser = UrbiParser()
-    statements, t0, done = 0, time.monotonic(), False
-    sock.setblocking(False)
-    pending = b""
-    while not done:
-        if not pending and time.monotonic() - t0 < duration:
-            pending = batch
-            statements += 50 * per_frame
-        elif not pending and statements >= 0:
-            pending, statements, done = b"end: 1;\n", statements + 1, True
-        r, w, _ = select.select([sock], [sock] if pending else [], [], 1.0)
-        if r:
+    sent = acked = 0
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+        t0 = time.monotonic()
+        while True:
+            while sent - acked < 2 and time.monotonic() - t0 < duration:
+                sock.sendall(frame * 50 + f"batch{sent}: 1;\n".encode())
+                sent += 1
+            if acked == sent:
+                break
             data = sock.recv(1 << 20)
-            parser.feed(data) if data else None
-        if w and pending:
-            sent = sock.send(pending)
-            pending = pending[sent:]
-    sock.setblocking(True)
-    while True:
-        events = parser.feed(sock.recv(1 << 20))
-        if any(getattr(e, "tag", "") == "end" for e in events):
-            break
-    elapsed = time.monotonic() - t0
-    sock.close()
-    return {"statements": statements, "elapsed_s": elapsed, "statements_per_s": statements / elapsed}
+            if not data:
+                raise RuntimeError("mock_urbi_server closed the connection during the throughput run")
+            acked += sum(1 for e in parser.feed(data) if getattr(e, "tag", "").startswith("batch"))
+        elapsed = time.monotonic() - t0
+    return {"statements": acked * per_batch, "elapsed_s": elapsed, "statements_per_s": acked * per_batch / elapsed}
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", default=None, help="write results here")
-    ap.add_argument("--quick", action="store_true", help="5 s frame run instead of 60 s")
+    ap.add_argument("--quick", action="store_true", help="2 s frame run instead of 60 s (a smoke check)")
     ap.add_argument("--realtime-priority", type=int, default=0, metavar="N",
                     help="run the frame thread SCHED_FIFO at priority N (as aibo_node's realtime_priority)")
     args = ap.parse_args(argv)
-    duration = 5.0 if args.quick else 60.0
-    period = float(node_defaults("aibo_node", "aibo_node.yaml")["frame_period"])
+    duration = 2.0 if args.quick else 60.0
+    period = float(node_defaults("aibo_node")["frame_period"])
     mock, port = start_mock()
     try:
         base = baseline_timer(period, min(duration, 10.0))
         timing = frame_timing(port, duration, args.realtime_priority)
-        throughput = mock_throughput(port, 2.0 if args.quick else 5.0)
+        throughput = mock_throughput(port, 1.0 if args.quick else 5.0)
     finally:
         mock.interrupt()
     rate_ok = abs(timing["frames_per_s"] - RATE_GOAL_HZ) <= RATE_GOAL_HZ * RATE_TOLERANCE

@@ -158,8 +158,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", type=Path, default=None, help="write the results here")
     parser.add_argument("--quick", action="store_true", help="shorter runs, for a smoke check")
     args = parser.parse_args(argv)
-    ticks = 2000 if args.quick else 20000
-    steps = 50 if args.quick else 400
+    ticks = 500 if args.quick else 20000
+    steps = 10 if args.quick else 400
     tick = bench_tick(ticks)
     batches = [bench_batch(b, kind, steps) for kind in ("body", "aibo") for b in (1024, 4096)]
     print(f"{'case':<44}{'median':>12}{'p99':>12}")

@@ -47,10 +47,10 @@ def sleep_overshoot(period_s: float, count: int) -> dict:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", default=None)
-    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--quick", action="store_true", help="1.5 s busy loop and 50 sleeps (a smoke check)")
     args = parser.parse_args(argv)
-    busy = busy_loop_gaps(3.0 if args.quick else 10.0)
-    sleep = sleep_overshoot(0.032, 100 if args.quick else 300)
+    busy = busy_loop_gaps(1.5 if args.quick else 10.0)
+    sleep = sleep_overshoot(0.032, 50 if args.quick else 300)
     print(f"machine: {platform.machine()}, {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}")
     print(f"busy loop {busy['seconds']:.0f} s: {busy['gaps_over_2ms']} stalls > 2 ms, {busy['gaps_over_10ms']} > 10 ms, "
           f"largest {busy['largest_gap_ms']:.1f} ms, {100 * busy['frozen_fraction']:.2f} % of the time not running")
@@ -59,7 +59,8 @@ def main(argv: list[str] | None = None) -> int:
     print("(absolute latency goals below about the largest stall cannot be met by any process on this machine)")
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"busy_loop": busy, "sleep_overshoot": sleep, "load_average": os.getloadavg()[0]}, f, indent=2)
+            json.dump({"benchmark": "machine", "quick": args.quick, "cpus": os.cpu_count(), "busy_loop": busy,
+                       "sleep_overshoot": sleep, "load_average": os.getloadavg()[0]}, f, indent=2)
     return 0
 
 

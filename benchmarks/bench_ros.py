@@ -24,7 +24,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -32,7 +31,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
+sys.path[:0] = [str(ROOT / "scripts"), str(ROOT / "benchmarks")]   # the launcher; the benchmarks' helpers
+import ros_bare_publisher  # noqa: E402
+from node_parameters import node_defaults, ros_args  # noqa: E402
 
 RATES_HZ = (200.0, 500.0, 1000.0)
 GOAL_RATE_FRACTION = 0.995
@@ -104,6 +105,7 @@ class Bench:
     def set_rate(self, rate_hz: float) -> None:
         from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
         from rcl_interfaces.srv import SetParameters
+        ros_args("cpg_node", rate_hz=rate_hz)       # the name is cpg_node's (KeyError after a rename)
         client = self.node.create_client(SetParameters, "/cpg_node/set_parameters")
         self.spin_until(lambda: client.wait_for_service(timeout_sec=0.0), 20, "cpg_node's parameter service")
         req = SetParameters.Request(parameters=[Parameter(name="rate_hz", value=ParameterValue(
@@ -167,42 +169,27 @@ def _extrapolation_residuals(rows: list) -> np.ndarray:
     return np.array([_residual(rows[i - 4:i], rows[i]) for i in range(4, len(rows))])
 
 
-def _start_bare(rate_hz: float) -> subprocess.Popen:
-    from graph_processes import ros_env
-    return subprocess.Popen([sys.executable, str(ROOT / "benchmarks" / "ros_bare_publisher.py"),
-                             "--rate", str(rate_hz)], env=ros_env(), stdout=subprocess.DEVNULL,
-                            stderr=subprocess.STDOUT, start_new_session=True)
-
-
-def _stop(proc: subprocess.Popen) -> None:
-    import signal
-    if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGINT)
-        try:
-            proc.wait(10)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait(5)
-
-
 def run(rates: tuple[float, ...], seconds: float, commands: int) -> dict:
     from graph_processes import NodeProcess
+
+    from cpg_core.profile import load_robot_profile
     bench = Bench()
     results = {}
-    cpg = NodeProcess("cpg_ros", "cpg_node", ["--ros-args", "-p", f"rate_hz:={rates[0]}"])
+    cpg = NodeProcess("cpg_ros", "cpg_node", ros_args("cpg_node", rate_hz=rates[0]))
     try:
-        cpg.wait_for_line("publishing 12 joint targets", timeout=30)
+        joints = len(load_robot_profile(node_defaults("cpg_node")["profile"]).joint_names)
+        cpg.wait_for_line(f"publishing {joints} joint targets", timeout=30)
         bench.spin_until(lambda: len(bench.cpg.rows) > 10 and bench.gait_pub.get_subscription_count() > 0, 20,
                          "cpg_node's targets and gait subscription")
         for rate in rates:
-            bare = _start_bare(rate)
+            bare = ros_bare_publisher.start(rate)
             try:
                 bench.bare.clear()
                 bench.spin_until(lambda: len(bench.bare.rows) > 10, 20, "the bare publisher's messages")
                 bench.spin_for(0.5)
                 bare_stats = bench.stream(bench.bare, rate, seconds)
             finally:
-                _stop(bare)
+                ros_bare_publisher.stop(bare)
             bench.set_rate(rate)
             bench.spin_for(0.5)
             cpg_stats = bench.stream(bench.cpg, rate, seconds)
@@ -250,13 +237,16 @@ def print_table(results: dict) -> None:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, default=ROOT / "bench_results" / "ros.json")
-    parser.add_argument("--quick", action="store_true", help="3 s per rate and 10 commands instead of 20 s and 40")
-    parser.add_argument("--rates", type=float, nargs="*", default=list(RATES_HZ))
+    parser.add_argument("--quick", action="store_true",
+                        help="a smoke check: the first rate only, 1 s per publisher and 2 commands "
+                             "(instead of 20 s and 40 per rate)")
+    parser.add_argument("--rates", type=float, nargs="*", default=None, help=f"Hz (default {RATES_HZ})")
     args = parser.parse_args(argv)
-    seconds, commands = (3.0, 10) if args.quick else (20.0, 40)
+    seconds, commands = (1.0, 2) if args.quick else (20.0, 40)
+    rates = args.rates or (list(RATES_HZ[:1]) if args.quick else list(RATES_HZ))
     print(f"bench_ros: {seconds:g} s per rate and publisher, {commands} gait commands per rate "
           f"(ROS_DOMAIN_ID={os.environ.get('ROS_DOMAIN_ID')})", flush=True)
-    results = run(tuple(args.rates), seconds, commands)
+    results = run(tuple(rates), seconds, commands)
     print_table(results)
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps({"benchmark": "ros", "quick": args.quick, "seconds_per_rate": seconds,

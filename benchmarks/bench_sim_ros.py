@@ -12,6 +12,9 @@ Scenarios (each in the same invocation, so the numbers compare):
   computation.
 Reported per scenario: stamp->applied, receive->applied (the simulator's own share: waiting for the next step) and
 their difference (transport + executor). Goal: stamp->applied p99 <= 2 ms with the stamped publisher.
+Baseline, same run: benchmarks/ros_bare_publisher.py (another process) publishing the same JointState at 200 Hz,
+stamped right before publish, received in THIS process: stamp -> subscriber callback is DDS plus one Python
+executor, the floor under stamp->applied before any simulator work.
 Also the simulated-time speed: sim seconds per wall second on /clock with sim_time:=true, unpaced
 (real_time_factor:=0) and asked for 2x with cpg_node on use_sim_time driving it.
 
@@ -29,7 +32,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
+sys.path[:0] = [str(ROOT / "scripts"), str(ROOT / "benchmarks")]   # the launcher; the benchmarks' helpers
+import ros_bare_publisher  # noqa: E402
+from node_parameters import node_defaults, ros_args  # noqa: E402
 
 GOAL_P99_MS = 2.0
 RATE_HZ = 200.0
@@ -59,7 +64,7 @@ def _collect(probe, samples: list, seconds: float, publish=None) -> None:
         probe.executor.spin_once(timeout_sec=max(0.0, wait))
 
 
-def run(seconds: float) -> dict:
+def run(seconds: float, quick: bool = False) -> dict:
     import rclpy
     from graph_processes import NodeProcess
     from sensor_msgs.msg import JointState
@@ -68,14 +73,16 @@ def run(seconds: float) -> dict:
     sys.path.insert(0, str(ROOT / "tests"))
     from support.rosgraph import Probe
 
-    from cpg_core.profile import load_robot_profile
+    from sim_bridge.physics import AiboSim
 
-    names = list(load_robot_profile("aibo_ers7").joint_names)
-    stand = np.tile(np.radians([0.0, 8.0, 30.0]), 4)
+    params = node_defaults("sim_node")
+    with AiboSim(profile=params["profile"], config=params["physics_config"]) as model:   # sim_node's robot
+        names, stand = list(model.joint_names), model.stand_pose()
     results: dict[str, dict] = {}
-    with NodeProcess("sim_bridge", "sim_node", ["--ros-args", "-p", "debug_latency:=true"]) as sim:
+    probe = Probe("bench_sim_ros")
+    results["bare_publisher"] = _bare_baseline(probe, seconds)
+    with NodeProcess("sim_bridge", "sim_node", ros_args("sim_node", debug_latency=True)) as sim:
         sim.wait_for_line("sim_node ready", timeout=30)
-        probe = Probe("bench_sim_ros")
         samples: list[tuple[float, float]] = []
         probe.node.create_subscription(Float64MultiArray, "/sim_node/apply_latency",
                                        lambda m: samples.append((m.data[0], m.data[1])), 1000)
@@ -106,15 +113,36 @@ def run(seconds: float) -> dict:
             samples.clear()
             _collect(probe, samples, seconds)
             results["cpg_node"] = _summarise(samples, seconds)
-    results["sim_time_speed"] = {
-        "unpaced": _sim_speed(probe, seconds, ["-p", "real_time_factor:=0.0"], with_cpg=False),
-        "asked_2x_with_cpg_node": _sim_speed(probe, seconds, ["-p", "real_time_factor:=2.0"], with_cpg=True)}
+    # --quick skips the unpaced case: the same code path as the 2x one, and a sim_node start-up (seconds) more.
+    speeds = {} if quick else {"unpaced": _sim_speed(probe, seconds, 0.0, with_cpg=False)}
+    speeds["asked_2x_with_cpg_node"] = _sim_speed(probe, seconds, 2.0, with_cpg=True)
+    results["sim_time_speed"] = speeds
     probe.close()
     rclpy.try_shutdown()
     return results
 
 
-def _sim_speed(probe, seconds: float, args: list[str], with_cpg: bool) -> dict:
+def _bare_baseline(probe, seconds: float) -> dict:
+    """stamp -> callback of ros_bare_publisher's messages, received by the probe (a bare DDS hop)."""
+    from sensor_msgs.msg import JointState
+    delays: list[float] = []
+
+    def on_msg(msg: JointState) -> None:
+        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        delays.append((time.time_ns() - stamp_ns) * 1e-9)
+    sub = probe.node.create_subscription(JointState, "bare/joint_targets", on_msg, 10)
+    bare = ros_bare_publisher.start(RATE_HZ)
+    try:
+        probe.spin_until(lambda: len(delays) > 10, 20, "the bare publisher's messages")
+        delays.clear()
+        _collect(probe, [], seconds)
+    finally:
+        ros_bare_publisher.stop(bare)
+        probe.node.destroy_subscription(sub)
+    return {"messages": len(delays), "window_s": seconds, "stamp_to_receive": _stats(np.array(delays))}
+
+
+def _sim_speed(probe, seconds: float, real_time_factor: float, with_cpg: bool) -> dict:
     """Sim seconds per wall second seen on /clock over a window."""
     from contextlib import ExitStack
 
@@ -125,10 +153,11 @@ def _sim_speed(probe, seconds: float, args: list[str], with_cpg: bool) -> dict:
     sub = probe.node.create_subscription(Clock, "/clock", lambda m: clocks.append(
         (time.monotonic(), m.clock.sec + 1e-9 * m.clock.nanosec)), 100)
     with ExitStack() as stack:
-        sim = stack.enter_context(NodeProcess("sim_bridge", "sim_node", ["--ros-args", "-p", "sim_time:=true", *args]))
+        sim = stack.enter_context(NodeProcess("sim_bridge", "sim_node", ros_args(
+            "sim_node", sim_time=True, real_time_factor=real_time_factor)))
         sim.wait_for_line("sim_node ready", timeout=30)
         if with_cpg:
-            cpg = stack.enter_context(NodeProcess("cpg_ros", "cpg_node", _cpg_args("-p", "use_sim_time:=true")))
+            cpg = stack.enter_context(NodeProcess("cpg_ros", "cpg_node", _cpg_args(use_sim_time=True)))
             cpg.wait_for_line("publishing", timeout=30)
         probe.spin_until(lambda: len(clocks) > 10, 20, "/clock")
         clocks.clear()
@@ -138,11 +167,10 @@ def _sim_speed(probe, seconds: float, args: list[str], with_cpg: bool) -> dict:
     return {"sim_s": s1 - s0, "wall_s": w1 - w0, "real_time_factor": (s1 - s0) / (w1 - w0)}
 
 
-def _cpg_args(*extra: str) -> list[str]:
+def _cpg_args(**extra) -> list[str]:
     """cpg_node trotting with the simulator's walking mapping (config/sim_physics.yaml, runner.mapping)."""
-    from cpg_core.config import load_yaml
-    mapping = load_yaml("sim_physics.yaml")["runner"]["mapping"]
-    return ["--ros-args", "-p", "gait:=trot", "-p", f"mapping:={mapping}", *extra]
+    from sim_bridge.runner import runner_defaults
+    return ros_args("cpg_node", gait="trot", mapping=runner_defaults()["mapping"], **extra)
 
 
 def _summarise(samples: list[tuple[float, float]], seconds: float) -> dict:
@@ -157,8 +185,8 @@ def table(results: dict) -> str:
     for scenario, r in results.items():
         if scenario == "sim_time_speed":
             continue
-        for key in ("stamp_to_apply", "receive_to_apply", "transport_and_executor"):
-            s = r[key]
+        for key in ("stamp_to_receive", "stamp_to_apply", "receive_to_apply", "transport_and_executor"):
+            s = r.get(key, {})
             if s.get("n"):
                 rows.append(f"{scenario:<18} {key:<24} {s['n']:>6} {s['p50_ms']:>8.3f} {s['p99_ms']:>8.3f} "
                             f"{s['max_ms']:>8.3f}")
@@ -171,10 +199,10 @@ def table(results: dict) -> str:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, default=None, help="write the results here")
-    parser.add_argument("--quick", action="store_true", help="3 s windows instead of 15 s")
+    parser.add_argument("--quick", action="store_true", help="1 s windows instead of 15 s, no unpaced run (a smoke check)")
     args = parser.parse_args(argv)
-    seconds = 3.0 if args.quick else 15.0
-    results = run(seconds)
+    seconds = 1.0 if args.quick else 15.0
+    results = run(seconds, args.quick)
     p99 = results["stamped_publisher"]["stamp_to_apply"].get("p99_ms", float("inf"))
     report = {"benchmark": "sim_ros", "quick": args.quick, "rate_hz": RATE_HZ,
               "definition": "stamp = header stamp set right before publish (stamped_publisher) or at the start of "

@@ -3,12 +3,17 @@
 Same QoS (reliable, depth 10), same names, positions and velocities filled with cheap values, header stamp from
 the node clock, single-threaded executor: the difference to cpg_node is exactly the CPG's work.
 Usage: python benchmarks/ros_bare_publisher.py --rate 500 [--topic bare/joint_targets]
+(benchmarks start it with `start`, in its own process group, and end it with `stop`).
 """
 from __future__ import annotations
 
 import argparse
 import math
+import os
+import signal
+import subprocess
 import sys
+from pathlib import Path
 
 import rclpy
 from rclpy.executors import ExternalShutdownException
@@ -17,25 +22,46 @@ from rclpy.utilities import remove_ros_args
 from sensor_msgs.msg import JointState
 
 from cpg_core import load_robot_profile
+from node_parameters import node_defaults
+
+
+def start(rate_hz: float, topic: str = "bare/joint_targets") -> subprocess.Popen:
+    """This publisher as a process of its own (environment as for the nodes: DDS stays on this machine)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
+    from graph_processes import ros_env
+    return subprocess.Popen([sys.executable, __file__, "--rate", str(rate_hz), "--topic", topic], env=ros_env(),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, start_new_session=True)
+
+
+def stop(proc: subprocess.Popen) -> None:
+    """Ctrl-C to its process group; killed if it has not ended within 10 s."""
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(10)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(5)
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv if argv is None else argv
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--rate", type=float, default=200.0, help="publish rate, Hz")
+    parser.add_argument("--rate", type=float, default=float(node_defaults("cpg_node")["rate_hz"]),
+                        help="publish rate, Hz (default: cpg_node's rate_hz)")
     parser.add_argument("--topic", default="bare/joint_targets")
     args = parser.parse_args(remove_ros_args(argv)[1:])
     rclpy.init(args=argv)
     node = rclpy.create_node("ros_bare_publisher")
     pub = node.create_publisher(JointState, args.topic, QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
-    msg = JointState(name=list(load_robot_profile("aibo_ers7").joint_names))
+    msg = JointState(name=list(load_robot_profile(node_defaults("cpg_node")["profile"]).joint_names))
 
     def tick() -> None:
         now = node.get_clock().now()
         x = math.sin(now.nanoseconds * 1e-9)
         msg.header.stamp = now.to_msg()
-        msg.position = [x] * 12
-        msg.velocity = [x] * 12
+        msg.position = [x] * len(msg.name)
+        msg.velocity = [x] * len(msg.name)
         pub.publish(msg)
 
     node.create_timer(1.0 / args.rate, tick)
