@@ -1,5 +1,29 @@
+# Output mapping of the simulated ERS-7 (sim_bridge, PyBullet) for all four gaits: the simulator's default
+# (config/sim_physics.yaml runner.mapping, config/cpg_node.yaml mapping). Schema: see mapping_paper.yaml.
+#
+# Per gait (front = LF, RF; hind = RH, LH; everything not listed is the paper's eq. (4)):
+# - walk, trot: the hind knees of mapping_sim_tuned.yaml (lead, centre, gain; see that file for why the hind
+#   knees must be re-phased: the mirrored hind legs otherwise land about 0.2 cycle early).
+# - pace: with the paper's quarter-cycle knee lead (and with trot's hind knees) the lateral pairs lift together,
+#   the trunk rolls onto the lifted side and the feet land out of order (measured with trot's hind knees, 7 s at
+#   2 Hz, mu 0.9: lags RF/RH/LH 0.50/0.97/0.71 instead of 0.50/0.50/0.00, pace error 0.47 cycle). Found by an
+#   Optuna TPE study over front/hind J1 and J3 centre, gain and knee lead (J2 kept; study 'pace_2.0', 45 trials of
+#   7 s at 2.0 Hz, amplitude 1.0, mu 0.9, score = speed minus penalties for lag error > 0.03 cycle and roll/pitch
+#   RMS > 2.9 deg; best trial 33: v +0.169 m/s, lag error 0.016, roll/pitch RMS 3.0/3.4 deg): the front J1 swings
+#   about the vertical with a larger swing, the front knee leads its J1 by about half a cycle (it straightens while
+#   the leg swings forward and bends as it pushes back), the hind J1 swings less and the hind knee moves in phase
+#   with its J1. Tuned at 2 Hz only: at 1.5 Hz the same values put the hind feet 0.3 cycle late (14 further trials
+#   at 1.5 Hz and a hind-knee-lead scan found no on-pattern pace there).
+# - bound: NOT on its pattern. Best forward trial of three Optuna studies (about 90 trials of 7 s at 2 Hz, mu 0.9;
+#   'bound_d' trial 2: v +0.141 m/s, but the hind feet land 0.2 cycle early, lag error 0.20, pitch RMS 7.2 deg).
+#   Every bound trial that landed on its pattern went backwards (best: lag error 0.035 at v -0.091 m/s), and no
+#   trial had a pitch RMS below 4.3 deg: with the front feet ~0.1 m ahead of the centre of mass and the hind feet
+#   ~0.12 m behind it, the pair in stance cannot hold the trunk level while the other pair swings.
+# tune_gait (sim_bridge.tuning, config/tuning/<gait>.yaml: knee-lead schedules over 1.5/2.0/2.5 Hz) started from
+# these values for pace and bound (5 trials each, 3 x 8 s per trial): its trial 0 was pruned at 1.5 Hz (lag error
+# 0.28 / 0.29 > 0.2 in the screening run) and no trial was feasible, so its output was not shipped.
 name: sim_gaits
-description: Tuned on the simulated ERS-7 for walk, trot, pace and bound (work in progress)
+description: 'Tuned on the PyBullet ERS-7: walk and trot as sim_tuned, pace re-tuned at 2 Hz, bound best found (not on its pattern)'
 frequency_hz: 2.0
 joints:
   j1: {centre_deg: -12.1358, gain_deg: 28.2629, lead_cycles: 0.0, polarity: 1}
