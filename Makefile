@@ -25,7 +25,9 @@ venv: $(VENV)/.installed
 build: venv
 	$(WS) flock .build.lock colcon build --base-paths src --event-handlers console_cohesion- summary-
 
+# The tuner's database test runs a real PostgreSQL 15 server: its binaries are installed when missing.
 test: build
+	scripts/ensure_postgresql.sh
 	ROS_DOMAIN_ID=$(TEST_DOMAIN) $(WS) python -m pytest $(or $(PYTEST_ARGS),tests)
 
 demo: build

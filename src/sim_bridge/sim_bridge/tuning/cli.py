@@ -20,7 +20,7 @@ from typing import Sequence
 from cpg_core.errors import CpgConfigError
 
 from .space import find_tuning_file, load_tuning_spec
-from .study import FINISHED, create_or_load, fail_orphans, finished_count, storage_location, worker_main
+from .study import FINISHED, create_or_load, fail_orphans, finished_count, storage_location, worker_process
 
 EXIT_INTERRUPTED = 130
 POLL_S = 0.5
@@ -42,6 +42,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="sampler seed of worker 0 (worker k uses seed + k)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar (a line per finished trial only)")
     p.add_argument("--no-gait-plot", action="store_true", help="skip re-running the best trial for its gait diagram")
+    p.add_argument("--no-plots", action="store_true", help="no PNGs at all (summary.md and the mapping only)")
     return p
 
 
@@ -128,8 +129,9 @@ def main(argv: Sequence[str] | None = None) -> int:
           flush=True)
     deadline = None if args.timeout is None else time.time() + args.timeout
     ctx = mp.get_context("spawn")   # fresh interpreters: no PyBullet or database handle is inherited
-    workers = [ctx.Process(target=worker_main, name=f"tune_gait-{k}",
-                           args=(tuning_file, location, study_name, args.trials, deadline, args.seed + k))
+    ask_lock = ctx.Lock()
+    workers = [ctx.Process(target=worker_process, name=f"tune_gait-{k}",
+                           args=(tuning_file, location, study_name, args.trials, deadline, args.seed + k, ask_lock))
                for k in range(args.workers)]
     interrupted = False
     try:
@@ -148,7 +150,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     from .study import best_trial
     best = best_trial(study)
     mapping_path = write_mapping(spec, study, best, output, location) if best is not None else None
-    write_report(spec, study, report, location, mapping_path, gait_plot=not args.no_gait_plot and not interrupted)
+    write_report(spec, study, report, location, mapping_path, plots=not args.no_plots,
+                 gait_plot=not (args.no_gait_plot or args.no_plots or interrupted))
     total = finished_count(study)
     if best is None:
         print(f"tune_gait: no complete trial yet ({total} finished); report in {report}")

@@ -101,7 +101,7 @@ def constraint_view(spec: TuningSpec, study: optuna.Study, path: Path) -> None:
 
 
 def write_report(spec: TuningSpec, study: optuna.Study, report_dir: str | Path, location: str,
-                 mapping_path: Path | None, gait_plot: bool = True) -> list[str]:
+                 mapping_path: Path | None, plots: bool = True, gait_plot: bool = True) -> list[str]:
     """summary.md, best_trial.json and the PNGs; returns the notes of plots that could not be drawn."""
     import matplotlib
     matplotlib.use("Agg")
@@ -109,13 +109,13 @@ def write_report(spec: TuningSpec, study: optuna.Study, report_dir: str | Path, 
     out = Path(report_dir)
     out.mkdir(parents=True, exist_ok=True)
     notes = []
-    plots = (("history.png", lambda: ovm.plot_optimization_history(study)),
+    figures = (("history.png", lambda: ovm.plot_optimization_history(study)),
              ("importances.png", lambda: ovm.plot_param_importances(   # PED-ANOVA: no scikit-learn needed
                  study, evaluator=optuna.importance.PedAnovaImportanceEvaluator())),
              ("constraints.png", lambda: constraint_view(spec, study, out / "constraints.png")))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        for name, draw in plots:
+        for name, draw in figures if plots else ():
             try:
                 drawn = draw()
                 if drawn is not None:
@@ -153,6 +153,8 @@ def write_report(spec: TuningSpec, study: optuna.Study, report_dir: str | Path, 
         (out / "best_trial.json").write_text(json.dumps(
             {"number": best.number, "value": best.value, "params": best.params, "feasible": feasible(best),
              "constraints": constraints_of(best), "user_attrs": best.user_attrs}, indent=2), encoding="utf-8")
-    lines += ["", "Plots: history.png, constraints.png, importances.png, best_gait.png", *notes, ""]
+    if plots:
+        lines += ["", "Plots: history.png, constraints.png, importances.png, best_gait.png", *notes]
+    lines.append("")
     (out / "summary.md").write_text("\n".join(lines), encoding="utf-8")
     return notes

@@ -196,13 +196,13 @@ def _check_path(where: str, path: Any, gait: str, profile: RobotProfile) -> str:
     if not isinstance(path, str):
         raise CpgConfigError(where, path, allowed)
     keys = path.split(".")
+    if keys[0] == "gaits" and keys[1:2] != [gait]:
+        raise CpgConfigError(where, path, f"a path of the tuned gait (gaits.{gait}...) or a shared one")
     rest = keys[2:] if keys[:2] == ["gaits", gait] else keys
     ok = (len(rest) == 3 and rest[0] == "joints" and rest[1] in roles) or \
          (len(rest) == 4 and rest[0] == "legs" and rest[1] in legs and rest[2] in roles)
     if not ok or rest[-1] not in FIELDS or rest[-1] == "polarity":
         raise CpgConfigError(where, path, allowed)
-    if keys[0] == "gaits" and keys[1] != gait:
-        raise CpgConfigError(where, path, f"a path of the tuned gait ({gait}) or a shared one")
     return path
 
 

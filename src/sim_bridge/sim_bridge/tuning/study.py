@@ -8,14 +8,19 @@ created it; a rerun with another search space is refused instead of mixing the t
 """
 from __future__ import annotations
 
+import contextlib
 import math
+import os
 import signal
+import socket
+import sys
 import warnings
 from pathlib import Path
 from typing import Any
 
 import optuna
 from optuna.storages import RDBStorage
+from optuna.storages._heartbeat import get_heartbeat_thread   # what optimize() uses; pinned Optuna
 from optuna.storages.journal import JournalFileBackend, JournalStorage
 from optuna.trial import FrozenTrial, TrialState
 
@@ -86,14 +91,63 @@ def suggest(trial: optuna.Trial, spec: TuningSpec) -> dict[str, float]:
     return {name: trial.suggest_float(name, p.low, p.high) for p in spec.parameters for name in p.optuna_names()}
 
 
-def run_one_trial(study: optuna.Study, spec: TuningSpec, pool: SimPool) -> TrialState:
-    """Ask, evaluate, tell. Ctrl-C during the evaluation fails this trial (it is redone on the next run)."""
-    trial = study.ask()
+class Interruptible:
+    """Ctrl-C handling of a worker: the first SIGINT stops the worker; it interrupts only a running simulation.
+
+    Outside ``with guard:`` (asking, telling, writing the storage) the SIGINT only sets ``stopped``, so a storage
+    write is never cut in half; inside, it raises KeyboardInterrupt and the trial is told FAIL.
+    """
+
+    def __init__(self) -> None:
+        self.active = False
+        self.stopped = False
+
+    def install(self) -> None:
+        signal.signal(signal.SIGINT, self._on_sigint)
+
+    def _on_sigint(self, signum: int, frame: Any) -> None:
+        if self.stopped:
+            return
+        self.stopped = True
+        if self.active:
+            raise KeyboardInterrupt
+
+    def __enter__(self) -> "Interruptible":
+        if self.stopped:
+            raise KeyboardInterrupt
+        self.active = True
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.active = False
+
+
+def ask(study: optuna.Study, n_trials: int | None) -> optuna.Trial | None:
+    """A new trial, or None once the study has n_trials finished or running ones."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        optuna.storages.fail_stale_trials(study)      # trials of dead workers (RDB heartbeat), as optimize() does
+    if n_trials is not None and finished_count(study, with_running=True) >= n_trials:
+        return None
+    return study.ask()
+
+
+def run_one_trial(study: optuna.Study, spec: TuningSpec, pool: SimPool, trial: optuna.Trial,
+                  guard: Interruptible | None = None) -> TrialState:
+    """Evaluate an asked trial and tell the result. Ctrl-C during the evaluation fails it (redone on a rerun)."""
+    guard = guard or Interruptible()
     try:
+        trial.set_user_attr("worker", f"{socket.gethostname()}:{os.getpid()}")
         params = suggest(trial, spec)
         try:
-            ev = evaluate_mapping(spec, spec.mapping_data(params), pool,
-                                  progress=lambda k, v: trial.report(v, k))
+            # The heartbeat study.optimize would keep (RDB storages only; a no-op otherwise), for ask/tell.
+            with get_heartbeat_thread(trial._trial_id, study._storage):
+                intermediate: list[tuple[int, float]] = []
+                with guard:
+                    ev = evaluate_mapping(spec, spec.mapping_data(params), pool,
+                                          progress=lambda k, v: intermediate.append((k, v)))
+                for k, v in intermediate:
+                    trial.report(v, k)
         except Hopeless as why:
             trial.set_user_attr("pruned", str(why))
             trial.set_user_attr("constraints", [1.0] * (3 + spec.objective.speed_rising_with_frequency))
@@ -115,34 +169,39 @@ def finished_count(study: optuna.Study, with_running: bool = False) -> int:
 
 
 def worker_main(tuning_file: str, location: str, study_name: str, n_trials: int | None, deadline: float | None,
-                seed: int | None) -> int:
-    """One worker process: trials until the study has n_trials finished ones, the deadline, or Ctrl-C."""
+                seed: int | None, ask_lock: Any = None) -> int:
+    """One worker process: trials until the study has n_trials finished ones, the deadline, or Ctrl-C.
+
+    ``ask_lock`` (shared by the workers of one command) makes count-then-ask atomic among them, so they stop at
+    exactly n_trials; workers of other commands or machines on the same study may each add one more.
+    """
     import time
-    interrupted = []
-
-    def on_sigint(signum: int, frame: Any) -> None:   # the first Ctrl-C stops this worker; repeats are ignored
-        if not interrupted:
-            interrupted.append(signum)
-            raise KeyboardInterrupt
-
-    signal.signal(signal.SIGINT, on_sigint)
+    guard = Interruptible()
+    guard.install()
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     spec = load_tuning_spec(tuning_file)
     study = create_or_load(spec, location, study_name, seed)
     pool = SimPool(spec.profile)
     try:
-        while not interrupted:
-            if n_trials is not None and finished_count(study, with_running=True) >= n_trials:
-                break
+        while not guard.stopped:
             if deadline is not None and time.time() >= deadline:
                 break
-            run_one_trial(study, spec, pool)
+            with ask_lock if ask_lock is not None else contextlib.nullcontext():
+                trial = ask(study, n_trials)
+            if trial is None:
+                break
+            run_one_trial(study, spec, pool, trial, guard)
     except KeyboardInterrupt:
-        return 130
+        pass
     finally:
         signal.signal(signal.SIGINT, signal.SIG_IGN)
         pool.close()
-    return 0
+    return 130 if guard.stopped else 0
+
+
+def worker_process(*args: Any) -> None:
+    """multiprocessing target: `worker_main` with its result as the exit code."""
+    sys.exit(worker_main(*args))
 
 
 def feasible(trial: FrozenTrial) -> bool:

@@ -1,0 +1,175 @@
+"""tune_gait with real Optuna and real PyBullet on a tiny study: the search-space file, workers sharing a journal
+file, resume after Ctrl-C, the mapping YAML it writes (loadable by name), the report folder."""
+import copy
+import os
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import optuna
+import pytest
+import yaml
+
+from cpg_core import CpgConfigError, LocomotionController, load_mapping, load_robot_profile
+from sim_bridge.tuning.space import load_tuning_spec, tuning_spec_from_dict
+from sim_bridge.tuning.study import FINISHED, JOURNAL_NAME, open_storage
+from support.processes import executable_path, ros_env
+
+pytestmark = pytest.mark.sim
+
+TINY = Path(__file__).parent / "fixtures" / "tuning_tiny.yaml"
+PROFILE = load_robot_profile("aibo_ers7")
+
+
+def tune_gait(*args, **kw):
+    return subprocess.run([str(executable_path("sim_bridge", "tune_gait")), *map(str, args), "--no-progress"],
+                          capture_output=True, text=True, env=ros_env(), **kw)
+
+
+def study_trials(location, name="tiny"):
+    return optuna.load_study(study_name=name, storage=open_storage(str(location))).get_trials(deepcopy=False)
+
+
+def _raw():
+    return yaml.safe_load(TINY.read_text())
+
+
+def _set(data, path, value):
+    node = data
+    keys = path.split(".")
+    for k in keys[:-1]:
+        node = node[int(k)] if isinstance(node, list) else node[k]
+    if value is KeyError:
+        del node[keys[-1]]
+    else:
+        node[keys[-1]] = value
+
+
+@pytest.mark.parametrize("path,value,key,allowed", [
+    ("parameters.0.paths", ["gaits.trot.legs.XX.j3.lead_cycles"], "parameters[0].paths[0]", "leg in"),
+    ("parameters.0.paths", ["gaits.trot.legs.RH.j1.polarity"], "parameters[0].paths[0]", "field in"),
+    ("parameters.0.paths", ["gaits.walk.legs.RH.j3.lead_cycles"], "parameters[0].paths[0]", "tuned gait"),
+    ("parameters.0.high", -0.5, "parameters[0].high", "> low"),
+    ("parameters.0.bound", 1.0, "parameters[0].bound", "one of the keys"),
+    ("parameters.0.knots", {"frequency_hz": [2.2, 1.8]}, "parameters[0].knots.frequency_hz", "increasing"),
+    ("conditions.duration_s", KeyError, "conditions.duration_s", "required"),
+    ("conditions.mass_scale", [0.0], "conditions.mass_scale", "within [0.1, 10.0]"),
+    ("conditions.friction", "0.9", "conditions.friction", "a non-empty list"),
+    ("gait", "gallop", "gait", "one of"),
+    ("objective.max_lag", 0.1, "objective.max_lag", "one of the keys"),
+])
+def test_bad_search_space_is_rejected_naming_the_key(path, value, key, allowed):
+    data = _raw()
+    _set(data, path, value)
+    with pytest.raises(CpgConfigError) as exc:
+        tuning_spec_from_dict(data, source="tiny.yaml")
+    assert exc.value.parameter.startswith("tiny.yaml.") and key in exc.value.parameter, str(exc.value)
+    assert allowed in exc.value.allowed, str(exc.value)
+
+
+def test_a_path_the_mapping_rejects_is_reported_with_the_mapping_key():
+    data = _raw()
+    data["parameters"][1] = {"name": "knee_gain", "path": "gaits.trot.legs.RH.j3.gain_deg", "low": 0.0, "high": 5.0}
+    data["parameters"].append({"name": "lf_lead", "path": "legs.LF.j2.lead_cycles", "low": -0.9, "high": 0.9})
+    tuning_spec_from_dict(data, source="tiny.yaml")          # valid
+    data["parameters"][2]["path"] = "legs.LF.j1.lead_cycles"   # J1 is its leg's reference
+    with pytest.raises(CpgConfigError) as exc:
+        tuning_spec_from_dict(data, source="tiny.yaml")
+    assert "parameters[2].paths" in exc.value.parameter and "j1" in exc.value.allowed
+
+
+def test_command_rejects_a_bad_file_with_exit_2_and_the_key(tmp_path):
+    data = _raw()
+    data["conditions"]["frequency_hz"] = [9.0]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(data))
+    out = tune_gait(bad, "--trials", "1", "--report", tmp_path / "r", timeout=60)
+    assert out.returncode == 2, out.stderr
+    assert "bad.yaml.conditions.frequency_hz[0] = 9.0" in out.stderr and "within [0.1, 5.0]" in out.stderr
+    assert not (tmp_path / "r").exists() or not any((tmp_path / "r").iterdir())
+
+
+def test_schedule_parameters_write_schedules_into_the_mapping():
+    spec = load_tuning_spec(TINY)
+    params = {"hind_knee_lead@f1.8": 0.02, "hind_knee_lead@f2.2": 0.08, "hind_knee_centre": 70.0}
+    data = spec.mapping_data(params)
+    rh = data["gaits"]["trot"]["legs"]["RH"]["j3"]
+    assert rh["lead_cycles"] == {"frequency_hz": [1.8, 2.2], "values": [0.02, 0.08]} and rh["centre_deg"] == 70.0
+    assert data["gaits"]["trot"]["legs"]["LH"]["j3"] == rh
+    base = spec.base_params()       # trial 0: the base mapping's own values (sim_tuned: lead 0.05, centre 70)
+    assert base == pytest.approx({"hind_knee_lead@f1.8": 0.05, "hind_knee_lead@f2.2": 0.05, "hind_knee_centre": 70.0})
+    assert spec.base_mapping_data == copy.deepcopy(spec.base_mapping_data)   # untouched by mapping_data
+
+
+def test_two_workers_share_one_journal_file_and_write_a_loadable_mapping(tmp_path, monkeypatch):
+    report, out_dir = tmp_path / "report", tmp_path / "config"
+    out = tune_gait(TINY, "--trials", 4, "--workers", 2, "--report", report,
+                    "--output", out_dir / "mapping_tiny_tuned.yaml", timeout=240)
+    assert out.returncode == 0, out.stdout + out.stderr
+    trials = study_trials(report / JOURNAL_NAME)
+    finished = [t for t in trials if t.state in FINISHED]
+    assert len(finished) == 4 and len(trials) == 4, [t.state for t in trials]   # exactly: one ask lock
+    assert len({t.user_attrs["worker"] for t in finished}) == 2      # both processes ran trials
+    assert sorted(t.number for t in trials) == list(range(4))
+    assert trials[0].user_attrs.get("origin") == "base mapping sim_tuned"
+    # the mapping: loadable by name from a config folder, with its provenance in the header
+    text = (out_dir / "mapping_tiny_tuned.yaml").read_text()
+    assert "Study 'tiny'" in text and "trial " in text and "Objective: worst forward speed" in text
+    assert "Conditions (2 runs of 1.5 s" in text and "mass_scale [0.9, 1.1]" in text
+    monkeypatch.setenv("CPG_CONFIG_DIR", str(out_dir))
+    m = load_mapping("tiny_tuned", PROFILE)
+    assert m.name == "tiny_tuned" and m.for_gait("trot").lead_scheduled
+    LocomotionController(mapping="tiny_tuned", gait="trot").step(0.01)
+    for name in ("summary.md", "best_trial.json", "history.png", "constraints.png", "importances.png",
+                 "best_gait.png"):
+        assert (report / name).stat().st_size > 0, name
+
+
+def test_ctrl_c_stops_cleanly_and_the_same_command_continues_the_study(tmp_path):
+    report = tmp_path / "report"
+    cmd = [str(executable_path("sim_bridge", "tune_gait")), str(TINY), "--trials", "3", "--report", str(report),
+           "--output", str(tmp_path / "mapping_tiny_tuned.yaml"), "--no-progress", "--no-plots"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ros_env(),
+                            start_new_session=True)
+    journal = report / JOURNAL_NAME
+    deadline = time.monotonic() + 120
+    done = 0
+    while time.monotonic() < deadline and proc.poll() is None:   # interrupt once the first trial is in
+        try:
+            done = sum(t.state in FINISHED for t in study_trials(journal))
+        except KeyError:                                         # the study is not created yet
+            done = 0
+        if done >= 1:
+            break
+        time.sleep(0.2)
+    assert proc.poll() is None and done >= 1, "the study did not start"
+    os.killpg(proc.pid, signal.SIGINT)                         # Ctrl-C in a terminal: the whole process group
+    stdout, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 130, stdout + stderr
+    assert "rerun the same command" in stderr and "Traceback" not in stderr, stderr
+    first = study_trials(journal)
+    assert not [t for t in first if t.state == optuna.trial.TrialState.RUNNING]   # nothing left half-done
+    n_first = sum(t.state in FINISHED for t in first)
+    assert 1 <= n_first < 3
+    assert (tmp_path / "mapping_tiny_tuned.yaml").exists()      # the best so far is written on the way out
+    again = subprocess.run(cmd, capture_output=True, text=True, env=ros_env(), timeout=240)
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert f"{n_first} finished trial(s)" in again.stdout
+    trials = study_trials(journal)
+    assert sum(t.state in FINISHED for t in trials) == 3
+    assert {t.number for t in first} <= {t.number for t in trials}          # the old trials are kept
+    assert max(t.number for t in trials) == len(trials) - 1 >= 2              # numbering continues
+
+
+def test_a_rerun_with_another_search_space_is_refused(tmp_path):
+    report = tmp_path / "report"
+    spec = load_tuning_spec(TINY)
+    from sim_bridge.tuning.study import create_or_load
+    create_or_load(spec, str(report / JOURNAL_NAME))
+    data = _raw()
+    data["parameters"][1]["high"] = 80.0
+    other = tmp_path / "tiny.yaml"
+    other.write_text(yaml.safe_dump(data))
+    out = tune_gait(other, "--trials", "1", "--report", report, timeout=60)
+    assert out.returncode == 2 and "another search space" in out.stderr, out.stderr
