@@ -38,7 +38,7 @@ def test_two_workers_share_a_study_in_postgresql_and_a_rerun_continues_it(postgr
                         "WHERE s.study_name = 'tiny'")
             assert cur.fetchone()[0] == 4
     assert not (tmp_path / "report" / "study.journal").exists()
-    again = subprocess.run(cmd + ["--trials", "5"], capture_output=True, text=True, env=ros_env(), timeout=240)
+    again = subprocess.run(cmd + ["--trials", "5", "--workers", "1"], capture_output=True, text=True, env=ros_env(), timeout=240)
     assert again.returncode == 0, again.stdout + again.stderr
     assert "4 finished trial(s)" in again.stdout
     trials = optuna.load_study(study_name="tiny", storage=postgres.url).get_trials()

@@ -244,13 +244,18 @@ class AiboSim:
         q = self._validated(positions)
         clamped_q = np.clip(q, self.lower, self.upper)
         clamped = int(np.count_nonzero(clamped_q != q))
-        self._targets = clamped_q
+        self.apply_targets(clamped_q)
+        return clamped
+
+    def apply_targets(self, positions: np.ndarray) -> None:
+        """`set_targets` without its checks, for a caller whose targets are finite and within the profile's limits
+        by construction (the runner replaying LocomotionController output, which clamps to the same limits)."""
+        self._targets = positions
         # One call for the 12 motors (PyBullet's position gain: v = gain * error / dt, capped at maxVelocity).
         # The speed limits (maxVelocity) stay from _build_world: the array call cannot set them and leaves them be.
-        pb.setJointMotorControlArray(self.robot, self._jidx, pb.POSITION_CONTROL, targetPositions=clamped_q.tolist(),
+        pb.setJointMotorControlArray(self.robot, self._jidx, pb.POSITION_CONTROL, targetPositions=positions.tolist(),
                                      targetVelocities=self._zeros, positionGains=self._gains,
                                      velocityGains=self._ones, forces=self._forces, physicsClientId=self.client_id)
-        return clamped
 
     @property
     def targets(self) -> np.ndarray:
@@ -271,6 +276,10 @@ class AiboSim:
         vel = np.fromiter((s[1] for s in states), float, len(states))
         eff = np.fromiter((s[3] for s in states), float, len(states))
         return pos, vel, eff
+
+    def joint_power(self) -> float:
+        """Mechanical power of the motors, sum |torque x joint velocity| (W), without building arrays."""
+        return sum(abs(s[1] * s[3]) for s in pb.getJointStates(self.robot, self._jidx, physicsClientId=self.client_id))
 
     def base_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """Trunk frame (origin level with the J1 axes) in the world: position (m), quaternion (x, y, z, w)."""

@@ -11,23 +11,78 @@ config/sim_physics.yaml.
 from __future__ import annotations
 
 import time
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, Callable
 
 import numpy as np
 
-from cpg_core.config import load_yaml
+from cpg_core.config import find_config, load_yaml
 from cpg_core.controller import LocomotionController
 from cpg_core.errors import CpgConfigError
-from cpg_core.gaits import load_gait_table
+from cpg_core.gaits import GaitTable, load_gait_table
 from cpg_core.mapping import MappingProfile, load_mapping
+from cpg_core.network_config import NetworkConfig, load_network_config
 
 from .metrics import LEGS, GaitMetrics, compute_metrics
 from .physics import AiboSim
 
 
+_PARSED: dict[tuple[str, str], tuple[float, Any]] = {}
+
+
+def _parsed(kind: str, name: str, load: Callable[[str], Any]) -> Any:
+    """A config file parsed once per process and reused while its file is unchanged (tuning runs are short)."""
+    path = find_config(name)
+    mtime = path.stat().st_mtime_ns
+    hit = _PARSED.get((kind, str(path)))
+    if hit is None or hit[0] != mtime:
+        hit = _PARSED[(kind, str(path))] = (mtime, load(str(path)))
+    return hit[1]
+
+
 def runner_defaults(config: str = "sim_physics.yaml") -> dict[str, Any]:
     """The runner section of the physics config (controller rate, duration, warm-up, default mapping...)."""
-    return dict(load_yaml(config)["runner"])
+    return dict(_parsed("yaml", config, load_yaml)["runner"])
+
+
+@dataclass(frozen=True)
+class TargetTrace:
+    """An open-loop controller run as joint targets, one row per control tick: the runner can replay it.
+
+    The controller never reads the robot, so every run with the same gait, mapping and command gets the same
+    targets; a caller running one command on several grounds or robots (the tuner) computes them once.
+    """
+    gait: str
+    mapping: str
+    frequency_hz: float
+    amplitude: float
+    control_dt: float
+    positions: np.ndarray    # (ticks, joints) rad, clamped to the profile's limits
+    clamped: np.ndarray      # (ticks,) joints clamped in each tick
+
+
+def controller_trace(gait: str, ticks: int, control_dt: float, mapping: MappingProfile, profile: Any,
+                     gaits: str = "gaits.yaml", frequency_hz: float | None = None, amplitude: float = 1.0,
+                     network: str = "cpg_network.yaml") -> TargetTrace:
+    """Run the LocomotionController for ``ticks`` control periods (the first one included) and keep its targets."""
+    ctrl = LocomotionController(profile=profile, gaits=_parsed("gaits", gaits, load_gait_table), mapping=mapping,
+                                network=_parsed("network", network, load_network_config), gait=gait,
+                                frequency_hz=frequency_hz, amplitude=amplitude)
+    positions = np.empty((ticks, len(profile.joints)))
+    clamped = np.empty(ticks, dtype=np.int64)
+    for k in range(ticks):
+        t = ctrl.step(control_dt)
+        positions[k], clamped[k] = t.positions, t.clamped
+    return TargetTrace(gait, mapping.name, ctrl.frequency_hz, amplitude, control_dt, positions, clamped)
+
+
+def physics_steps_per_tick(controller_rate_hz: float, physics_dt: float) -> int:
+    """Physics steps per control period; the period must be a whole number of them."""
+    substeps = int(round(1.0 / (controller_rate_hz * physics_dt)))
+    if substeps < 1 or abs(substeps * physics_dt * controller_rate_hz - 1.0) > 1e-6:
+        raise CpgConfigError("controller_rate_hz", controller_rate_hz,
+                             f"a rate whose period is a whole number of physics steps of {physics_dt} s")
+    return substeps
 
 
 def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingProfile | None = None,
@@ -35,7 +90,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
              torque_limit_nm: float | None = None, frequency_hz: float | None = None, amplitude: float = 1.0,
              warmup_s: float | None = None, record_series: bool = False, stop_on_fall: bool = True,
              profile: str = "aibo_ers7", config: str = "sim_physics.yaml", gaits: str = "gaits.yaml",
-             sim: AiboSim | None = None, mass_scale: float = 1.0) -> GaitMetrics:
+             sim: AiboSim | None = None, mass_scale: float = 1.0, trace: TargetTrace | None = None) -> GaitMetrics:
     """Simulate one gait for duration_s (simulated seconds) as fast as possible and measure it.
 
     The controller runs at controller_rate_hz; between two controller ticks the physics runs
@@ -46,6 +101,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     A fall ends the run early (``stop_on_fall``); metrics cover the time up to the fall.
     Pass ``sim`` to reuse a simulator (it is reset, and not closed; its friction, torque limit and mass scale
     are the ones it was built with). ``mass_scale`` multiplies every link's mass and inertia.
+    ``trace`` (from `controller_trace`, at least as long as the run, same control period) replays targets
+    instead of running the controller; gait, mapping and command are then the trace's.
     """
     defaults = runner_defaults(config)
     duration_s = float(defaults["duration_s"] if duration_s is None else duration_s)
@@ -62,46 +119,44 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
         sim = AiboSim(profile=profile, config=config, friction=friction, torque_limit_nm=torque_limit_nm,
                       mass_scale=mass_scale)
     try:
-        substeps = int(round(1.0 / (rate * sim.dt)))
-        if substeps < 1 or abs(substeps * sim.dt * rate - 1.0) > 1e-6:
-            raise CpgConfigError("controller_rate_hz", rate,
-                                 f"a rate whose period is a whole number of physics steps of {sim.dt} s")
-        map_profile = mapping if isinstance(mapping, MappingProfile) else load_mapping(mapping, sim.profile)
-        ctrl = LocomotionController(profile=sim.profile, gaits=gaits, mapping=map_profile, gait=gait,
-                                    frequency_hz=frequency_hz, amplitude=amplitude)
-        table = load_gait_table(gaits)
+        substeps = physics_steps_per_tick(rate, sim.dt)
         control_dt = substeps * sim.dt
-        first = ctrl.step(control_dt)
-        sim.reset(positions=first.positions, seed=seed)
+        n_ticks = int(round(duration_s / control_dt))
+        if trace is None:
+            map_profile = mapping if isinstance(mapping, MappingProfile) else load_mapping(mapping, sim.profile)
+            trace = controller_trace(gait, n_ticks, control_dt, map_profile, sim.profile, gaits, frequency_hz,
+                                     amplitude)
+        elif abs(trace.control_dt - control_dt) > 1e-12 or len(trace.positions) < n_ticks:
+            raise CpgConfigError("trace", f"{len(trace.positions)} ticks of {trace.control_dt} s",
+                                 f"at least {n_ticks} ticks of {control_dt} s (this run)")
+        gait = trace.gait
+        table = _parsed("gaits", gaits, load_gait_table)
+        positions = trace.positions
+        sim.reset(positions=positions[0], seed=seed)
         started = time.perf_counter()  # wall time of the gait loop (set-up and settling excluded)
 
-        n_ticks = int(round(duration_s / control_dt))
         t = np.empty(n_ticks)
         xyz, quat, power = np.empty((n_ticks, 3)), np.empty((n_ticks, 4)), np.empty(n_ticks)
         contacts = np.empty((n_ticks, 4), dtype=bool)
-        clamped = first.clamped
-        targets = first
         done = 0
         for k in range(n_ticks):
-            clamped += sim.set_targets(targets.positions)
+            sim.apply_targets(positions[k])
             sim.step(substeps)
             contacts[k] = sim.foot_contacts()[0]
-            _, vel, eff = sim.joint_states()
             pos, orn = sim.base_pose()
-            t[k], xyz[k], quat[k], power[k] = sim.sim_time, pos, orn, float(np.sum(np.abs(eff * vel)))
+            t[k], xyz[k], quat[k], power[k] = sim.sim_time, pos, orn, sim.joint_power()
             done = k + 1
             if stop_on_fall and sim.fallen((pos, orn)):
                 break
-            targets = ctrl.step(control_dt)
         wall = time.perf_counter() - started
-        cfg_friction = sim.friction
         metrics = compute_metrics(
-            gait=gait, mapping=map_profile.name, frequency_hz=ctrl.frequency_hz,
+            gait=gait, mapping=trace.mapping, frequency_hz=trace.frequency_hz,
             expected_lags={leg: table[gait].lag(leg) for leg in LEGS},
             t=t[:done], xyz=xyz[:done], quat=quat[:done], power_w=power[:done],
             contact_t=t[:done], contacts=contacts[:done],
             nominal_height=sim.nominal_height, mass_kg=sim.total_mass, warmup_s=warmup_s,
-            friction=cfg_friction, clamped_targets=clamped, debounce_cycles=float(defaults["contact_debounce_cycles"]),
+            friction=sim.friction, clamped_targets=int(trace.clamped[:done].sum()),
+            debounce_cycles=float(defaults["contact_debounce_cycles"]),
             max_tilt_rad=sim.max_tilt_rad, min_height_fraction=sim.min_height_fraction,
             keep_series=record_series)
         metrics.wall_time_s = wall

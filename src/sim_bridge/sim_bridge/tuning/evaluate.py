@@ -21,7 +21,7 @@ from cpg_core.mapping import MappingProfile, mapping_from_dict
 
 from ..metrics import GaitMetrics
 from ..physics import AiboSim
-from ..runner import run_gait
+from ..runner import TargetTrace, controller_trace, physics_steps_per_tick, run_gait, runner_defaults
 from .space import Condition, TuningSpec
 
 NO_LAG_ERROR = 0.5   # a leg without measurable touchdowns counts as the worst possible lag error
@@ -93,12 +93,39 @@ class SimPool:
         self._sims.clear()
 
 
+class Traces:
+    """The controller's targets of one candidate mapping per command (frequency, amplitude), computed once.
+
+    The controller runs open loop, so the conditions that differ only in ground, mass or seed replay the same
+    targets (sim_bridge.runner.TargetTrace) instead of integrating the CPG again.
+    """
+
+    def __init__(self, spec: TuningSpec, mapping: MappingProfile) -> None:
+        self._spec, self._mapping = spec, mapping
+        defaults = runner_defaults()
+        self._rate = float(defaults["controller_rate_hz"])
+        self._cache: dict[tuple[float, float], TargetTrace] = {}
+
+    def get(self, c: Condition, physics_dt: float) -> TargetTrace:
+        key = (c.frequency_hz, c.amplitude)
+        if key not in self._cache:
+            control_dt = physics_steps_per_tick(self._rate, physics_dt) * physics_dt
+            ticks = int(round(self._spec.duration_s / control_dt))
+            self._cache[key] = controller_trace(self._spec.gait, ticks, control_dt, self._mapping,
+                                                self._spec.profile, frequency_hz=c.frequency_hz,
+                                                amplitude=c.amplitude)
+        return self._cache[key]
+
+
 def run_condition(spec: TuningSpec, mapping: MappingProfile, c: Condition, pool: SimPool,
-                  duration_s: float | None = None, record_series: bool = False) -> GaitMetrics:
-    return run_gait(spec.gait, duration_s or spec.duration_s, mapping=mapping, seed=c.seed,
-                    frequency_hz=c.frequency_hz, amplitude=c.amplitude, warmup_s=min(spec.warmup_s,
-                                                                                     0.5 * (duration_s or spec.duration_s)),
-                    sim=pool.get(c.friction, c.mass_scale), record_series=record_series)
+                  duration_s: float | None = None, record_series: bool = False,
+                  traces: Traces | None = None) -> GaitMetrics:
+    duration = duration_s or spec.duration_s
+    sim = pool.get(c.friction, c.mass_scale)
+    trace = None if traces is None else traces.get(c, sim.dt)
+    return run_gait(spec.gait, duration, mapping=mapping, seed=c.seed, frequency_hz=c.frequency_hz,
+                    amplitude=c.amplitude, warmup_s=min(spec.warmup_s, 0.5 * duration), sim=sim,
+                    record_series=record_series, trace=trace)
 
 
 def evaluate_mapping(spec: TuningSpec, mapping_data: dict[str, Any], pool: SimPool,
@@ -108,9 +135,10 @@ def evaluate_mapping(spec: TuningSpec, mapping_data: dict[str, Any], pool: SimPo
     ``progress(k, worst_speed_so_far)`` is called after each condition (for Optuna's intermediate values).
     """
     mapping = mapping_from_dict(mapping_data, spec.profile, source=spec.output_mapping)
+    traces = Traces(spec, mapping)
     first = spec.conditions[0]
     if spec.prune.screen_s > 0:
-        m = run_condition(spec, mapping, first, pool, duration_s=spec.prune.screen_s)
+        m = run_condition(spec, mapping, first, pool, duration_s=spec.prune.screen_s, traces=traces)
         if m.fell:
             raise Hopeless(f"fell at {m.fall_time_s:.1f} s in the {spec.prune.screen_s:g} s screening run ({first.label()})")
         if lag_error(m) > spec.prune.max_lag_error_cycles:
@@ -118,7 +146,7 @@ def evaluate_mapping(spec: TuningSpec, mapping_data: dict[str, Any], pool: SimPo
                            f"in the screening run ({first.label()})")
     rows: list[tuple[Condition, GaitMetrics]] = []
     for k, c in enumerate(spec.conditions):
-        m = run_condition(spec, mapping, c, pool)
+        m = run_condition(spec, mapping, c, pool, traces=traces)
         if m.fell:
             raise Hopeless(f"fell at {m.fall_time_s:.1f} s ({c.label()})")
         rows.append((c, m))
