@@ -76,10 +76,15 @@ def runner_overhead(duration_s: float, repeats: int) -> dict:
             run_gait("trot", duration_s, sim=sim, seed=0, trace=trace)
             return time.process_time() - cpu
 
+        def controller() -> float:
+            cpu = time.process_time()
+            controller_trace("trot", len(trace.positions), control_dt, mapping, sim.profile)
+            return time.process_time() - cpu
+
         runner()   # warm caches (imports, parsed config, first-call costs) before measuring
-        times: dict[str, list[float]] = {"bare": [], "runner": [], "replay": []}
-        for _ in range(repeats):   # interleaved, so a load change hits all three alike
-            for name, f in (("bare", bare), ("runner", runner), ("replay", replay)):
+        times: dict[str, list[float]] = {"bare": [], "runner": [], "replay": [], "controller": []}
+        for _ in range(repeats):   # interleaved, so a load change hits all of them alike
+            for name, f in (("bare", bare), ("runner", runner), ("replay", replay), ("controller", controller)):
                 times[name].append(f())
     med = {k: statistics.median(v) for k, v in times.items()}
     return {"sim_s_per_run": duration_s, "repeats": repeats, "cpu_s": times,
@@ -129,6 +134,8 @@ def main(argv: list[str] | None = None) -> int:
           f"{'bare stepping ' + format(cps['bare'] * 1e3, '.1f') + ' ms':>30}")
     print(f"{'  overhead over bare stepping':48}  {overhead['overhead'] * 100:>20.1f} %  "
           f"{'goal <= ' + format(OVERHEAD_GOAL * 100, '.0f') + ' %':>30}")
+    print(f"{'  of which the controller (CPG RK4 + mapping)':48}  {cps['controller'] * 1e3:>19.1f} ms  "
+          f"{format(cps['controller'] / cps['bare'] * 100, '.1f') + ' % of bare stepping':>30}")
     print(f"{'runner replaying cached targets (tuner)':48}  {cps['replay'] * 1e3:>19.1f} ms  "
           f"{'bare stepping ' + format(cps['bare'] * 1e3, '.1f') + ' ms':>30}")
     print(f"{'  overhead over bare stepping':48}  {overhead['overhead_replay'] * 100:>20.1f} %  "

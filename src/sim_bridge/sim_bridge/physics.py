@@ -11,6 +11,7 @@ No ROS here: sim_node (ROS) and the gait runner (no ROS) both drive this class.
 from __future__ import annotations
 
 import contextlib
+import math
 import os
 import sys
 from pathlib import Path
@@ -323,8 +324,10 @@ class AiboSim:
         ``pose``: a `base_pose` result the caller already has (saves a query), else the current pose.
         """
         pos, orn = self.base_pose() if pose is None else pose
-        roll, pitch, _ = pb.getEulerFromQuaternion(orn)
-        low = np.isfinite(self.nominal_height) and pos[2] < self.min_height_fraction * self.nominal_height
+        x, y, z, w = (float(v) for v in orn)   # roll and pitch as pb.getEulerFromQuaternion (ZYX), in plain floats
+        roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+        pitch = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
+        low = math.isfinite(self.nominal_height) and pos[2] < self.min_height_fraction * self.nominal_height
         return bool(abs(roll) > self.max_tilt_rad or abs(pitch) > self.max_tilt_rad or low)
 
     def close(self) -> None:
