@@ -92,12 +92,16 @@ def runner_overhead(duration_s: float, repeats: int) -> dict:
             "overhead": med["runner"] / med["bare"] - 1.0, "overhead_replay": med["replay"] / med["bare"] - 1.0}
 
 
-def tuner_throughput(workers: int, seconds: float, workdir: Path) -> dict:
+def tuner_throughput(workers: int, seconds: float, workdir: Path, quick: bool = False) -> dict:
     space = workdir / f"bench_{workers}.yaml"
-    space.write_text(yaml.safe_dump(BENCH_SPACE, sort_keys=False))
+    spec = json.loads(json.dumps(BENCH_SPACE))
+    if quick:   # a smoke check: one short trial per worker
+        spec["conditions"].update(seeds=[0], duration_s=1.0, warmup_s=0.5)
+    space.write_text(yaml.safe_dump(spec, sort_keys=False))
     report = workdir / f"report_{workers}"
     exe = ROOT / "install" / "sim_bridge" / "lib" / "sim_bridge" / "tune_gait"
-    cmd = [str(exe), str(space), "--workers", str(workers), "--timeout", str(seconds), "--report", str(report),
+    budget = ["--trials", str(workers)] if quick else ["--timeout", str(seconds)]
+    cmd = [str(exe), str(space), "--workers", str(workers), *budget, "--report", str(report),
            "--output", str(workdir / f"mapping_{workers}.yaml"), "--no-progress", "--no-plots"]
     wall = time.perf_counter()
     out = subprocess.run(cmd, capture_output=True, text=True, timeout=seconds + 300)
@@ -117,11 +121,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", metavar="PATH")
     parser.add_argument("--quick", action="store_true", help="shorter runs (a smoke check)")
     args = parser.parse_args(argv)
-    overhead = runner_overhead(3.0 if args.quick else 10.0, 2 if args.quick else 5)
-    seconds = 20.0 if args.quick else 120.0
+    overhead = runner_overhead(1.0 if args.quick else 10.0, 1 if args.quick else 5)
+    seconds = 120.0
     with tempfile.TemporaryDirectory(prefix="bench_tuner_") as tmp:
-        one = tuner_throughput(1, seconds, Path(tmp))
-        two = tuner_throughput(2, seconds, Path(tmp))
+        one = tuner_throughput(1, seconds, Path(tmp), args.quick)
+        two = tuner_throughput(2, seconds, Path(tmp), args.quick)
     speedup = two["trials_per_hour"] / one["trials_per_hour"]
     result = {"benchmark": "tuner", "quick": args.quick, "python": platform.python_version(),
               "cpus": os.cpu_count(), "load_average": os.getloadavg(), "runner_overhead": overhead,
