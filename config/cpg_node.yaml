@@ -31,8 +31,8 @@
     profile: aibo_ers7            # robot profile: joint names, order and limits (config/aibo_ers7.yaml)
     gaits_file: gaits.yaml        # gait table (phase lags per leg)
     network_file: cpg_network.yaml  # oscillator parameters
-    # Output mapping profile, config/mapping_<name>.yaml. sim_gaits = tuned on the simulated ERS-7 for all four
-    # gaits over the command range (frequency schedules; see that file and `sim_gait_grid`). sim_tuned = the
+    # Output mapping profile, config/mapping_<name>.yaml. sim_gaits = the simulated ERS-7's mapping for all four
+    # gaits (what holds where: that file's header and `sim_gait_grid`). sim_tuned = the
     # paper's eq. (4) with only the hind knees re-phased for walk and trot; `paper` is eq. (4) exactly as
     # published; `reference` is derived from the trajectory-based reference gait.
     mapping: sim_gaits

@@ -14,7 +14,10 @@
 #   the leg swings forward and bends as it pushes back), the hind J1 swings less and the hind knee moves in phase
 #   with its J1. Tuned at 2 Hz only: at 1.5 Hz the same values put the hind feet 0.3 cycle late (14 further trials
 #   at 1.5 Hz and a hind-knee-lead scan found no on-pattern pace there).
-# - bound: NOT on its pattern. Best forward trial of three Optuna studies (about 90 trials of 7 s at 2 Hz, mu 0.9;
+# - bound: NOT on its pattern. Its J1 and knee gains are scheduled over the amplitude command (x 1.05/1.2 at
+#   amplitude 1.2, linear from 1.0): at amplitude 1.2 it pitched over within 0.6 s in 8 of 9 grid cells, at 1.05
+#   in none (4 s runs at 1.5/2.0/2.5 Hz, mu 0.9); the swing still grows with the command.
+# - bound (search): Best forward trial of three Optuna studies (about 90 trials of 7 s at 2 Hz, mu 0.9;
 #   'bound_d' trial 2: v +0.141 m/s, but the hind feet land 0.2 cycle early, lag error 0.20, pitch RMS 7.2 deg).
 #   Every bound trial that landed on its pattern went backwards (best: lag error 0.035 at v -0.091 m/s), and no
 #   trial had a pitch RMS below 4.3 deg: with the front feet ~0.1 m ahead of the centre of mass and the hind feet
@@ -64,15 +67,15 @@ gaits:
   bound:
     legs:
       LF:
-        j1: {centre_deg: -18.409, gain_deg: 24.186}
-        j3: {centre_deg: 50.174, gain_deg: 35.551, lead_cycles: 0.394}
+        j1: {centre_deg: -18.409, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[24.186], [21.163]]}}
+        j3: {centre_deg: 50.174, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[35.551], [31.107]]}, lead_cycles: 0.394}
       RF:
-        j1: {centre_deg: -18.409, gain_deg: 24.186}
-        j3: {centre_deg: 50.174, gain_deg: 35.551, lead_cycles: 0.394}
+        j1: {centre_deg: -18.409, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[24.186], [21.163]]}}
+        j3: {centre_deg: 50.174, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[35.551], [31.107]]}, lead_cycles: 0.394}
       RH:
-        j1: {centre_deg: -32.062, gain_deg: 16.637}
-        j3: {centre_deg: 56.149, gain_deg: 20.594, lead_cycles: -0.153}
+        j1: {centre_deg: -32.062, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[16.637], [14.557]]}}
+        j3: {centre_deg: 56.149, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[20.594], [18.02]]}, lead_cycles: -0.153}
       LH:
-        j1: {centre_deg: -32.062, gain_deg: 16.637}
-        j3: {centre_deg: 56.149, gain_deg: 20.594, lead_cycles: -0.153}
+        j1: {centre_deg: -32.062, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[16.637], [14.557]]}}
+        j3: {centre_deg: 56.149, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[20.594], [18.02]]}, lead_cycles: -0.153}
 
