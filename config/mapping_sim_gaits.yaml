@@ -22,6 +22,10 @@
 #   Every bound trial that landed on its pattern went backwards (best: lag error 0.035 at v -0.091 m/s), and no
 #   trial had a pitch RMS below 4.3 deg: with the front feet ~0.1 m ahead of the centre of mass and the hind feet
 #   ~0.12 m behind it, the pair in stance cannot hold the trunk level while the other pair swings.
+# Over the command grid (sim_gait_grid --grid main --duration 8, 2026-12-15; README "Simulated gaits"): lags within
+# 0.05 cycle in walk 4/27, trot 10/27, pace 4/27, bound 0/27 cells; falls only in the bound (4/27); no gait meets
+# all of issue 9's floors. Values below are for the commanded frequency (no frequency schedules yet: the
+# studies above ran at 2 Hz only); config/tuning/<gait>.yaml hold the knee-lead schedules a longer study would tune.
 # tune_gait (sim_bridge.tuning, config/tuning/<gait>.yaml: knee-lead schedules over 1.5/2.0/2.5 Hz) started from
 # these values for pace and bound (5 trials each, 3 x 8 s per trial): its trial 0 was pruned at 1.5 Hz (lag error
 # 0.28 / 0.29 > 0.2 in the screening run) and no trial was feasible, so its output was not shipped.
