@@ -135,8 +135,9 @@ class TuningSpec:
     raw: dict[str, Any]
 
     def mapping_data(self, params: Mapping[str, float]) -> dict[str, Any]:
-        """The base mapping with a trial's parameters written at their paths (a new dict)."""
+        """The base mapping with a trial's parameters written at their paths (a new dict, named output_mapping)."""
         data = copy.deepcopy(self.base_mapping_data)
+        data["name"] = self.output_mapping
         for p in self.parameters:
             value = p.value_for(params)
             for path in p.paths:
