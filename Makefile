@@ -29,7 +29,7 @@ test: build
 	ROS_DOMAIN_ID=$(TEST_DOMAIN) $(WS) python -m pytest $(or $(PYTEST_ARGS),tests)
 
 demo: build
-	ROS_DOMAIN_ID=$(DEMO_DOMAIN) $(WS) python scripts/demo.py $(DEMO_ARGS)
+	ROS_DOMAIN_ID=$(DEMO_DOMAIN) $(WS) python scripts/demo.py --render $(DEMO_ARGS)
 
 demo-aibo: build
 	ROS_DOMAIN_ID=$(DEMO_DOMAIN) $(WS) python scripts/demo.py --bridge aibo $(DEMO_ARGS)

@@ -92,6 +92,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=None, help="report folder (default reports/demo_<bridge>)")
     parser.add_argument("--plan", default="demo_plan.yaml", help="command script (config/demo_plan.yaml)")
     parser.add_argument("--time-scale", type=float, default=1.0, help="shrink the plan's durations (e.g. 0.3)")
+    parser.add_argument("--render", action=argparse.BooleanOptionalAction, default=False,
+                        help="sim bridge: films of the robot per segment in <out>/render/ (make demo turns it on)")
     parser.add_argument("--from-recording", action="store_true",
                         help="redraw the report from the folder's recording.npz instead of running the graph")
     args = parser.parse_args(argv)
@@ -129,6 +131,9 @@ def report(rec: Recording, plan: list[Step], out: Path, args: argparse.Namespace
                            settle_s=settle_seconds(args.plan, args.time_scale))
     print(summary["table"])
     print(f"\nReport: {out}/summary.md  (plots: {', '.join(summary['plots'])})")
+    if args.render and args.bridge == "sim":
+        from demo_render import render_films
+        summary["json"]["films"] = render_films(rec, out)
     (out / "summary.json").write_text(json.dumps(summary["json"], indent=2))
     bad = {k: v for k, v in exit_codes.items() if v != 0}
     if bad:

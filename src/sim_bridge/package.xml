@@ -18,6 +18,9 @@
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>  <!-- viz_node -->
+  <exec_depend>tf2_msgs</exec_depend>  <!-- viz_node's /tf (ROS installs; optional with the PyPI wheels) -->
+  <exec_depend>python3-pil</exec_depend>  <!-- sim_bridge.render -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-pybullet</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>  <!-- sim_bridge.report -->

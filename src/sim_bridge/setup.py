@@ -27,6 +27,7 @@ setup(
         'console_scripts': [
             'sim_node = sim_bridge.sim_node:main',
             'sim_gait_metrics = sim_bridge.runner:main',
+            'viz_node = sim_bridge.viz_node:main',
         ],
     },
 )

@@ -6,6 +6,8 @@ The fenced bash blocks of the "Walkthrough" section are the test script: `ros2 r
 refused with a reason that names the value. As the README tells the user to Ctrl-C the simulator before starting
 the URBI bridge, a bridge started while another runs replaces it. `ros2 launch` lines (launch is not installable
 here) are checked statically: the launch file is installed and declares every argument the line uses.
+One change to the lines as written: mock_urbi_server gets `--port 0` (a free port) and aibo_node that port, since
+the README's default URBI port 54000 may be taken, e.g. by a mock server the reader left running.
 """
 from __future__ import annotations
 
@@ -23,6 +25,17 @@ from support.processes import NodeProcess
 pytestmark = pytest.mark.ros
 
 BRIDGES = {("sim_bridge", "sim_node"), ("aibo_bridge", "aibo_node"), ("aibo_bridge", "mock_urbi_server")}
+MOCK_LISTENING = "mock_urbi_server listening on"     # its start-up line: "... listening on HOST:PORT"
+
+
+def on_free_port(line: str, mock_port: int | None) -> str:
+    """The walkthrough line with the mock server on a free port and aibo_node pointed at it."""
+    args = shlex.split(line)
+    if args[1:4] == ["run", "aibo_bridge", "mock_urbi_server"] and "--port" not in args:
+        return f"{line} --port 0"
+    if args[1:4] == ["run", "aibo_bridge", "aibo_node"] and mock_port is not None and "port:=" not in line:
+        return f"{line} --ros-args -p port:={mock_port}"
+    return line
 
 
 def walkthrough_lines(readme: Path) -> list[tuple[str, str]]:
@@ -63,6 +76,7 @@ def test_readme_walkthrough(probe, repo_root):
     assert len(lines) >= 15, "the walkthrough lost its commands"
     cli = Ros2Cli(probe.node, probe.executor, timeout=30)
     running: dict[tuple[str, str], NodeProcess] = {}
+    mock_port = None
     try:
         for line, comment in lines:
             print(f"$ {line}", flush=True)  # shown with -s, and in the failure report
@@ -74,7 +88,9 @@ def test_readme_walkthrough(probe, repo_root):
                     sim = running.pop(("sim_bridge", "sim_node"), None)
                     if sim is not None:
                         assert sim.interrupt() == 0, sim.output[-2000:]
-                running[key] = cli.run(line)
+                running[key] = cli.run(on_free_port(line, mock_port))
+                if key == ("aibo_bridge", "mock_urbi_server"):
+                    mock_port = int(running[key].wait_for_line(MOCK_LISTENING, 20).rsplit(":", 1)[1])
                 continue
             if args[1] == "launch":
                 check_launch_line(line)

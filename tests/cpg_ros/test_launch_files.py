@@ -11,12 +11,13 @@ import py_compile
 from pathlib import Path
 
 import pytest
+import yaml
 from ament_index_python.packages import get_package_share_directory
 
 from support.processes import executable_path
 
 SRC = Path(__file__).resolve().parents[2] / "src" / "cpg_ros" / "launch"
-NAMES = ("cpg.launch.py", "bringup.launch.py")
+NAMES = ("cpg.launch.py", "bringup.launch.py", "view.launch.py")
 
 
 def _calls(tree: ast.AST, func: str) -> list[ast.Call]:
@@ -89,3 +90,34 @@ def test_bringup_launch_wires_the_bridges():
     # cpg_node comes from cpg.launch.py.
     include = ast.unparse(_calls(tree, "IncludeLaunchDescription")[0])
     assert "cpg.launch.py" in include
+
+
+def test_view_launch_starts_robot_state_publisher_with_the_installed_urdf_and_rviz_with_its_config():
+    tree = _tree("view.launch.py")
+    assert {"rviz", "use_sim_time", "namespace"} <= _arguments(tree)
+    nodes = _nodes(tree)
+    assert set(nodes) == {("robot_state_publisher", "robot_state_publisher"), ("sim_bridge", "viz_node"),
+                          ("rviz2", "rviz2")}
+    executable_path("sim_bridge", "viz_node")   # robot_state_publisher and rviz2 come with a ROS install
+    rsp = ast.unparse(_kw(nodes[("robot_state_publisher", "robot_state_publisher")], "parameters"))
+    assert "'robot_description': urdf.read_text()" in rsp
+    src = ast.unparse(tree)
+    assert "get_package_share_directory('sim_bridge')) / 'urdf' / f'{profile}.urdf'" in src
+    urdf = Path(get_package_share_directory("sim_bridge")) / "urdf" / "aibo_ers7.urdf"
+    assert urdf.is_file() and "<robot" in urdf.read_text()
+    rviz = nodes[("rviz2", "rviz2")]
+    assert ast.unparse(_kw(rviz, "condition")) == "IfCondition(LaunchConfiguration('rviz'))"
+    assert "'-d', rviz_config" in ast.unparse(_kw(rviz, "arguments"))
+    assert 'FindPackageShare("cpg_ros"), "rviz", "aibo_ers7.rviz"' in src.replace("'", '"')
+
+
+def test_rviz_config_is_installed_and_shows_model_tf_odometry_trail_and_foot_contacts():
+    path = Path(get_package_share_directory("cpg_ros")) / "rviz" / "aibo_ers7.rviz"
+    config = yaml.safe_load(path.read_text())["Visualization Manager"]
+    displays = {d["Class"]: d for d in config["Displays"]}
+    assert config["Global Options"]["Fixed Frame"] == "odom"
+    assert displays["rviz_default_plugins/RobotModel"]["Description Topic"]["Value"] == "/robot_description"
+    assert "rviz_default_plugins/TF" in displays
+    odom = displays["rviz_default_plugins/Odometry"]
+    assert odom["Topic"]["Value"] == "/odom" and odom["Keep"] > 1          # a trail, not only the last pose
+    assert displays["rviz_default_plugins/MarkerArray"]["Topic"]["Value"] == "/foot_contact_markers"

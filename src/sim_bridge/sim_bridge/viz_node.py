@@ -1,0 +1,168 @@
+"""viz_node: what RViz needs from the simulator besides robot_state_publisher (started by cpg_ros view.launch.py).
+
+- `foot_contact_markers` (visualization_msgs/MarkerArray): one sphere per foot, in the link that carries the foot
+  ball (read from the URDF), green on the ground and grey in the air, from `foot_contacts`.
+- `/tf` (tf2_msgs/TFMessage) from `odom`: odom -> base_link (the odometry pose) and base_link -> the URDF's root link
+  (identity: sim_node's odometry pose is that link's frame), so RViz can place the robot model and the odometry
+  trail in the `odom` frame. tf2_msgs ships with every ROS 2 install; without it (the PyPI wheels) the node says so
+  and publishes the markers only.
+Parameters: config/viz_node.yaml.
+"""
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Optional, Sequence
+
+import rclpy
+from geometry_msgs.msg import TransformStamped
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import qos_profile_sensor_data
+from sensor_msgs.msg import JointState
+from visualization_msgs.msg import Marker, MarkerArray
+
+from cpg_core.config import load_node_parameters
+from cpg_core.errors import CpgConfigError
+from cpg_core.profile import RobotProfile, load_robot_profile
+
+from .physics import find_urdf
+
+NODE_NAME = "viz_node"
+DEFAULTS_FILE = "viz_node.yaml"
+
+
+@dataclass(frozen=True)
+class FootBall:
+    """A foot contact's marker: the `foot_contacts` name, the link carrying the ball, its centre there, radius."""
+    name: str
+    frame_id: str
+    centre: tuple[float, float, float]
+    radius: float
+
+
+def foot_balls(profile: RobotProfile, urdf: Path) -> list[FootBall]:
+    """Each leg's foot ball from the URDF: the sphere collision of the knee (j3) joint's child link."""
+    root = ET.parse(urdf).getroot()
+    joints = {j.get("name"): j for j in root.iter("joint")}
+    links = {link.get("name"): link for link in root.iter("link")}
+    balls = []
+    for leg in profile.legs:
+        knee = profile.joint(leg, "j3").name
+        if knee not in joints:
+            raise CpgConfigError("urdf joint", knee, f"a joint of {urdf}")
+        link_name = joints[knee].find("child").get("link")
+        sphere = next((c for c in links[link_name].iter("collision") if c.find("geometry/sphere") is not None), None)
+        if sphere is None:
+            raise CpgConfigError(f"urdf link {link_name}", "no sphere collision", "the foot ball of the leg")
+        origin = sphere.find("origin")
+        xyz = tuple(float(v) for v in (origin.get("xyz", "0 0 0") if origin is not None else "0 0 0").split())
+        balls.append(FootBall(f"{leg.lower()}_foot", link_name, xyz,
+                              float(sphere.find("geometry/sphere").get("radius"))))
+    return balls
+
+
+def root_link(urdf: Path) -> str:
+    """The URDF's root: the one link that is no joint's child."""
+    root = ET.parse(urdf).getroot()
+    children = {j.find("child").get("link") for j in root.iter("joint")}
+    roots = [link.get("name") for link in root.iter("link") if link.get("name") not in children]
+    if len(roots) != 1:
+        raise CpgConfigError("urdf root links", roots, f"exactly one in {urdf}")
+    return roots[0]
+
+
+def contact_markers(msg: JointState, balls: Sequence[FootBall], scale: float, contact_rgba: Sequence[float],
+                    swing_rgba: Sequence[float]) -> MarkerArray:
+    """One sphere per foot named in `msg` (position > 0.5: on the ground); unknown names are skipped."""
+    by_name = {b.name: (k, b) for k, b in enumerate(balls)}
+    out = MarkerArray()
+    for name, value in zip(msg.name, msg.position):
+        if name not in by_name:
+            continue
+        k, ball = by_name[name]
+        m = Marker(ns="foot_contacts", id=k, type=Marker.SPHERE, action=Marker.ADD)
+        m.header.frame_id = ball.frame_id
+        m.header.stamp = msg.header.stamp
+        m.pose.position.x, m.pose.position.y, m.pose.position.z = ball.centre
+        m.pose.orientation.w = 1.0
+        m.scale.x = m.scale.y = m.scale.z = scale * ball.radius
+        m.color.r, m.color.g, m.color.b, m.color.a = (float(c) for c in (contact_rgba if value > 0.5 else swing_rgba))
+        out.markers.append(m)
+    return out
+
+
+def odom_transforms(msg: Odometry, urdf_root: str) -> list[TransformStamped]:
+    """odom -> base_link from the odometry pose, and base_link -> the URDF root (identity) if they differ."""
+    pose = TransformStamped()
+    pose.header = msg.header
+    pose.child_frame_id = msg.child_frame_id
+    p, q = msg.pose.pose.position, msg.pose.pose.orientation
+    pose.transform.translation.x, pose.transform.translation.y, pose.transform.translation.z = p.x, p.y, p.z
+    pose.transform.rotation = q
+    if msg.child_frame_id == urdf_root:
+        return [pose]
+    link = TransformStamped()
+    link.header.stamp = msg.header.stamp
+    link.header.frame_id = msg.child_frame_id
+    link.child_frame_id = urdf_root
+    link.transform.rotation.w = 1.0
+    return [pose, link]
+
+
+class VizNode(Node):
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        p: dict[str, Any] = {}
+        for name, default in load_node_parameters(DEFAULTS_FILE, NODE_NAME).items():
+            self.declare_parameter(name, default, ParameterDescriptor(read_only=True))
+            p[name] = self.get_parameter(name).value
+        profile = load_robot_profile(p["profile"])
+        urdf = find_urdf(f"{profile.name}.urdf")
+        self.balls = foot_balls(profile, urdf)
+        self.root = root_link(urdf)
+        self.scale = float(p["marker_scale"])
+        self.colours = (list(p["contact_rgba"]), list(p["swing_rgba"]))
+        self.pub_markers = self.create_publisher(MarkerArray, "foot_contact_markers", 10)
+        self.create_subscription(JointState, "foot_contacts", self.on_contacts, qos_profile_sensor_data)
+        self.pub_tf = None
+        if p["publish_tf"]:
+            try:
+                from tf2_msgs.msg import TFMessage
+            except ImportError:
+                self.get_logger().warn("tf2_msgs is not installed (every ROS 2 install has it; the PyPI wheels do "
+                                       "not): no /tf, only foot_contact_markers")
+            else:
+                self._TFMessage = TFMessage
+                self.pub_tf = self.create_publisher(TFMessage, "/tf", 100)
+                self.create_subscription(Odometry, "odom", self.on_odom, qos_profile_sensor_data)
+        self.get_logger().info(f"viz_node ready: {len(self.balls)} foot markers from {urdf}"
+                               + (f", /tf odom -> base_link -> {self.root}" if self.pub_tf else ""))
+
+    def on_contacts(self, msg: JointState) -> None:
+        self.pub_markers.publish(contact_markers(msg, self.balls, self.scale, *self.colours))
+
+    def on_odom(self, msg: Odometry) -> None:
+        self.pub_tf.publish(self._TFMessage(transforms=odom_transforms(msg, self.root)))
+
+
+def main(args: Optional[list[str]] = None) -> int:
+    rclpy.init(args=args)
+    node: Optional[VizNode] = None
+    code = 0
+    try:
+        node = VizNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except CpgConfigError as exc:            # a bad parameter, profile or URDF: say which, no traceback
+        rclpy.logging.get_logger(NODE_NAME).error(str(exc))
+        code = 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code
