@@ -12,12 +12,10 @@ Usage: python benchmarks/bench_aibo.py [--json PATH] [--quick]
 from __future__ import annotations
 
 import argparse
-import json
 import platform
 import re
 import select
 import socket
-import statistics
 import sys
 import time
 from dataclasses import MISSING, fields
@@ -26,6 +24,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT / "scripts"), str(ROOT / "benchmarks")]   # the launcher; the benchmarks' helpers
 from graph_processes import NodeProcess  # noqa: E402
+from results import write_json  # noqa: E402
 from node_parameters import node_defaults  # noqa: E402
 
 from cpg_core.config import load_yaml  # noqa: E402
@@ -173,9 +172,7 @@ def main(argv=None) -> int:
     result = {"benchmark": "aibo", "quick": args.quick, "realtime_priority": args.realtime_priority, "machine": platform.platform(),
               "python": platform.python_version(), "frame_timing": timing, "baseline_timer": base,
               "mock_throughput": throughput, "goals": goals}
-    if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(result, indent=2))
+    write_json(args.json, result)
     return 0
 
 

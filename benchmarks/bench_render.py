@@ -13,7 +13,6 @@ Usage: python benchmarks/bench_render.py [--json PATH] [--quick]
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import platform
 import sys
@@ -27,6 +26,9 @@ from cpg_core.controller import LocomotionController  # noqa: E402
 from sim_bridge.physics import AiboSim  # noqa: E402
 from sim_bridge.render import RobotRenderer, Snapshot, render_settings, write_gif, write_sheet  # noqa: E402
 from sim_bridge.runner import runner_defaults  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))   # run as a file or imported: the benchmarks' helpers
+from results import write_json  # noqa: E402
 
 
 def trot(seconds: float, fps: float, renderer: RobotRenderer | None) -> tuple[dict, list]:
@@ -89,9 +91,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"GIF + contact sheet: {files_s:.2f} s ({gif_kb:.0f} kB GIF of {len(frames)} frames, {sheet_kb:.0f} kB sheet)")
     print(f"in the loop: {result['slowdown_inline']:.2f}x the unrendered wall time; the demo renders after the run: "
           f"{result['render_s_per_sim_s']:.2f} s of rendering per simulated second filmed")
-    if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(result, indent=2))
+    write_json(args.json, result)
     return 0
 
 

@@ -23,7 +23,6 @@ Usage: python benchmarks/bench_sim_ros.py [--quick] [--json PATH]   (inside scri
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 import time
@@ -34,6 +33,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT / "scripts"), str(ROOT / "benchmarks")]   # the launcher; the benchmarks' helpers
 import ros_bare_publisher  # noqa: E402
+from results import write_json  # noqa: E402
 from node_parameters import node_defaults, ros_args  # noqa: E402
 
 GOAL_P99_MS = 2.0
@@ -212,9 +212,7 @@ def main(argv: list[str] | None = None) -> int:
     print(table(results))
     print(f"goal: stamped_publisher stamp->applied p99 <= {GOAL_P99_MS} ms: measured {p99:.3f} ms -> "
           f"{'met' if p99 <= GOAL_P99_MS else 'NOT met'}")
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(report, indent=2) + "\n")
+    write_json(args.json, report)
     return 0
 
 

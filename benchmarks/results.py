@@ -1,0 +1,13 @@
+"""The benchmarks' JSON output (bench_results/<name>.json, or the --json path scripts/bench.py gives)."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any, Optional
+
+
+def write_json(path: Optional[str | Path], result: dict[str, Any]) -> None:
+    """Write `result` to `path` (folders created); nothing without a path."""
+    if path:
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+        Path(path).write_text(json.dumps(result, indent=2) + "\n")
