@@ -58,11 +58,11 @@ def trot(seconds: float, fps: float, renderer: RobotRenderer | None) -> tuple[di
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", metavar="PATH")
-    parser.add_argument("--quick", action="store_true", help="1 s of simulated time instead of 8 s (a smoke check)")
+    parser.add_argument("--quick", action="store_true", help="0.5 s of simulated time instead of 8 s (a smoke check)")
     args = parser.parse_args(argv)
     settings = render_settings()
     film = settings["film"]
-    fps, seconds = float(film["fps"]), 1.0 if args.quick else 8.0
+    fps, seconds = float(film["fps"]), 0.5 if args.quick else 8.0
     unrendered, _ = trot(seconds, fps, None)
     with RobotRenderer(settings) as renderer:
         rendered, frames = trot(seconds, fps, renderer)

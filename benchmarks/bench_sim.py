@@ -57,7 +57,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", metavar="PATH")
     parser.add_argument("--quick", action="store_true", help="shorter runs (a smoke check)")
     args = parser.parse_args(argv)
-    sim_s = 2.0 if args.quick else 30.0
+    sim_s = 1.0 if args.quick else 30.0
     rate = float(runner_defaults()["controller_rate_hz"])
     bare = bare_physics(int(sim_s * 1000))
     runner = gait_runner(sim_s)

@@ -16,7 +16,7 @@ Baseline, same run: benchmarks/ros_bare_publisher.py (another process) publishin
 stamped right before publish, received in THIS process: stamp -> subscriber callback is DDS plus one Python
 executor, the floor under stamp->applied before any simulator work.
 Also the simulated-time speed: sim seconds per wall second on /clock with sim_time:=true, unpaced
-(real_time_factor:=0) and asked for 2x with cpg_node on use_sim_time driving it.
+(real_time_factor:=0) and asked for 2x with cpg_node on use_sim_time driving it (not with --quick).
 
 Usage: python benchmarks/bench_sim_ros.py [--quick] [--json PATH]   (inside scripts/in_workspace.sh)
 """
@@ -113,10 +113,12 @@ def run(seconds: float, quick: bool = False) -> dict:
             samples.clear()
             _collect(probe, samples, seconds)
             results["cpg_node"] = _summarise(samples, seconds)
-    # --quick skips the unpaced case: the same code path as the 2x one, and a sim_node start-up (seconds) more.
-    speeds = {} if quick else {"unpaced": _sim_speed(probe, seconds, 0.0, with_cpg=False)}
-    speeds["asked_2x_with_cpg_node"] = _sim_speed(probe, seconds, 2.0, with_cpg=True)
-    results["sim_time_speed"] = speeds
+    cases = {"unpaced": (0.0, False), "asked_2x_with_cpg_node": (2.0, True)}
+    if quick:   # two more node start-ups are most of a smoke check's time: only their arguments are checked
+        for factor, with_cpg in cases.values():
+            _sim_speed_args(factor, with_cpg)
+        cases = {}
+    results["sim_time_speed"] = {case: _sim_speed(probe, seconds, *args) for case, args in cases.items()}
     probe.close()
     rclpy.try_shutdown()
     return results
@@ -152,12 +154,12 @@ def _sim_speed(probe, seconds: float, real_time_factor: float, with_cpg: bool) -
     clocks: list[tuple[float, float]] = []
     sub = probe.node.create_subscription(Clock, "/clock", lambda m: clocks.append(
         (time.monotonic(), m.clock.sec + 1e-9 * m.clock.nanosec)), 100)
+    sim_args, cpg_args = _sim_speed_args(real_time_factor, with_cpg)
     with ExitStack() as stack:
-        sim = stack.enter_context(NodeProcess("sim_bridge", "sim_node", ros_args(
-            "sim_node", sim_time=True, real_time_factor=real_time_factor)))
+        sim = stack.enter_context(NodeProcess("sim_bridge", "sim_node", sim_args))
         sim.wait_for_line("sim_node ready", timeout=30)
-        if with_cpg:
-            cpg = stack.enter_context(NodeProcess("cpg_ros", "cpg_node", _cpg_args(use_sim_time=True)))
+        if cpg_args is not None:
+            cpg = stack.enter_context(NodeProcess("cpg_ros", "cpg_node", cpg_args))
             cpg.wait_for_line("publishing", timeout=30)
         probe.spin_until(lambda: len(clocks) > 10, 20, "/clock")
         clocks.clear()
@@ -165,6 +167,12 @@ def _sim_speed(probe, seconds: float, real_time_factor: float, with_cpg: bool) -
     probe.node.destroy_subscription(sub)
     (w0, s0), (w1, s1) = clocks[0], clocks[-1]
     return {"sim_s": s1 - s0, "wall_s": w1 - w0, "real_time_factor": (s1 - s0) / (w1 - w0)}
+
+
+def _sim_speed_args(real_time_factor: float, with_cpg: bool) -> tuple[list[str], list[str] | None]:
+    """sim_node's (and, with the CPG, cpg_node's) arguments for a /clock speed case."""
+    return (ros_args("sim_node", sim_time=True, real_time_factor=real_time_factor),
+            _cpg_args(use_sim_time=True) if with_cpg else None)
 
 
 def _cpg_args(**extra) -> list[str]:
@@ -199,7 +207,7 @@ def table(results: dict) -> str:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, default=None, help="write the results here")
-    parser.add_argument("--quick", action="store_true", help="1 s windows instead of 15 s, no unpaced run (a smoke check)")
+    parser.add_argument("--quick", action="store_true", help="1 s windows instead of 15 s, no /clock speed runs (a smoke check)")
     args = parser.parse_args(argv)
     seconds = 1.0 if args.quick else 15.0
     results = run(seconds, args.quick)
