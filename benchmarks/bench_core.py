@@ -48,8 +48,9 @@ class PurePythonController:
         self.theta = net.theta.tolist()
         self.r = net.r.tolist()
         self.rd = net.rdot.tolist()
-        self.centre = ctrl._blend.centre.tolist()
-        self.gain = ctrl._blend.gain.tolist()
+        centre, signed_gain = ctrl._blend.in_force(0.0)   # the gait's mapping, no switch under way
+        self.centre = centre.tolist()
+        self.gain = signed_gain.tolist()
         self.rref = ctrl.config.aibo.amplitude_ref
         self.lower = ctrl.profile.lower.tolist()
         self.upper = ctrl.profile.upper.tolist()
