@@ -43,3 +43,34 @@ joints:
      urbi: {device: legLH2, sign: 1.0, offset_deg: 0.0, range_deg: [-9, 91]}}
   - {name: lh_j3_knee, leg: LH, role: j3, lower: -0.523599, upper: 2.216568, max_velocity: 5.28,
      urbi: {device: legLH3, sign: 1.0, offset_deg: 0.0, range_deg: [-29, 119]}}
+
+# Sensors streamed over URBI (aibo_bridge.urbi.sensors reads this section; aibo_node publishes `imu` and
+# `foot_contacts`, mock_urbi_server simulates the same devices from it).
+#
+# Accelerometer: the ERS-7 has a 3-axis accelerometer and no gyroscope. URBI's accelX/Y/Z carry OPEN-R's three
+# acceleration sensors (a1 front/back, a2 left/right, a3 up/down). Their convention, taken from Tekkotsu
+# (Shared/ERS7Info.h, which reads the same OPEN-R sensors): specific force in m/s^2 (gravity included) along the
+# body's BACKWARD, LEFT and DOWNWARD axes: "backward acceleration, positive for a faceplant", "to the robot's left,
+# negative lying on its left side", "downward, negative standing up". So a robot standing still reads
+# accelZ = -9.81. The reference (aibo_ers7.md) names the devices but gives neither axes nor units; the Sony OPEN-R
+# samples call a1/a2 "Y"/"X", so check on your robot: stand it still (accelZ ~ -9.81), nose down (accelX > 0),
+# left side down (accelY < 0), and fix `device`/`sign` here if it disagrees.
+# Each REP 103 trunk axis (x forward, y left, z up) = sign * scale * (its device's value). This is the only
+# place the axes are converted (aibo_bridge.urbi.sensors.SensorMap).
+# range: readings outside it are impossible for the sensor (+-2 g, OPEN-R model information for the ERS-7) and are
+# rejected, never published. noise_mps2: standard deviation at rest, published as the Imu's
+# linear_acceleration_covariance (an assumption, not a measurement: measure the std of accelZ on your robot).
+# Paw switches: one binary switch in each foot ball (URBI pawLF/RF/RH/LH), 1 pressed, 0 released; values outside
+# range are rejected; a value >= pressed_at counts as pressed.
+sensors:
+  accelerometer:
+    x: {device: accelX, sign: -1.0}
+    y: {device: accelY, sign: 1.0}
+    z: {device: accelZ, sign: -1.0}
+    scale: 1.0                       # device unit -> m/s^2 (OPEN-R reports m/s^2)
+    range: [-19.6133, 19.6133]       # device units: +-2 g
+    noise_mps2: 0.1
+  paws:
+    devices: {LF: pawLF, RF: pawRF, RH: pawRH, LH: pawLH}
+    range: [0.0, 1.0]
+    pressed_at: 0.5

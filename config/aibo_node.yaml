@@ -8,6 +8,7 @@
     host: 127.0.0.1                  # the robot's (or mock_urbi_server's) address
     port: 54000                      # URBI's TCP port
     profile: aibo_ers7               # joints, URBI devices, sign/offset/range: config/aibo_ers7.yaml
+    base_frame_id: base_link         # header.frame_id of `imu` (the trunk, as sim_node's base_frame_id)
     frame_period: 0.032              # s between joint frames: the ERS-7 servo buffer (31.25 Hz)
     value_decimals: 3                # decimals of every degree value sent (0.001 deg)
     connect_timeout: 2.0             # s for TCP connect, for the banner's ident line, and for a blocked write

@@ -25,23 +25,32 @@ other_joints:
   tailPan:  {range_deg: [-59, 59],  max_velocity: 5.28}
   tailTilt: {range_deg: [2, 63],    max_velocity: 5.28}
   mouth:    {range_deg: [-58, -3],  max_velocity: 5.28}
-# Read-only sensors and the constant value each reads (a robot standing still on a floor).
+# Read-only sensors and the constant value each reads (a robot standing still on a floor). The accelerometer
+# (accelX/Y/Z) and the paw switches (pawLF/RF/RH/LH) are not here: they are simulated (`body` below), with the
+# device names, axes, signs and ranges of the robot profile's `sensors:` section (config/aibo_ers7.yaml).
 sensors:
-  accelX: 0.0
-  accelY: 0.0
-  accelZ: 9.81
   distanceNear: 500.0
   distanceFar: 1000.0
   distanceChest: 900.0
-  pawLF: 1.0
-  pawRF: 1.0
-  pawLH: 1.0
-  pawRH: 1.0
   chinSensor: 0.0
   headSensor: 0.0
   backSensorF: 0.0
   backSensorM: 0.0
   backSensorR: 0.0
+# The simulated body (aibo_bridge.mock.body), updated every cycle after the servos moved:
+# - accelerometer: gravity only (no walking accelerations) in a trunk held at `tilt` (REP 103 senses: roll > 0
+#   lifts the left side, pitch > 0 puts the nose down), or following `tilt_script` (server time since start,
+#   linear between keys, the last key held); `--tilt ROLL PITCH` or `world.body.set_tilt(roll, pitch)` in tests.
+#   Level: accelZ = -9.81, accelX = accelY = 0 (OPEN-R's convention, see the profile).
+# - paws: pressed (1) when the lowest point of the foot ball, by forward kinematics of the leg's simulated (not
+#   commanded) J1/J2/J3, is at least paw_stance_height_m below the J1/J2 axes, the trunk taken as level; else 0.
+#   The stance pose (mapping centres) puts the balls' bottoms 0.128 m (front) / 0.134 m (hind) below; legs
+#   straight down 0.146 m; a walking swing lifts them to 0.08 m.
+body:
+  gravity_mps2: 9.80665
+  tilt: {roll_deg: 0.0, pitch_deg: 0.0}
+  tilt_script: []            # e.g. [{t_s: 0, roll_deg: 0, pitch_deg: 0}, {t_s: 5, roll_deg: 0, pitch_deg: 20}]
+  paw_stance_height_m: 0.12
 default_gains: {PGain: 28.0, IGain: 8.0, DGain: 1.0}   # OPEN-R raw units (J1/knee defaults)
 # Fault injection, for rehearsing failures (all off by default). Seconds; null = never.
 faults:

@@ -1,8 +1,10 @@
 """aibo_node: joint targets from ROS -> URBI 1 frames to an AIBO ERS-7; the robot's read-back -> joint_states.
 
 Topics: subscribes `joint_targets` (sensor_msgs/JointState, radians, any subset of the profile's joints);
-publishes `joint_states` (sensor_msgs/JointState, radians, from the robot's streamed read-back) and
-`/diagnostics` (diagnostic_msgs/DiagnosticArray: link state, frames, errors, round-trip time).
+publishes `joint_states` (sensor_msgs/JointState, radians, from the robot's streamed read-back), `imu`
+(sensor_msgs/Imu: the accelerometer) and `foot_contacts` (sensor_msgs/JointState: the paw switches), laid out as
+sim_node's (see sensor_messages), and `/diagnostics` (diagnostic_msgs/DiagnosticArray: link state, frames,
+errors, round-trip time, rejected sensor values).
 Parameters and their defaults: config/aibo_node.yaml. The socket lives in `transport.UrbiLink`'s thread.
 """
 from __future__ import annotations
@@ -21,14 +23,17 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState
 
 from cpg_core.errors import CpgConfigError
 from cpg_core.profile import load_robot_profile
 
+from . import sensor_messages
+from .sensor_readback import SensorReadback
 from .settings import node_defaults
 from .transport import LinkConfig, UrbiLink
 from .urbi import LocalProtocolError, UrbiEncoder
+from .urbi.sensors import load_sensor_map
 
 NODE_NAME = "aibo_node"
 DEFAULTS_FILE = "aibo_node.yaml"
@@ -55,7 +60,9 @@ class AiboNode(Node):
         p = {name: _as(name, self.get_parameter(name).value, type(value)) for name, value in defaults.items()}
         self.throttle = float(p["log_throttle"])
         self.profile = load_robot_profile(p["profile"])
-        self.encoder = UrbiEncoder(self.profile, int(p["value_decimals"]))
+        self.sensor_map = load_sensor_map(p["profile"])
+        self.encoder = UrbiEncoder(self.profile, int(p["value_decimals"]), self.sensor_map.devices)
+        self.sensors = SensorReadback(self.sensor_map)
         self.link_config = LinkConfig(
             host=str(p["host"]), port=int(p["port"]), frame_period=float(p["frame_period"]),
             connect_timeout=float(p["connect_timeout"]),
@@ -69,8 +76,9 @@ class AiboNode(Node):
         self.diagnostics_period = float(p["diagnostics_period"])
         self.stats_window_s = max(self.diagnostics_period, 1.0)   # frame statistics span at least 1 s
         window = math.ceil(self.stats_window_s / self.link_config.frame_period) + 2
-        self.link = UrbiLink(self.link_config, self.encoder, keep_write_latencies=window)
+        self.link = UrbiLink(self.link_config, self.encoder, keep_write_latencies=window, sensors=self.sensors)
         self.state_pub = self.create_publisher(JointState, "joint_states", 10)
+        self._create_sensor_publishers(str(p["base_frame_id"]))
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.create_subscription(JointState, "joint_targets", self.on_targets, 10)
         self.create_timer(self.link_config.frame_period, self.on_poll)
@@ -97,15 +105,35 @@ class AiboNode(Node):
         self.targets.update(checked)
         self.link.set_targets(self.targets)
 
+    def _create_sensor_publishers(self, base_frame_id: str) -> None:
+        if not base_frame_id:
+            raise CpgConfigError("base_frame_id", base_frame_id, "a frame name such as base_link")
+        self.base_frame_id = base_frame_id
+        self.foot_names = sensor_messages.foot_names(self.profile.legs)
+        self.imu_pub = self.create_publisher(Imu, "imu", 10)
+        self.contacts_pub = self.create_publisher(JointState, "foot_contacts", 10)
+
+    def _publish_sensors(self, stamp) -> None:
+        """imu and foot_contacts, each once a complete new sample of valid values arrived."""
+        accel = self.sensors.take_acceleration()
+        if accel is not None:
+            self.imu_pub.publish(sensor_messages.imu(stamp, self.base_frame_id, accel,
+                                                     self.sensor_map.accel_noise_mps2))
+        pressed = self.sensors.take_contacts()
+        if pressed is not None:
+            self.contacts_pub.publish(sensor_messages.foot_contacts(stamp, self.foot_names, pressed))
+
     def on_poll(self) -> None:
-        """Log the link's notices, publish new read-back."""
+        """Log the link's notices, publish new read-back (joints and sensors, one stamp)."""
         self._log_notices()
+        stamp = self.get_clock().now().to_msg()
+        self._publish_sensors(stamp)
         seq, values = self.link.readback()
         if seq == self._published_seq or len(values) < len(self.encoder.devices):
             return
         self._published_seq = seq
         msg = JointState()
-        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.header.stamp = stamp
         msg.name = list(self.encoder.joint_names)
         msg.position = [values[n] for n in msg.name]
         self.state_pub.publish(msg)
@@ -145,11 +173,16 @@ class AiboNode(Node):
             **{k: f"{v:.3f}" for k, v in link.frame_stats(self.stats_window_s).items()},
             "last_error": link.last_error,
         }
+        values.update(self._sensor_diagnostics())
         st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
         msg = DiagnosticArray()
         msg.header.stamp = self.get_clock().now().to_msg()
         msg.status = [st]
         self.diag_pub.publish(msg)
+
+    def _sensor_diagnostics(self) -> dict:
+        return {"sensor_values_accepted": self.sensors.accepted, "sensor_values_rejected": self.sensors.rejected,
+                "last_sensor_rejection": self.sensors.last_rejection}
 
     def destroy_node(self) -> None:
         started = self.link.started

@@ -4,12 +4,14 @@ Usage:  ros2 run aibo_bridge mock_urbi_server [--port 0] [--servo instant] [--dr
 On start it prints exactly one line ``mock_urbi_server listening on HOST:PORT`` (the bound port, useful with
 ``--port 0``), then serves any number of clients until Ctrl-C (exit 0). Defaults: config/mock_urbi_server.yaml.
 Faults (CLI flags, or the `Faults` object of a running `MockUrbiServer` / `ServerThread` in tests): drop
-connections after a time, add latency, stop answering, send a garbled line.
+connections after a time, add latency, stop answering, send a garbled line. Body sensors (accelerometer, paw
+switches, see mock.body): `--tilt ROLL PITCH` holds the trunk tilted (degrees), `world.body.set_tilt` in tests.
 """
 from __future__ import annotations
 
 import argparse
 import asyncio
+import math
 import signal
 import sys
 import threading
@@ -256,7 +258,12 @@ def parse_args(argv: Optional[list[str]], cfg: dict) -> argparse.Namespace:
                    help="stop answering S seconds after start")
     p.add_argument("--garble-after", type=float, default=f.get("garble_after_s"), metavar="S",
                    help="send one garbled line to every client S seconds after start")
+    p.add_argument("--tilt", type=float, nargs=2, default=None, metavar=("ROLL", "PITCH"),
+                   help="hold the trunk at this roll and pitch, degrees (REP 103 senses; default: body.tilt, "
+                        "body.tilt_script of the config)")
     args = p.parse_args(argv)
+    if args.tilt is not None and not all(math.isfinite(a) and abs(a) <= 180.0 for a in args.tilt):
+        p.error(f"--tilt {args.tilt[0]} {args.tilt[1]}: expected two finite angles in [-180, 180] degrees")
     if not 0 <= args.port <= 65535:
         p.error(f"--port {args.port}: expected 0..65535")
     if args.latency_ms < 0 or (args.drop_after is not None and args.drop_after <= 0):
@@ -268,6 +275,8 @@ async def _serve(cfg: dict, args: argparse.Namespace) -> None:
     faults = Faults(args.drop_after, args.latency_ms, False,
                     str((cfg.get("faults") or {}).get("garbage", "garbage")).encode("latin-1", "replace"))
     server = MockUrbiServer(cfg, args.host, args.port, args.servo, faults)
+    if args.tilt is not None:
+        server.world.body.set_tilt(*args.tilt)
     port = await server.start()
     server.schedule_faults(args.silent_after, args.garble_after)
     print(LISTENING_LINE.format(host=args.host, port=port), flush=True)

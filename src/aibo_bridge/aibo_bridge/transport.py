@@ -25,6 +25,7 @@ from typing import Optional
 
 from .urbi import (MalformedLine, NumberEvent, ServerError, SystemEvent, UrbiEncoder, UrbiParser,
                    LocalProtocolError)
+from .sensor_readback import SensorReadback
 
 PING_TAG = "rtt"
 
@@ -69,9 +70,10 @@ class UrbiLink:
     """Drive one URBI robot from a background thread. Thread-safe: `set_targets`, `readback`, `frame_stats`, `notices`."""
 
     def __init__(self, config: LinkConfig, encoder: UrbiEncoder, clock=time.monotonic,
-                 keep_write_latencies: int = 64) -> None:
+                 keep_write_latencies: int = 64, sensors: Optional[SensorReadback] = None) -> None:
         self.config = config
         self.encoder = encoder
+        self.sensors = sensors       # takes the sensor devices' stream lines (the encoder streams them)
         self.clock = clock
         self._lock = threading.Lock()
         self._targets: Optional[dict[str, float]] = None
@@ -331,6 +333,8 @@ class UrbiLink:
             self.frame_times.append(done)
 
     def _on_event(self, ev) -> None:
+        if self.sensors is not None and self._on_sensor_line(ev):
+            return
         if isinstance(ev, NumberEvent):
             dev = self.encoder.by_device.get(ev.tag)
             if dev is not None:
@@ -345,3 +349,10 @@ class UrbiLink:
             self.malformed_lines += 1
             self.last_error = f"malformed line from the robot: {ev.reason}: {ev.raw!r}"
             self._notice("robot", self.last_error)
+
+    def _on_sensor_line(self, ev) -> bool:
+        """A sensor device's stream line: stored by `sensors`, or rejected (counted there) and reported."""
+        rejected = self.sensors.offer(ev)
+        if rejected:
+            self._notice("robot", f"sensor value rejected, not published: {rejected}")
+        return rejected is not None

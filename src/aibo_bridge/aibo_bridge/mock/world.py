@@ -2,13 +2,17 @@
 
 Time is passed in (`step(now_ms)`), never read here. Every `cycle_ms` (32 ms, the ERS-7's servo buffer) each
 joint with its motor on moves toward its target by at most max_velocity * dt; a timed assignment
-(``time:``) moves the target itself linearly. Motors off: the joint goes limp and holds where it is.
+(``time:``) moves the target itself linearly. Motors off: the joint goes limp and holds where it is. Then the
+body sensors (accelerometer, paw switches: `mock.body`) read the new state; the other sensors are constants.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
 from typing import Optional
+
+from ..urbi.sensors import load_sensor_map
+from .body import BodySensors
 
 
 @dataclass
@@ -31,10 +35,12 @@ class Device:
 class World:
     """All devices, the servo simulation and the server clock (ms since start)."""
 
-    def __init__(self, devices: dict[str, Device], cycle_ms: float, servo_model: str = "rate_limited") -> None:
+    def __init__(self, devices: dict[str, Device], cycle_ms: float, servo_model: str = "rate_limited",
+                 body: Optional[BodySensors] = None) -> None:
         if servo_model not in ("rate_limited", "instant"):
             raise ValueError(f"servo_model = {servo_model!r}: expected 'rate_limited' or 'instant'")
         self.devices = devices
+        self.body = body        # sets the accelerometer's and paws' values after every servo update
         self.cycle_ms = cycle_ms
         self.servo_model = servo_model
         self.now_ms = 0.0       # server clock: stamps output lines (set on input and at every cycle)
@@ -97,6 +103,8 @@ class World:
             max_step = d.max_speed_deg_s * dt
             err = d.target - d.position
             d.position = d.target if abs(err) <= max_step else d.position + math.copysign(max_step, err)
+        if self.body is not None:
+            self.body.update(self.devices, now_ms)
 
 
 def world_from_config(profile, cfg: dict, servo_model: str | None = None) -> World:
@@ -112,9 +120,19 @@ def world_from_config(profile, cfg: dict, servo_model: str | None = None) -> Wor
         start = min(max(0.0, lo), hi)
         devices[name] = Device(name, True, (float(lo), float(hi)), math.degrees(float(spec["max_velocity"])),
                                position=start, target=start)
+    sensor_map = load_sensor_map(cfg.get("profile", "aibo_ers7"))
     for name, value in (cfg.get("sensors") or {}).items():
+        if sensor_map.is_sensor(name) or name in devices:
+            raise ValueError(f"sensors.{name} in the mock's config: {name} is simulated (mock.body) or a joint; "
+                             f"expected only constant sensors such as distanceNear")
         devices[name] = Device(name, False, (-math.inf, math.inf), position=float(value), target=float(value))
+    for name in sensor_map.accel_devices:
+        devices[name] = Device(name, False, sensor_map.accel_range)
+    for name in sensor_map.paws:
+        devices[name] = Device(name, False, sensor_map.paw_range)
     for d in devices.values():
         if d.settable:
             d.gains = dict(cfg.get("default_gains") or d.gains)
-    return World(devices, float(cfg["cycle_ms"]), servo_model or cfg.get("servo_model", "rate_limited"))
+    body = BodySensors(profile, sensor_map, cfg.get("body") or {})
+    body.update(devices, 0.0)
+    return World(devices, float(cfg["cycle_ms"]), servo_model or cfg.get("servo_model", "rate_limited"), body)

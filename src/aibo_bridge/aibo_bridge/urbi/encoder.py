@@ -59,9 +59,10 @@ class UrbiEncoder:
     """Builds URBI 1 text for a robot profile's joints (`cpg_core.profile.RobotProfile` with `urbi:` fields).
 
     `decimals` is the fixed number of decimals of every value (3 -> 0.001 deg, below servo resolution).
+    `sensor_devices` (the profile's, see `urbi.sensors.SensorMap.devices`) are streamed after the joints.
     """
 
-    def __init__(self, profile, decimals: int = 3) -> None:
+    def __init__(self, profile, decimals: int = 3, sensor_devices: Iterable[str] = ()) -> None:
         if isinstance(decimals, bool) or not isinstance(decimals, int) or not 0 <= decimals <= 6:
             raise LocalProtocolError(f"decimals = {decimals!r} is not allowed: expected an int in 0..6")
         self.decimals = decimals
@@ -79,6 +80,11 @@ class UrbiEncoder:
         self.devices: tuple[DeviceMap, ...] = tuple(maps)
         self.by_joint: dict[str, DeviceMap] = {m.joint: m for m in maps}
         self.by_device: dict[str, DeviceMap] = {m.device: m for m in maps}
+        self.sensor_devices: tuple[str, ...] = tuple(sensor_devices)
+        for dev in self.sensor_devices:
+            if not isinstance(dev, str) or not _IDENT.match(dev) or dev in self.by_device:
+                raise LocalProtocolError(f"sensor device {dev!r}: expected an ASCII URBI identifier "
+                                         f"[A-Za-z_][A-Za-z0-9_]* that is not a joint's device")
 
     @property
     def joint_names(self) -> tuple[str, ...]:
@@ -138,10 +144,11 @@ class UrbiEncoder:
         return f"{tag}: {self.by_joint[joint].device}.val;\n".encode("ascii")
 
     def start_streams(self, stream_tag: str = STREAM_TAG) -> bytes:
-        """Stream every joint's value each server cycle, as the URBI 1.0 kernel parses it
+        """Stream every joint's and sensor's value each server cycle, as the URBI 1.0 kernel parses it
         (``tag: loop tag: dev.val,``, not the later ``<<``). Each line comes tagged with the device name."""
         check_tag(stream_tag)
-        return "".join(f"{stream_tag}: loop {m.device}: {m.device}.val,\n" for m in self.devices).encode("ascii")
+        devices = [m.device for m in self.devices] + list(self.sensor_devices)
+        return "".join(f"{stream_tag}: loop {d}: {d}.val,\n" for d in devices).encode("ascii")
 
     @staticmethod
     def stop(tag: str = STREAM_TAG) -> bytes:

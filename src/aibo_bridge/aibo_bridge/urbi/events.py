@@ -90,9 +90,11 @@ class BinaryEvent(Event):
 @dataclass(frozen=True)
 class MalformedLine:
     """Bytes from the server that are not valid URBI 1 output (remote bad input). The parser resynchronises
-    at the next newline. `raw` is a prefix of the offending bytes (at most 80)."""
+    at the next newline. `raw` is a prefix of the offending bytes (at most 80). `tag` is the line's tag when its
+    ``[time:tag]`` prefix was valid and only the body was not (e.g. ``[..:accelZ] nan``), else None."""
     reason: str
     raw: bytes
+    tag: str | None = None
 
     def as_error(self) -> RemoteProtocolError:
         return RemoteProtocolError(f"{self.reason}: {self.raw!r}")

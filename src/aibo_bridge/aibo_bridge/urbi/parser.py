@@ -23,6 +23,8 @@ _LINE = re.compile(r"\[(\d{1,10}):([A-Za-z0-9_]+)\] ?(.*)\Z", re.DOTALL)
 _BIN = re.compile(r"BIN (\d{1,10})(?: (.*))?\Z", re.DOTALL)
 # %lf accepts what C's strtod accepts; we take the finite decimal forms a URBI server prints.
 _NUMBER = re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?\Z")
+# what C's printf("%f") prints for NaN and infinities: a number the robot cannot mean (never passed on)
+_NON_FINITE = re.compile(r"[+-]?(nan|inf|infinity)(\(\w*\))?\Z", re.IGNORECASE)
 
 
 class UrbiParser:
@@ -132,6 +134,12 @@ class UrbiParser:
         if not m:
             return MalformedLine("not a URBI 1 line '[%08d:tag] body'", raw[:_PREVIEW])
         time_ms, tag, body = int(m.group(1)), m.group(2), m.group(3)
+        event = self._parse_body(raw, time_ms, tag, body)
+        if isinstance(event, MalformedLine):     # the prefix was valid: say whose line it was
+            return MalformedLine(event.reason, event.raw, tag)
+        return event
+
+    def _parse_body(self, raw: bytes, time_ms: int, tag: str, body: str):
         first = body[:1]
         if first == "*":
             return SystemEvent(time_ms, tag, body.lstrip("*").lstrip(" "))
@@ -160,6 +168,8 @@ class UrbiParser:
             if value == float("inf") or value == float("-inf"):
                 return MalformedLine("number out of range", raw[:_PREVIEW])
             return NumberEvent(time_ms, tag, value)
+        if _NON_FINITE.match(number):
+            return MalformedLine(f"non-finite number {number!r}", raw[:_PREVIEW])
         return MalformedLine("body is neither number, string, list, system, error nor BIN", raw[:_PREVIEW])
 
 
