@@ -40,7 +40,7 @@ sensors:
 # The simulated body (aibo_bridge.mock.body), updated every cycle after the servos moved:
 # - accelerometer: gravity only (no walking accelerations) in a trunk held at `tilt` (REP 103 senses: roll > 0
 #   lifts the left side, pitch > 0 puts the nose down), or following `tilt_script` (server time since start,
-#   linear between keys, the last key held); `--tilt ROLL PITCH` or `world.body.set_tilt(roll, pitch)` in tests.
+#   linear between keys, the last key held); `--tilt ROLL PITCH` or `world.set_tilt(roll, pitch)` in tests.
 #   Level: accelZ = -9.81, accelX = accelY = 0 (OPEN-R's convention, see the profile).
 # - paws: pressed (1) when the lowest point of the foot ball, by forward kinematics of the leg's simulated (not
 #   commanded) J1/J2/J3, is at least paw_stance_height_m below the J1/J2 axes, the trunk taken as level; else 0.

@@ -95,7 +95,7 @@ def test_separators_variables_lists_and_strict(instant_server):
         c.send("strict;\n")
         assert c.ask("newvar = 1;\n").message == f"Unknown identifier: {c.ident}.newvar"
         assert c.ask("accelZ = 1;\n").message == "accelZ.val is read-only"
-        assert c.ask("accelZ;\n").value == pytest.approx(9.81)
+        assert c.ask("accelZ;\n").value == pytest.approx(-9.80665)   # OPEN-R: -g standing level
         assert c.ask("neck.val = -200; neck.val;\n").value == -79.0
         assert c.ask("legLF1.val = 1/0;\n").message == "Division by zero"
         assert c.ask("m: legLF1.rangemax;\n", "m").value == PROFILE_RANGE["legLF1"][1]

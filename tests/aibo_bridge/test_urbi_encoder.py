@@ -136,3 +136,27 @@ def test_round_trip_through_the_mock_kernel_and_the_parser(targets):
         assert events[i].value == pytest.approx(expected, abs=5.1e-4)
         lo, hi = dev.range_deg
         assert lo <= events[i].value <= hi
+
+
+# -- sensor streams --------------------------------------------------------------------------------------------
+def test_streams_the_profiles_sensor_devices_after_the_joints_in_the_kernels_syntax():
+    from aibo_bridge.urbi.sensors import load_sensor_map
+    sensors = load_sensor_map("aibo_ers7")
+    enc = UrbiEncoder(PROFILE, sensor_devices=sensors.devices)
+    lines = enc.start_streams().decode("ascii").splitlines()
+    assert len(lines) == 12 + 7
+    assert lines[12:] == [f"readback: loop {d}: {d}.val," for d in
+                          ("accelX", "accelY", "accelZ", "pawLF", "pawRF", "pawRH", "pawLH")]
+    # the mock (as the 1.0 kernel) streams each of them tagged with its device name
+    world = world_from_config(PROFILE, yaml.safe_load(find_config("mock_urbi_server.yaml").read_text()))
+    session = Session(world, "U1", [])
+    assert session.feed(enc.start_streams()) == b""
+    world.step(32.0)
+    tags = [ev.tag for ev in UrbiParser().feed(session.cycle()) if isinstance(ev, NumberEvent)]
+    assert tags == [m.device for m in enc.devices] + list(sensors.devices)
+
+
+@pytest.mark.parametrize("device", ["accelX; motors off", "accelX.val", "", "pawLF\n", "legLF1", 7])
+def test_sensor_device_names_must_be_plain_identifiers_and_not_joints(device):
+    with pytest.raises(LocalProtocolError, match="sensor device"):
+        UrbiEncoder(PROFILE, sensor_devices=["accelY", device])

@@ -88,7 +88,7 @@ def test_crlf_line_endings_accepted():
     (b"[00000001:bad-tag] 1\n", "not a URBI 1 line"),
     (b"[00000001:notag] \xff\xfe\n", "not valid UTF-8"),
     (b"[00000001:notag] 12abc\n", "neither number"),
-    (b"[00000001:notag] nan\n", "neither number"),
+    (b"[00000001:notag] nan\n", "non-finite number"),
     (b"[00000001:notag] 1e999\n", "out of range"),
     (b'[00000001:notag] "unterminated\n', "unterminated string"),
     (b"[00000001:notag] [1.0,x]\n", "malformed list"),
@@ -177,3 +177,29 @@ def test_arbitrary_bytes_never_raise_and_chunking_does_not_matter(data, cuts):
     parts = [data[a:b] for a, b in zip([0] + points, points + [len(data)])]
     assert feed_all(parts, max_line_bytes=64) == whole
     assert feed_all([data[i:i + 1] for i in range(len(data))], max_line_bytes=64) == whole
+
+
+# -- sensor stream lines (accelerometer, paw switches) ---------------------------------------------------------
+def test_sensor_stream_lines_are_number_events_tagged_with_the_device():
+    lines = (b"[00001000:accelX] 0.000000\n[00001000:accelY] -0.125000\n[00001000:accelZ] -9.806650\n"
+             b"[00001000:pawLF] 1.000000\n[00001032:pawRH] 0.000000\n")
+    expected = [NumberEvent(1000, "accelX", 0.0), NumberEvent(1000, "accelY", -0.125),
+                NumberEvent(1000, "accelZ", -9.80665), NumberEvent(1000, "pawLF", 1.0), NumberEvent(1032, "pawRH", 0.0)]
+    assert feed_all([lines]) == expected
+    assert feed_all([lines[i:i + 1] for i in range(len(lines))]) == expected      # any chunking
+
+
+@pytest.mark.parametrize("body", [b"nan", b"-nan", b"NaN", b"inf", b"-inf", b"+Infinity", b"nan(0x8000)"])
+def test_non_finite_sensor_values_are_malformed_lines_that_name_their_device(body):
+    events = feed_all([b"[00001000:accelZ] " + body + b"\n[00001000:accelZ] -9.806650\n"])
+    bad = events[0]
+    assert isinstance(bad, MalformedLine) and bad.tag == "accelZ" and "non-finite number" in bad.reason, events
+    assert body in bad.raw
+    assert events[1] == NumberEvent(1000, "accelZ", -9.80665)          # the stream goes on
+
+
+def test_malformed_line_has_a_tag_only_when_its_prefix_was_valid():
+    tagged, garbage, overlong = feed_all([b"[00000001:pawLF] pressed\n", b"pawLF 1\n"]), \
+        feed_all([b"[1:pawLF 1\n"]), UrbiParser(max_line_bytes=16).feed(b"[00000001:pawLF] 1.000000\n")
+    assert tagged[0].tag == "pawLF" and "neither number" in tagged[0].reason
+    assert tagged[1].tag is None and garbage[0].tag is None and overlong[0].tag is None

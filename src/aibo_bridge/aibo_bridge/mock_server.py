@@ -5,7 +5,7 @@ On start it prints exactly one line ``mock_urbi_server listening on HOST:PORT`` 
 ``--port 0``), then serves any number of clients until Ctrl-C (exit 0). Defaults: config/mock_urbi_server.yaml.
 Faults (CLI flags, or the `Faults` object of a running `MockUrbiServer` / `ServerThread` in tests): drop
 connections after a time, add latency, stop answering, send a garbled line. Body sensors (accelerometer, paw
-switches, see mock.body): `--tilt ROLL PITCH` holds the trunk tilted (degrees), `world.body.set_tilt` in tests.
+switches, see mock.body): `--tilt ROLL PITCH` holds the trunk tilted (degrees), `world.set_tilt` in tests.
 """
 from __future__ import annotations
 
@@ -276,7 +276,7 @@ async def _serve(cfg: dict, args: argparse.Namespace) -> None:
                     str((cfg.get("faults") or {}).get("garbage", "garbage")).encode("latin-1", "replace"))
     server = MockUrbiServer(cfg, args.host, args.port, args.servo, faults)
     if args.tilt is not None:
-        server.world.body.set_tilt(*args.tilt)
+        server.world.set_tilt(*args.tilt)
     port = await server.start()
     server.schedule_faults(args.silent_after, args.garble_after)
     print(LISTENING_LINE.format(host=args.host, port=port), flush=True)

@@ -59,6 +59,11 @@ class World:
             d.load = 1.0 if on else 0.0
             d.target, d.ramp = d.position, None   # on: hold where it is; off: limp, stays put
 
+    def set_tilt(self, roll_deg: float, pitch_deg: float) -> None:
+        """Hold the simulated trunk at this roll and pitch (degrees) from now on; the accelerometer reads it at once."""
+        self.body.set_tilt(roll_deg, pitch_deg)
+        self.body.update(self.devices, self.now_ms)
+
     def set_load(self, dev: Device, value: float) -> None:
         dev.load = 1.0 if value >= 0.5 else 0.0
         dev.target, dev.ramp = dev.position, None
