@@ -126,3 +126,6 @@ def test_paws_give_one_contact_per_leg_in_profile_order_and_other_lines_are_left
     assert rb.offer(NumberEvent(1, "legLF1", 3.0)) is None                  # a joint: the link's
     assert rb.offer(MalformedLine("garbage", b"x")) is None                # no tag: the link counts it
     assert rb.offer(events(b"[00000001:accelX] !!! Unknown identifier: accelX\n")[0]) is None   # robot error
+    assert "expected a number" in rb.offer(events(b'[00000001:pawLF] "pressed"\n')[0])
+    assert "expected a number" in rb.offer(events(b"[00000001:accelX] [1.000000,2.000000]\n")[0])
+    assert rb.rejected == 2 and rb.take_contacts() is None

@@ -10,8 +10,11 @@ from __future__ import annotations
 import threading
 from typing import Optional
 
-from .urbi import MalformedLine, NumberEvent
+from .urbi import BinaryEvent, ListEvent, MalformedLine, NumberEvent, StringEvent
 from .urbi.sensors import SensorMap, SensorValueError
+
+
+_VALUE_LINES = (NumberEvent, MalformedLine, StringEvent, ListEvent, BinaryEvent)
 
 
 class SensorReadback:
@@ -28,11 +31,13 @@ class SensorReadback:
         """Take a parsed line if it is a sensor's value line. Returns None if the line is not one (the caller
         handles it), "" if its value was stored, or the reason it was rejected."""
         tag = getattr(ev, "tag", None)
-        if not isinstance(ev, (NumberEvent, MalformedLine)) or tag is None or not self.sensors.is_sensor(tag):
-            return None
+        if not isinstance(ev, _VALUE_LINES) or tag is None or not self.sensors.is_sensor(tag):
+            return None             # robot errors and system messages stay the link's
         try:
             if isinstance(ev, MalformedLine):
                 raise SensorValueError(f"{tag} sent {ev.raw!r}: {ev.reason}")
+            if not isinstance(ev, NumberEvent):
+                raise SensorValueError(f"{tag} sent a {type(ev).__name__}: expected a number")
             value = self.sensors.check(tag, ev.value)
         except SensorValueError as exc:
             with self._lock:
