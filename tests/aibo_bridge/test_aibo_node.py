@@ -75,12 +75,6 @@ def near(a, b, tol):
     return all(abs(x - y) <= tol for x, y in zip(a, b))
 
 
-@pytest.fixture
-def server():
-    with ServerThread(CFG, port=0) as srv:
-        yield srv
-
-
 def test_bridge_drives_the_mock_joints_and_publishes_joint_states(server, probe):
     topics = Topics(probe)
     with NodeProcess("aibo_bridge", "aibo_node", node_args(server.port)) as node:

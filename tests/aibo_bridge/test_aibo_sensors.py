@@ -12,7 +12,6 @@ from cpg_core.config import load_yaml
 from cpg_core.controller import LocomotionController
 from cpg_core.profile import load_robot_profile
 
-from aibo_bridge.mock_server import ServerThread
 from support.processes import NodeProcess
 
 PROFILE = load_robot_profile("aibo_ers7")
@@ -88,80 +87,77 @@ def at_stance(srv) -> bool:
 
 
 @pytest.fixture
-def server():
-    with ServerThread(CFG, port=0) as srv:
-        yield srv
+def node(server):
+    """aibo_node connected to the mock; the test ends it (and checks how it ended)."""
+    with NodeProcess("aibo_bridge", "aibo_node", ["--ros-args", "-p", f"port:={server.port}"]) as proc:
+        proc.wait_for_line("connected to 127.0.0.1", 15)
+        yield proc
+    assert "Traceback" not in proc.output
 
 
-def test_imu_reads_gravity_in_the_trunk_frame_and_paws_follow_the_legs(server, probe):
+def test_imu_reads_gravity_in_the_trunk_frame_and_paws_follow_the_legs(server, node, probe):
     topics = Sensors(probe)
-    with NodeProcess("aibo_bridge", "aibo_node", ["--ros-args", "-p", f"port:={server.port}"]) as node:
-        node.wait_for_line("connected to 127.0.0.1", 15)
-        topics.drive_until(STANCE, lambda: at_stance(server), 15, "the mock's legs in the stance pose")
-        n = len(topics.contacts)
-        probe.spin_until(lambda: len(topics.contacts) > n + 2, 5, "foot_contacts in the stance pose")
-        assert pressed(topics.contacts[-1]) == [1.0] * 4
-        imu = topics.imu[-1]
-        assert imu.header.frame_id == "base_link"
-        assert accel(imu) == pytest.approx((0.0, 0.0, G), abs=1e-5)          # +g up at rest (REP 103)
-        assert imu.orientation_covariance[0] == -1.0 and imu.angular_velocity_covariance[0] == -1.0   # REP 145
-        assert list(imu.linear_acceleration_covariance) == pytest.approx(
-            [NOISE ** 2, 0, 0, 0, NOISE ** 2, 0, 0, 0, NOISE ** 2])
-        fc = topics.contacts[-1]
-        assert list(fc.name) == FEET and fc.header.frame_id == ""
-        assert list(fc.velocity) == [] and list(fc.effort) == []
-        # nose down by 30 deg: gravity moves onto -x (the forward axis points down), z keeps cos 30
-        server.call(lambda s: s.world.set_tilt(0.0, 30.0))
-        probe.spin_until(lambda: abs(accel(topics.imu[-1])[0] + G / 2) < 1e-4, 5, "imu x at -g/2")
-        assert accel(topics.imu[-1]) == pytest.approx((-G / 2, 0.0, G * math.cos(math.radians(30))), abs=1e-5)
-        server.call(lambda s: s.world.set_tilt(-20.0, 0.0))              # right side up, left side down
-        probe.spin_until(lambda: accel(topics.imu[-1])[1] < -3.0, 5, "imu y negative")
-        assert accel(topics.imu[-1])[1] == pytest.approx(-G * math.sin(math.radians(20)), abs=1e-5)
-        # raise the left front leg (J1 swung forward, knee straight): its paw alone is released
-        raised = list(STANCE)
-        raised[0:3] = [math.radians(90.0), STANCE[1], 0.0]
-        topics.drive_until(raised, lambda: pressed(topics.contacts[-1]) == [0.0, 1.0, 1.0, 1.0], 10,
-                           "the LF paw released")
-        topics.drive_until(STANCE, lambda: pressed(topics.contacts[-1]) == [1.0] * 4, 10, "LF paw pressed again")
-        # one message per stream cycle (31.25 Hz), stamped like joint_states
-        n0, t0 = len(topics.imu), time.monotonic()
-        topics.drive_until(STANCE, lambda: time.monotonic() - t0 > 1.0, 5, "one second")
-        rate = (len(topics.imu) - n0) / (time.monotonic() - t0)
-        assert 10.0 < rate < 40.0, rate
-        stamps = {(m.header.stamp.sec, m.header.stamp.nanosec) for m in topics.states[-20:]}
-        assert sum((m.header.stamp.sec, m.header.stamp.nanosec) in stamps for m in topics.imu[-20:]) >= 10
-        probe.spin_until(lambda: topics.diag.get("sensor_values_accepted", "0") != "0", 5, "sensor diagnostics")
-        assert topics.diag["sensor_values_rejected"] == "0"
-        assert node.interrupt() == 0
-    assert "Traceback" not in node.output
+    topics.drive_until(STANCE, lambda: at_stance(server), 15, "the mock's legs in the stance pose")
+    n = len(topics.contacts)
+    probe.spin_until(lambda: len(topics.contacts) > n + 2, 5, "foot_contacts in the stance pose")
+    assert pressed(topics.contacts[-1]) == [1.0] * 4
+    imu = topics.imu[-1]
+    assert imu.header.frame_id == "base_link"
+    assert accel(imu) == pytest.approx((0.0, 0.0, G), abs=1e-5)          # +g up at rest (REP 103)
+    assert imu.orientation_covariance[0] == -1.0 and imu.angular_velocity_covariance[0] == -1.0   # REP 145
+    assert list(imu.linear_acceleration_covariance) == pytest.approx(
+        [NOISE ** 2, 0, 0, 0, NOISE ** 2, 0, 0, 0, NOISE ** 2])
+    fc = topics.contacts[-1]
+    assert list(fc.name) == FEET and fc.header.frame_id == ""
+    assert list(fc.velocity) == [] and list(fc.effort) == []
+    # nose down by 30 deg: gravity moves onto -x (the forward axis points down), z keeps cos 30
+    server.call(lambda s: s.world.set_tilt(0.0, 30.0))
+    probe.spin_until(lambda: abs(accel(topics.imu[-1])[0] + G / 2) < 1e-4, 5, "imu x at -g/2")
+    assert accel(topics.imu[-1]) == pytest.approx((-G / 2, 0.0, G * math.cos(math.radians(30))), abs=1e-5)
+    server.call(lambda s: s.world.set_tilt(-20.0, 0.0))              # right side up, left side down
+    probe.spin_until(lambda: accel(topics.imu[-1])[1] < -3.0, 5, "imu y negative")
+    assert accel(topics.imu[-1])[1] == pytest.approx(-G * math.sin(math.radians(20)), abs=1e-5)
+    # raise the left front leg (J1 swung forward, knee straight): its paw alone is released
+    raised = list(STANCE)
+    raised[0:3] = [math.radians(90.0), STANCE[1], 0.0]
+    topics.drive_until(raised, lambda: pressed(topics.contacts[-1]) == [0.0, 1.0, 1.0, 1.0], 10,
+                       "the LF paw released")
+    topics.drive_until(STANCE, lambda: pressed(topics.contacts[-1]) == [1.0] * 4, 10, "LF paw pressed again")
+    # one message per stream cycle (31.25 Hz), stamped like joint_states
+    n0, t0 = len(topics.imu), time.monotonic()
+    topics.drive_until(STANCE, lambda: time.monotonic() - t0 > 1.0, 5, "one second")
+    rate = (len(topics.imu) - n0) / (time.monotonic() - t0)
+    assert 10.0 < rate < 40.0, rate
+    stamps = {(m.header.stamp.sec, m.header.stamp.nanosec) for m in topics.states[-20:]}
+    assert sum((m.header.stamp.sec, m.header.stamp.nanosec) in stamps for m in topics.imu[-20:]) >= 10
+    probe.spin_until(lambda: topics.diag.get("sensor_values_accepted", "0") != "0", 5, "sensor diagnostics")
+    assert topics.diag["sensor_values_rejected"] == "0"
+    assert node.interrupt() == 0
 
 
 BAD_LINES = [b"[00000001:accelZ] nan", b"[00000001:accelX] -inf", b"[00000001:accelY] 250.000000",
              b"[00000001:accelZ] heavy", b"[00000001:pawLF] 7.000000", b"[00000001:pawRH] -nan"]
 
 
-def test_bad_sensor_lines_are_counted_and_rejected_never_published(server, probe):
+def test_bad_sensor_lines_are_counted_and_rejected_never_published(server, node, probe):
     topics = Sensors(probe)
-    with NodeProcess("aibo_bridge", "aibo_node", ["--ros-args", "-p", f"port:={server.port}"]) as node:
-        node.wait_for_line("connected to 127.0.0.1", 15)
-        topics.drive_until(STANCE, lambda: topics.contacts and pressed(topics.contacts[-1]) == [1.0] * 4
-                           and len(topics.imu) > 5, 15, "the stance pose")
-        imu_before, contacts_before = len(topics.imu), len(topics.contacts)
-        for line in BAD_LINES:
-            server.call(lambda s, line=line: s.send_garbage(line))
-        topics.drive_until(STANCE, lambda: topics.diag.get("sensor_values_rejected") == str(len(BAD_LINES)), 10,
-                           f"{len(BAD_LINES)} rejected sensor values on /diagnostics")
-        line = node.wait_for_line("sensor value rejected", 5)
-        assert "not published" in line
-        topics.drive_until(STANCE, lambda: len(topics.imu) > imu_before + 20, 10, "imu flowing on")
-        assert node.alive() and len(topics.contacts) > contacts_before + 20
-        # every imu message stayed the level trunk's, every contact message four pressed paws
-        assert all(accel(m) == pytest.approx((0.0, 0.0, G), abs=1e-5) for m in topics.imu)
-        assert all(pressed(m) == [1.0] * 4 for m in topics.contacts[contacts_before - 1:])
-        assert topics.diag["malformed_lines"] == "0"          # counted as sensor rejections, not twice
-        assert "pawRH" in topics.diag["last_sensor_rejection"]
-        assert node.interrupt() == 0
-    assert "Traceback" not in node.output
+    topics.drive_until(STANCE, lambda: topics.contacts and pressed(topics.contacts[-1]) == [1.0] * 4
+                       and len(topics.imu) > 5, 15, "the stance pose")
+    imu_before, contacts_before = len(topics.imu), len(topics.contacts)
+    for line in BAD_LINES:
+        server.call(lambda s, line=line: s.send_garbage(line))
+    topics.drive_until(STANCE, lambda: topics.diag.get("sensor_values_rejected") == str(len(BAD_LINES)), 10,
+                       f"{len(BAD_LINES)} rejected sensor values on /diagnostics")
+    line = node.wait_for_line("sensor value rejected", 5)
+    assert "not published" in line
+    topics.drive_until(STANCE, lambda: len(topics.imu) > imu_before + 20, 10, "imu flowing on")
+    assert node.alive() and len(topics.contacts) > contacts_before + 20
+    # every imu message stayed the level trunk's, every contact message four pressed paws
+    assert all(accel(m) == pytest.approx((0.0, 0.0, G), abs=1e-5) for m in topics.imu)
+    assert all(pressed(m) == [1.0] * 4 for m in topics.contacts[contacts_before - 1:])
+    assert topics.diag["malformed_lines"] == "0"          # counted as sensor rejections, not twice
+    assert "pawRH" in topics.diag["last_sensor_rejection"]
+    assert node.interrupt() == 0
 
 
 @pytest.fixture
