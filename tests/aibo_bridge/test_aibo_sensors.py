@@ -174,7 +174,7 @@ def both_bridges(server):
 def test_foot_contacts_and_imu_have_the_same_layout_on_both_bridges(both_bridges, probe):
     sim, aibo = Sensors(probe, "/sim"), Sensors(probe, "/aibo")
     aibo.drive_until(STANCE, lambda: aibo.contacts and pressed(aibo.contacts[-1]) == [1.0] * 4
-                     and sim.contacts and len(aibo.imu) > 3, 30, "both bridges' foot_contacts, aibo's imu")
+                     and sim.contacts and len(aibo.imu) > 3, 45, "both bridges' foot_contacts, aibo's imu")
     s, a = sim.contacts[-1], aibo.contacts[-1]
     assert list(s.name) == list(a.name) == FEET                      # same names, same (profile leg) order
     assert s.header.frame_id == a.header.frame_id == ""

@@ -16,6 +16,7 @@ presses every paw in the stance pose and releases a paw whose leg swings up.
 from __future__ import annotations
 
 import bisect
+import functools
 import math
 from typing import Mapping, Optional, Sequence
 
@@ -62,9 +63,10 @@ class BodySensors:
         self._tilt = (_finite("body.tilt.roll_deg", tilt.get("roll_deg", 0.0)),
                       _finite("body.tilt.pitch_deg", tilt.get("pitch_deg", 0.0)))
         self._script = parse_tilt_script(cfg.get("tilt_script"))
-        geometry_cfg = load_yaml(GEOMETRY_FILE)
+        geometry_cfg = _geometry_config()
         geometry = load_leg_geometries(geometry_cfg, profile)
         self._foot_radius = _finite("foot.radius", (geometry_cfg.get("foot") or {}).get("radius"))
+        self._pressed: dict[str, tuple[tuple[float, ...], bool]] = {}   # paw -> (its leg's degrees, pressed)
         by_joint = UrbiEncoder(profile).by_joint
         # per paw: its leg's geometry and the J1, J2, J3 device maps (URBI degrees -> profile radians)
         self._legs: list[tuple[str, LegGeometry, tuple[DeviceMap, ...]]] = [
@@ -99,9 +101,13 @@ class BodySensors:
     def paw_pressed(self, devices: Mapping) -> dict[str, bool]:
         out = {}
         for paw, geom, maps in self._legs:
-            angles = np.array([m.to_radians(devices[m.device].position) for m in maps])
-            lowest = float(forward_kinematics(geom, angles)[2]) - self._foot_radius
-            out[paw] = lowest <= -self.stance_height_m
+            degrees = tuple(devices[m.device].position for m in maps)
+            cached = self._pressed.get(paw)
+            if cached is None or cached[0] != degrees:       # kinematics only for a leg that moved
+                angles = np.array([m.to_radians(d) for m, d in zip(maps, degrees)])
+                lowest = float(forward_kinematics(geom, angles)[2]) - self._foot_radius
+                cached = self._pressed[paw] = (degrees, lowest <= -self.stance_height_m)
+            out[paw] = cached[1]
         return out
 
     def update(self, devices: Mapping, now_ms: float) -> None:
@@ -111,3 +117,8 @@ class BodySensors:
         for paw, pressed in self.paw_pressed(devices).items():
             devices[paw].position = hi if pressed else lo
 
+
+@functools.lru_cache(maxsize=None)
+def _geometry_config() -> dict:
+    """The leg geometry file, read once per process (a world is built per connection test; YAML is slow)."""
+    return load_yaml(GEOMETRY_FILE)

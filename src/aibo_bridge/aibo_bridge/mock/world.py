@@ -7,11 +7,12 @@ body sensors (accelerometer, paw switches: `mock.body`) read the new state; the 
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from typing import Optional
 
-from ..urbi.sensors import load_sensor_map
+from ..urbi.sensors import SensorMap, load_sensor_map
 from .body import BodySensors
 
 
@@ -125,7 +126,7 @@ def world_from_config(profile, cfg: dict, servo_model: str | None = None) -> Wor
         start = min(max(0.0, lo), hi)
         devices[name] = Device(name, True, (float(lo), float(hi)), math.degrees(float(spec["max_velocity"])),
                                position=start, target=start)
-    sensor_map = load_sensor_map(cfg.get("profile", "aibo_ers7"))
+    sensor_map = _sensor_map(cfg.get("profile", "aibo_ers7"))
     for name, value in (cfg.get("sensors") or {}).items():
         if sensor_map.is_sensor(name) or name in devices:
             raise ValueError(f"sensors.{name} in the mock's config: {name} is simulated (mock.body) or a joint; "
@@ -141,3 +142,9 @@ def world_from_config(profile, cfg: dict, servo_model: str | None = None) -> Wor
     body = BodySensors(profile, sensor_map, cfg.get("body") or {})
     body.update(devices, 0.0)
     return World(devices, float(cfg["cycle_ms"]), servo_model or cfg.get("servo_model", "rate_limited"), body)
+
+
+@functools.lru_cache(maxsize=8)
+def _sensor_map(profile: str) -> SensorMap:
+    """The profile's sensors, read once per process and profile (SensorMap is immutable)."""
+    return load_sensor_map(profile)
