@@ -59,12 +59,7 @@ class Topics:
 
     def publish_until(self, positions, condition, timeout, what):
         """Publish targets every ~20 ms (like a CPG) while waiting for `condition`."""
-        deadline = time.monotonic() + timeout
-        while not condition():
-            if time.monotonic() > deadline:
-                raise TimeoutError(f"timed out after {timeout} s waiting for {what}")
-            self.publish(positions)
-            self.probe.spin_for(0.02)
+        self.probe.publish_until(lambda: self.publish(positions), condition, timeout, what)
 
 
 def world_degrees(srv):

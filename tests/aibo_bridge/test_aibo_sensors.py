@@ -64,12 +64,7 @@ class Sensors:
 
     def drive_until(self, positions, condition, timeout: float, what: str) -> None:
         """Publish targets every ~20 ms (like the CPG) until `condition`."""
-        deadline = time.monotonic() + timeout
-        while not condition():
-            if time.monotonic() > deadline:
-                raise TimeoutError(f"timed out after {timeout} s waiting for {what}")
-            self.publish(positions)
-            self.probe.spin_for(0.02)
+        self.probe.publish_until(lambda: self.publish(positions), condition, timeout, what)
 
 
 def accel(msg: Imu) -> tuple[float, float, float]:

@@ -27,6 +27,16 @@ class Probe:
                 raise TimeoutError(f"timed out after {timeout} s waiting for {what}")
             self.executor.spin_once(timeout_sec=min(remaining, 0.05))
 
+    def publish_until(self, publish: Callable[[], None], condition: Callable[[], bool], timeout: float,
+                      what: str = "condition", period: float = 0.02) -> None:
+        """Call `publish` every `period` s (like a node streaming commands) while spinning until `condition`."""
+        deadline = time.monotonic() + timeout
+        while not condition():
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"timed out after {timeout} s waiting for {what}")
+            publish()
+            self.spin_for(period)
+
     def spin_for(self, seconds: float) -> None:
         """Spin for a fixed *measurement window* (collecting data), not as synchronisation."""
         end = time.monotonic() + seconds
