@@ -57,8 +57,9 @@ joints:
 # left side down (accelY < 0), and fix `device`/`sign` here if it disagrees.
 # Each REP 103 trunk axis (x forward, y left, z up) = sign * scale * (its device's value). This is the only
 # place the axes are converted (aibo_bridge.urbi.sensors.SensorMap).
-# range: readings outside it are impossible for the sensor (+-2 g, OPEN-R model information for the ERS-7) and are
-# rejected, never published. noise_mps2: standard deviation at rest, published as the Imu's
+# range: readings outside it are taken as impossible for the sensor and rejected, never published: +-2 g, the
+# usual range of the AIBO's accelerometer (an assumption: the reference gives none; widen it if your robot
+# reports more). noise_mps2: standard deviation at rest, published as the Imu's
 # linear_acceleration_covariance (an assumption, not a measurement: measure the std of accelZ on your robot).
 # Paw switches: one binary switch in each foot ball (URBI pawLF/RF/RH/LH), 1 pressed, 0 released; values outside
 # range are rejected; a value >= pressed_at counts as pressed.
