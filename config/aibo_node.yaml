@@ -13,9 +13,13 @@
     connect_timeout: 2.0             # s for TCP connect, for the banner's ident line, and for a blocked write
     reconnect_backoff_initial: 0.25  # s before the first reconnect attempt; doubles after every failure
     reconnect_backoff_max: 5.0       # s, cap of the reconnect back-off
+    reconnect_backoff_reset_after: 3.0  # s a connection must stay up with read-back arriving before a failure
+                                     # starts the back-off afresh (a server that accepts and closes backs off)
+    targets_timeout: 0.5             # s without new joint_targets (CPG node gone) -> no frames: the servos hold
     silence_timeout: 1.0             # s without any byte from the robot (it streams every 32 ms) -> reconnect
     ping_period: 1.0                 # s between tagged round-trip queries (latency on /diagnostics)
     diagnostics_period: 1.0          # s between /diagnostics messages
     motors_off_on_shutdown: true     # send `motors off;` before closing (the robot goes limp)
     realtime_priority: 0             # > 0: SCHED_FIFO priority of the frame thread (needs CAP_SYS_NICE); 0 = off
-    log_throttle: 2.0                # s, at most one warning per kind in this time (bad targets, robot errors)
+    log_throttle: 2.0                # s, at most one line per kind in this time (bad targets, robot errors,
+                                     # connects and disconnects)

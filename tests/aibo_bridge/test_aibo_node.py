@@ -193,8 +193,9 @@ def test_reconnects_after_the_server_is_killed_and_restarted_on_the_same_port(pr
             mock.wait_for_line("listening on", 10)
             probe.spin_until(lambda: len(re.findall("connected to 127.0.0.1", node.output)) == 2, 15,
                              "the second connection")
-            probe.spin_until(lambda: topics.states and near(topics.states[-1][2], moved, 1e-3), 10,
-                             "joint_states at the latest target sent while disconnected")
+            # the CPG keeps publishing (targets older than targets_timeout are held, not sent)
+            topics.publish_until(moved, lambda: topics.states and near(topics.states[-1][2], moved, 1e-3), 10,
+                                 "joint_states at the latest target")
             assert node.alive() and "Traceback" not in node.output
             assert node.interrupt() == 0
     finally:

@@ -17,13 +17,15 @@ from typing import Optional  # noqa: E402
 
 import rclpy  # noqa: E402
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rcl_interfaces.msg import ParameterDescriptor
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.exceptions import ParameterNotDeclaredException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 from sensor_msgs.msg import JointState
 
-from cpg_core.errors import CpgConfigError
+from cpg_core.errors import CpgConfigError, undeclared_parameter_reason
 from cpg_core.profile import load_robot_profile
 
 from .settings import node_defaults
@@ -62,7 +64,9 @@ class AiboNode(Node):
             reconnect_backoff_initial=float(p["reconnect_backoff_initial"]),
             reconnect_backoff_max=float(p["reconnect_backoff_max"]), silence_timeout=float(p["silence_timeout"]),
             ping_period=float(p["ping_period"]), motors_off_on_shutdown=bool(p["motors_off_on_shutdown"]),
-            realtime_priority=int(p["realtime_priority"]))
+            realtime_priority=int(p["realtime_priority"]),
+            reconnect_backoff_reset_after=float(p["reconnect_backoff_reset_after"]),
+            targets_timeout=float(p["targets_timeout"]))
         self.targets: dict[str, float] = {}
         self.rejected = 0
         self._published_seq = -1
@@ -75,6 +79,14 @@ class AiboNode(Node):
         self.create_subscription(JointState, "joint_targets", self.on_targets, 10)
         self.create_timer(self.link_config.frame_period, self.on_poll)
         self.create_timer(self.diagnostics_period, self.on_diagnostics)
+
+    def set_parameters_atomically(self, parameter_list: list[Parameter]) -> SetParametersResult:
+        """As rclpy's, but setting an undeclared parameter returns a reason naming it (rclpy's names none)."""
+        try:
+            return super().set_parameters_atomically(parameter_list)
+        except ParameterNotDeclaredException:
+            return SetParametersResult(successful=False, reason=undeclared_parameter_reason(
+                parameter_list, self.list_parameters([], 0).names) + " (all read-only)")
 
     def start_link(self) -> None:
         """Start the link thread (connect, motors on, frames). Called by main inside the try whose finally
@@ -117,6 +129,8 @@ class AiboNode(Node):
             # rclpy throttles per call site: link and robot warnings each get their own
             if kind == "info":
                 log.info(text)
+            elif kind == "up":            # a server that accepts and drops connections must not flood the log
+                log.info(text, throttle_duration_sec=self.throttle)
             elif kind == "link":
                 log.warn(text, throttle_duration_sec=self.throttle)
             else:
@@ -127,7 +141,10 @@ class AiboNode(Node):
         st = DiagnosticStatus()
         st.name = "aibo_bridge: URBI link"
         st.hardware_id = f"urbi://{cfg.host}:{cfg.port}"
-        if link.connected:
+        if link.connected and link.targets_stale:
+            st.level = DiagnosticStatus.WARN
+            st.message = f"connected; no joint_targets for {cfg.targets_timeout:g} s: holding the last frame"
+        elif link.connected:
             st.level, st.message = DiagnosticStatus.OK, "connected, sending joint frames"
         else:
             retry = f"; retrying in {link.retry_in_s:.2f} s" if link.retry_in_s is not None else ""
@@ -141,6 +158,8 @@ class AiboNode(Node):
             "robot_errors": link.robot_errors,
             "malformed_lines": link.malformed_lines,
             "rejected_targets": self.rejected,
+            "targets_stale": str(link.targets_stale).lower(),
+            "frames_held": link.frames_held,
             "round_trip_ms": f"{link.rtt_s * 1000:.3f}" if link.rtt_s is not None else "",
             **{k: f"{v:.3f}" for k, v in link.frame_stats(self.stats_window_s).items()},
             "last_error": link.last_error,

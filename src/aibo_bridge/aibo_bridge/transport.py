@@ -3,7 +3,9 @@
 The thread connects (with a timeout), drains the banner up to the ident line, switches the motors on, starts
 the read-back streams, then every `frame_period` writes ONE frame with the latest joint targets (older targets
 are overwritten, never queued), feeds received bytes to the sans-I/O `UrbiParser` and keeps the latest
-read-back. A refused, lost or silent connection is retried with exponential back-off up to a cap. `close()`
+read-back. A refused, lost or silent connection is retried with exponential back-off up to a cap; the back-off
+starts afresh only after a connection proved healthy (up for `reconnect_backoff_reset_after` with read-back).
+Targets older than `targets_timeout` (the CPG node is gone) are not sent: the servos hold the last frame. `close()`
 stops the streams, optionally switches the motors off, and closes the socket. Nothing here imports ROS.
 
 Motors-off guarantee: once `motors on` has been written on any connection, the thread does not end without
@@ -23,6 +25,8 @@ import time
 from dataclasses import dataclass
 from typing import Optional
 
+from cpg_core.errors import quote
+
 from .urbi import (MalformedLine, NumberEvent, ServerError, SystemEvent, UrbiEncoder, UrbiParser,
                    LocalProtocolError)
 
@@ -41,6 +45,11 @@ class LinkConfig:
     ping_period: float
     motors_off_on_shutdown: bool
     realtime_priority: int = 0        # > 0: run the link thread SCHED_FIFO at this priority (needs CAP_SYS_NICE)
+    # the back-off starts afresh only after a connection stayed up this long with read-back arriving (a server
+    # that accepts and closes at once must not get a reconnect every reconnect_backoff_initial)
+    reconnect_backoff_reset_after: float = 3.0
+    # no new targets for this long (the CPG node is gone): stop sending frames; the servos hold the last ones
+    targets_timeout: float = 1.0
 
     def __post_init__(self) -> None:
         from cpg_core.errors import CpgConfigError
@@ -49,7 +58,7 @@ class LinkConfig:
         if isinstance(self.port, bool) or not isinstance(self.port, int) or not 1 <= self.port <= 65535:
             raise CpgConfigError("port", self.port, "an int in 1..65535")
         for name in ("frame_period", "connect_timeout", "reconnect_backoff_initial", "reconnect_backoff_max",
-                     "silence_timeout", "ping_period"):
+                     "silence_timeout", "ping_period", "reconnect_backoff_reset_after", "targets_timeout"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
                 raise CpgConfigError(name, v, "a finite number of seconds > 0")
@@ -75,6 +84,7 @@ class UrbiLink:
         self.clock = clock
         self._lock = threading.Lock()
         self._targets: Optional[dict[str, float]] = None
+        self._targets_at = -math.inf          # clock() of the last set_targets
         self._readback: dict[str, float] = {}
         self._readback_seq = 0
         self._stop = threading.Event()
@@ -92,6 +102,8 @@ class UrbiLink:
         self.rtt_s: Optional[float] = None
         self.last_error = ""
         self.retry_in_s: Optional[float] = None
+        self.targets_stale = False       # targets older than targets_timeout: no frames sent (servos hold)
+        self.frames_held = 0             # frame ticks without a frame because the targets were stale
         self._established = False
         self._motors_may_be_on = False   # `motors on` written and no `motors off` since (on any connection)
         self._last_rx = 0.0
@@ -108,6 +120,7 @@ class UrbiLink:
         """Replace the targets sent from the next frame on (validated by the caller with the encoder)."""
         with self._lock:
             self._targets = dict(targets)
+            self._targets_at = self.clock()
 
     def readback(self) -> tuple[int, dict[str, float]]:
         """(sequence number, {joint: radians}) of the latest streamed read-back."""
@@ -225,7 +238,7 @@ class UrbiLink:
                     return                               # clean stop (motors off written if it could be)
                 except (LinkLost, OSError) as exc:
                     self.last_error = f"connection to {cfg.host}:{cfg.port} lost: {exc}"
-                    if self._established:                # it worked for a while: start the back-off afresh
+                    if self._established:                # it proved healthy: start the back-off afresh
                         backoff = cfg.reconnect_backoff_initial
                 finally:
                     self.connected = False
@@ -273,11 +286,12 @@ class UrbiLink:
                 else:
                     self._on_event(ev)
         self._motors_may_be_on = True            # before the write: a partial write may have reached the robot
-        sock.sendall(self.encoder.motors(True) + self.encoder.start_streams())
+        self._write(sock, self.encoder.motors(True) + self.encoder.start_streams())
         self.connected = True
-        self._established = True
         self.connections += 1
-        self._notice("info", f"connected to {cfg.host}:{cfg.port} as {ident}; motors on, streaming read-back")
+        self._notice("up", f"connected to {cfg.host}:{cfg.port} as {ident} (connection {self.connections}); "
+                           f"motors on, streaming read-back")
+        healthy_at, readback_at_connect = self.clock() + cfg.reconnect_backoff_reset_after, self._readback_seq
         period = cfg.frame_period
         next_frame = self.clock()
         next_ping = next_frame
@@ -299,12 +313,14 @@ class UrbiLink:
                     next_frame += skipped * period
                 self._send_frame(sock, next_frame)
                 next_frame += period
+            if not self._established and now >= healthy_at and self._readback_seq != readback_at_connect:
+                self._established = True              # up and streaming for a while: a failure resets back-off
             if now - self._last_rx > cfg.silence_timeout:
                 raise LinkLost(f"robot silent for {now - self._last_rx:.2f} s (limit {cfg.silence_timeout} s)")
             if ping_sent is not None and now - ping_sent > cfg.silence_timeout:
                 ping_sent = None                      # lost reply; try again
             if ping_sent is None and now >= next_ping:
-                sock.sendall(self.encoder.query(PING_TAG, self.encoder.joint_names[0]))
+                self._write(sock, self.encoder.query(PING_TAG, self.encoder.joint_names[0]))
                 ping_sent = self.clock()
                 next_ping = now + cfg.ping_period
         try:
@@ -312,17 +328,33 @@ class UrbiLink:
         except OSError:
             pass                      # _run tries `motors off` once more on a new connection
 
+    def _write(self, sock: socket.socket, data: bytes) -> None:
+        """sendall, with a blocked write (the robot stopped reading) reported as such, not as 'timed out'."""
+        try:
+            sock.sendall(data)
+        except socket.timeout:
+            raise LinkLost(f"a write was blocked for {self.config.connect_timeout} s: the robot is not reading "
+                           f"(its receive buffer is full)") from None
+
     def _send_frame(self, sock: socket.socket, tick: float) -> None:
         with self._lock:
-            targets = self._targets
+            targets, targets_at = self._targets, self._targets_at
         if not targets:
+            return
+        stale = self.clock() - targets_at > self.config.targets_timeout
+        if stale != self.targets_stale:
+            self.targets_stale = stale
+            self._notice("link", f"no joint_targets for {self.config.targets_timeout} s: no frames sent, the "
+                                 f"servos hold the last targets" if stale else "joint_targets resumed")
+        if stale:
+            self.frames_held += 1
             return
         try:
             frame, clamped = self.encoder.joint_frame(targets)
         except LocalProtocolError as exc:            # cannot happen with validated targets; never crash
             self._notice("robot", f"frame not sent: {exc}")
             return
-        sock.sendall(frame)
+        self._write(sock, frame)
         done = self.clock()
         self.frames_sent += 1
         self.values_clamped += clamped
@@ -339,7 +371,7 @@ class UrbiLink:
                     self._readback_seq += 1
         elif isinstance(ev, ServerError):
             self.robot_errors += 1
-            self.last_error = f"robot error [{ev.tag}]: {ev.message}"
+            self.last_error = f"robot error [{ev.tag}]: {quote(ev.message)}"
             self._notice("robot", self.last_error)
         elif isinstance(ev, MalformedLine):
             self.malformed_lines += 1

@@ -23,6 +23,7 @@ import numpy as np
 
 from .errors import CpgConfigError
 from .gaits import GaitTable, load_gait_table
+from .limits import VelocityLimiter
 from .mapping import MappingProfile, ResolvedMapping, load_mapping
 from .network import check_dt
 from .network_config import NetworkConfig, load_network_config
@@ -36,8 +37,9 @@ MAX_PERTURBATION_S = 60.0   # longest hold `perturb` accepts (a sanity bound on 
 
 @dataclass(slots=True)
 class JointTargets:
-    positions: np.ndarray    # (12,) rad, clamped to the profile limits
-    velocities: np.ndarray   # (12,) rad/s, analytic derivative of the unclamped target
+    positions: np.ndarray    # (12,) rad, clamped to the profile limits, then slew-limited to max_velocity
+    velocities: np.ndarray   # (12,) rad/s, analytic derivative of the unclamped target, capped at max_velocity
+    #                          (= ±max_velocity while a joint is slew-limited; see cpg_core.limits)
     clamped: int             # joints clamped in this step
 
 
@@ -109,7 +111,7 @@ class LocomotionController:
                  network: NetworkConfig | str | os.PathLike = "cpg_network.yaml",
                  gait: str = "walk", frequency_hz: float | None = None, amplitude: float = 1.0,
                  frequency_range_hz: tuple[float, float] = (0.1, 5.0),
-                 amplitude_range: tuple[float, float] = (0.0, 1.5)) -> None:
+                 amplitude_range: tuple[float, float] = (0.0, 1.5), limit_velocity: bool = True) -> None:
         self.profile = profile if isinstance(profile, RobotProfile) else load_robot_profile(profile)
         self.gait_table = load_gait_table(gaits)
         self.mapping = load_mapping(mapping, self.profile)
@@ -149,6 +151,9 @@ class LocomotionController:
         self._state_views = tuple(self.network.y[:, 0])   # theta, r, dr/dt of the (only) network
         self._last = self._targets()
         self.clamp_count = 0   # count clamps of steps only
+        # Targets never move faster than the profile's max_velocity (cpg_core.limits); None = raw targets.
+        self.velocity_limiter = VelocityLimiter(self.profile.max_velocity, self._last.positions) \
+            if limit_velocity else None
 
     # ---- read-only properties ------------------------------------------------------------------------------
     @property
@@ -263,8 +268,14 @@ class LocomotionController:
                     self._hold_remaining = 0.0
                     net.hold(np.zeros(net.n, dtype=bool))
         self.time += dt
-        self._last = self._targets()
+        self._last = self._limited(self._targets(), dt)
         return self._last
+
+    def _limited(self, targets: JointTargets, dt: float) -> JointTargets:
+        if self.velocity_limiter is None:
+            return targets
+        pos, vel, _ = self.velocity_limiter.apply(targets.positions, targets.velocities, dt)
+        return JointTargets(pos, vel, targets.clamped)
 
     def _targets(self) -> JointTargets:
         net, sc = self.network, self._scratch

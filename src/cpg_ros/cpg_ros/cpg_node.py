@@ -9,6 +9,9 @@ Published
                      names in profile order, position (rad, clamped to the joint limits) and velocity (rad/s, the
                      analytic time derivative of the UNCLAMPED target, so not zero while a joint sits at a
                      limit); header.stamp = node clock (sim time under ``use_sim_time``).
+                     Guarantee: no joint target moves faster than the profile's max_velocity: consecutive
+                     positions differ by at most max_velocity x the integrated step, and |velocity| <=
+                     max_velocity (cpg_core.limits; /diagnostics says how often and how much it limits).
   ``cpg/state``      sensor_msgs/JointState at ``state_rate_hz``, one entry per OSCILLATOR (name = oscillator
                      name): position = phase theta_i wrapped to [0, 2 pi) rad, velocity = phase rate dtheta_i/dt
                      in rad/s (measured between two state messages), effort = amplitude r_i (the oscillator's
@@ -26,7 +29,8 @@ Commands
   Parameters ``gait``, ``frequency_hz``, ``amplitude`` and ``rate_hz`` can also be set with ``ros2 param set``
   (an integer is accepted for the floating-point ones); a topic command updates the parameter too, so
   ``ros2 param get`` always shows the value in force.
-Bad input (unknown gait, NaN, out of range, wrong type) is rejected with one reason text: logged as an error,
+Bad input (unknown gait, a control character such as NUL in it, NaN, out of range, wrong type, an undeclared
+parameter) is rejected with one reason text, quoting at most a short prefix of the value (cpg_core.errors.quote): logged as an error,
 returned by ``ros2 param set`` and shown in /diagnostics; the motion is left unchanged. The same rejection
 repeated within a second is logged once (with a count), so a flood of bad commands cannot flood the log.
 
@@ -46,20 +50,23 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
+from rclpy.exceptions import ParameterNotDeclaredException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, String
 from std_srvs.srv import Trigger
 
 from cpg_core import CpgConfigError, LocomotionController, load_gait_table, wrap_pi
+from cpg_core.errors import undeclared_parameter_reason
 from cpg_core.stop_request import StopRequest
 
 from .defaults import load_node_defaults
 from .timing import RateMonitor, StepClock
-from .validation import check_gait, check_number, check_range
+from .validation import cdr_string, check_gait, check_number, check_range
 
 # Parameters that can change while the node runs; every other parameter is read-only.
 RUNTIME_PARAMETERS = ("gait", "frequency_hz", "amplitude", "rate_hz")
@@ -67,8 +74,10 @@ RUNTIME_PARAMETERS = ("gait", "frequency_hz", "amplitude", "rate_hz")
 FLOAT_PARAMETERS = ("frequency_hz", "amplitude", "rate_hz", "state_rate_hz", "max_step_s",
                     "diagnostics_period_s")
 
-# The same rejected command repeated within this time is logged once (a flood must not flood the log).
+# The same rejected command repeated within this time is logged once, and at most REJECTION_LINES_PER_PERIOD
+# different ones are (a flood of commands, all different, must not flood the log either).
 REPEAT_LOG_PERIOD_S = 1.0
+REJECTION_LINES_PER_PERIOD = 5
 
 RELIABLE_10 = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -83,7 +92,11 @@ class CpgNode(Node):
         self._rejections = 0
         self._suppressed_rejections = 0
         self._last_logged_rejection = -math.inf
+        self._last_logged_key: Optional[tuple[str, str]] = None
+        self._log_period_start = -math.inf
+        self._lines_in_period = 0
         self._rejected_since_report = False
+        self._limiter_reported = (0, 0)   # (ticks, limited ticks) at the last /diagnostics
 
         defaults = load_node_defaults()
         defaults.setdefault("frequency_hz", None)   # None: the mapping's default frequency
@@ -129,7 +142,8 @@ class CpgNode(Node):
         self._state_pub = self.create_publisher(JointState, "cpg/state", RELIABLE_10)
         self._outputs_pub = self.create_publisher(JointState, "cpg/outputs", RELIABLE_10)
         self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_10)
-        self.create_subscription(String, "cpg/gait", self._on_gait, RELIABLE_10)
+        # raw: the gait text as it was on the wire; rclpy's conversion would end 'walk\0trot' at the NUL
+        self.create_subscription(String, "cpg/gait", self._on_gait, RELIABLE_10, raw=True)
         self.create_subscription(Float64, "cpg/frequency", self._on_frequency, RELIABLE_10)
         self.create_subscription(Float64, "cpg/amplitude", self._on_amplitude, RELIABLE_10)
         self.create_service(Trigger, "cpg/stop", self._on_stop)
@@ -235,24 +249,30 @@ class CpgNode(Node):
         self._sync_parameters()
 
     def _reject(self, source: str, exc: Exception) -> None:
-        reason = str(exc)
+        reason = str(exc)   # the value in it is quoted short (cpg_core.errors.quote)
         now = time.monotonic()
-        repeated = self._last_rejection is not None and self._last_rejection[:2] == (source, reason) \
-            and now - self._last_logged_rejection < REPEAT_LOG_PERIOD_S
+        repeated = self._last_logged_key == (source, reason) and now - self._last_logged_rejection < REPEAT_LOG_PERIOD_S
+        if now - self._log_period_start >= REPEAT_LOG_PERIOD_S:
+            self._log_period_start, self._lines_in_period = now, 0
         self._last_rejection = (source, reason, now)
         self._rejections += 1
         self._rejected_since_report = True
-        if repeated:   # a flood of the same bad command: one line per period, the count in /diagnostics
-            self._suppressed_rejections += 1
+        if repeated or self._lines_in_period >= REJECTION_LINES_PER_PERIOD:
+            self._suppressed_rejections += 1   # a flood: a few lines per period, the count in /diagnostics
             return
-        suffix = f" ({self._suppressed_rejections} identical rejections not logged)" \
+        suffix = f" ({self._suppressed_rejections} rejections since the last line not logged)" \
             if self._suppressed_rejections else ""
         self._suppressed_rejections = 0
+        self._lines_in_period += 1
+        self._last_logged_key = (source, reason)
         self._last_logged_rejection = now
         self.get_logger().error(f"rejected {source}: {reason}; motion unchanged{suffix}")
 
-    def _on_gait(self, msg: String) -> None:
-        self._command(f"{self._subscription_name('cpg/gait')} command", "gait", msg.data)
+    def _on_gait(self, serialized: bytes) -> None:
+        text = cdr_string(serialized)
+        if text is None:   # not plain CDR: let rclpy decode it
+            text = deserialize_message(serialized, String).data
+        self._command(f"{self._subscription_name('cpg/gait')} command", "gait", text)
 
     def _on_frequency(self, msg: Float64) -> None:
         self._command(f"{self._subscription_name('cpg/frequency')} command", "frequency_hz", msg.data)
@@ -292,6 +312,14 @@ class CpgNode(Node):
         for name, (description, constraints) in texts.items():
             self.set_descriptor(name, ParameterDescriptor(
                 dynamic_typing=True, description=description, additional_constraints=constraints))
+
+    def set_parameters_atomically(self, parameter_list: list[Parameter]) -> SetParametersResult:
+        """As rclpy's, but setting an undeclared parameter returns a reason naming it (rclpy's names none)."""
+        try:
+            return super().set_parameters_atomically(parameter_list)
+        except ParameterNotDeclaredException:
+            return SetParametersResult(successful=False, reason=undeclared_parameter_reason(
+                parameter_list, self.list_parameters([], 0).names, list(RUNTIME_PARAMETERS)) + " (the settable ones)")
 
     def _coerce_parameters(self, parameters: list[Parameter]) -> list[Parameter]:
         """Pre-set: store an integer given for a floating-point parameter as a double."""
@@ -348,6 +376,10 @@ class CpgNode(Node):
             problems.append(f"rejected {self._last_rejection[0]}")
         self._rejected_since_report = False
         ctrl = self.ctrl
+        limits = ctrl.velocity_limiter.stats()
+        window_ticks = limits.ticks - self._limiter_reported[0]
+        window_limited = limits.limited_ticks - self._limiter_reported[1]
+        self._limiter_reported = (limits.ticks, limits.limited_ticks)
         summary = (f"{ctrl.gait} {ctrl.frequency_hz:.3g} Hz amplitude {ctrl.amplitude:.3g}"
                    f"{'' if ctrl.running else ' (stopped)'}{' (transition)' if ctrl.transition_in_progress else ''}")
         if problems:
@@ -367,6 +399,11 @@ class CpgNode(Node):
             "ticks_in_window": str(stats.ticks),
             "steps_clamped_total": str(self._step_clock.clamped_steps),
             "joint_clamps_total": str(ctrl.clamp_count),
+            # targets are slew-limited to the profile's max_velocity; how often and how much it had to
+            "velocity_limited_ticks_fraction": f"{window_limited / window_ticks if window_ticks else 0.0:.4f}",
+            "velocity_limited_ticks_total": str(limits.limited_ticks),
+            "velocity_ratio_max": f"{ctrl.velocity_limiter.reset_worst():.3f}",
+            "velocity_ratio_max_total": f"{limits.worst_ratio:.3f}",
             "use_sim_time": str(bool(self.get_parameter("use_sim_time").value)).lower(),
             "rejected_commands_total": str(self._rejections),
             "last_rejected_command": source,
@@ -403,7 +440,7 @@ def main(args: Optional[list[str]] = None) -> int:
     except Exception:
         # Ctrl-C / SIGTERM shut the context down while a callback was publishing ("publisher's context is
         # invalid"): that is the requested shutdown, not an error. Anything else is a bug and is raised.
-        if not stop.expected(node is None or node.context.ok()):
+        if not stop.expected(rclpy.ok()):
             raise
     finally:
         if node is not None:

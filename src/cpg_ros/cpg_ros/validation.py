@@ -6,9 +6,15 @@ allowed, so a topic command, `ros2 param set` and /diagnostics all report the sa
 from __future__ import annotations
 
 import math
-from typing import Any, Sequence
+import re
+import struct
+from typing import Any, Optional, Sequence
 
 from cpg_core import CpgConfigError
+
+# CDR encapsulation ids of a serialized message (big/little endian, XCDR1 and XCDR2 plain): byte order of lengths
+_CDR_BYTE_ORDER = {0: ">", 1: "<", 6: ">", 7: "<"}
+_CONTROL_CHARACTER = re.compile(r"[\x00-\x1f\x7f]")
 
 
 def check_range(name: str, value: Sequence[Any]) -> tuple[float, float]:
@@ -34,7 +40,26 @@ def check_number(name: str, value: Any, allowed: tuple[float, float], unit: str 
 
 
 def check_gait(value: Any, allowed: Sequence[str]) -> str:
-    """One of the gait names of the gait table (exact, case-sensitive)."""
+    """One of the gait names of the gait table (exact, case-sensitive, no control characters)."""
+    if isinstance(value, str) and _CONTROL_CHARACTER.search(value):
+        raise CpgConfigError("gait", value, f"a gait name without control characters (NUL, newline...): "
+                                            f"one of {list(allowed)}")
     if not isinstance(value, str) or value not in allowed:
         raise CpgConfigError("gait", value, f"one of {list(allowed)}")
     return value
+
+
+def cdr_string(serialized: bytes) -> Optional[str]:
+    """The text of a serialized std_msgs/String exactly as it was on the wire, NUL and all; None if the
+    encapsulation is not plain CDR. (rclpy's own conversion ends a string at its first NUL: 'walk\\0trot'
+    would arrive as 'walk'.) Bytes that are not UTF-8 become U+FFFD."""
+    if len(serialized) < 8:
+        return None
+    order = _CDR_BYTE_ORDER.get(serialized[1]) if serialized[0] == 0 else None
+    if order is None:
+        return None
+    (length,) = struct.unpack_from(order + "I", serialized, 4)
+    data = serialized[8:8 + length]
+    if data.endswith(b"\0"):
+        data = data[:-1]                     # the terminator CDR counts in the length
+    return data.decode("utf-8", errors="replace")

@@ -7,6 +7,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 
+from cpg_core.errors import quote
+
+UNKNOWN_NAMES_KEPT = 16    # distinct unknown joint names remembered (and shown); hostile input cannot grow more
+
 
 class LatencyWindow:
     """Latency samples (s) collected by one thread and drained by another, with percentiles over each drain."""
@@ -40,10 +44,23 @@ class SimCounters:
     targets_received: int = 0        # accepted joint_targets messages
     targets_applied: int = 0         # target vectors handed to the physics (a burst between steps counts once)
     rejected: dict[str, int] = field(default_factory=dict)   # by kind: length, non_finite, duplicate, empty
-    unknown_names: set[str] = field(default_factory=set)
+    unknown_names: set[str] = field(default_factory=set)   # the first UNKNOWN_NAMES_KEPT distinct ones
+    unknown_name_occurrences: int = 0    # every unknown name in every accepted message, kept or not
     clamped_total: int = 0           # joints clamped to their limits, summed over applied target vectors
     clamped_last: int = 0            # in the last applied vector
     resets: int = 0
+
+    def note_unknown(self, name: str) -> bool:
+        """Count one unknown name; True if it is new and remembered (the first UNKNOWN_NAMES_KEPT only)."""
+        self.unknown_name_occurrences += 1
+        if name in self.unknown_names or len(self.unknown_names) >= UNKNOWN_NAMES_KEPT:
+            return False
+        self.unknown_names.add(name)
+        return True
+
+    def unknown_names_text(self) -> str:
+        """The remembered unknown names, each quoted short (a 1 MB name shows as a prefix)."""
+        return ", ".join(quote(n) for n in sorted(self.unknown_names))
 
 
 def _kv(key: str, value) -> KeyValue:
@@ -73,7 +90,8 @@ def sim_status(name: str, hardware_id: str, counters: SimCounters, *, stale: boo
     ]
     values += [_kv(f"rejected_{kind}", n) for kind, n in sorted(counters.rejected.items())]
     values += [
-        _kv("unknown_joint_names", ",".join(sorted(counters.unknown_names))),
+        _kv("unknown_joint_names", counters.unknown_names_text()),
+        _kv("unknown_joint_name_occurrences", counters.unknown_name_occurrences),
         _kv("clamped_joints_total", counters.clamped_total),
         _kv("clamped_joints_last", counters.clamped_last),
         _kv("resets", counters.resets),

@@ -11,6 +11,8 @@ from typing import Sequence
 
 import numpy as np
 
+from cpg_core.errors import quote
+
 
 class TargetRejected(ValueError):
     """A joint_targets message was refused; `reason` names the offending value and what is allowed."""
@@ -51,10 +53,10 @@ class TargetMerger:
         seen: set[str] = set()
         for name, value in zip(names, positions):
             if name in seen:
-                raise TargetRejected("duplicate", f"joint_targets names {name!r} twice: expected each joint once")
+                raise TargetRejected("duplicate", f"joint_targets names {quote(name)} twice: expected each joint once")
             seen.add(name)
             if not math.isfinite(value):
-                raise TargetRejected("non_finite", f"joint_targets position of {name!r} = {value!r}: "
+                raise TargetRejected("non_finite", f"joint_targets position of {quote(name)} = {value!r}: "
                                                    "expected a finite angle in rad")
         merged = np.array(previous, dtype=float, copy=True)
         unknown: list[str] = []

@@ -2,7 +2,8 @@
 
 Interfaces (all names relative, so they can be remapped):
 - subscribes `joint_targets` (sensor_msgs/JointState), matched BY NAME. Joints not named keep their target; unknown
-  names are warned about once and ignored; a message with names/positions of different lengths, a duplicate name,
+  names are ignored and warned about (a new name at most once per reject_log_period_s; the first 16 are shown on
+  /diagnostics, the rest counted); a message with names/positions of different lengths, a duplicate name,
   or a NaN/inf position is rejected as a whole (throttled log, counted) and the previous targets are kept. Targets
   beyond the joint limits are clamped by the simulator (counted).
 - publishes `joint_states` (sensor_msgs/JointState: measured position, velocity, effort), `odom`
@@ -45,7 +46,7 @@ from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Trigger
 
 from cpg_core.config import load_node_parameters
-from cpg_core.errors import CpgConfigError
+from cpg_core.errors import CpgConfigError, quote
 from cpg_core.stop_request import StopRequest
 from cpg_core.profile import load_robot_profile
 
@@ -220,10 +221,10 @@ class SimNode(Node):
             self._log_rejected(exc)
             return
         for name in update.unknown_names:
-            if name not in self.counters.unknown_names:
-                self.counters.unknown_names.add(name)
-                self.get_logger().warning(
-                    f"joint_targets names unknown joint {name!r}: ignored (known: {', '.join(self.joint_names)})")
+            if self.counters.note_unknown(name):   # a new name: one throttled line (a flood of names: one a period)
+                self._log_throttled("unknown_name", self.get_logger().warning,
+                                    f"joint_targets names unknown joint {quote(name)}: ignored "
+                                    f"(known: {', '.join(self.joint_names)})")
         if update.updated == 0:
             return
         self._commanded = update.positions
@@ -234,15 +235,19 @@ class SimNode(Node):
         self._wake.set()
 
     def _log_rejected(self, exc: TargetRejected) -> None:
+        self._log_throttled(exc.kind, self.get_logger().error,
+                            f"rejected joint_targets: {exc.reason}; keeping the previous targets")
+
+    def _log_throttled(self, kind: str, log, text: str) -> None:
+        """At most one line of each kind per reject_log_period_s; the next one says how many were not logged."""
         now = time.monotonic()
-        last = self._reject_log_at.get(exc.kind)
+        last = self._reject_log_at.get(kind)
         if last is not None and now - last < self.params["reject_log_period_s"]:
-            self._reject_suppressed[exc.kind] = self._reject_suppressed.get(exc.kind, 0) + 1
+            self._reject_suppressed[kind] = self._reject_suppressed.get(kind, 0) + 1
             return
-        more = self._reject_suppressed.pop(exc.kind, 0)
-        self._reject_log_at[exc.kind] = now
-        suffix = f" ({more} more like it since the last report)" if more else ""
-        self.get_logger().error(f"rejected joint_targets: {exc.reason}; keeping the previous targets{suffix}")
+        more = self._reject_suppressed.pop(kind, 0)
+        self._reject_log_at[kind] = now
+        log(text + (f" ({more} more like it since the last report)" if more else ""))
 
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         try:
@@ -402,11 +407,11 @@ def main(args: Optional[list[str]] = None) -> int:
     except RuntimeError as exc:
         # Ctrl-C / SIGTERM shut the context down while a callback was running (rclpy then raises from inside
         # spin): that is the requested shutdown. Otherwise, e.g. PyBullet cannot open its GUI (no display).
-        if not stop.expected(node is None or node.context.ok()):
+        if not stop.expected(rclpy.ok()):
             rclpy.logging.get_logger(NODE_NAME).error(f"cannot start the simulator: {exc}")
             code = 1
     except Exception:
-        if not stop.expected(node is None or node.context.ok()):  # otherwise a bug
+        if not stop.expected(rclpy.ok()):  # otherwise a bug
             raise
     finally:
         if node is not None:

@@ -13,6 +13,8 @@ import re
 from dataclasses import dataclass
 from typing import Iterable, Mapping
 
+from cpg_core.errors import quote
+
 from .errors import LocalProtocolError
 
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
@@ -51,7 +53,7 @@ def _finite(name: str, value) -> float:
 
 def check_tag(tag) -> str:
     if not isinstance(tag, str) or not _TAG.match(tag):
-        raise LocalProtocolError(f"tag = {tag!r} is not allowed: expected 1-64 characters of [A-Za-z0-9_]")
+        raise LocalProtocolError(f"tag = {quote(tag)} is not allowed: expected 1-64 characters of [A-Za-z0-9_]")
     return tag
 
 
@@ -96,10 +98,10 @@ class UrbiEncoder:
         out: dict[str, float] = {}
         for name, value in zip(names, positions):
             if not isinstance(name, str) or name not in self.by_joint:
-                raise LocalProtocolError(f"joint name {name!r} is not allowed: expected one of "
+                raise LocalProtocolError(f"joint name {quote(name)} is not allowed: expected one of "
                                          f"{list(self.joint_names)}")
             if name in out:
-                raise LocalProtocolError(f"joint name {name!r} appears twice: expected each joint at most once")
+                raise LocalProtocolError(f"joint name {quote(name)} appears twice: expected each joint at most once")
             out[name] = _finite(f"position of {name}", value)
         return out
 
@@ -134,7 +136,7 @@ class UrbiEncoder:
         """A tagged query of one joint's value, answered ``[time:tag] value`` (used as the latency ping)."""
         check_tag(tag)
         if joint not in self.by_joint:
-            raise LocalProtocolError(f"joint name {joint!r} is not allowed: expected one of {list(self.joint_names)}")
+            raise LocalProtocolError(f"joint name {quote(joint)} is not allowed: expected one of {list(self.joint_names)}")
         return f"{tag}: {self.by_joint[joint].device}.val;\n".encode("ascii")
 
     def start_streams(self, stream_tag: str = STREAM_TAG) -> bytes:
