@@ -1,48 +1,16 @@
 """aibo_node never leaves the robot's motors on: every run that wrote `motors on;` ends with `motors off;` on the
 wire, whatever the timing of Ctrl-C / SIGTERM (single, double, during start-up, while running), and also when
 the connection that switched the motors on was lost before the stop. Real process, real TCP, bytes recorded."""
-import os
 import signal
 import time
 
 import pytest
 
-from support.processes import NodeProcess
+from support.faults import assert_clean_stop, signal_group, start_aibo_node, wait_for_signal_handlers
 from support.recording_urbi import RecordingUrbiServer
 
 
-def start_node(port, **params):
-    args = ["--ros-args", "-p", f"port:={port}", "-p", "connect_timeout:=1.0"]
-    for k, v in params.items():
-        args += ["-p", f"{k}:={v}"]
-    return NodeProcess("aibo_bridge", "aibo_node", args)
-
-
-def signal_group(node, sig):
-    os.killpg(node.proc.pid, sig)
-
-
-def wait_for_signal_handlers(node, timeout=20.0):
-    """Poll /proc until the process catches SIGTERM: the bridge's handlers are installed (first thing when its
-    module is imported). Before that the interpreter itself is starting (the ROS wheels' bootstrapper even
-    re-executes it) and no project code has run: a Ctrl-C there ends a process that has touched nothing."""
-    deadline = time.monotonic() + timeout
-    bit = 1 << (signal.SIGTERM - 1)
-    while True:
-        with open(f"/proc/{node.proc.pid}/status") as f:
-            caught = next(int(line.split()[1], 16) for line in f if line.startswith("SigCgt:"))
-        if caught & bit:
-            return
-        assert time.monotonic() < deadline, node.output[-2000:]
-        time.sleep(0.005)
-
-
-def assert_clean_stop(node, server, timeout=20.0):
-    code = node.proc.wait(timeout)
-    node.kill()   # joins the output reader
-    assert code == 0, node.output[-3000:]
-    assert "Traceback" not in node.output, node.output[-3000:]
-    assert not server.motors_left_on(), (server.wire()[-400:], node.output[-2000:])
+start_node = start_aibo_node
 
 
 @pytest.mark.parametrize("delay_s", [0.0, 0.002, 0.01, 0.03, 0.1])

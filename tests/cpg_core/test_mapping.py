@@ -21,7 +21,7 @@ def _trace(ctrl, seconds, dt=0.001):
 
 
 def test_lf_joints_span_the_paper_ranges_at_nominal_amplitude():
-    ctrl = LocomotionController(gait="walk")
+    ctrl = LocomotionController(gait="walk", limit_velocity=False)   # eq. (4) itself, before the slew limit
     # Over one whole cycle at 1 ms the sampled extremes are within (2 pi f dt)^2/2 * gain of the true ones;
     # the exact extremes follow from the mapping: centre +- gain.
     pos, _ = _trace(ctrl, 1.0, 0.0005)
@@ -47,7 +47,7 @@ def test_hind_j1_is_mirrored():
 
 
 def test_velocities_are_the_analytic_derivative():
-    ctrl = LocomotionController(gait="walk")
+    ctrl = LocomotionController(gait="walk", limit_velocity=False)   # the mapping's own derivative
     ctrl.set_amplitude(0.7)                      # r moving too: dr/dt term exercised
     pos, vel = _trace(ctrl, 0.3, 0.0005)
     fd = (pos[2:] - pos[:-2]) / 0.001

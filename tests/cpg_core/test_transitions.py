@@ -93,7 +93,7 @@ def _controller_switch(ctrl, new, dt=0.002):
 
 @pytest.mark.parametrize("old,new", PAIRS)
 def test_controller_switch_completes_within_one_cycle_and_stays_continuous(old, new):
-    ctrl = LocomotionController(gait=old)
+    ctrl = LocomotionController(gait=old, limit_velocity=False)   # the transition itself, before the slew limit
     ctrl.step(0.002)
     t, cycle, max_jump, vel_err = _controller_switch(ctrl, new)
     assert t < cycle, f"{old}->{new} took {t:.3f} s"

@@ -6,7 +6,11 @@ line) and can then misbehave on purpose (`mode`):
   - "close_after_motors_on": close a connection as soon as `motors on;` arrived on it (a link that drops);
   - "banner_then_close": send the banner and ident, then close at once, on every connection;
   - "silent": accept and never send anything (no banner);
-  - "never_read": send the banner, keep streaming, never read (the bridge's writes block once buffers fill).
+  - "never_read": send the banner, keep streaming, never read (the bridge's writes block once buffers fill;
+    the receive buffer is made small so that happens within a second at a fast frame rate). `drain()` reads
+    what the kernel still holds, so the test can judge the wire afterwards;
+  - "garbage": send the banner, then stream garbage (no newline for 20 kB, binary, bad headers) and read all;
+  - "readback": like keepalive, but the streamed line is a joint read-back (`legLF1`), as a robot's stream.
 """
 from __future__ import annotations
 
@@ -19,6 +23,9 @@ from dataclasses import dataclass, field
 BANNER = (b"[00000001:start] *** URBI Kernel version 1.0 (recording test server)\n"
           b"[00000002:ident] *** ID: U1\n")
 KEEPALIVE = b"[00000010:notag] 0.000000\n"
+READBACK = b"[00000010:legLF1] 0.000000\n"
+GARBAGE = (b"\xff\xfe\x00garbage\n", b"x" * 20000 + b"\n", b"[0000:bad header\n", b"[00000011:error] !!! nope\n")
+SMALL_RCVBUF = 4096
 
 
 @dataclass
@@ -32,12 +39,15 @@ class RecordingUrbiServer:
     def __init__(self, mode: str = "keepalive", port: int = 0) -> None:
         self.mode = mode
         self._listener = socket.create_server(("127.0.0.1", port))
+        if mode == "never_read":    # accepted sockets inherit it: the bridge's writes block soon
+            self._listener.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, SMALL_RCVBUF)
         self.port = self._listener.getsockname()[1]
         self.connections: list[Connection] = []
         self._socks: dict[socket.socket, Connection] = {}
         self._lock = threading.Lock()
         self.motors_on_seen = threading.Event()
         self._stop = threading.Event()
+        self._sent = 0
         self._thread = threading.Thread(target=self._run, daemon=True)
 
     # -- what a test asks ---------------------------------------------------------------------------------
@@ -50,6 +60,26 @@ class RecordingUrbiServer:
         with self._lock:
             return len(self.connections)
 
+    def drain(self, timeout: float = 2.0) -> None:
+        """Read everything the clients sent that is still in the kernel's buffers (never_read mode: after the
+        bridge stopped), until each socket is closed by its peer or `timeout` passes."""
+        self._stop.set()
+        self._thread.join(5)
+        deadline = time.monotonic() + timeout
+        socks = list(self._socks)
+        while socks and time.monotonic() < deadline:
+            ready, _, _ = select.select(socks, [], [], 0.05)
+            for s in ready:
+                try:
+                    data = s.recv(65536)
+                except OSError:
+                    data = b""
+                if not data:
+                    socks.remove(s)
+                    continue
+                with self._lock:
+                    self._socks[s].received += data
+
     def motors_left_on(self) -> bool:
         """True if the last `motors on;` on the wire has no `motors off;` after it."""
         w = self.wire()
@@ -60,12 +90,17 @@ class RecordingUrbiServer:
         self._thread.start()
         return self
 
-    def __exit__(self, *exc) -> None:
+    def close(self) -> None:
+        """Stop serving and close every socket (a robot that dies); the recording stays readable."""
         self._stop.set()
-        self._thread.join(5)
+        if self._thread.is_alive():
+            self._thread.join(5)
         for s in list(self._socks):
             s.close()
         self._listener.close()
+
+    def __exit__(self, *exc) -> None:
+        self.close()
 
     def _close(self, s: socket.socket) -> None:
         with self._lock:
@@ -104,12 +139,15 @@ class RecordingUrbiServer:
                     if self.mode == "close_after_motors_on" and b"motors off;" not in conn.received:
                         self._close(s)
             now = time.monotonic()
-            if self.mode in ("keepalive", "never_read") and now >= next_keepalive:
+            if self.mode in ("keepalive", "never_read", "garbage", "readback") and now >= next_keepalive:
                 next_keepalive = now + 0.05
+                self._sent += 1
+                line = GARBAGE[self._sent % len(GARBAGE)] if self.mode == "garbage" else \
+                    READBACK if self.mode == "readback" else KEEPALIVE
                 for s in list(self._socks):
                     try:
                         s.setblocking(False)
-                        s.send(KEEPALIVE)
+                        s.send(line)
                     except OSError:
                         pass
                     finally:

@@ -4,6 +4,9 @@ It owns the 12-oscillator AIBO network (cpg_core.topology), the set-point schedu
 (cpg_core.transitions) and the output mapping (cpg_core.mapping). Time is passed in: ``step(dt)`` advances by
 dt seconds, sub-stepped so that no integration step exceeds ``integration.max_step_s``.
 
+The targets are clamped to the joint limits, then slew-limited to the profile's max_velocity
+(cpg_core.limits, on by default: ``limit_velocity=False`` gives the raw eq. (4) output, for the paper's figures).
+
 Commands (all validated first; a rejected command changes nothing):
 - ``set_gait``: moves the phase pattern to the new gait and blends the joint mapping (centre, polarity x gain)
   with the same profile s(t); the intra-leg leads are part of the pattern, so they move with it.

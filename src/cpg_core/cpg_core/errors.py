@@ -32,8 +32,8 @@ class CpgConfigError(ValueError):
         self.parameter = parameter
         self.value = value
         self.allowed = allowed
-        name = parameter if len(str(parameter)) <= QUOTE_MAX_CHARS else quote(parameter)
-        super().__init__(f"{name} = {quote(value)} is not allowed: expected {allowed}")
+        # the parameter's name comes from code or a file path, never from a peer: only the value is shortened
+        super().__init__(f"{parameter} = {quote(value)} is not allowed: expected {allowed}")
 
 
 def undeclared_parameter_reason(parameters: list, declared: list[str], settable: Optional[list[str]] = None) -> str:

@@ -384,7 +384,7 @@ def fig10(out: Path, cfg: NetworkConfig, gaits: GaitTable) -> Path:
 
 def fig12(out: Path, cfg: NetworkConfig, gaits: GaitTable) -> Path:
     sc = SCENARIOS["fig12"]
-    ctrl = LocomotionController(mapping=sc["mapping"], gait=sc["gait"])
+    ctrl = LocomotionController(mapping=sc["mapping"], gait=sc["gait"], limit_velocity=False)   # eq. (4) as published
     dt = sc["dt"]
     for _ in range(int(round(sc["settle"] / dt))):
         ctrl.step(dt)

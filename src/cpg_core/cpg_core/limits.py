@@ -38,6 +38,10 @@ class VelocityLimiter:
         self.position = np.array(initial, dtype=float)
         if self.position.shape != vmax.shape:
             raise CpgConfigError("initial", self.position.tolist(), f"{vmax.size} positions, one per joint")
+        self._neg_vmax = -vmax
+        self._inv_vmax = 1.0 / vmax
+        self._dt = math.nan
+        self._allowed = self._neg_allowed = vmax
         self._ticks = 0
         self._limited_ticks = 0
         self._worst = 0.0            # since construction
@@ -47,28 +51,34 @@ class VelocityLimiter:
         """(positions, velocities, joints limited) after limiting the requested targets of one step of `dt` s.
 
         The commanded/limit ratio of the statistics is the analytic velocity's (what the CPG asks for), whatever
-        the output's lag behind the requested position. Velocities out are capped at ±max_velocity; a limited joint moves
-        at exactly max_velocity towards its requested position."""
+        the output's lag behind the requested position. Velocities out are capped at ±max_velocity; a limited
+        joint moves at exactly max_velocity towards its requested position. New arrays are returned."""
         if not (math.isfinite(dt) and dt > 0.0):
             raise CpgConfigError("dt", dt, "a finite time step > 0 s")
-        vmax = self.max_velocity
-        step = positions - self.position
-        allowed = vmax * dt
-        ratio = float(np.max(np.abs(velocities) / vmax))
+        vmax, neg_vmax = self.max_velocity, self._neg_vmax
+        if dt != self._dt:                    # the usual case is a fixed tick: keep its step bounds
+            self._dt, self._allowed = dt, vmax * dt
+            self._neg_allowed = -self._allowed
+        ratio = float(np.max(np.abs(velocities) * self._inv_vmax))
         self._ticks += 1
-        self._worst = max(self._worst, ratio)
-        self._worst_window = max(self._worst_window, ratio)
-        limited = np.abs(step) > allowed
-        n_limited = int(np.count_nonzero(limited))
+        if ratio > self._worst_window:
+            self._worst_window = ratio
+            self._worst = max(self._worst, ratio)
+        vel = np.minimum(velocities, vmax)
+        np.maximum(vel, neg_vmax, out=vel)
+        step = positions - self.position
+        moved = np.minimum(step, self._allowed)
+        np.maximum(moved, self._neg_allowed, out=moved)
+        n_limited = int(np.count_nonzero(moved != step))
         if n_limited:
             self._limited_ticks += 1
-            out = self.position + np.clip(step, -allowed, allowed)
-            vel = np.where(limited, np.sign(step) * vmax, np.clip(velocities, -vmax, vmax))
+            limited = moved != step
+            vel[limited] = np.copysign(vmax[limited], step[limited])
+            moved += self.position
+            self.position = moved
         else:
-            out = np.array(positions, dtype=float)
-            vel = np.clip(velocities, -vmax, vmax)
-        self.position = out
-        return out, vel, n_limited
+            self.position = np.array(positions, dtype=float)
+        return self.position.copy(), vel, n_limited
 
     def stats(self) -> LimiterStats:
         return LimiterStats(self._ticks, self._limited_ticks, self._worst)

@@ -1,0 +1,212 @@
+"""Soak: the whole graph for 10 minutes at the default rates (cpg_node at 1 kHz), commanded every few seconds.
+
+One graph: cpg_node (rate_hz 1000) -> joint_targets -> sim_node AND aibo_node -> mock_urbi_server, plus the
+same-run baseline benchmarks/ros_bare_publisher.py at 1000 Hz on bare/joint_targets. Every `--command-period`
+seconds a gait, frequency or amplitude command goes to cpg_node (topics, in turn). Sampled once a second for
+every process: resident memory (VmRSS) and open file descriptors (/proc/<pid>/fd). A subscriber here records
+the middleware's reception time of every joint_targets and bare message.
+
+Goals: RSS and fd growth < 1 % from the end of the warm-up to the end (median of the first and the last 10
+samples); no gap in joint_targets longer than 5 control periods (5 ms) that the bare publisher does not also
+show at the same time (an overlapping bare gap > 5 ms: the machine, not the node, stalled).
+
+Usage: python benchmarks/bench_soak.py [--quick] [--duration S] [--json PATH]   (in scripts/in_workspace.sh)
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from array import array
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+
+RATE_HZ = 1000.0
+GAP_PERIODS = 5.0
+GOAL_GROWTH = 0.01
+COMMANDS = [("gait", "trot"), ("frequency", 2.5), ("amplitude", 0.8), ("gait", "pace"), ("frequency", 1.5),
+            ("amplitude", 1.2), ("gait", "bound"), ("frequency", 2.0), ("amplitude", 1.0), ("gait", "walk")]
+
+
+def proc_sample(pid: int) -> tuple[int, int]:
+    """(RSS kB, open fds) of a process."""
+    with open(f"/proc/{pid}/status") as f:
+        rss = next(int(line.split()[1]) for line in f if line.startswith("VmRSS:"))
+    return rss, len(os.listdir(f"/proc/{pid}/fd"))
+
+
+def growth(samples: list[int], warmup: int) -> dict:
+    """Growth from the end of the warm-up to the end: medians of the first and the last 10 samples."""
+    after = samples[warmup:]
+    if len(after) < 4:
+        return {"start": None, "end": None, "growth": None}
+    k = min(10, len(after) // 2)
+    start, end = float(np.median(after[:k])), float(np.median(after[-k:]))
+    return {"start": start, "end": end, "growth": (end - start) / start if start else None,
+            "max": max(after)}
+
+
+def gaps(received_ns: array, limit_s: float) -> list[tuple[float, float]]:
+    """(start, end) in seconds of every interval between consecutive receptions longer than limit_s."""
+    t = np.frombuffer(received_ns, dtype=np.int64).astype(float) * 1e-9 if len(received_ns) else np.zeros(0)
+    if t.size < 2:
+        return []
+    d = np.diff(t)
+    return [(float(t[i]), float(t[i + 1])) for i in np.nonzero(d > limit_s)[0]]
+
+
+def unexplained(cpg_gaps: list, bare_gaps: list) -> list:
+    """cpg gaps that no bare gap overlaps."""
+    return [g for g in cpg_gaps if not any(b0 < g[1] and g[0] < b1 for b0, b1 in bare_gaps)]
+
+
+class Graph:
+    """The processes of the soak, started as `ros2 run` would."""
+
+    def __init__(self) -> None:
+        from graph_processes import NodeProcess, ros_env
+        self.mock = NodeProcess("aibo_bridge", "mock_urbi_server", ["--port", "0"])
+        line = self.mock.wait_for_line("listening on", 20)
+        port = int(re.search(r"127\.0\.0\.1:(\d+)", line).group(1))
+        self.cpg = NodeProcess("cpg_ros", "cpg_node", ["--ros-args", "-p", f"rate_hz:={RATE_HZ}"])
+        self.sim = NodeProcess("sim_bridge", "sim_node")
+        self.aibo = NodeProcess("aibo_bridge", "aibo_node", ["--ros-args", "-p", f"port:={port}"])
+        self.bare_proc = subprocess.Popen(
+            [sys.executable, str(ROOT / "benchmarks" / "ros_bare_publisher.py"), "--rate", str(RATE_HZ)],
+            env=ros_env(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        self.cpg.wait_for_line("publishing 12 joint targets", 30)
+        self.sim.wait_for_line("sim_node ready", 60)
+        self.aibo.wait_for_line("connected to", 30)
+
+    def pids(self) -> dict[str, int]:
+        return {"cpg_node": self.cpg.proc.pid, "sim_node": self.sim.proc.pid, "aibo_node": self.aibo.proc.pid,
+                "mock_urbi_server": self.mock.proc.pid, "bare_publisher": self.bare_proc.pid}
+
+    def stop(self) -> dict[str, int]:
+        codes = {}
+        for name, node in (("cpg_node", self.cpg), ("sim_node", self.sim), ("aibo_node", self.aibo),
+                           ("mock_urbi_server", self.mock)):
+            try:
+                codes[name] = node.interrupt(20)
+            except Exception:   # noqa: BLE001 - a stop that hangs is reported as such
+                codes[name] = None
+            node.kill()
+        os.killpg(self.bare_proc.pid, signal.SIGINT)
+        codes["bare_publisher"] = self.bare_proc.wait(10)
+        return codes
+
+
+def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    from sensor_msgs.msg import JointState
+    from std_msgs.msg import Float64, String
+
+    graph = Graph()
+    rclpy.init()
+    node = rclpy.create_node("bench_soak")
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    received = {"cpg": array("q"), "bare": array("q")}
+    qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+    for key, topic in (("cpg", "joint_targets"), ("bare", "bare/joint_targets")):
+        node.create_subscription(JointState, topic, lambda msg, info, k=key:
+                                 received[k].append(info["received_timestamp"]), qos)
+    pubs = {"gait": node.create_publisher(String, "cpg/gait", 10),
+            "frequency": node.create_publisher(Float64, "cpg/frequency", 10),
+            "amplitude": node.create_publisher(Float64, "cpg/amplitude", 10)}
+    pids = graph.pids()
+    samples: dict[str, dict[str, list[int]]] = {n: {"rss_kb": [], "fds": []} for n in pids}
+    commands_sent = 0
+    try:
+        start = time.monotonic()
+        next_sample = next_command = start
+        while (now := time.monotonic()) < start + duration_s:
+            if now >= next_sample:
+                next_sample += 1.0
+                for name, pid in pids.items():
+                    rss, fds = proc_sample(pid)
+                    samples[name]["rss_kb"].append(rss)
+                    samples[name]["fds"].append(fds)
+            if now >= next_command:
+                next_command += command_period_s
+                kind, value = COMMANDS[commands_sent % len(COMMANDS)]
+                pubs[kind].publish(String(data=value) if kind == "gait" else Float64(data=float(value)))
+                commands_sent += 1
+            executor.spin_once(timeout_sec=0.01)
+        alive = {name: os.path.exists(f"/proc/{pid}") for name, pid in pids.items()}
+    finally:
+        codes = graph.stop()
+        node.destroy_node()
+        rclpy.try_shutdown()
+    warmup = int(warmup_s)
+    limit = GAP_PERIODS / RATE_HZ
+    cpg_gaps, bare_gaps = gaps(received["cpg"], limit), gaps(received["bare"], limit)
+    bad = unexplained(cpg_gaps, bare_gaps)
+    procs = {name: {"rss": growth(s["rss_kb"], warmup), "fds": growth(s["fds"], warmup)}
+             for name, s in samples.items()}
+    worst_rss = max((p["rss"]["growth"] or 0.0) for p in procs.values())
+    worst_fds = max((p["fds"]["growth"] or 0.0) for p in procs.values())
+    return {
+        "duration_s": duration_s, "warmup_s": warmup_s, "rate_hz": RATE_HZ, "commands_sent": commands_sent,
+        "processes": procs, "exit_codes": codes, "alive_at_end": alive,
+        "messages": {k: len(v) for k, v in received.items()},
+        "gap_limit_ms": limit * 1e3,
+        "cpg_gaps": len(cpg_gaps), "bare_gaps": len(bare_gaps), "cpg_gaps_not_in_bare": len(bad),
+        "cpg_gaps_not_in_bare_ms": [round((b - a) * 1e3, 2) for a, b in bad[:50]],
+        "cpg_gap_max_ms": max(((b - a) * 1e3 for a, b in cpg_gaps), default=0.0),
+        "bare_gap_max_ms": max(((b - a) * 1e3 for a, b in bare_gaps), default=0.0),
+        "goals": {"rss_growth_below_1pct": worst_rss < GOAL_GROWTH, "fd_growth_below_1pct": worst_fds < GOAL_GROWTH,
+                  "no_gap_the_bare_publisher_does_not_show": not bad,
+                  "every_process_alive_and_exit_0": all(alive.values()) and all(c == 0 for c in codes.values())},
+    }
+
+
+def table(r: dict) -> str:
+    rows = ["| process | RSS start → end MB | RSS growth | fds start → end | fd growth | exit |",
+            "|---|---|---|---|---|---|"]
+    for name, p in r["processes"].items():
+        rss, fds = p["rss"], p["fds"]
+        fmt = lambda g: "-" if g is None else f"{g * 100:+.2f} %"   # noqa: E731
+        rows.append(f"| {name} | {rss['start'] / 1024:.1f} → {rss['end'] / 1024:.1f} | {fmt(rss['growth'])} | "
+                    f"{fds['start']:.0f} → {fds['end']:.0f} | {fmt(fds['growth'])} | {r['exit_codes'].get(name)} |"
+                    if rss["start"] else f"| {name} | - | - | - | - | {r['exit_codes'].get(name)} |")
+    rows.append("")
+    rows.append(f"joint_targets: {r['messages']['cpg']} messages, {r['cpg_gaps']} gaps > {r['gap_limit_ms']:.0f} ms "
+                f"(max {r['cpg_gap_max_ms']:.1f} ms); bare publisher: {r['messages']['bare']} messages, "
+                f"{r['bare_gaps']} gaps (max {r['bare_gap_max_ms']:.1f} ms); cpg gaps the bare publisher does not "
+                f"show: {r['cpg_gaps_not_in_bare']} {r['cpg_gaps_not_in_bare_ms'][:10]}")
+    rows.append(f"{r['commands_sent']} commands in {r['duration_s']:.0f} s; goals: " +
+                ", ".join(f"{k} {'met' if v else 'NOT met'}" for k, v in r["goals"].items()))
+    return "\n".join(rows)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="15 s with 5 s of warm-up (a smoke check)")
+    parser.add_argument("--duration", type=float, default=600.0, help="s of soak")
+    parser.add_argument("--warmup", type=float, default=60.0, help="s excluded from the growth figures")
+    parser.add_argument("--command-period", type=float, default=3.0, help="s between commands")
+    parser.add_argument("--json", type=Path, default=None)
+    args = parser.parse_args(argv)
+    duration, warmup = (15.0, 5.0) if args.quick else (args.duration, args.warmup)
+    result = run(duration, warmup, args.command_period)
+    print(table(result))
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(result, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
