@@ -36,12 +36,20 @@ def test_banner_then_close_reconnects_on_the_exponential_schedule_up_to_the_cap_
     assert len(re.findall("retrying in", node.output)) <= 3, node.output[-3000:]
 
 
-def test_a_robot_that_never_reads_gets_a_blocked_write_reason_and_motors_off_on_a_last_connection():
-    # a fast frame rate fills the small receive buffer within a fraction of a second
+def test_a_robot_that_never_reads_gets_a_blocked_write_reason_and_motors_off_on_a_last_connection(probe):
+    # frames at 2 kHz fill the socket buffers (~2 MB on loopback) within a few seconds
+    from sensor_msgs.msg import JointState
+    from cpg_core import load_robot_profile
+    profile = load_robot_profile("aibo_ers7")
+    pub = probe.node.create_publisher(JointState, "joint_targets", 10)
     with RecordingUrbiServer("never_read") as server, \
-            start_aibo_node(server.port, frame_period=0.002, reconnect_backoff_initial=5.0,
-                            reconnect_backoff_max=5.0) as node:
-        line = node.wait_for_line("write was blocked", 30)
+            start_aibo_node(server.port, frame_period=0.0005, targets_timeout=1000.0,
+                            reconnect_backoff_initial=5.0, reconnect_backoff_max=5.0) as node:
+        node.wait_for_line("connected to 127.0.0.1", 20)
+        probe.spin_until(lambda: pub.get_subscription_count() > 0, 10, "aibo_node subscribed")
+        pub.publish(JointState(name=list(profile.joint_names),
+                               position=((profile.lower + profile.upper) / 2).tolist()))
+        line = node.wait_for_line("write was blocked", 40)
         assert "not reading" in line and "timed out" not in line, line
         signal_group(node, signal.SIGINT)
         code = node.proc.wait(20)

@@ -50,7 +50,8 @@ def test_cpg_node_targets_never_exceed_max_velocity_even_at_5_hz_trot_amplitude_
     dt = np.diff(s.stamp)
     assert np.all(dt > 0)
     step_ratio = np.abs(np.diff(s.position, axis=0)) / (vmax * dt[:, None])
-    assert step_ratio.max() <= 1 + 1e-6, step_ratio.max()      # continuity: no jump faster than the limit
+    # continuity: no step faster than the limit (1e-3: the float seconds of a stamp resolve ~0.2 us of 5 ms)
+    assert step_ratio.max() <= 1 + 1e-3, step_ratio.max()
     assert step_ratio.max() > 0.99                               # and it really was at the limit
     assert float(diag["velocity_ratio_max_total"]) > 5.0         # what the CPG asked for, reported
     assert float(diag["velocity_limited_ticks_fraction"]) > 0.5
@@ -72,6 +73,7 @@ def test_cpg_node_quotes_hostile_strings_short_rejects_nul_and_names_undeclared_
         assert "'walk\\x00trot'" in line, line
         for i in range(50):                                    # a flood of different bad gaits
             pub.publish(String(data=f"gallop{i}"))
+            probe.spin_for(0.01)                               # depth 10: paced so none is dropped
         params = ParamClient(probe, "/cpg_node")
         result = params.set("no_such_parameter", 1.0)
         assert not result.successful and "'no_such_parameter'" in result.reason, result.reason
@@ -98,23 +100,28 @@ def test_sim_node_bounds_100000_distinct_unknown_joint_names_in_log_memory_and_d
         log_before = len(node.output)
         pad = "x" * 200
         sent = 0
-        deadline = time.monotonic() + 60
-        while int(diag.get("unknown_joint_name_occurrences", 0)) < 100_000:
-            assert time.monotonic() < deadline, diag
-            if sent < 100_000:                                   # 100 distinct names a message
-                names = [f"bad_{sent + k:06d}_{pad}" for k in range(100)]
-                pub.publish(JointState(name=names, position=[0.0] * 100))
+
+        def send(messages):
+            nonlocal sent
+            for _ in range(messages):                            # 100 distinct names a message
+                pub.publish(JointState(name=[f"bad_{sent + k:07d}_{pad}" for k in range(100)],
+                                       position=[0.0] * 100))
                 sent += 100
                 probe.spin_for(0.002)
-            else:
-                probe.spin_for(0.1)
+        send(1000)
+        deadline = time.monotonic() + 30
+        while int(diag.get("unknown_joint_name_occurrences", 0)) < 100_000:
+            assert time.monotonic() < deadline, diag
+            probe.spin_for(1.1)                                  # a /diagnostics period
+            if int(diag.get("unknown_joint_name_occurrences", 0)) < 100_000:
+                send(20)                                         # the depth-10 queue dropped some: more names
         rss_after = rss_kb(node.proc.pid)
         assert node.interrupt() == 0
     grown_log = len(node.output) - log_before
     assert grown_log < 20_000, grown_log                          # ~25 MB of names, a few throttled lines
     assert rss_after - rss_before < 10_000, (rss_before, rss_after)   # kB; the names alone are 25 MB
     assert len(diag["unknown_joint_names"]) < 2000
-    assert int(diag["unknown_joint_name_occurrences"]) == 100_000
+    assert int(diag["unknown_joint_name_occurrences"]) >= 100_000
 
 
 STARTUP_DELAYS = [0.0, 0.15, 0.4, 0.8]

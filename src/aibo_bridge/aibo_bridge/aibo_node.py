@@ -219,6 +219,7 @@ def main(args: Optional[list[str]] = None) -> int:
         if node is not None:
             node.destroy_node()       # closes the link first: stop streams, motors off
         rclpy.try_shutdown()
+        stop.finished()
     return 0
 
 

@@ -22,6 +22,13 @@ class StopSignals:
         for sig in (signal.SIGINT, signal.SIGTERM):   # also when started with SIGINT ignored (background job)
             signal.signal(sig, self._on_signal)
 
+    def finished(self) -> None:
+        """The stop is complete (motors off written): ignore further signals. Python puts the default action
+        back for its handlers while the interpreter finalises, so a late Ctrl-C would otherwise end an exit
+        that has nothing left to do with -2 instead of 0."""
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_IGN)
+
     def _on_signal(self, signum: int, frame) -> None:
         self.count += 1
         self.event.set()

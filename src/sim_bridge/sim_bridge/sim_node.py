@@ -395,8 +395,10 @@ def main(args: Optional[list[str]] = None) -> int:
     node: Optional[SimNode] = None
     code = 0
     try:
-        node = SimNode()
+        # The executor exists before the node announces itself: a signal right after "ready" must not
+        # interrupt the executor's construction (as in cpg_node).
         executor = SingleThreadedExecutor()
+        node = SimNode()
         executor.add_node(node)
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
