@@ -29,6 +29,9 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from node_parameters import ros_args  # noqa: E402
 
 RATE_HZ = 1000.0
 GAP_PERIODS = 5.0
@@ -75,17 +78,22 @@ class Graph:
     def __init__(self) -> None:
         from graph_processes import NodeProcess, ros_env
         self.mock = NodeProcess("aibo_bridge", "mock_urbi_server", ["--port", "0"])
-        line = self.mock.wait_for_line("listening on", 20)
-        port = int(re.search(r"127\.0\.0\.1:(\d+)", line).group(1))
-        self.cpg = NodeProcess("cpg_ros", "cpg_node", ["--ros-args", "-p", f"rate_hz:={RATE_HZ}"])
-        self.sim = NodeProcess("sim_bridge", "sim_node")
-        self.aibo = NodeProcess("aibo_bridge", "aibo_node", ["--ros-args", "-p", f"port:={port}"])
-        self.bare_proc = subprocess.Popen(
-            [sys.executable, str(ROOT / "benchmarks" / "ros_bare_publisher.py"), "--rate", str(RATE_HZ)],
-            env=ros_env(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-        self.cpg.wait_for_line("publishing 12 joint targets", 30)
-        self.sim.wait_for_line("sim_node ready", 60)
-        self.aibo.wait_for_line("connected to", 30)
+        self.cpg = self.sim = self.aibo = self.bare_proc = None
+        try:
+            line = self.mock.wait_for_line("listening on", 20)
+            port = int(re.search(r"127\.0\.0\.1:(\d+)", line).group(1))
+            self.cpg = NodeProcess("cpg_ros", "cpg_node", ros_args("cpg_node", rate_hz=RATE_HZ))
+            self.sim = NodeProcess("sim_bridge", "sim_node")
+            self.aibo = NodeProcess("aibo_bridge", "aibo_node", ros_args("aibo_node", port=port))
+            self.bare_proc = subprocess.Popen(
+                [sys.executable, str(ROOT / "benchmarks" / "ros_bare_publisher.py"), "--rate", str(RATE_HZ)],
+                env=ros_env(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+            self.cpg.wait_for_line("publishing 12 joint targets", 30)
+            self.sim.wait_for_line("sim_node ready", 60)
+            self.aibo.wait_for_line("connected to", 30)
+        except BaseException:
+            self.stop()
+            raise
 
     def pids(self) -> dict[str, int]:
         return {"cpg_node": self.cpg.proc.pid, "sim_node": self.sim.proc.pid, "aibo_node": self.aibo.proc.pid,
@@ -95,13 +103,16 @@ class Graph:
         codes = {}
         for name, node in (("cpg_node", self.cpg), ("sim_node", self.sim), ("aibo_node", self.aibo),
                            ("mock_urbi_server", self.mock)):
+            if node is None:
+                continue
             try:
                 codes[name] = node.interrupt(20)
             except Exception:   # noqa: BLE001 - a stop that hangs is reported as such
                 codes[name] = None
             node.kill()
-        os.killpg(self.bare_proc.pid, signal.SIGINT)
-        codes["bare_publisher"] = self.bare_proc.wait(10)
+        if self.bare_proc is not None:
+            os.killpg(self.bare_proc.pid, signal.SIGINT)
+            codes["bare_publisher"] = self.bare_proc.wait(10)
         return codes
 
 
@@ -158,7 +169,7 @@ def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
     worst_rss = max((p["rss"]["growth"] or 0.0) for p in procs.values())
     worst_fds = max((p["fds"]["growth"] or 0.0) for p in procs.values())
     return {
-        "duration_s": duration_s, "warmup_s": warmup_s, "rate_hz": RATE_HZ, "commands_sent": commands_sent,
+        "benchmark": "soak", "duration_s": duration_s, "warmup_s": warmup_s, "rate_hz": RATE_HZ, "commands_sent": commands_sent,
         "processes": procs, "exit_codes": codes, "alive_at_end": alive,
         "messages": {k: len(v) for k, v in received.items()},
         "gap_limit_ms": limit * 1e3,
@@ -200,7 +211,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args(argv)
     duration, warmup = (15.0, 5.0) if args.quick else (args.duration, args.warmup)
-    result = run(duration, warmup, args.command_period)
+    result = {**run(duration, warmup, args.command_period), "quick": args.quick}
     print(table(result))
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
