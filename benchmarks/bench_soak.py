@@ -4,7 +4,9 @@ One graph: cpg_node (rate_hz 1000) -> joint_targets -> sim_node AND aibo_node ->
 same-run baseline benchmarks/ros_bare_publisher.py at 1000 Hz on bare/joint_targets. Every `--command-period`
 seconds a gait, frequency or amplitude command goes to cpg_node (topics, in turn). Sampled once a second for
 every process: resident memory (VmRSS) and open file descriptors (/proc/<pid>/fd). A subscriber here records
-the middleware's reception time of every joint_targets and bare message.
+the writer's DDS source timestamp (taken when the publisher published) of every joint_targets and bare
+message: a gap between consecutive ones is a stretch in which the publisher did not publish (or its messages
+were lost on the way: the message counts show that).
 
 Goals: RSS and fd growth < 1 % from the end of the warm-up to the end (median of the first and the last 10
 samples); no gap in joint_targets longer than 5 control periods (5 ms) that the bare publisher does not also
@@ -59,7 +61,7 @@ def growth(samples: list[int], warmup: int) -> dict:
 
 
 def gaps(received_ns: array, limit_s: float) -> list[tuple[float, float]]:
-    """(start, end) in seconds of every interval between consecutive receptions longer than limit_s."""
+    """(start, end) in seconds of every interval between consecutive publish times longer than limit_s."""
     t = np.frombuffer(received_ns, dtype=np.int64).astype(float) * 1e-9 if len(received_ns) else np.zeros(0)
     if t.size < 2:
         return []
@@ -132,7 +134,7 @@ def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
     qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
     for key, topic in (("cpg", "joint_targets"), ("bare", "bare/joint_targets")):
         node.create_subscription(JointState, topic, lambda msg, info, k=key:
-                                 received[k].append(info["received_timestamp"]), qos)
+                                 received[k].append(info["source_timestamp"]), qos)
     pubs = {"gait": node.create_publisher(String, "cpg/gait", 10),
             "frequency": node.create_publisher(Float64, "cpg/frequency", 10),
             "amplitude": node.create_publisher(Float64, "cpg/amplitude", 10)}
@@ -172,6 +174,7 @@ def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
         "benchmark": "soak", "duration_s": duration_s, "warmup_s": warmup_s, "rate_hz": RATE_HZ, "commands_sent": commands_sent,
         "processes": procs, "exit_codes": codes, "alive_at_end": alive,
         "messages": {k: len(v) for k, v in received.items()},
+        "messages_expected": int(duration_s * RATE_HZ),
         "gap_limit_ms": limit * 1e3,
         "cpg_gaps": len(cpg_gaps), "bare_gaps": len(bare_gaps), "cpg_gaps_not_in_bare": len(bad),
         "cpg_gaps_not_in_bare_ms": [round((b - a) * 1e3, 2) for a, b in bad[:50]],
@@ -193,7 +196,8 @@ def table(r: dict) -> str:
                     f"{fds['start']:.0f} → {fds['end']:.0f} | {fmt(fds['growth'])} | {r['exit_codes'].get(name)} |"
                     if rss["start"] else f"| {name} | - | - | - | - | {r['exit_codes'].get(name)} |")
     rows.append("")
-    rows.append(f"joint_targets: {r['messages']['cpg']} messages, {r['cpg_gaps']} gaps > {r['gap_limit_ms']:.0f} ms "
+    rows.append(f"expected ~{r['messages_expected']} messages a stream. "
+                f"joint_targets: {r['messages']['cpg']} messages, {r['cpg_gaps']} gaps > {r['gap_limit_ms']:.0f} ms "
                 f"(max {r['cpg_gap_max_ms']:.1f} ms); bare publisher: {r['messages']['bare']} messages, "
                 f"{r['bare_gaps']} gaps (max {r['bare_gap_max_ms']:.1f} ms); cpg gaps the bare publisher does not "
                 f"show: {r['cpg_gaps_not_in_bare']} {r['cpg_gaps_not_in_bare_ms'][:10]}")

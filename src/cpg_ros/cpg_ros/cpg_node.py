@@ -11,7 +11,8 @@ Published
                      limit); header.stamp = node clock (sim time under ``use_sim_time``).
                      Guarantee: no joint target moves faster than the profile's max_velocity: consecutive
                      positions differ by at most max_velocity x the integrated step, and |velocity| <=
-                     max_velocity (cpg_core.limits; /diagnostics says how often and how much it limits).
+                     max_velocity (cpg_core.limits; /diagnostics says how often and how much it limits),
+                     unless ``limit_joint_velocity`` is false (then the raw eq. (4) targets).
   ``cpg/state``      sensor_msgs/JointState at ``state_rate_hz``, one entry per OSCILLATOR (name = oscillator
                      name): position = phase theta_i wrapped to [0, 2 pi) rad, velocity = phase rate dtheta_i/dt
                      in rad/s (measured between two state messages), effort = amplitude r_i (the oscillator's
@@ -62,6 +63,7 @@ from std_srvs.srv import Trigger
 
 from cpg_core import CpgConfigError, LocomotionController, load_gait_table, wrap_pi
 from cpg_core.errors import undeclared_parameter_reason
+from cpg_core.limits import LimiterStats
 from cpg_core.stop_request import StopRequest
 
 from .defaults import load_node_defaults
@@ -123,7 +125,8 @@ class CpgNode(Node):
         self.ctrl = LocomotionController(
             profile=p["profile"], gaits=p["gaits_file"], mapping=p["mapping"], network=p["network_file"],
             gait=str(p["gait"]), frequency_hz=frequency_hz, amplitude=amplitude,
-            frequency_range_hz=self.frequency_range_hz, amplitude_range=self.amplitude_range)
+            frequency_range_hz=self.frequency_range_hz, amplitude_range=self.amplitude_range,
+            limit_velocity=self._check_bool("limit_joint_velocity", p["limit_joint_velocity"]))
         max_dt_s = self.ctrl.config.max_dt_s
         if max_step_s > max_dt_s:
             raise CpgConfigError("max_step_s", max_step_s, f"at most the network's max_dt_s ({max_dt_s:g} s)")
@@ -364,6 +367,12 @@ class CpgNode(Node):
         changed = [Parameter(n, value=v) for n, v in in_force.items() if self.get_parameter_or(n).value != v]
         self._write_parameters(changed)
 
+    @staticmethod
+    def _check_bool(name: str, value: Any) -> bool:
+        if not isinstance(value, bool):
+            raise CpgConfigError(name, value, "true or false")
+        return value
+
     # ---------------------------------------------------------------------------------------- diagnostics
     def _on_diagnostics(self) -> None:
         stats = self._rate.summary()
@@ -376,7 +385,8 @@ class CpgNode(Node):
             problems.append(f"rejected {self._last_rejection[0]}")
         self._rejected_since_report = False
         ctrl = self.ctrl
-        limits = ctrl.velocity_limiter.stats()
+        limiter = ctrl.velocity_limiter
+        limits = limiter.stats() if limiter is not None else LimiterStats(0, 0, 0.0)
         window_ticks = limits.ticks - self._limiter_reported[0]
         window_limited = limits.limited_ticks - self._limiter_reported[1]
         self._limiter_reported = (limits.ticks, limits.limited_ticks)
@@ -402,7 +412,8 @@ class CpgNode(Node):
             # targets are slew-limited to the profile's max_velocity; how often and how much it had to
             "velocity_limited_ticks_fraction": f"{window_limited / window_ticks if window_ticks else 0.0:.4f}",
             "velocity_limited_ticks_total": str(limits.limited_ticks),
-            "velocity_ratio_max": f"{ctrl.velocity_limiter.reset_worst():.3f}",
+            "velocity_limit": str(limiter is not None).lower(),
+            "velocity_ratio_max": f"{limiter.reset_worst() if limiter is not None else 0.0:.3f}",
             "velocity_ratio_max_total": f"{limits.worst_ratio:.3f}",
             "use_sim_time": str(bool(self.get_parameter("use_sim_time").value)).lower(),
             "rejected_commands_total": str(self._rejections),
