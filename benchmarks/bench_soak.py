@@ -206,6 +206,11 @@ def table(r: dict) -> str:
     return "\n".join(rows)
 
 
+def save(path: Path, result: dict) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(result, indent=2))
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="15 s with 5 s of warm-up (a smoke check)")
@@ -217,9 +222,8 @@ def main(argv: list[str] | None = None) -> int:
     duration, warmup = (15.0, 5.0) if args.quick else (args.duration, args.warmup)
     result = {**run(duration, warmup, args.command_period), "quick": args.quick}
     print(table(result))
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(result, indent=2))
+    if args.json is not None:
+        save(args.json, result)
     return 0
 
 

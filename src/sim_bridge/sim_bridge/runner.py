@@ -68,7 +68,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
                                  f"a rate whose period is a whole number of physics steps of {sim.dt} s")
         map_profile = mapping if isinstance(mapping, MappingProfile) else load_mapping(mapping, sim.profile)
         ctrl = LocomotionController(profile=sim.profile, gaits=gaits, mapping=map_profile, gait=gait,
-                                    frequency_hz=frequency_hz, amplitude=amplitude)
+                                    frequency_hz=frequency_hz, amplitude=amplitude,
+                                    limit_velocity=bool(defaults.get("limit_joint_velocity", True)))
         table = load_gait_table(gaits)
         control_dt = substeps * sim.dt
         first = ctrl.step(control_dt)
