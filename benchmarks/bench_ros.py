@@ -175,7 +175,9 @@ def run(rates: tuple[float, ...], seconds: float, commands: int) -> dict:
     from cpg_core.profile import load_robot_profile
     bench = Bench()
     results = {}
-    cpg = NodeProcess("cpg_ros", "cpg_node", ros_args("cpg_node", rate_hz=rates[0]))
+    # raw targets: the detector extrapolates a smooth trajectory, and slew-limited targets have kinks where the
+    # limit starts and ends (cpg_core.limits)
+    cpg = NodeProcess("cpg_ros", "cpg_node", ros_args("cpg_node", rate_hz=rates[0], limit_joint_velocity=False))
     try:
         joints = len(load_robot_profile(node_defaults("cpg_node")["profile"]).joint_names)
         cpg.wait_for_line(f"publishing {joints} joint targets", timeout=30)

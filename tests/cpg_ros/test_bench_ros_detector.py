@@ -24,7 +24,7 @@ def bench_ros():
 
 @pytest.mark.parametrize("rate_hz", [200.0, 1000.0])
 def test_first_target_after_a_gait_switch_is_detected(bench_ros, rate_hz):
-    ctrl = LocomotionController()
+    ctrl = LocomotionController(limit_velocity=False)   # as bench_ros runs cpg_node: smooth raw targets
     rng = np.random.default_rng(7)
     rows, t_ns, switch_row = [], 0, None
     for k in range(int(1.0 * rate_hz)):
