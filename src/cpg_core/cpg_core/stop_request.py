@@ -34,6 +34,13 @@ class StopRequest:
         """True if an exception out of spin is the requested shutdown (Ctrl-C, or the context already shut)."""
         return self.requested or not context_ok
 
+    def finished(self) -> None:
+        """main() is done (node destroyed, rclpy shut down): ignore further Ctrl-C / SIGTERM. Python puts the
+        default action back for its handlers while the interpreter finalises, so a second signal right after
+        the first stop would otherwise turn a clean exit 0 into -2 / -15."""
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_IGN)
+
     def _on_sigint(self, signum: int, frame: Any) -> None:
         self._requested.set()
         if not self._rclpy_handles_sigint.is_set():

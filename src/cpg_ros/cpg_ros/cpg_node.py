@@ -457,6 +457,7 @@ def main(args: Optional[list[str]] = None) -> int:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+        stop.finished()
     return code
 
 

@@ -222,9 +222,8 @@ class SimNode(Node):
             return
         for name in update.unknown_names:
             if self.counters.note_unknown(name):   # a new name: one throttled line (a flood of names: one a period)
-                self._log_throttled("unknown_name", self.get_logger().warning,
-                                    f"joint_targets names unknown joint {quote(name)}: ignored "
-                                    f"(known: {', '.join(self.joint_names)})")
+                self._log_throttled("unknown_name", f"joint_targets names unknown joint {quote(name)}: ignored "
+                                                    f"(known: {', '.join(self.joint_names)})")
         if update.updated == 0:
             return
         self._commanded = update.positions
@@ -235,10 +234,10 @@ class SimNode(Node):
         self._wake.set()
 
     def _log_rejected(self, exc: TargetRejected) -> None:
-        self._log_throttled(exc.kind, self.get_logger().error,
-                            f"rejected joint_targets: {exc.reason}; keeping the previous targets")
+        self._log_throttled(exc.kind, f"rejected joint_targets: {exc.reason}; keeping the previous targets",
+                            error=True)
 
-    def _log_throttled(self, kind: str, log, text: str) -> None:
+    def _log_throttled(self, kind: str, text: str, error: bool = False) -> None:
         """At most one line of each kind per reject_log_period_s; the next one says how many were not logged."""
         now = time.monotonic()
         last = self._reject_log_at.get(kind)
@@ -247,7 +246,11 @@ class SimNode(Node):
             return
         more = self._reject_suppressed.pop(kind, 0)
         self._reject_log_at[kind] = now
-        log(text + (f" ({more} more like it since the last report)" if more else ""))
+        text += f" ({more} more like it since the last report)" if more else ""
+        if error:     # one call site per severity: rclpy refuses a call site whose severity changes
+            self.get_logger().error(text)
+        else:
+            self.get_logger().warning(text)
 
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         try:
@@ -422,6 +425,7 @@ def main(args: Optional[list[str]] = None) -> int:
                 code = 1
             node.destroy_node()
         rclpy.try_shutdown()
+        stop.finished()
     return code
 
 
