@@ -71,9 +71,9 @@ def test_cpg_node_quotes_hostile_strings_short_rejects_nul_and_names_undeclared_
         pub.publish(b"\x00\x01\x00\x00" + struct.pack("<I", len(raw)) + raw)
         line = node.wait_for_line("control characters", 10)
         assert "'walk\\x00trot'" in line, line
-        for i in range(50):                                    # a flood of different bad gaits
+        for i in range(150):                                   # a flood of different bad gaits
             pub.publish(String(data=f"gallop{i}"))
-            probe.spin_for(0.01)                               # depth 10: paced so none is dropped
+            probe.spin_for(0.005)                              # depth 10: paced so few are dropped
         params = ParamClient(probe, "/cpg_node")
         result = params.set("no_such_parameter", 1.0)
         assert not result.successful and "'no_such_parameter'" in result.reason, result.reason
@@ -82,11 +82,12 @@ def test_cpg_node_quotes_hostile_strings_short_rejects_nul_and_names_undeclared_
         probe.spin_until(lambda: "last_rejection_reason" in diag, 10, "diagnostics")
         # 1 MB + NUL + the flood (the undeclared parameter is refused before the node's callbacks); a node
         # stalled by the machine's load may lose a few of the flood from its depth-10 queue
-        probe.spin_until(lambda: int(diag.get("rejected_commands_total", 0)) >= 40, 10, "40 rejections")
+        probe.spin_until(lambda: int(diag.get("rejected_commands_total", 0)) >= 100, 10, "100 rejections")
         assert node.interrupt() == 0
     assert max(len(v) for v in diag.values()) < 400
     assert max(len(ln) for ln in node.output.splitlines()) < 600
-    assert sum("rejected /cpg/gait" in ln for ln in node.output.splitlines()) <= 12   # throttled
+    # throttled: a burst of 20 lines, then 5 a second (one line per rejection before)
+    assert sum("rejected /cpg/gait" in ln for ln in node.output.splitlines()) <= 35
 
 
 def test_sim_node_bounds_100000_distinct_unknown_joint_names_in_log_memory_and_diagnostics(probe):

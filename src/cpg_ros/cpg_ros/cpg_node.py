@@ -76,10 +76,12 @@ RUNTIME_PARAMETERS = ("gait", "frequency_hz", "amplitude", "rate_hz")
 FLOAT_PARAMETERS = ("frequency_hz", "amplitude", "rate_hz", "state_rate_hz", "max_step_s",
                     "diagnostics_period_s")
 
-# The same rejected command repeated within this time is logged once, and at most REJECTION_LINES_PER_PERIOD
-# different ones are (a flood of commands, all different, must not flood the log either).
+# The same rejected command repeated within this time is logged once; different ones are logged from a bucket of
+# REJECTION_LOG_BURST lines refilled at REJECTION_LOG_RATE_HZ (a flood of all-different commands must not flood
+# the log either; a user's burst of typos is still logged line by line).
 REPEAT_LOG_PERIOD_S = 1.0
-REJECTION_LINES_PER_PERIOD = 5
+REJECTION_LOG_BURST = 20
+REJECTION_LOG_RATE_HZ = 5.0
 
 RELIABLE_10 = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -95,8 +97,8 @@ class CpgNode(Node):
         self._suppressed_rejections = 0
         self._last_logged_rejection = -math.inf
         self._last_logged_key: Optional[tuple[str, str]] = None
-        self._log_period_start = -math.inf
-        self._lines_in_period = 0
+        self._log_tokens = float(REJECTION_LOG_BURST)
+        self._log_tokens_at = time.monotonic()
         self._rejected_since_report = False
         self._limiter_reported = (0, 0)   # (ticks, limited ticks) at the last /diagnostics
 
@@ -255,18 +257,19 @@ class CpgNode(Node):
         reason = str(exc)   # the value in it is quoted short (cpg_core.errors.quote)
         now = time.monotonic()
         repeated = self._last_logged_key == (source, reason) and now - self._last_logged_rejection < REPEAT_LOG_PERIOD_S
-        if now - self._log_period_start >= REPEAT_LOG_PERIOD_S:
-            self._log_period_start, self._lines_in_period = now, 0
+        refill = (now - self._log_tokens_at) * REJECTION_LOG_RATE_HZ
+        self._log_tokens = min(float(REJECTION_LOG_BURST), self._log_tokens + refill)
+        self._log_tokens_at = now
         self._last_rejection = (source, reason, now)
         self._rejections += 1
         self._rejected_since_report = True
-        if repeated or self._lines_in_period >= REJECTION_LINES_PER_PERIOD:
+        if repeated or self._log_tokens < 1.0:
             self._suppressed_rejections += 1   # a flood: a few lines per period, the count in /diagnostics
             return
         suffix = f" ({self._suppressed_rejections} rejections since the last line not logged)" \
             if self._suppressed_rejections else ""
         self._suppressed_rejections = 0
-        self._lines_in_period += 1
+        self._log_tokens -= 1.0
         self._last_logged_key = (source, reason)
         self._last_logged_rejection = now
         self.get_logger().error(f"rejected {source}: {reason}; motion unchanged{suffix}")
