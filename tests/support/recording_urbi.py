@@ -70,15 +70,21 @@ class RecordingUrbiServer:
         while socks and time.monotonic() < deadline:
             ready, _, _ = select.select(socks, [], [], 0.05)
             for s in ready:
-                try:
-                    data = s.recv(65536)
-                except OSError:
-                    data = b""
-                if not data:
+                if self._record(s) is None:
                     socks.remove(s)
-                    continue
-                with self._lock:
-                    self._socks[s].received += data
+
+    def _record(self, s: socket.socket):
+        """Read what `s` has and append it to its connection's recording; None once the peer closed."""
+        try:
+            data = s.recv(65536)
+        except OSError:
+            data = b""
+        if not data:
+            return None
+        conn = self._socks[s]
+        with self._lock:
+            conn.received += data
+        return conn
 
     def motors_left_on(self) -> bool:
         """True if the last `motors on;` on the wire has no `motors off;` after it."""
@@ -124,16 +130,10 @@ class RecordingUrbiServer:
                     if self.mode == "banner_then_close":
                         self._close(client)
                     continue
-                try:
-                    data = s.recv(65536)
-                except OSError:
-                    data = b""
-                if not data:
+                conn = self._record(s)
+                if conn is None:
                     self._close(s)
                     continue
-                conn = self._socks[s]
-                with self._lock:
-                    conn.received += data
                 if b"motors on;" in conn.received:
                     self.motors_on_seen.set()
                     if self.mode == "close_after_motors_on" and b"motors off;" not in conn.received:
