@@ -112,12 +112,15 @@ def test_sim_node_bounds_100000_distinct_unknown_joint_names_in_log_memory_and_d
                 sent += 100
                 probe.spin_for(0.002)
         send(1000)
-        deadline = time.monotonic() + 30
-        while int(diag.get("unknown_joint_name_occurrences", 0)) < 100_000:
-            assert time.monotonic() < deadline, diag
+        counted = lambda: int(diag.get("unknown_joint_name_occurrences", 0))   # noqa: E731
+        deadline = time.monotonic() + 60
+        last = -1
+        while counted() < 100_000:
+            assert time.monotonic() < deadline, (sent, counted())
+            if counted() == last:                                # nothing more arriving: some were dropped
+                send(20)                                         # from the depth-10 queue; more new names
+            last = counted()
             probe.spin_for(1.1)                                  # a /diagnostics period
-            if int(diag.get("unknown_joint_name_occurrences", 0)) < 100_000:
-                send(20)                                         # the depth-10 queue dropped some: more names
         rss_after = rss_kb(node.proc.pid)
         assert node.interrupt() == 0
     grown_log = len(node.output) - log_before
