@@ -36,7 +36,10 @@
     # footfall pattern and walk forward (see that file). `paper` is eq. (4) exactly as published;
     # `reference` is derived from the trajectory-based reference gait.
     mapping: sim_tuned
-    # (read-only) slew-limit every joint target to the profile's max_velocity, so joint_targets never ask a
-    # servo for more than it can do (cpg_core/limits.py; /diagnostics reports how often and how much).
-    # false publishes the raw eq. (4) targets (up to ~2x the knees' limit at 2 Hz, ~9x at 5 Hz x 1.5).
-    limit_joint_velocity: true
+    # (read-only) true: slew-limit every joint target to the profile's max_velocity, so joint_targets never ask
+    # a servo for more than it can do (cpg_core/limits.py). false (default): the raw eq. (4) targets, up to ~2x
+    # the knees' limit at 2 Hz (~9x at 5 Hz x 1.5); the servos saturate at max_velocity (the simulated ones do
+    # so by model) and the shipped mappings were tuned on exactly that: limited, the sim_tuned walk drops from
+    # 0.32 to 0.12 m/s with a 0.12-cycle lag error. /diagnostics reports the commanded/limit ratio either way.
+    # The sans-ROS runner and the tuner read this same value.
+    limit_joint_velocity: false

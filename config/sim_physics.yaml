@@ -42,8 +42,4 @@ runner:
   warmup_s: 3.0                 # metrics ignore this start-up (except falls)
   contact_debounce_cycles: 0.1  # contact/flight runs shorter than this fraction of a cycle are chatter, not steps
   mapping: sim_tuned            # default mapping profile of the runner and the tests (config/mapping_<name>.yaml)
-  # Raw eq. (4) targets, not slew-limited to max_velocity as cpg_node's are (limit_joint_velocity): sim_tuned was
-  # tuned on raw targets, and limited, its walk drops from 0.32 to 0.12 m/s with a 0.12-cycle RH lag error
-  # (issue 11). Set true once the mapping is re-tuned with the limit.
-  limit_joint_velocity: false
   frictions: [0.6, 0.9, 1.2]    # foot friction values of the straightness check in the report

@@ -41,7 +41,8 @@ def test_bad_limits_and_steps_are_rejected(bad):
 def test_controller_targets_stay_within_max_velocity(gait, frequency_hz, amplitude):
     raw = LocomotionController(mapping="sim_tuned", gait=gait, frequency_hz=frequency_hz, amplitude=amplitude,
                                limit_velocity=False)
-    ctrl = LocomotionController(mapping="sim_tuned", gait=gait, frequency_hz=frequency_hz, amplitude=amplitude)
+    ctrl = LocomotionController(mapping="sim_tuned", gait=gait, frequency_hz=frequency_hz, amplitude=amplitude,
+                                limit_velocity=True)
     vmax = ctrl.profile.max_velocity
     dt = 0.005
     prev = ctrl.targets.positions.copy()

@@ -39,7 +39,7 @@ def test_cpg_node_targets_never_exceed_max_velocity_even_at_5_hz_trot_amplitude_
     # unlimited, this commands 8.6x the knees' limit; the limiter keeps every step within max_velocity * dt
     diag = diagnostics(probe, "/cpg_node")
     with NodeProcess("cpg_ros", "cpg_node", ["--ros-args", "-p", "gait:=trot", "-p", "frequency_hz:=5.0",
-                                             "-p", "amplitude:=1.5"]) as node:
+                                             "-p", "amplitude:=1.5", "-p", "limit_joint_velocity:=true"]) as node:
         node.wait_for_line("publishing 12 joint targets", 20)
         stream = JointStream(probe, "joint_targets")
         s = stream.collect(400, 20)                       # 2 s at 200 Hz

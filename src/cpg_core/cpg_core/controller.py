@@ -4,8 +4,9 @@ It owns the 12-oscillator AIBO network (cpg_core.topology), the set-point schedu
 (cpg_core.transitions) and the output mapping (cpg_core.mapping). Time is passed in: ``step(dt)`` advances by
 dt seconds, sub-stepped so that no integration step exceeds ``integration.max_step_s``.
 
-The targets are clamped to the joint limits, then slew-limited to the profile's max_velocity
-(cpg_core.limits, on by default: ``limit_velocity=False`` gives the raw eq. (4) output, for the paper's figures).
+The targets are clamped to the joint limits and, with ``limit_velocity=True``, slew-limited to the profile's
+max_velocity (cpg_core.limits; off by default, as in config/cpg_node.yaml: the raw eq. (4) output, whose excess
+over max_velocity is still measured).
 
 Commands (all validated first; a rejected command changes nothing):
 - ``set_gait``: moves the phase pattern to the new gait and blends the joint mapping (centre, polarity x gain)
@@ -44,7 +45,7 @@ MAX_PERTURBATION_S = 60.0   # longest hold `perturb` accepts (a sanity bound on 
 
 @dataclass(slots=True)
 class JointTargets:
-    positions: np.ndarray    # (12,) rad, clamped to the profile limits, then slew-limited to max_velocity
+    positions: np.ndarray    # (12,) rad, clamped to the profile limits (then slew-limited if limit_velocity)
     velocities: np.ndarray   # (12,) rad/s, analytic derivative of the unclamped target, capped at max_velocity
     #                          (= ±max_velocity while a joint is slew-limited; see cpg_core.limits)
     clamped: int             # joints clamped in this step
@@ -136,7 +137,7 @@ class LocomotionController:
                  network: NetworkConfig | str | os.PathLike = "cpg_network.yaml",
                  gait: str = "walk", frequency_hz: float | None = None, amplitude: float = 1.0,
                  frequency_range_hz: tuple[float, float] = (0.1, 5.0),
-                 amplitude_range: tuple[float, float] = (0.0, 1.5), limit_velocity: bool = True) -> None:
+                 amplitude_range: tuple[float, float] = (0.0, 1.5), limit_velocity: bool = False) -> None:
         self.profile = profile if isinstance(profile, RobotProfile) else load_robot_profile(profile)
         self.gait_table = load_gait_table(gaits)
         self.mapping = load_mapping(mapping, self.profile)
@@ -181,9 +182,10 @@ class LocomotionController:
         self._state_views = tuple(self.network.y[:, 0])   # theta, r, dr/dt of the (only) network
         self._last = self._targets()
         self.clamp_count = 0   # count clamps of steps only
-        # Targets never move faster than the profile's max_velocity (cpg_core.limits); None = raw targets.
-        self.velocity_limiter = VelocityLimiter(self.profile.max_velocity, self._last.positions) \
-            if limit_velocity else None
+        # limit_velocity: targets never move faster than the profile's max_velocity (cpg_core.limits); off, the
+        # raw eq. (4) targets go out and the limiter only measures how far they exceed it (for diagnostics).
+        self.velocity_limiter = VelocityLimiter(self.profile.max_velocity, self._last.positions,
+                                                enforce=limit_velocity)
 
     # ---- read-only properties ------------------------------------------------------------------------------
     @property
@@ -319,9 +321,9 @@ class LocomotionController:
         return self._last
 
     def _limited(self, targets: JointTargets, dt: float) -> JointTargets:
-        if self.velocity_limiter is None:
-            return targets
         pos, vel, _ = self.velocity_limiter.apply(targets.positions, targets.velocities, dt)
+        if not self.velocity_limiter.enforce:
+            return targets
         return JointTargets(pos, vel, targets.clamped)
 
     def _slew_schedule_amplitude(self, h: float) -> None:

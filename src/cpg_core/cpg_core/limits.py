@@ -4,7 +4,8 @@ The CPG's targets can move faster than the robot's joints (walk at 2 Hz commands
 5 Hz trot at amplitude 1.5 ~9x). A position servo given such targets lags or faults; the simulator silently
 saturates. `VelocityLimiter` moves each output target towards the requested one by at most
 ``max_velocity * dt`` per step, so consecutive targets are continuous and never faster than the limit, and
-reports how often and by how much it had to limit. Pure numpy, no ROS.
+reports how often and by how much it had to limit. With ``enforce=False`` it only measures (the targets pass
+unchanged), so the ratio is reported whichever way the node runs. Pure numpy, no ROS.
 """
 from __future__ import annotations
 
@@ -19,7 +20,7 @@ from .errors import CpgConfigError
 @dataclass(frozen=True)
 class LimiterStats:
     ticks: int                 # steps seen
-    limited_ticks: int         # steps in which at least one joint was slowed down
+    limited_ticks: int         # steps in which at least one joint asked for more than its limit (slowed if enforced)
     worst_ratio: float         # max over steps and joints of |commanded velocity| / max_velocity (before limiting)
 
     @property
@@ -30,7 +31,8 @@ class LimiterStats:
 class VelocityLimiter:
     """Slew-rate limit of a target vector: ``|out(t) - out(t - dt)| <= max_velocity * dt`` joint by joint."""
 
-    def __init__(self, max_velocity: np.ndarray, initial: np.ndarray) -> None:
+    def __init__(self, max_velocity: np.ndarray, initial: np.ndarray, enforce: bool = True) -> None:
+        self.enforce = bool(enforce)
         vmax = np.asarray(max_velocity, dtype=float)
         if vmax.ndim != 1 or not np.all(np.isfinite(vmax)) or not np.all(vmax > 0):
             raise CpgConfigError("max_velocity", vmax.tolist(), "one finite speed > 0 rad/s per joint")
@@ -64,6 +66,11 @@ class VelocityLimiter:
         if ratio > self._worst_window:
             self._worst_window = ratio
             self._worst = max(self._worst, ratio)
+        if not self.enforce:                  # measure only
+            if ratio > 1.0:
+                self._limited_ticks += 1
+            self.position = positions
+            return positions, velocities, 0
         vel = np.minimum(velocities, vmax)
         np.maximum(vel, neg_vmax, out=vel)
         step = positions - self.position

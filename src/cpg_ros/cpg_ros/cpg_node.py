@@ -63,7 +63,6 @@ from std_srvs.srv import Trigger
 
 from cpg_core import CpgConfigError, LocomotionController, load_gait_table, wrap_pi
 from cpg_core.errors import undeclared_parameter_reason
-from cpg_core.limits import LimiterStats
 from cpg_core.stop_request import StopRequest
 
 from .defaults import load_node_defaults
@@ -389,12 +388,16 @@ class CpgNode(Node):
         self._rejected_since_report = False
         ctrl = self.ctrl
         limiter = ctrl.velocity_limiter
-        limits = limiter.stats() if limiter is not None else LimiterStats(0, 0, 0.0)
+        limits = limiter.stats()
+        window_ratio = limiter.reset_worst()
         window_ticks = limits.ticks - self._limiter_reported[0]
         window_limited = limits.limited_ticks - self._limiter_reported[1]
         self._limiter_reported = (limits.ticks, limits.limited_ticks)
         summary = (f"{ctrl.gait} {ctrl.frequency_hz:.3g} Hz amplitude {ctrl.amplitude:.3g}"
                    f"{'' if ctrl.running else ' (stopped)'}{' (transition)' if ctrl.transition_in_progress else ''}")
+        if window_ratio > 1.0:   # informative, not a fault: the servos saturate (see limit_joint_velocity)
+            summary += (f"; targets up to {window_ratio:.2f}x max_velocity"
+                        f"{', slew-limited' if limiter.enforce else ' (not limited)'}")
         if problems:
             summary += "; " + "; ".join(problems)
         source, reason, at = self._last_rejection or ("none", "", None)
@@ -412,11 +415,12 @@ class CpgNode(Node):
             "ticks_in_window": str(stats.ticks),
             "steps_clamped_total": str(self._step_clock.clamped_steps),
             "joint_clamps_total": str(ctrl.clamp_count),
-            # targets are slew-limited to the profile's max_velocity; how often and how much it had to
+            # ticks in which a target asked for more than max_velocity (slowed down when velocity_limit is true),
+            # and the largest commanded/limit ratio
             "velocity_limited_ticks_fraction": f"{window_limited / window_ticks if window_ticks else 0.0:.4f}",
             "velocity_limited_ticks_total": str(limits.limited_ticks),
-            "velocity_limit": str(limiter is not None).lower(),
-            "velocity_ratio_max": f"{limiter.reset_worst() if limiter is not None else 0.0:.3f}",
+            "velocity_limit": str(limiter.enforce).lower(),
+            "velocity_ratio_max": f"{window_ratio:.3f}",
             "velocity_ratio_max_total": f"{limits.worst_ratio:.3f}",
             "use_sim_time": str(bool(self.get_parameter("use_sim_time").value)).lower(),
             "rejected_commands_total": str(self._rejections),

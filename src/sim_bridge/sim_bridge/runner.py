@@ -16,7 +16,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-from cpg_core.config import find_config, load_yaml
+from cpg_core.config import find_config, load_node_parameters, load_yaml
 from cpg_core.controller import LocomotionController
 from cpg_core.errors import CpgConfigError
 from cpg_core.gaits import GaitTable, load_gait_table
@@ -65,9 +65,10 @@ def controller_trace(gait: str, ticks: int, control_dt: float, mapping: MappingP
                      gaits: str = "gaits.yaml", frequency_hz: float | None = None, amplitude: float = 1.0,
                      network: str = "cpg_network.yaml", limit_velocity: bool | None = None) -> TargetTrace:
     """Run the LocomotionController for ``ticks`` control periods (the first one included) and keep its targets.
-    ``limit_velocity`` None: the runner section's ``limit_joint_velocity`` (config/sim_physics.yaml)."""
+    ``limit_velocity`` None: cpg_node's ``limit_joint_velocity`` (config/cpg_node.yaml), so the runner
+    drives the robot with the targets the node would publish."""
     if limit_velocity is None:
-        limit_velocity = bool(runner_defaults().get("limit_joint_velocity", True))
+        limit_velocity = bool(load_node_parameters(find_config("cpg_node.yaml"), "cpg_node")["limit_joint_velocity"])
     ctrl = LocomotionController(profile=profile, gaits=_parsed("gaits", gaits, load_gait_table), mapping=mapping,
                                 network=_parsed("network", network, load_network_config), gait=gait,
                                 frequency_hz=frequency_hz, amplitude=amplitude, limit_velocity=limit_velocity)
