@@ -27,6 +27,7 @@ setup(
         'console_scripts': [
             'sim_node = sim_bridge.sim_node:main',
             'sim_gait_metrics = sim_bridge.runner:main',
+            'sim_speed_map = sim_bridge.speed_map:main',
         ],
     },
 )

@@ -31,6 +31,7 @@ from .topology import AiboTopology, aibo_network
 from .transitions import PatternScheduler
 
 TWO_PI = 2.0 * math.pi
+_IDENTITY_SWING = np.array([[1.0], [0.0]])
 MAX_PERTURBATION_S = 60.0   # longest hold `perturb` accepts (a sanity bound on a test input, not a tuning)
 
 
@@ -100,6 +101,41 @@ class _Blend:
         self.gain = self.gain0 + s * self.dgain
 
 
+class _SwingModulation:
+    """Steering hook: joint swing = a * (r sin theta) + b * (r cos theta) per joint, slewed to a target (a, b).
+
+    (a, b) = (1, 0) is the mapping as configured; (k, 0) scales a leg's stride; a negative scale with a phase
+    term plays a stride backwards. The oscillators are untouched, so the footfall pattern is kept.
+    """
+
+    def __init__(self, n: int) -> None:
+        self.coeff = np.zeros((2, n))
+        self.coeff[0] = 1.0
+        self.target = self.coeff.copy()
+        self.rate = np.zeros_like(self.coeff)   # d(coeff)/dt of the last sub-step
+        self.slew = math.inf                     # max |d(coeff)/dt|, 1/s
+        self.moving = False
+
+    def set(self, in_phase: np.ndarray, quadrature: np.ndarray, rate_per_s: float) -> None:
+        target = np.array([in_phase, quadrature], dtype=float)
+        if target.shape != self.coeff.shape or not np.all(np.isfinite(target)):
+            raise CpgConfigError("swing modulation", target, f"2 x {self.coeff.shape[1]} finite coefficients")
+        if not (rate_per_s > 0):
+            raise CpgConfigError("swing modulation rate", rate_per_s, "a rate > 0 per second (inf: at once)")
+        self.target, self.slew = target, float(rate_per_s)
+        self.moving = not np.array_equal(self.coeff, self.target)
+
+    def advance(self, h: float) -> None:
+        delta = self.target - self.coeff
+        limit = self.slew * h
+        step = np.clip(delta, -limit, limit)
+        self.coeff = self.coeff + step
+        self.rate = step / h
+        self.moving = bool(np.any(step != delta))
+        if not self.moving and not step.any():
+            self.rate[:] = 0.0
+
+
 class LocomotionController:
     """Gait, frequency and amplitude commands in, 12 joint targets (rad, rad/s) out. See module docstring."""
 
@@ -147,6 +183,7 @@ class LocomotionController:
         self._scratch = tuple(np.zeros(self.network.n) for _ in range(4))
         self._inv_rref = 1.0 / self._rref
         self._state_views = tuple(self.network.y[:, 0])   # theta, r, dr/dt of the (only) network
+        self._steer = _SwingModulation(self.network.n)   # steering hook (cpg_core.steering); identity by default
         self._last = self._targets()
         self.clamp_count = 0   # count clamps of steps only
 
@@ -217,6 +254,20 @@ class LocomotionController:
         if self._running:
             self.network.set_amplitude(self._amplitude * self._rref)
 
+    def set_swing_modulation(self, in_phase: np.ndarray, quadrature: np.ndarray,
+                             rate_per_s: float = math.inf) -> None:
+        """Steering hook: swing of joint k = in_phase[k] r sin(theta_k) + quadrature[k] r cos(theta_k) (x gain).
+
+        Profile order; the coefficients slew to the new values at ``rate_per_s`` (per second). cpg_core.steering
+        computes them (stride per side, time-reversed strides); (1, 0) everywhere is the plain mapping.
+        """
+        self._steer.set(in_phase, quadrature, rate_per_s)
+
+    @property
+    def swing_modulation(self) -> np.ndarray:
+        """(2, 12): the in-phase and quadrature coefficients in force."""
+        return self._steer.coeff.copy()
+
     def stop(self) -> None:
         """Ramp the swing to zero (stance pose = mapping centres); the oscillators keep their phases."""
         self._running = False
@@ -256,6 +307,8 @@ class LocomotionController:
                 limit = self._omega_rate * h
                 self._omega = omega_target if abs(delta) <= limit else self._omega + math.copysign(limit, delta)
                 sched.set_base_omega(self._omega)
+            if self._steer.moving or self._steer.rate.any():
+                self._steer.advance(h)
             net.step(h)
             if self._hold_remaining > 0.0:
                 self._hold_remaining -= h
@@ -279,6 +332,9 @@ class LocomotionController:
         rsdot += rdot * sin                        # d/dt (r sin theta)
         b = self._blend
         gain = b.gain * self._inv_rref             # per unit of r sin(theta)
+        steer = self._steer
+        if steer.moving or steer.rate.any() or np.any(steer.coeff != _IDENTITY_SWING[:, :1]):
+            rs, rsdot = self._steered_swing(rs, rsdot, sin, cos, r, rdot, thdot)
         raw = gain * rs
         raw += b.centre
         vel = gain * rsdot
@@ -289,6 +345,15 @@ class LocomotionController:
         clamped = int(np.count_nonzero(pos != raw))
         self.clamp_count += clamped
         return JointTargets(pos, vel, clamped)
+
+    def _steered_swing(self, rs, rsdot, sin, cos, r, rdot, thdot) -> tuple[np.ndarray, np.ndarray]:
+        """a r sin(theta) + b r cos(theta) and its time derivative (with the coefficients' slew)."""
+        (a, b), (da, db) = self._steer.coeff, self._steer.rate
+        rc = r * cos
+        rcdot = rdot * cos - rs * thdot            # d/dt (r cos theta)
+        swing = a * rs + b * rc
+        swing_dot = a * rsdot + b * rcdot + da * rs + db * rc
+        return swing, swing_dot
 
     @property
     def targets(self) -> JointTargets:

@@ -23,6 +23,7 @@ from cpg_core.errors import CpgConfigError
 from cpg_core.gaits import load_gait_table
 from cpg_core.mapping import MappingProfile, load_mapping
 
+from .drive import Drive, DriveSession
 from .metrics import LEGS, GaitMetrics, compute_metrics
 from .physics import AiboSim
 
@@ -37,7 +38,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
              torque_limit_nm: float | None = None, frequency_hz: float | None = None, amplitude: float = 1.0,
              warmup_s: float | None = None, record_series: bool = False, stop_on_fall: bool = True,
              profile: str = "aibo_ers7", config: str = "sim_physics.yaml", gaits: str = "gaits.yaml",
-             sim: AiboSim | None = None) -> GaitMetrics:
+             sim: AiboSim | None = None, drive: "Drive | None" = None) -> GaitMetrics:
     """Simulate one gait for duration_s (simulated seconds) as fast as possible and measure it.
 
     The controller runs at controller_rate_hz; between two controller ticks the physics runs
@@ -46,7 +47,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     footfall lags, and contact runs shorter than contact_debounce_cycles are chatter anyway). ``mapping`` is a profile name
     (config/mapping_<name>.yaml), a path or a MappingProfile. ``seed`` adds small start-pose noise (None: none).
     A fall ends the run early (``stop_on_fall``); metrics cover the time up to the fall.
-    Pass ``sim`` to reuse a simulator (it is reset, and not closed).
+    Pass ``sim`` to reuse a simulator (it is reset, and not closed). ``drive`` (sim_bridge.drive.Drive) steers
+    with velocity commands, closed loop on the simulated yaw if it says so; its log is ``series["drive"]``.
     """
     defaults = runner_defaults(config)
     duration_s = float(defaults["duration_s"] if duration_s is None else duration_s)
@@ -71,6 +73,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
                                     frequency_hz=frequency_hz, amplitude=amplitude)
         table = load_gait_table(gaits)
         control_dt = substeps * sim.dt
+        session = None if drive is None else DriveSession(drive, ctrl, map_profile.name)
         first = ctrl.step(control_dt)
         sim.reset(positions=first.positions, seed=seed)
         started = time.perf_counter()  # wall time of the gait loop (set-up and settling excluded)
@@ -92,6 +95,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
             done = k + 1
             if stop_on_fall and sim.fallen((pos, orn)):
                 break
+            if session is not None:
+                session.tick(sim.sim_time, control_dt, sim)
             targets = ctrl.step(control_dt)
         wall = time.perf_counter() - started
         cfg_friction = sim.friction
@@ -105,6 +110,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
             max_tilt_rad=sim.max_tilt_rad, min_height_fraction=sim.min_height_fraction,
             keep_series=record_series)
         metrics.wall_time_s = wall
+        if session is not None and record_series:
+            metrics.series["drive"] = session.series()
         return metrics
     finally:
         if own_sim:

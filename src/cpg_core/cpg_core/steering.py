@@ -1,0 +1,390 @@
+"""Steering without ROS: a velocity command (forward speed, yaw rate) -> gait frequency + stride modulation.
+
+Three pieces, configured in config/steering.yaml (gains, limits, which joints carry stride and turn):
+
+- `GaitSpeedMap` (config/speed_map_<mapping>.yaml, written by ``sim_speed_map``, never by hand): the measured
+  forward speed over (frequency, stride) of one gait and its yaw rate per unit of turn differential. Its inverse
+  `GaitSpeedMap.plan` walks a monotone path through the grid: the stride grows at the base frequency first (low
+  speeds), then the frequency grows at full stride (high speeds); beyond either end it saturates and says so.
+- `swing_coefficients`: the per-joint coefficients of LocomotionController.set_swing_modulation. Stride scales
+  the swing of the joints that carry it (walk: J1); the turn differential lengthens the right legs' strides and
+  shortens the left legs' (positive = turn left, REP 103). The oscillators are untouched, so the footfall pattern
+  stays the gait's.
+- `HeadingController`: heading hold / yaw-rate tracking. The heading reference integrates the commanded yaw rate
+  (zero: it holds the heading the robot had when the command started); a PI on the heading error plus damping on
+  the yaw-rate error is added to the feed-forward yaw rate, and the sum is turned into a differential with the
+  speed map's yaw gain. Anti-windup: the reference is dragged along when the error exceeds its limit, and the
+  integral stops growing while the output is saturated in the error's direction.
+
+`Steering` combines them; cpg_ros.cpg_node and sim_bridge.runner both drive it.
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from .config import load_yaml
+from .errors import CpgConfigError
+from .profile import ROLES, RobotProfile
+
+LEFT_LEGS = ("LF", "LH")   # REP 103: y is left; a positive differential shortens these strides (turns left)
+
+
+def wrap_angle(a: float) -> float:
+    """An angle in (-pi, pi]."""
+    return math.atan2(math.sin(a), math.cos(a))
+
+
+def _num(where: str, value: Any, lo: float = -math.inf, hi: float = math.inf) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
+            or not lo <= value <= hi:
+        raise CpgConfigError(where, value, f"a finite number in [{lo:g}, {hi:g}]")
+    return float(value)
+
+
+def _pair(where: str, value: Any) -> tuple[float, float]:
+    try:
+        lo, hi = (_num(where, v) for v in value)
+    except TypeError:
+        raise CpgConfigError(where, value, "[min, max], two numbers") from None
+    if not lo <= hi:
+        raise CpgConfigError(where, value, "[min, max] with min <= max")
+    return lo, hi
+
+
+def _weights(where: str, spec: Any) -> dict[str, float]:
+    if not isinstance(spec, Mapping) or set(spec) - set(ROLES):
+        raise CpgConfigError(where, spec, f"a mapping of joint roles {list(ROLES)} -> weight")
+    return {r: _num(f"{where}.{r}", spec.get(r, 0.0), -2.0, 2.0) for r in ROLES}
+
+
+# ------------------------------------------------------------------------------------------- configuration
+@dataclass(frozen=True)
+class GaitSteering:
+    """Which joint roles carry the stride and the turn differential in one gait (weights per role)."""
+    stride_weights: Mapping[str, float]
+    turn_weights: Mapping[str, float]
+
+
+@dataclass(frozen=True)
+class HeadingGains:
+    kp_per_s: float              # heading error (rad) -> yaw rate (rad/s)
+    ki_per_s2: float             # integral of the heading error (rad s) -> yaw rate
+    kd: float                    # yaw-rate error (rad/s) -> yaw rate (damping)
+    max_heading_error_rad: float   # anti-windup of the reference: it is dragged along beyond this
+    max_integral_rad_s: float    # |ki * integral| at most this yaw rate
+
+
+@dataclass(frozen=True)
+class SteeringConfig:
+    linear_x_mps: tuple[float, float]        # accepted cmd_vel.linear.x
+    angular_z_rad_s: tuple[float, float]     # accepted cmd_vel.angular.z
+    max_differential: float                  # |turn differential| at most this
+    max_coefficient: float                   # |swing coefficient| at most this (x the mapping's gain)
+    coefficient_rate_per_s: float            # swing coefficients slew at this rate
+    heading: HeadingGains
+    gaits: Mapping[str, GaitSteering]
+    speed_map: str                           # file name pattern, {mapping} replaced
+    backward_reason: str                     # why negative linear.x is rejected (measured, see the yaml)
+
+    def for_gait(self, gait: str) -> GaitSteering:
+        if gait not in self.gaits:
+            raise CpgConfigError("gait for cmd_vel", gait, f"one of the steerable gaits {sorted(self.gaits)}")
+        return self.gaits[gait]
+
+
+def load_steering_config(name: str | os.PathLike = "steering.yaml") -> SteeringConfig:
+    data = load_yaml(name)
+    lim, stride, hd = data["limits"], data["stride"], data["heading"]
+    gaits = {str(g): GaitSteering(_weights(f"gaits.{g}.stride_weights", s["stride_weights"]),
+                                  _weights(f"gaits.{g}.turn_weights", s["turn_weights"]))
+             for g, s in data["gaits"].items()}
+    return SteeringConfig(
+        linear_x_mps=_pair("limits.linear_x_mps", lim["linear_x_mps"]),
+        angular_z_rad_s=_pair("limits.angular_z_rad_s", lim["angular_z_rad_s"]),
+        max_differential=_num("stride.max_differential", stride["max_differential"], 0.0, 2.0),
+        max_coefficient=_num("stride.max_coefficient", stride["max_coefficient"], 0.0, 3.0),
+        coefficient_rate_per_s=_num("stride.coefficient_rate_per_s", stride["coefficient_rate_per_s"], 1e-3),
+        heading=HeadingGains(_num("heading.kp_per_s", hd["kp_per_s"], 0.0),
+                             _num("heading.ki_per_s2", hd["ki_per_s2"], 0.0),
+                             _num("heading.kd", hd["kd"], 0.0),
+                             _num("heading.max_heading_error_rad", hd["max_heading_error_rad"], 0.0, math.pi),
+                             _num("heading.max_integral_rad_s", hd["max_integral_rad_s"], 0.0)),
+        gaits=gaits, speed_map=str(data["speed_map"]), backward_reason=str(lim.get("backward_reason", "")))
+
+
+# --------------------------------------------------------------------------------------------- speed map
+@dataclass(frozen=True)
+class SpeedPlan:
+    frequency_hz: float
+    stride: float
+    saturation: str          # "" when the command is inside what the gait can do, else what limited it
+
+
+@dataclass(frozen=True)
+class GaitSpeedMap:
+    """Measured forward speed of one gait over frequency x stride, and its yaw gain per frequency."""
+    gait: str
+    base_frequency_hz: float
+    frequencies_hz: np.ndarray     # (F,) increasing
+    strides: np.ndarray            # (S,) increasing
+    speed_mps: np.ndarray          # (F, S)
+    yaw_gain_rad_s: np.ndarray     # (F,) yaw rate per unit differential (> 0)
+    _path: tuple[np.ndarray, np.ndarray, np.ndarray] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        f, s, v = self.frequencies_hz, self.strides, self.speed_mps
+        if v.shape != (f.size, s.size) or self.yaw_gain_rad_s.shape != f.shape:
+            raise CpgConfigError(f"speed map {self.gait}", v.shape, f"speed_mps of shape ({f.size}, {s.size})")
+        if np.any(np.diff(f) <= 0) or np.any(np.diff(s) <= 0):
+            raise CpgConfigError(f"speed map {self.gait}", "grid", "increasing frequency and stride axes")
+        if np.any(self.yaw_gain_rad_s <= 0):
+            raise CpgConfigError(f"speed map {self.gait} yaw_gain_rad_s", self.yaw_gain_rad_s.tolist(),
+                                 "positive yaw rates per unit differential (the turn sign is wrong otherwise)")
+        base = int(np.argmin(np.abs(f - self.base_frequency_hz)))
+        # The path: stride up at the base frequency, then frequency up at full stride.
+        pf = np.concatenate([np.full(s.size, f[base]), f[base + 1:]])
+        ps = np.concatenate([s, np.full(f.size - base - 1, s[-1])])
+        pv = np.concatenate([v[base], v[base + 1:, -1]])
+        if not np.all(np.isfinite(pv)):
+            raise CpgConfigError(f"speed map {self.gait} speed_mps", pv.tolist(),
+                                 "finite speeds on the path (stride row at the base frequency, full-stride column)")
+        keep = [0]
+        for k in range(1, pv.size):        # monotone: keep a point only if it is faster than every earlier one
+            if pv[k] > pv[keep[-1]]:
+                keep.append(k)
+        object.__setattr__(self, "_path", (pf[keep], ps[keep], pv[keep]))
+
+    @property
+    def speed_range_mps(self) -> tuple[float, float]:
+        v = self._path[2]
+        return float(v[0]), float(v[-1])
+
+    def plan(self, speed_mps: float) -> SpeedPlan:
+        """Frequency and stride for a forward speed; saturates at the ends of the measured path."""
+        pf, ps, pv = self._path
+        lo, hi = float(pv[0]), float(pv[-1])
+        if speed_mps > hi:
+            return SpeedPlan(float(pf[-1]), float(ps[-1]), f"speed {speed_mps:.3g} m/s above the {self.gait} "
+                                                             f"maximum {hi:.3g} m/s")
+        if speed_mps < lo:
+            why = "" if speed_mps == 0.0 else f"speed {speed_mps:.3g} m/s below the {self.gait} minimum {lo:.3g} m/s"
+            return SpeedPlan(float(pf[0]), float(ps[0]), why)
+        if pv.size == 1:
+            return SpeedPlan(float(pf[0]), float(ps[0]), "")
+        return SpeedPlan(float(np.interp(speed_mps, pv, pf)), float(np.interp(speed_mps, pv, ps)), "")
+
+    def yaw_gain(self, frequency_hz: float) -> float:
+        return float(np.interp(frequency_hz, self.frequencies_hz, self.yaw_gain_rad_s))
+
+
+def speed_map_from_dict(data: Mapping[str, Any], source: str = "speed map") -> dict[str, GaitSpeedMap]:
+    maps = {}
+    for gait, g in data["gaits"].items():
+        maps[str(gait)] = GaitSpeedMap(
+            str(gait), _num(f"{source}.{gait}.base_frequency_hz", g["base_frequency_hz"], 0.0),
+            np.asarray(g["frequencies_hz"], dtype=float), np.asarray(g["strides"], dtype=float),
+            np.array([[math.nan if v is None else v for v in row] for row in g["speed_mps"]], dtype=float),
+            np.asarray(g["yaw_gain_rad_s"], dtype=float))
+    return maps
+
+
+def load_speed_map(mapping: str, config: SteeringConfig) -> dict[str, GaitSpeedMap]:
+    """The speed maps of a mapping profile's gaits (config/speed_map_<mapping>.yaml)."""
+    name = config.speed_map.format(mapping=mapping)
+    return speed_map_from_dict(load_yaml(name), source=name)
+
+
+# ------------------------------------------------------------------------------------- stride modulation
+def swing_coefficients(profile: RobotProfile, gait: GaitSteering, stride: float, differential: float,
+                       max_coefficient: float) -> tuple[np.ndarray, np.ndarray]:
+    """In-phase and quadrature coefficients (profile order) for LocomotionController.set_swing_modulation.
+
+    coefficient = 1 + w_stride (stride - 1) +- w_turn * differential (+ on the right legs, - on the left ones),
+    clipped to +-max_coefficient. stride 1 and differential 0 give the plain mapping (ones, zeros).
+    """
+    n = len(profile.joints)
+    a = np.empty(n)
+    for k, j in enumerate(profile.joints):
+        side = -1.0 if j.leg in LEFT_LEGS else 1.0
+        a[k] = 1.0 + gait.stride_weights[j.role] * (stride - 1.0) + side * gait.turn_weights[j.role] * differential
+    return np.clip(a, -max_coefficient, max_coefficient), np.zeros(n)
+
+
+# ------------------------------------------------------------------------------------------ heading loop
+@dataclass(frozen=True)
+class YawFeedback:
+    yaw_rad: float                   # heading (world z), from orientation
+    yaw_rate_rad_s: float | None     # body z rate; None if the source has none
+
+
+class HeadingController:
+    """PI heading hold with yaw-rate damping; output = a yaw-rate demand, turned into a differential by the caller."""
+
+    def __init__(self, gains: HeadingGains) -> None:
+        self.gains = gains
+        self.reference: float | None = None
+        self.integral = 0.0          # rad s
+        self._last_command: float | None = None
+
+    def reset(self) -> None:
+        self.reference, self.integral, self._last_command = None, 0.0, None
+
+    def error(self, yaw: float) -> float:
+        return 0.0 if self.reference is None else wrap_angle(self.reference - yaw)
+
+    def yaw_rate_demand(self, dt: float, yaw_rate_command: float, fb: YawFeedback,
+                        saturated_sign: float = 0.0) -> float:
+        """Yaw rate (rad/s) to ask of the gait; ``saturated_sign`` = sign of the last saturation (anti-windup)."""
+        g = self.gains
+        if self.reference is None or yaw_rate_command != self._last_command:
+            self.reference = fb.yaw_rad       # a new command starts from the heading the robot has now
+        self._last_command = yaw_rate_command
+        self.reference = wrap_angle(self.reference + yaw_rate_command * dt)
+        e = self.error(fb.yaw_rad)
+        if abs(e) > g.max_heading_error_rad:   # the robot cannot keep up: drag the reference along
+            e = math.copysign(g.max_heading_error_rad, e)
+            self.reference = wrap_angle(fb.yaw_rad + e)
+        if saturated_sign == 0.0 or math.copysign(1.0, e) != saturated_sign:
+            self.integral += e * dt
+        if g.ki_per_s2 > 0:
+            bound = g.max_integral_rad_s / g.ki_per_s2
+            self.integral = min(max(self.integral, -bound), bound)
+        demand = yaw_rate_command + g.kp_per_s * e + g.ki_per_s2 * self.integral
+        if fb.yaw_rate_rad_s is not None:
+            demand += g.kd * (yaw_rate_command - fb.yaw_rate_rad_s)
+        return demand
+
+
+# ------------------------------------------------------------------------------------------- all together
+@dataclass(frozen=True)
+class SteeringOutput:
+    frequency_hz: float
+    in_phase: np.ndarray
+    quadrature: np.ndarray
+    stride: float
+    differential: float
+    speed_saturation: str      # "" or why the speed command was limited
+    turn_saturated: bool       # the differential hit max_differential
+    closed_loop: bool          # heading feedback was used
+
+
+class Steering:
+    """cmd_vel -> frequency and swing coefficients for the current gait; one instance per controller."""
+
+    def __init__(self, config: SteeringConfig, speed_maps: Mapping[str, GaitSpeedMap], profile: RobotProfile) -> None:
+        self.config = config
+        self.speed_maps = dict(speed_maps)
+        self.profile = profile
+        self.heading = HeadingController(config.heading)
+        self._saturated_sign = 0.0
+
+    def steerable(self, gait: str) -> bool:
+        return gait in self.speed_maps and gait in self.config.gaits
+
+    def check_command(self, linear: Sequence[float], angular: Sequence[float]) -> tuple[float, float]:
+        """(forward speed, yaw rate) of a Twist given as (x, y, z) tuples; raises CpgConfigError naming the part."""
+        names = ("linear.x", "linear.y", "linear.z", "angular.x", "angular.y", "angular.z")
+        values = tuple(linear) + tuple(angular)
+        for name, v in zip(names, values):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise CpgConfigError(f"cmd_vel {name}", v, "a finite number")
+        for name, v in zip(names[1:5], values[1:5]):
+            if v != 0.0:
+                raise CpgConfigError(f"cmd_vel {name}", v, "0 (a walking robot drives with linear.x and angular.z "
+                                                           "only; side-stepping is not implemented)")
+        (vlo, vhi), (wlo, whi) = self.config.linear_x_mps, self.config.angular_z_rad_s
+        vx, wz = float(values[0]), float(values[5])
+        if vx < 0.0 and vlo >= 0.0 and self.config.backward_reason:
+            raise CpgConfigError("cmd_vel linear.x", vx, f"a speed in [{vlo:g}, {vhi:g}] m/s "
+                                                         f"({self.config.backward_reason})")
+        if not vlo <= vx <= vhi:
+            raise CpgConfigError("cmd_vel linear.x", vx, f"a speed in [{vlo:g}, {vhi:g}] m/s")
+        if not wlo <= wz <= whi:
+            raise CpgConfigError("cmd_vel angular.z", wz, f"a yaw rate in [{wlo:g}, {whi:g}] rad/s")
+        return vx, wz
+
+    def reset(self) -> None:
+        """Forget the heading reference (a new drive starts from the heading the robot has then)."""
+        self.heading.reset()
+        self._saturated_sign = 0.0
+
+    def update(self, dt: float, gait: str, speed_mps: float, yaw_rate_rad_s: float,
+               feedback: YawFeedback | None) -> SteeringOutput:
+        smap, gs = self.speed_maps[gait], self.config.for_gait(gait)
+        plan = smap.plan(speed_mps)
+        gain = smap.yaw_gain(plan.frequency_hz)
+        if feedback is None:
+            demand = yaw_rate_rad_s
+        else:
+            demand = self.heading.yaw_rate_demand(dt, yaw_rate_rad_s, feedback, self._saturated_sign)
+        raw = demand / gain
+        limit = self.config.max_differential
+        differential = min(max(raw, -limit), limit)
+        saturated = differential != raw
+        self._saturated_sign = math.copysign(1.0, raw) if saturated else 0.0
+        a, b = swing_coefficients(self.profile, gs, plan.stride, differential, self.config.max_coefficient)
+        return SteeringOutput(plan.frequency_hz, a, b, plan.stride, differential, plan.saturation, saturated,
+                              feedback is not None)
+
+
+class SteeredController:
+    """Drives a LocomotionController from velocity commands: the part cpg_node and the runner share.
+
+    A non-zero command takes the controller over (frequency and swing coefficients each tick, starting it if it
+    was stopped); an all-zero command, or `halt`, ramps it to the stance pose (LocomotionController.stop), puts
+    the swing coefficients back to the plain mapping and restores the frequency in force before the drive.
+    """
+
+    def __init__(self, ctrl: Any, steering: Steering) -> None:
+        self.ctrl = ctrl
+        self.steering = steering
+        self.active = False
+        self._frequency_before: float | None = None
+        self.last: SteeringOutput | None = None
+
+    def check(self, linear: Sequence[float], angular: Sequence[float]) -> tuple[float, float]:
+        """Validate a command for the current gait (raises CpgConfigError with the reason)."""
+        gait = self.ctrl.gait
+        if not self.steering.steerable(gait):
+            steerable = sorted(g for g in self.steering.speed_maps if self.steering.steerable(g))
+            raise CpgConfigError("cmd_vel with gait", gait, f"a steerable gait {steerable} (speed map and "
+                                                             "steering weights exist for those)")
+        return self.steering.check_command(linear, angular)
+
+    def drive(self, dt: float, speed_mps: float, yaw_rate_rad_s: float,
+              feedback: YawFeedback | None) -> SteeringOutput | None:
+        """One control tick of a validated command; returns what was applied (None: all-zero = halt)."""
+        if speed_mps == 0.0 and yaw_rate_rad_s == 0.0:
+            self.halt()
+            return None
+        ctrl = self.ctrl
+        if not self.active:
+            self.steering.reset()
+            self.active = True
+            self._frequency_before = ctrl.frequency_hz
+        if not ctrl.running:
+            ctrl.start()
+        out = self.steering.update(dt, ctrl.gait, speed_mps, yaw_rate_rad_s, feedback)
+        lo, hi = ctrl.frequency_range_hz
+        ctrl.set_frequency(min(max(out.frequency_hz, lo), hi))
+        ctrl.set_swing_modulation(out.in_phase, out.quadrature, self.steering.config.coefficient_rate_per_s)
+        self.last = out
+        return out
+
+    def halt(self) -> None:
+        """Ramp to the stance pose and give the controller back (no-op if not driving)."""
+        if not self.active:
+            return
+        self.active = False
+        ctrl = self.ctrl
+        ctrl.stop()
+        n = len(self.steering.profile.joints)
+        ctrl.set_swing_modulation(np.ones(n), np.zeros(n), self.steering.config.coefficient_rate_per_s)
+        if self._frequency_before is not None:
+            ctrl.set_frequency(self._frequency_before)
+        self.last = None
