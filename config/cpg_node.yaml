@@ -36,3 +36,10 @@
     # footfall pattern and walk forward (see that file). `paper` is eq. (4) exactly as published;
     # `reference` is derived from the trajectory-based reference gait.
     mapping: sim_tuned
+
+    # --- cmd_vel steering (read-only; cpg_ros.cmd_vel, cpg_core.steering, config/steering.yaml) ---
+    cmd_vel_stamped: false        # false: cmd_vel is geometry_msgs/Twist; true: geometry_msgs/TwistStamped
+    cmd_vel_timeout_s: 0.5        # no cmd_vel for this long while driving -> ramp to the stance pose
+    feedback: imu                 # heading feedback: imu (sensor_msgs/Imu), odom (nav_msgs/Odometry) or none
+    feedback_timeout_s: 0.5       # feedback older than this -> open loop (said on /diagnostics)
+    steering_file: steering.yaml  # gains, limits and stride/turn joints; speed map config/speed_map_<mapping>.yaml

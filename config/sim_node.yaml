@@ -19,3 +19,11 @@
     base_frame_id: base_link
     reject_log_period_s: 2.0        # at most one log line per kind of rejected message per period
     debug_latency: false            # true: publish ~/apply_latency per applied target message (for benchmarks)
+    # imu (sensor_msgs/Imu in base_frame_id, at state_rate_hz; sim_bridge.imu): noise std devs and biases.
+    # The covariances published are these variances. The orientation's yaw drifts at the gyro z bias.
+    imu_orientation_noise_rad: 0.002
+    imu_gyro_noise_rad_s: 0.005
+    imu_gyro_bias_z_rad_s: 0.0
+    imu_accel_noise_mps2: 0.05
+    imu_accel_bias_mps2: 0.0
+    imu_seed: 0

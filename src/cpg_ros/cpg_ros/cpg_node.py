@@ -57,6 +57,7 @@ from std_srvs.srv import Trigger
 from cpg_core import CpgConfigError, LocomotionController, load_gait_table, wrap_pi
 from cpg_core.stop_request import StopRequest
 
+from .cmd_vel import CmdVelInput
 from .defaults import load_node_defaults
 from .timing import RateMonitor, StepClock
 from .validation import check_gait, check_number, check_range
@@ -65,7 +66,7 @@ from .validation import check_gait, check_number, check_range
 RUNTIME_PARAMETERS = ("gait", "frequency_hz", "amplitude", "rate_hz")
 # Floating-point parameters: an integer (`ros2 param set /cpg_node frequency_hz 2`) is stored as a double.
 FLOAT_PARAMETERS = ("frequency_hz", "amplitude", "rate_hz", "state_rate_hz", "max_step_s",
-                    "diagnostics_period_s")
+                    "diagnostics_period_s", "cmd_vel_timeout_s", "feedback_timeout_s")
 
 # The same rejected command repeated within this time is logged once (a flood must not flood the log).
 REPEAT_LOG_PERIOD_S = 1.0
@@ -134,6 +135,7 @@ class CpgNode(Node):
         self.create_subscription(Float64, "cpg/amplitude", self._on_amplitude, RELIABLE_10)
         self.create_service(Trigger, "cpg/stop", self._on_stop)
         self.create_service(Trigger, "cpg/start", self._on_start)
+        self.cmd_vel = CmdVelInput(self, self.ctrl, p, str(p["mapping"]), self._reject)   # cmd_vel + feedback
 
         self._targets_msg = JointState()
         self._targets_msg.name = list(self.ctrl.joint_names)
@@ -160,6 +162,7 @@ class CpgNode(Node):
         dt = self._step_clock.step(now_ns)
         if dt <= 0.0:   # the clock went backwards (simulator reset): restart the measurement
             return
+        self.cmd_vel.tick(dt, now_ns)
         targets = self.ctrl.step(dt)
         msg = self._targets_msg
         msg.header.stamp = now.to_msg()
@@ -217,6 +220,7 @@ class CpgNode(Node):
 
     def _apply(self, name: str, value: Any) -> None:
         value = self._check(name, value)
+        self.cmd_vel.guard(name, value)
         if name == "gait":
             self.ctrl.set_gait(value)
         elif name == "frequency_hz":
@@ -265,6 +269,7 @@ class CpgNode(Node):
         return f"{ns}/{relative}"
 
     def _on_stop(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+        self.cmd_vel.halt()   # the stop service wins over a running cmd_vel drive
         self.ctrl.stop()
         response.success = True
         response.message = "stopping: swing ramps to zero, holding the stance pose"
@@ -347,6 +352,10 @@ class CpgNode(Node):
             level = DiagnosticStatus.WARN
             problems.append(f"rejected {self._last_rejection[0]}")
         self._rejected_since_report = False
+        drive_problems, drive_values = self.cmd_vel.diagnostics(self.get_clock().now().nanoseconds)
+        if drive_problems:
+            level = DiagnosticStatus.WARN
+            problems.extend(drive_problems)
         ctrl = self.ctrl
         summary = (f"{ctrl.gait} {ctrl.frequency_hz:.3g} Hz amplitude {ctrl.amplitude:.3g}"
                    f"{'' if ctrl.running else ' (stopped)'}{' (transition)' if ctrl.transition_in_progress else ''}")
@@ -372,6 +381,7 @@ class CpgNode(Node):
             "last_rejected_command": source,
             "last_rejection_reason": reason,
             "last_rejection_age_s": "" if at is None else f"{time.monotonic() - at:.1f}",
+            **drive_values,
         }
         status = DiagnosticStatus(level=level, name=f"{self.get_fully_qualified_name()}: CPG",
                                   message=summary, hardware_id=self.profile_name,

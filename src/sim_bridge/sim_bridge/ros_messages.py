@@ -11,7 +11,7 @@ from typing import Sequence
 import numpy as np
 from builtin_interfaces.msg import Time
 from nav_msgs.msg import Odometry
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState
 
 
 def quaternion_to_matrix(q_xyzw: Sequence[float]) -> np.ndarray:
@@ -69,3 +69,19 @@ def odometry(stamp: Time, frame_id: str, child_frame_id: str, position: Sequence
     lin.x, lin.y, lin.z = (float(c) for c in v_body)
     ang.x, ang.y, ang.z = (float(c) for c in w_body)
     return msg  # covariances stay zero: this is the simulator's ground truth, not an estimate
+
+
+def imu(stamp: Time, frame_id: str, q_xyzw: Sequence[float], angular_velocity: Sequence[float],
+        linear_acceleration: Sequence[float], covariances: tuple[list[float], list[float], list[float]]) -> Imu:
+    """sensor_msgs/Imu (REP 145): orientation, body angular velocity, body specific force, covariances."""
+    msg = Imu()
+    msg.header.stamp = stamp
+    msg.header.frame_id = frame_id
+    o = msg.orientation
+    o.x, o.y, o.z, o.w = (float(c) for c in q_xyzw)
+    w, a = msg.angular_velocity, msg.linear_acceleration
+    w.x, w.y, w.z = (float(c) for c in angular_velocity)
+    a.x, a.y, a.z = (float(c) for c in linear_acceleration)
+    msg.orientation_covariance, msg.angular_velocity_covariance, msg.linear_acceleration_covariance = \
+        (list(c) for c in covariances)
+    return msg

@@ -7,7 +7,8 @@ Interfaces (all names relative, so they can be remapped):
   beyond the joint limits are clamped by the simulator (counted).
 - publishes `joint_states` (sensor_msgs/JointState: measured position, velocity, effort), `odom`
   (nav_msgs/Odometry of the trunk: pose in `odom`, twist in `base_link`, REP 105), `foot_contacts`
-  (sensor_msgs/JointState, see sim_bridge.ros_messages), `/diagnostics` (diagnostic_msgs/DiagnosticArray) and, with
+  (sensor_msgs/JointState, see sim_bridge.ros_messages), `imu` (sensor_msgs/Imu of the trunk in `base_link`, with
+  configurable noise and bias, see sim_bridge.imu), `/diagnostics` (diagnostic_msgs/DiagnosticArray) and, with
   `sim_time:=true`, `/clock` (rosgraph_msgs/Clock). With `debug_latency:=true` also `~/apply_latency`
   (std_msgs/Float64MultiArray: [stamp_to_apply_s, receive_to_apply_s, sim_time_s] per applied target message).
 - service `reset` (std_srvs/Trigger): robot back at the start pose, targets = start pose. Simulated time keeps
@@ -40,17 +41,18 @@ from rclpy.exceptions import InvalidParameterTypeException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Trigger
 
-from cpg_core.config import load_node_parameters
+from cpg_core.config import load_node_parameters, load_yaml
 from cpg_core.errors import CpgConfigError
 from cpg_core.stop_request import StopRequest
 from cpg_core.profile import load_robot_profile
 
 from . import ros_messages
 from .ros_diagnostics import LatencyWindow, SimCounters, sim_status
+from .imu import ImuModel, ImuNoise
 from .ros_pacing import StepPacer
 from .ros_targets import TargetMerger, TargetRejected
 
@@ -72,6 +74,12 @@ DESCRIPTIONS = {
     "base_frame_id": "odom child frame (the trunk)",
     "reject_log_period_s": "minimum period between log lines for one kind of rejected message",
     "debug_latency": "publish ~/apply_latency for each applied target message",
+    "imu_orientation_noise_rad": "imu orientation noise (std dev per axis, rad)",
+    "imu_gyro_noise_rad_s": "imu angular velocity noise (std dev, rad/s)",
+    "imu_gyro_bias_z_rad_s": "imu yaw-rate bias (rad/s); the orientation's yaw drifts at this rate",
+    "imu_accel_noise_mps2": "imu linear acceleration noise (std dev, m/s^2)",
+    "imu_accel_bias_mps2": "imu linear acceleration bias on every axis (m/s^2)",
+    "imu_seed": "seed of the imu noise",
 }
 
 
@@ -149,6 +157,11 @@ class SimNode(Node):
         self.pub_states = self.create_publisher(JointState, "joint_states", 10)
         self.pub_odom = self.create_publisher(Odometry, "odom", 10)
         self.pub_contacts = self.create_publisher(JointState, "foot_contacts", 10)
+        self.pub_imu = self.create_publisher(Imu, "imu", 10)
+        self.imu_model = ImuModel(ImuNoise(p["imu_orientation_noise_rad"], p["imu_gyro_noise_rad_s"],
+                                           p["imu_gyro_bias_z_rad_s"], p["imu_accel_noise_mps2"],
+                                           p["imu_accel_bias_mps2"], p["imu_seed"]), float(load_yaml(p["physics_config"])["physics"]["gravity"]))
+        self._imu_covariances = self.imu_model.noise.covariances()
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.pub_clock = self.create_publisher(ClockMsg, "/clock", 10) if self.sim_time_mode else None
         self.pub_latency = (self.create_publisher(Float64MultiArray, "~/apply_latency", 100)
@@ -249,6 +262,7 @@ class SimNode(Node):
             with self._sim_lock:
                 self.sim.reset()
                 self._commanded = np.array(self.sim.targets, dtype=float)
+                self.imu_model.reset()
                 with self._pending_lock:
                     self._pending = None
         except Exception as exc:  # report, don't crash the node
@@ -334,6 +348,9 @@ class SimNode(Node):
         self.pub_odom.publish(ros_messages.odometry(stamp, self.params["odom_frame_id"],
                                                     self.params["base_frame_id"], xyz, quat, v, w))
         self.pub_contacts.publish(ros_messages.foot_contacts(stamp, self.foot_names, contacts, forces))
+        q_imu, w_imu, a_imu = self.imu_model.sample(self._steps * self.dt, quat, v, w)
+        self.pub_imu.publish(ros_messages.imu(stamp, self.params["base_frame_id"], q_imu, w_imu, a_imu,
+                                              self._imu_covariances))
         if self._last_target_step is not None and not self._stale_logged and self._is_stale(self._steps):
             self._stale_logged = True
             self.get_logger().warning(f"no joint_targets for {self.params['watchdog_timeout_s']:g} s: "
