@@ -2,8 +2,8 @@
 # cpg_node (cmd_vel) and the sans-ROS runner (sim_bridge.runner, `drive=`) read this file. Units SI, radians.
 #
 # How a Twist becomes motion (details in cpg_core/steering.py):
-# - linear.x -> (frequency, stride) through the measured speed map of the gait (speed_map below, written by
-#   `sim_speed_map`, never by hand): stride first at the gait's base frequency, then frequency at full stride.
+# - linear.x -> (frequency, stride) along the gait's path (below) through its measured speed map (speed_map,
+#   written by `sim_speed_map`, never by hand).
 # - angular.z -> a turn differential d: the joints listed in turn_weights swing (1 + w d) on the right legs and
 #   (1 - w d) on the left legs (positive d turns left, REP 103). The oscillators are untouched, so the footfall
 #   pattern stays the gait's.
@@ -19,7 +19,8 @@ limits:
   angular_z_rad_s: [-1.5, 1.5]    # accepted cmd_vel.angular.z; beyond what the gait can turn it saturates
 stride:
   max_differential: 0.8           # |turn differential| at most this
-  max_coefficient: 1.6            # a joint's swing at most this multiple of its mapped swing
+  coefficient_range: [0.1, 1.6]   # a joint's swing between these multiples of its mapped swing; never
+                                  # negative: a reversed J1 stroke does not turn the robot (measured)
   coefficient_rate_per_s: 3.0     # stride/turn coefficients slew at this rate (no step in the joint targets)
 heading:
   # yaw-rate demand = command + kp e + ki int(e) + kd (command - measured rate), e = reference - heading;
@@ -29,11 +30,19 @@ heading:
   kd: 0.3
   max_heading_error_rad: 0.4      # the reference is dragged along beyond this error (anti-windup)
   max_integral_rad_s: 0.3         # the integral term's yaw rate is limited to this
+  filter_s: 0.5                   # low-pass of heading error and yaw rate: the trunk yaws +-5 deg (+-2 rad/s)
+                                  # within every stride, which the loop must not chase
 gaits:
   # Which joint roles carry the stride (speed) and the turn differential, per gait (measured, see README).
+  # path: the (frequency Hz, stride) points a rising speed command moves through, slow to fast; sim_speed_map
+  # measures speed and yaw gain at each. The stride stays >= 0.6: with shorter J1 strides the J1 differential
+  # stops turning the robot the commanded way (measured at 2 Hz, stride 0-0.25: the heading loop spun the walk
+  # round), and the walk's turn gain changes sign at 3 Hz (measured -0.03 rad/s per unit), so it stops at 2.5 Hz.
   walk:
-    stride_weights: {j1: 1.0}     # walk: the J1 stroke sets the speed (stride 0: 0.08 m/s, 1: 0.31 m/s)
-    turn_weights: {j1: 1.0}       # +-0.25 J1 differential: +-0.35 rad/s
+    stride_weights: {j1: 1.0}     # walk: the J1 stroke sets the speed (2 Hz: stride 0.5 0.19 m/s, 1.0 0.31 m/s)
+    turn_weights: {j1: 1.0}       # J1 differential: right legs 1 + d, left legs 1 - d
+    path: [[1.0, 0.6], [1.5, 0.6], [2.0, 0.6], [2.0, 0.8], [2.0, 1.0], [2.0, 1.2], [2.5, 1.2]]
   trot:
-    stride_weights: {j1: 1.0, j2: 1.0, j3: 1.0}   # trot: the knees push; the whole swing scales the speed
+    stride_weights: {j1: 1.0, j2: 1.0, j3: 1.0}   # trot: the knees push; J1 alone does not change its speed
     turn_weights: {j1: 1.0}
+    path: [[1.5, 0.6], [2.0, 0.6], [2.0, 0.8], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25], [3.0, 1.25]]

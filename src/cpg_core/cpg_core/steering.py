@@ -3,9 +3,10 @@
 Three pieces, configured in config/steering.yaml (gains, limits, which joints carry stride and turn):
 
 - `GaitSpeedMap` (config/speed_map_<mapping>.yaml, written by ``sim_speed_map``, never by hand): the measured
-  forward speed over (frequency, stride) of one gait and its yaw rate per unit of turn differential. Its inverse
-  `GaitSpeedMap.plan` walks a monotone path through the grid: the stride grows at the base frequency first (low
-  speeds), then the frequency grows at full stride (high speeds); beyond either end it saturates and says so.
+  forward speed and yaw rate per unit of turn differential of one gait at the points of its speed path, a
+  polyline in the (frequency, stride) plane given in config/steering.yaml (slow: low frequency at a medium stride;
+  then the stride grows at the base frequency; fast: frequency at full stride). Its inverse `GaitSpeedMap.plan`
+  interpolates along the path, monotone in speed; beyond either end it saturates and says so.
 - `swing_coefficients`: the per-joint coefficients of LocomotionController.set_swing_modulation. Stride scales
   the swing of the joints that carry it (walk: J1); the turn differential lengthens the right legs' strides and
   shortens the left legs' (positive = turn left, REP 103). The oscillators are untouched, so the footfall pattern
@@ -56,6 +57,12 @@ def _pair(where: str, value: Any) -> tuple[float, float]:
     return lo, hi
 
 
+def _path_points(where: str, spec: Any) -> tuple[tuple[float, float], ...]:
+    if not isinstance(spec, Sequence) or not spec or not all(isinstance(p, Sequence) and len(p) == 2 for p in spec):
+        raise CpgConfigError(where, spec, "a list of [frequency Hz, stride] points, slow to fast")
+    return tuple((_num(where, p[0], 0.0), _num(where, p[1], -3.0, 3.0)) for p in spec)
+
+
 def _weights(where: str, spec: Any) -> dict[str, float]:
     if not isinstance(spec, Mapping) or set(spec) - set(ROLES):
         raise CpgConfigError(where, spec, f"a mapping of joint roles {list(ROLES)} -> weight")
@@ -65,9 +72,10 @@ def _weights(where: str, spec: Any) -> dict[str, float]:
 # ------------------------------------------------------------------------------------------- configuration
 @dataclass(frozen=True)
 class GaitSteering:
-    """Which joint roles carry the stride and the turn differential in one gait (weights per role)."""
+    """Which joint roles carry the stride and the turn differential in one gait, and its speed path."""
     stride_weights: Mapping[str, float]
     turn_weights: Mapping[str, float]
+    path: tuple[tuple[float, float], ...]    # (frequency Hz, stride) points, slow to fast
 
 
 @dataclass(frozen=True)
@@ -77,6 +85,8 @@ class HeadingGains:
     kd: float                    # yaw-rate error (rad/s) -> yaw rate (damping)
     max_heading_error_rad: float   # anti-windup of the reference: it is dragged along beyond this
     max_integral_rad_s: float    # |ki * integral| at most this yaw rate
+    filter_s: float              # low-pass time constant of the heading error and yaw rate (the trunk yaws
+                                 # back and forth within every stride; the loop must not chase that)
 
 
 @dataclass(frozen=True)
@@ -84,7 +94,8 @@ class SteeringConfig:
     linear_x_mps: tuple[float, float]        # accepted cmd_vel.linear.x
     angular_z_rad_s: tuple[float, float]     # accepted cmd_vel.angular.z
     max_differential: float                  # |turn differential| at most this
-    max_coefficient: float                   # |swing coefficient| at most this (x the mapping's gain)
+    coefficient_range: tuple[float, float]   # swing coefficients clipped to this (x the mapping's gain): a
+                                             # negative J1 coefficient reverses the stroke, which does not turn
     coefficient_rate_per_s: float            # swing coefficients slew at this rate
     heading: HeadingGains
     gaits: Mapping[str, GaitSteering]
@@ -101,19 +112,21 @@ def load_steering_config(name: str | os.PathLike = "steering.yaml") -> SteeringC
     data = load_yaml(name)
     lim, stride, hd = data["limits"], data["stride"], data["heading"]
     gaits = {str(g): GaitSteering(_weights(f"gaits.{g}.stride_weights", s["stride_weights"]),
-                                  _weights(f"gaits.{g}.turn_weights", s["turn_weights"]))
+                                  _weights(f"gaits.{g}.turn_weights", s["turn_weights"]),
+                                  _path_points(f"gaits.{g}.path", s["path"]))
              for g, s in data["gaits"].items()}
     return SteeringConfig(
         linear_x_mps=_pair("limits.linear_x_mps", lim["linear_x_mps"]),
         angular_z_rad_s=_pair("limits.angular_z_rad_s", lim["angular_z_rad_s"]),
         max_differential=_num("stride.max_differential", stride["max_differential"], 0.0, 2.0),
-        max_coefficient=_num("stride.max_coefficient", stride["max_coefficient"], 0.0, 3.0),
+        coefficient_range=_pair("stride.coefficient_range", stride["coefficient_range"]),
         coefficient_rate_per_s=_num("stride.coefficient_rate_per_s", stride["coefficient_rate_per_s"], 1e-3),
         heading=HeadingGains(_num("heading.kp_per_s", hd["kp_per_s"], 0.0),
                              _num("heading.ki_per_s2", hd["ki_per_s2"], 0.0),
                              _num("heading.kd", hd["kd"], 0.0),
                              _num("heading.max_heading_error_rad", hd["max_heading_error_rad"], 0.0, math.pi),
-                             _num("heading.max_integral_rad_s", hd["max_integral_rad_s"], 0.0)),
+                             _num("heading.max_integral_rad_s", hd["max_integral_rad_s"], 0.0),
+                             _num("heading.filter_s", hd["filter_s"], 0.0)),
         gaits=gaits, speed_map=str(data["speed_map"]), backward_reason=str(lim.get("backward_reason", "")))
 
 
@@ -127,37 +140,33 @@ class SpeedPlan:
 
 @dataclass(frozen=True)
 class GaitSpeedMap:
-    """Measured forward speed of one gait over frequency x stride, and its yaw gain per frequency."""
+    """Measured points of one gait on its speed path: (frequency, stride) -> forward speed and yaw gain.
+
+    The path (config/steering.yaml ``path``) is the order in which a rising speed command moves frequency and
+    stride; ``sim_speed_map`` measures each point. Points not faster than every earlier one are dropped, so the
+    inverse is monotone.
+    """
     gait: str
-    base_frequency_hz: float
-    frequencies_hz: np.ndarray     # (F,) increasing
-    strides: np.ndarray            # (S,) increasing
-    speed_mps: np.ndarray          # (F, S)
-    yaw_gain_rad_s: np.ndarray     # (F,) yaw rate per unit differential (> 0)
-    _path: tuple[np.ndarray, np.ndarray, np.ndarray] = field(init=False, repr=False, compare=False)
+    frequency_hz: np.ndarray       # (P,) along the path
+    stride: np.ndarray             # (P,)
+    speed_mps: np.ndarray          # (P,) measured with the heading held
+    yaw_gain_rad_s: np.ndarray     # (P,) yaw rate per unit differential (> 0)
+    _path: tuple[np.ndarray, ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        f, s, v = self.frequencies_hz, self.strides, self.speed_mps
-        if v.shape != (f.size, s.size) or self.yaw_gain_rad_s.shape != f.shape:
-            raise CpgConfigError(f"speed map {self.gait}", v.shape, f"speed_mps of shape ({f.size}, {s.size})")
-        if np.any(np.diff(f) <= 0) or np.any(np.diff(s) <= 0):
-            raise CpgConfigError(f"speed map {self.gait}", "grid", "increasing frequency and stride axes")
+        arrays = (self.frequency_hz, self.stride, self.speed_mps, self.yaw_gain_rad_s)
+        if len({a.shape for a in arrays}) != 1 or self.speed_mps.ndim != 1 or self.speed_mps.size == 0:
+            raise CpgConfigError(f"speed map {self.gait}", [a.shape for a in arrays], "four arrays of one length")
+        if not all(np.all(np.isfinite(a)) for a in arrays):
+            raise CpgConfigError(f"speed map {self.gait}", "path", "finite numbers")
         if np.any(self.yaw_gain_rad_s <= 0):
             raise CpgConfigError(f"speed map {self.gait} yaw_gain_rad_s", self.yaw_gain_rad_s.tolist(),
                                  "positive yaw rates per unit differential (the turn sign is wrong otherwise)")
-        base = int(np.argmin(np.abs(f - self.base_frequency_hz)))
-        # The path: stride up at the base frequency, then frequency up at full stride.
-        pf = np.concatenate([np.full(s.size, f[base]), f[base + 1:]])
-        ps = np.concatenate([s, np.full(f.size - base - 1, s[-1])])
-        pv = np.concatenate([v[base], v[base + 1:, -1]])
-        if not np.all(np.isfinite(pv)):
-            raise CpgConfigError(f"speed map {self.gait} speed_mps", pv.tolist(),
-                                 "finite speeds on the path (stride row at the base frequency, full-stride column)")
         keep = [0]
-        for k in range(1, pv.size):        # monotone: keep a point only if it is faster than every earlier one
-            if pv[k] > pv[keep[-1]]:
+        for k in range(1, self.speed_mps.size):   # monotone: a point must be faster than every earlier one
+            if self.speed_mps[k] > self.speed_mps[keep[-1]]:
                 keep.append(k)
-        object.__setattr__(self, "_path", (pf[keep], ps[keep], pv[keep]))
+        object.__setattr__(self, "_path", tuple(a[keep] for a in arrays))
 
     @property
     def speed_range_mps(self) -> tuple[float, float]:
@@ -166,7 +175,7 @@ class GaitSpeedMap:
 
     def plan(self, speed_mps: float) -> SpeedPlan:
         """Frequency and stride for a forward speed; saturates at the ends of the measured path."""
-        pf, ps, pv = self._path
+        pf, ps, pv, _ = self._path
         lo, hi = float(pv[0]), float(pv[-1])
         if speed_mps > hi:
             return SpeedPlan(float(pf[-1]), float(ps[-1]), f"speed {speed_mps:.3g} m/s above the {self.gait} "
@@ -174,22 +183,22 @@ class GaitSpeedMap:
         if speed_mps < lo:
             why = "" if speed_mps == 0.0 else f"speed {speed_mps:.3g} m/s below the {self.gait} minimum {lo:.3g} m/s"
             return SpeedPlan(float(pf[0]), float(ps[0]), why)
-        if pv.size == 1:
-            return SpeedPlan(float(pf[0]), float(ps[0]), "")
         return SpeedPlan(float(np.interp(speed_mps, pv, pf)), float(np.interp(speed_mps, pv, ps)), "")
 
-    def yaw_gain(self, frequency_hz: float) -> float:
-        return float(np.interp(frequency_hz, self.frequencies_hz, self.yaw_gain_rad_s))
+    def yaw_gain(self, speed_mps: float) -> float:
+        """Yaw rate per unit differential where the plan for this speed runs."""
+        _, _, pv, pg = self._path
+        return float(np.interp(speed_mps, pv, pg))
 
 
 def speed_map_from_dict(data: Mapping[str, Any], source: str = "speed map") -> dict[str, GaitSpeedMap]:
     maps = {}
     for gait, g in data["gaits"].items():
-        maps[str(gait)] = GaitSpeedMap(
-            str(gait), _num(f"{source}.{gait}.base_frequency_hz", g["base_frequency_hz"], 0.0),
-            np.asarray(g["frequencies_hz"], dtype=float), np.asarray(g["strides"], dtype=float),
-            np.array([[math.nan if v is None else v for v in row] for row in g["speed_mps"]], dtype=float),
-            np.asarray(g["yaw_gain_rad_s"], dtype=float))
+        points = g["path"]
+        col = {key: np.array([_num(f"{source}.{gait}.path.{key}", p[key]) for p in points], dtype=float)
+               for key in ("frequency_hz", "stride", "speed_mps", "yaw_gain_rad_s")}
+        maps[str(gait)] = GaitSpeedMap(str(gait), col["frequency_hz"], col["stride"], col["speed_mps"],
+                                       col["yaw_gain_rad_s"])
     return maps
 
 
@@ -199,20 +208,21 @@ def load_speed_map(mapping: str, config: SteeringConfig) -> dict[str, GaitSpeedM
     return speed_map_from_dict(load_yaml(name), source=name)
 
 
+
 # ------------------------------------------------------------------------------------- stride modulation
 def swing_coefficients(profile: RobotProfile, gait: GaitSteering, stride: float, differential: float,
-                       max_coefficient: float) -> tuple[np.ndarray, np.ndarray]:
+                       coefficient_range: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
     """In-phase and quadrature coefficients (profile order) for LocomotionController.set_swing_modulation.
 
     coefficient = 1 + w_stride (stride - 1) +- w_turn * differential (+ on the right legs, - on the left ones),
-    clipped to +-max_coefficient. stride 1 and differential 0 give the plain mapping (ones, zeros).
+    clipped to coefficient_range. stride 1 and differential 0 give the plain mapping (ones, zeros).
     """
     n = len(profile.joints)
     a = np.empty(n)
     for k, j in enumerate(profile.joints):
         side = -1.0 if j.leg in LEFT_LEGS else 1.0
         a[k] = 1.0 + gait.stride_weights[j.role] * (stride - 1.0) + side * gait.turn_weights[j.role] * differential
-    return np.clip(a, -max_coefficient, max_coefficient), np.zeros(n)
+    return np.clip(a, *coefficient_range), np.zeros(n)
 
 
 # ------------------------------------------------------------------------------------------ heading loop
@@ -230,11 +240,15 @@ class HeadingController:
         self.reference: float | None = None
         self.integral = 0.0          # rad s
         self._last_command: float | None = None
+        self._error_f = 0.0          # low-passed heading error, rad
+        self._rate_f: float | None = None   # low-passed measured yaw rate, rad/s
 
     def reset(self) -> None:
         self.reference, self.integral, self._last_command = None, 0.0, None
+        self._error_f, self._rate_f = 0.0, None
 
     def error(self, yaw: float) -> float:
+        """Heading reference - yaw (unfiltered), rad."""
         return 0.0 if self.reference is None else wrap_angle(self.reference - yaw)
 
     def yaw_rate_demand(self, dt: float, yaw_rate_command: float, fb: YawFeedback,
@@ -249,14 +263,20 @@ class HeadingController:
         if abs(e) > g.max_heading_error_rad:   # the robot cannot keep up: drag the reference along
             e = math.copysign(g.max_heading_error_rad, e)
             self.reference = wrap_angle(fb.yaw_rad + e)
+        k = 1.0 if g.filter_s <= 0 else min(1.0, dt / g.filter_s)
+        self._error_f += k * (e - self._error_f)
+        e = self._error_f
+        rate = fb.yaw_rate_rad_s
+        if rate is not None:
+            self._rate_f = rate if self._rate_f is None else self._rate_f + k * (rate - self._rate_f)
         if saturated_sign == 0.0 or math.copysign(1.0, e) != saturated_sign:
             self.integral += e * dt
         if g.ki_per_s2 > 0:
             bound = g.max_integral_rad_s / g.ki_per_s2
             self.integral = min(max(self.integral, -bound), bound)
         demand = yaw_rate_command + g.kp_per_s * e + g.ki_per_s2 * self.integral
-        if fb.yaw_rate_rad_s is not None:
-            demand += g.kd * (yaw_rate_command - fb.yaw_rate_rad_s)
+        if rate is not None:
+            demand += g.kd * (yaw_rate_command - self._rate_f)
         return demand
 
 
@@ -276,7 +296,9 @@ class SteeringOutput:
 class Steering:
     """cmd_vel -> frequency and swing coefficients for the current gait; one instance per controller."""
 
-    def __init__(self, config: SteeringConfig, speed_maps: Mapping[str, GaitSpeedMap], profile: RobotProfile) -> None:
+    def __init__(self, config: SteeringConfig, speed_maps: Mapping[str, GaitSpeedMap], profile: RobotProfile,
+                 missing_reason: str = "") -> None:
+        self.missing_reason = missing_reason   # why there are no speed maps (reported on every cmd_vel)
         self.config = config
         self.speed_maps = dict(speed_maps)
         self.profile = profile
@@ -317,7 +339,7 @@ class Steering:
                feedback: YawFeedback | None) -> SteeringOutput:
         smap, gs = self.speed_maps[gait], self.config.for_gait(gait)
         plan = smap.plan(speed_mps)
-        gain = smap.yaw_gain(plan.frequency_hz)
+        gain = smap.yaw_gain(speed_mps)
         if feedback is None:
             demand = yaw_rate_rad_s
         else:
@@ -327,7 +349,7 @@ class Steering:
         differential = min(max(raw, -limit), limit)
         saturated = differential != raw
         self._saturated_sign = math.copysign(1.0, raw) if saturated else 0.0
-        a, b = swing_coefficients(self.profile, gs, plan.stride, differential, self.config.max_coefficient)
+        a, b = swing_coefficients(self.profile, gs, plan.stride, differential, self.config.coefficient_range)
         return SteeringOutput(plan.frequency_hz, a, b, plan.stride, differential, plan.saturation, saturated,
                               feedback is not None)
 
@@ -336,7 +358,8 @@ class SteeredController:
     """Drives a LocomotionController from velocity commands: the part cpg_node and the runner share.
 
     A non-zero command takes the controller over (frequency and swing coefficients each tick, starting it if it
-    was stopped); an all-zero command, or `halt`, ramps it to the stance pose (LocomotionController.stop), puts
+    was stopped); an all-zero command stops it (even a gait that was not started by a drive); `halt` ramps it
+    to the stance pose (LocomotionController.stop), puts
     the swing coefficients back to the plain mapping and restores the frequency in force before the drive.
     """
 
@@ -352,6 +375,8 @@ class SteeredController:
         gait = self.ctrl.gait
         if not self.steering.steerable(gait):
             steerable = sorted(g for g in self.steering.speed_maps if self.steering.steerable(g))
+            if not steerable:
+                raise CpgConfigError("cmd_vel", "no speed map", self.steering.missing_reason or "a speed map")
             raise CpgConfigError("cmd_vel with gait", gait, f"a steerable gait {steerable} (speed map and "
                                                              "steering weights exist for those)")
         return self.steering.check_command(linear, angular)
@@ -359,8 +384,9 @@ class SteeredController:
     def drive(self, dt: float, speed_mps: float, yaw_rate_rad_s: float,
               feedback: YawFeedback | None) -> SteeringOutput | None:
         """One control tick of a validated command; returns what was applied (None: all-zero = halt)."""
-        if speed_mps == 0.0 and yaw_rate_rad_s == 0.0:
+        if speed_mps == 0.0 and yaw_rate_rad_s == 0.0:   # "stop": also an open-loop gait that was running
             self.halt()
+            self.ctrl.stop()
             return None
         ctrl = self.ctrl
         if not self.active:
@@ -388,3 +414,15 @@ class SteeredController:
         if self._frequency_before is not None:
             ctrl.set_frequency(self._frequency_before)
         self.last = None
+
+
+def steering_for(mapping: str, config: SteeringConfig, profile: RobotProfile) -> Steering:
+    """Steering with the mapping's speed map; without one, a Steering that rejects every command saying why."""
+    try:
+        return Steering(config, load_speed_map(mapping, config), profile)
+    except CpgConfigError as exc:
+        if exc.parameter != "config file":
+            raise
+        name = config.speed_map.format(mapping=mapping)
+        return Steering(config, {}, profile, f"a speed map {name} for mapping {mapping!r}; measure it with "
+                                             f"`sim_speed_map --mapping {mapping} --out config/{name}`")

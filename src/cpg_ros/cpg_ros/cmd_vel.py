@@ -22,7 +22,7 @@ from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import Imu
 
 from cpg_core import CpgConfigError
-from cpg_core.steering import (SteeredController, Steering, YawFeedback, load_speed_map, load_steering_config)
+from cpg_core.steering import SteeredController, YawFeedback, load_steering_config, steering_for
 
 FEEDBACK_SOURCES = ("imu", "odom", "none")
 
@@ -44,7 +44,7 @@ class CmdVelInput:
         if self.feedback_source not in FEEDBACK_SOURCES:
             raise CpgConfigError("feedback", self.feedback_source, f"one of {list(FEEDBACK_SOURCES)}")
         cfg = load_steering_config(params["steering_file"])
-        self.steered = SteeredController(ctrl, Steering(cfg, load_speed_map(mapping, cfg), ctrl.profile))
+        self.steered = SteeredController(ctrl, steering_for(mapping, cfg, ctrl.profile))
         self.command: Optional[tuple[float, float]] = None     # (linear.x, angular.z) in force
         self._last_command_ns = 0
         self._feedback: Optional[YawFeedback] = None
@@ -125,7 +125,8 @@ class CmdVelInput:
                     f"no cmd_vel for {self.timeout_s:g} s: stopping (ramp to the stance pose)")
             self.steered.halt()
             return
-        self.steered.drive(dt, *self.command, self.feedback(now_ns))
+        if self.steered.drive(dt, *self.command, self.feedback(now_ns)) is None:
+            self.command = None   # all-zero: stopped once; cpg/start may start the gait again
 
     def halt(self) -> None:
         """cpg/stop: the drive ends now; a new cmd_vel starts a new one."""

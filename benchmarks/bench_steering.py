@@ -1,0 +1,192 @@
+"""Benchmark steering (issue 10): cmd_vel speed tracking, heading hold, turning, a square, teleop loss, gait switches.
+
+Every closed-loop row has its open-loop run beside it (same command, no heading feedback).
+1. Straight at friction 0.6 / 0.9 / 1.2, walk and trot (sans-ROS runner, sim_bridge.drive, true yaw as
+   feedback): heading and lateral drift over 10 s after a 3 s start. Goal: < 5 deg and < 0.3 m per 10 s.
+2. Through ROS (cpg_node + sim_node as separate processes, Twist at 10 Hz from this process, imu feedback):
+   - speed tracking: 0.10 / 0.20 / 0.30 m/s walk, trot up to 0.45 m/s, 20 s judged after 3 s. Goal +-15 %;
+   - turning: angular.z +-0.3 rad/s (at 0.1 m/s) in walk and trot, 8 s judged. Goal within +-25 %, sign right;
+   - square: 4 x (1.5 m at 0.2 m/s, 90 deg left at 0.3 rad/s), closed within 0.3 m of the start;
+   - teleop loss: the stream stops; time to the stance (J1 amplitude < 10 %). Goal <= cmd_vel_timeout_s + 1 cycle;
+   - gait switches walk -> trot -> walk while driving 0.2 m/s straight: heading change. Goal < 10 deg.
+Usage: python benchmarks/bench_steering.py [--json PATH] [--quick]   (--quick: shorter runs, fewer rows)
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+
+from cpg_core.steering import load_speed_map, load_steering_config  # noqa: E402
+from sim_bridge.drive import Drive  # noqa: E402
+from sim_bridge.physics import AiboSim  # noqa: E402
+from sim_bridge.runner import run_gait  # noqa: E402
+
+MAPPING = "sim_tuned"
+GOALS = {"straight_heading_deg": 5.0, "straight_lateral_m": 0.3, "tracking_rel": 0.15, "yaw_rel": 0.25,
+         "square_close_m": 0.3, "gait_switch_heading_deg": 10.0}
+CYCLE_S = 0.5   # one gait cycle at the base 2 Hz
+
+
+def straight_sweep(duration_s: float, frictions: list[float], gaits: list[str], speed: float) -> list[dict]:
+    rows = []
+    for gait in gaits:
+        for mu in frictions:
+            with AiboSim(friction=mu) as sim:
+                for closed in (False, True):
+                    m = run_gait(gait, 3.0 + duration_s, mapping=MAPPING, sim=sim, friction=mu,
+                                 drive=Drive(lambda t: (speed, 0.0), closed_loop=closed))
+                    per10 = 10.0 / m.window_s
+                    rows.append({"gait": gait, "friction": mu, "loop": "closed" if closed else "open",
+                                 "speed_mps": m.forward_speed_mps, "heading_deg_per_10s": m.heading_drift_deg * per10,
+                                 "lateral_m_per_10s": m.lateral_drift_m * per10, "fell": m.fell})
+                    print(f"# straight {gait} mu {mu} {rows[-1]['loop']}: {rows[-1]['heading_deg_per_10s']:+.1f} deg, "
+                          f"{rows[-1]['lateral_m_per_10s']:+.3f} m per 10 s", file=sys.stderr, flush=True)
+    return rows
+
+
+def ros_rows(quick: bool) -> dict:
+    from cmd_vel_rig import CmdVelRig, planar
+    out: dict = {"tracking": [], "turning": [], "square": [], "teleop_loss": [], "gait_switch": []}
+    judged = 6.0 if quick else 20.0
+    maps = load_speed_map(MAPPING, load_steering_config())
+    speeds = {"walk": [0.2] if quick else [0.1, 0.2, 0.3],
+              "trot": [0.2] if quick else [0.2, 0.3, 0.45]}
+    loops = ("closed",) if quick else ("open", "closed")
+    for loop in loops:
+        feedback = "imu" if loop == "closed" else "none"
+        for gait in ("walk", "trot"):
+            args = ["-p", f"gait:={gait}", "-p", f"mapping:={MAPPING}", "-p", f"feedback:={feedback}"]
+            with CmdVelRig(cpg_args=args, name="bench_steering") as rig:
+                rig.reset()
+                for v in speeds[gait]:
+                    rig.drive(v, 0.0, 3.0)
+                    t0 = rig.now()
+                    rig.drive(v, 0.0, judged)
+                    p = planar(rig.odom_since(t0))
+                    out["tracking"].append({"gait": gait, "loop": loop, "command_mps": v, **p,
+                                            "map_max_mps": maps[gait].speed_range_mps[1],
+                                            "error_rel": (p["speed_mps"] - v) / v})
+                    rig.reset()
+                for w in (0.3, -0.3):
+                    rig.drive(0.1, w, 2.0)
+                    t0 = rig.now()
+                    rig.drive(0.1, w, 4.0 if quick else 8.0)
+                    p = planar(rig.odom_since(t0))
+                    out["turning"].append({"gait": gait, "loop": loop, "command_rad_s": w, **p,
+                                           "error_rel": (p["yaw_rate_rad_s"] - w) / abs(w)})
+                    rig.reset()
+                if gait == "walk":
+                    out["square"].append({"loop": loop, **square(rig, sides=2 if quick else 4)})
+                    rig.reset()
+                    out["gait_switch"].append({"loop": loop, **gait_switches(rig, quick)})
+                    rig.reset()
+                if loop == "closed":
+                    out["teleop_loss"].append({"gait": gait, **teleop_loss(rig)})
+                    rig.reset()
+                print(f"# ROS {loop} {gait} done", file=sys.stderr, flush=True)
+    return out
+
+
+def square(rig, sides: int = 4, side_m: float = 1.5, v: float = 0.2, w: float = 0.3) -> dict:
+    """The commanded square: straight at v for side_m / v, then a 90 deg left turn at w (the commanded path's
+    corners are arcs at the gait's slowest speed, so the commanded path closes as well)."""
+    start = rig.odom[-1]
+    turn_v = 0.05
+    for _ in range(sides):
+        rig.drive(v, 0.0, side_m / v)
+        rig.drive(turn_v, w, (math.pi / 2) / w)
+    rig.publish(0.0, 0.0)
+    rig.spin_for(1.5)
+    end = rig.odom[-1]
+    path = rig.odom_since(start[0])
+    return {"sides": sides, "close_error_m": float(math.hypot(end[1] - start[1], end[2] - start[2])),
+            "heading_change_deg": math.degrees(float(np.unwrap(path[:, 3])[-1] - path[0, 3])),
+            "path_xy": path[::20, 1:3].round(3).tolist()}
+
+
+def gait_switches(rig, quick: bool) -> dict:
+    from std_msgs.msg import String
+    pub = rig.node.create_publisher(String, "cpg/gait", 10)
+    rig.drive(0.2, 0.0, 3.0)
+    t0 = rig.now()
+    for gait in ("trot", "walk"):
+        pub.publish(String(data=gait))
+        rig.drive(0.2, 0.0, 3.0 if quick else 5.0)
+    path = rig.odom_since(t0)
+    rig.node.destroy_publisher(pub)
+    return {"heading_change_deg": math.degrees(float(np.unwrap(path[:, 3])[-1] - path[0, 3])),
+            "max_heading_dev_deg": math.degrees(float(np.max(np.abs(np.unwrap(path[:, 3]) - path[0, 3]))))}
+
+
+def teleop_loss(rig) -> dict:
+    rig.drive(0.2, 0.0, 3.0)
+    last = rig.now()
+    rig.silence(2.5)
+    stopped = [t for t, r in rig.amplitude if t > last and abs(r) < 0.2]
+    return {"stop_after_s": (stopped[0] - last) if stopped else math.nan, "goal_s": 0.5 + CYCLE_S}
+
+
+def table(result: dict) -> str:
+    lines = ["| part | gait | condition | open loop | closed loop | goal |", "|---|---|---|---|---|---|"]
+    by = {}
+    for r in result["straight"]:
+        by.setdefault((r["gait"], r["friction"]), {})[r["loop"]] = r
+    for (gait, mu), d in by.items():
+        cell = {k: f"{v['heading_deg_per_10s']:+.1f} deg, {v['lateral_m_per_10s']:+.2f} m" for k, v in d.items()}
+        lines.append(f"| straight /10 s | {gait} | mu {mu} | {cell.get('open', '-')} | {cell.get('closed', '-')} "
+                     f"| < 5 deg, < 0.3 m |")
+    ros = result.get("ros", {})
+    for key, fmt, goal in (("tracking", lambda r: f"{r['speed_mps']:.3f} m/s ({r['error_rel']:+.0%})", "+-15 %"),
+                           ("turning", lambda r: f"{r['yaw_rate_rad_s']:+.3f} rad/s ({r['error_rel']:+.0%})",
+                            "+-25 %")):
+        rows: dict = {}
+        for r in ros.get(key, []):
+            cmd = r.get("command_mps", r.get("command_rad_s"))
+            rows.setdefault((r["gait"], cmd), {})[r["loop"]] = fmt(r)
+        for (gait, cmd), d in rows.items():
+            lines.append(f"| {key} | {gait} | {cmd:+g} | {d.get('open', '-')} | {d.get('closed', '-')} | {goal} |")
+    sq = {r["loop"]: f"{r['close_error_m']:.2f} m ({r['sides']} sides)" for r in ros.get("square", [])}
+    if sq:
+        lines.append(f"| square 1.5 m | walk | 0.2 m/s, 0.3 rad/s | {sq.get('open', '-')} | {sq.get('closed', '-')} "
+                     f"| < 0.3 m |")
+    gs = {r["loop"]: f"{r['heading_change_deg']:+.1f} deg" for r in ros.get("gait_switch", [])}
+    if gs:
+        lines.append(f"| gait switches | walk-trot-walk | 0.2 m/s | {gs.get('open', '-')} | {gs.get('closed', '-')} "
+                     f"| < 10 deg |")
+    for r in ros.get("teleop_loss", []):
+        lines.append(f"| teleop loss | {r['gait']} | 10 Hz stream stops | - | stance after {r['stop_after_s']:.2f} s "
+                     f"| <= {r['goal_s']:.2f} s |")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", metavar="PATH")
+    parser.add_argument("--quick", action="store_true", help="shorter runs, fewer rows (a smoke check)")
+    parser.add_argument("--no-ros", action="store_true", help="only the sans-ROS friction sweep")
+    args = parser.parse_args(argv)
+    started = time.time()
+    result = {"benchmark": "steering", "quick": args.quick, "mapping": MAPPING, "goals": GOALS,
+              "straight": straight_sweep(4.0 if args.quick else 10.0, [0.9] if args.quick else [0.6, 0.9, 1.2],
+                                         ["walk"] if args.quick else ["walk", "trot"], 0.2)}
+    if not args.no_ros:
+        result["ros"] = ros_rows(args.quick)
+    result["wall_s"] = time.time() - started
+    print(table(result))
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump(result, f, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

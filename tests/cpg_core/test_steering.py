@@ -1,0 +1,143 @@
+"""cpg_core.steering and the controller's swing-modulation hook (no ROS, no simulator)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cpg_core import CpgConfigError, LocomotionController, load_robot_profile
+from cpg_core.steering import (GaitSpeedMap, HeadingGains, HeadingController, SteeredController, Steering,
+                               YawFeedback, load_speed_map, load_steering_config, swing_coefficients)
+
+PROFILE = load_robot_profile("aibo_ers7")
+CONFIG = load_steering_config()
+
+
+def toy_map(gait: str = "walk") -> GaitSpeedMap:
+    a = np.array
+    return GaitSpeedMap(gait, a([1.0, 2.0, 2.0, 2.5]), a([0.6, 0.6, 1.0, 1.0]), a([0.08, 0.2, 0.3, 0.4]),
+                        a([0.5, 1.0, 1.0, 1.2]))
+
+
+def test_speed_plan_follows_the_path_and_saturates_with_a_reason():
+    m = toy_map()
+    low, mid, high = m.plan(0.14), m.plan(0.25), m.plan(0.35)
+    assert (low.frequency_hz, low.stride) == pytest.approx((1.5, 0.6)) and not low.saturation
+    assert (mid.frequency_hz, mid.stride) == pytest.approx((2.0, 0.8))
+    assert (high.frequency_hz, high.stride) == pytest.approx((2.25, 1.0)) and not high.saturation
+    assert m.yaw_gain(0.14) == pytest.approx(0.75)
+    over = m.plan(0.9)
+    assert (over.frequency_hz, over.stride) == (2.5, 1.0) and "0.9" in over.saturation and "0.4" in over.saturation
+    under = m.plan(0.02)
+    assert under.frequency_hz == 1.0 and "below" in under.saturation
+    assert m.plan(0.0).saturation == ""   # zero speed (turn in place) is not a saturation
+    speeds = np.linspace(0.08, 0.4, 30)
+    plans = [m.plan(v) for v in speeds]
+    assert all(b.stride >= a.stride and b.frequency_hz >= a.frequency_hz for a, b in zip(plans, plans[1:]))
+
+
+def test_speed_map_drops_non_monotone_points_and_rejects_a_wrong_turn_sign():
+    a = np.array
+    m = GaitSpeedMap("walk", a([2.0, 2.0, 2.0]), a([0.0, 0.5, 1.0]), a([0.1, 0.05, 0.3]), a([1.0, 1.0, 1.0]))
+    assert m.plan(0.2).stride == pytest.approx(0.5)   # 0.05 at 0.5 was dropped: 0.1 -> 0.3 between 0 and 1
+    with pytest.raises(CpgConfigError, match="yaw_gain"):
+        GaitSpeedMap("walk", a([2.0]), a([1.0]), a([0.3]), a([-1.0]))
+    with pytest.raises(CpgConfigError, match="finite"):
+        GaitSpeedMap("walk", a([2.0, 2.5]), a([1.0, 1.0]), a([0.3, math.nan]), a([1.0, 1.0]))
+
+
+def test_shipped_speed_map_loads_for_every_steerable_gait():
+    maps = load_speed_map("sim_tuned", CONFIG)
+    assert set(CONFIG.gaits) <= set(maps)
+    for m in maps.values():
+        lo, hi = m.speed_range_mps
+        assert hi > lo and hi > 0.1
+
+
+def test_swing_coefficients_turn_left_with_longer_right_strides():
+    walk = CONFIG.for_gait("walk")
+    a, b = swing_coefficients(PROFILE, walk, 1.0, 0.0, CONFIG.coefficient_range)
+    assert np.all(a == 1.0) and np.all(b == 0.0)
+    a, _ = swing_coefficients(PROFILE, walk, 0.5, 0.2, CONFIG.coefficient_range)
+    j1 = {j.leg: a[k] for k, j in enumerate(PROFILE.joints) if j.role == "j1"}
+    assert j1["RF"] == j1["RH"] == pytest.approx(0.7) and j1["LF"] == j1["LH"] == pytest.approx(0.3)
+    others = [a[k] for k, j in enumerate(PROFILE.joints) if j.role != "j1"]
+    assert np.allclose(others, 1.0)   # walk: stride and turn on J1 only
+    a, _ = swing_coefficients(PROFILE, walk, 1.0, 5.0, CONFIG.coefficient_range)
+    assert np.max(a) == CONFIG.coefficient_range[1] and np.min(a) == CONFIG.coefficient_range[0]
+
+
+def gains() -> HeadingGains:
+    return HeadingGains(kp_per_s=2.0, ki_per_s2=0.5, kd=0.0, max_heading_error_rad=0.3, max_integral_rad_s=0.2,
+                        filter_s=0.0)
+
+
+def test_heading_hold_steers_back_towards_the_heading_at_the_start_of_the_command():
+    hc = HeadingController(gains())
+    assert hc.yaw_rate_demand(0.01, 0.0, YawFeedback(0.5, 0.0)) == pytest.approx(0.0)   # reference = 0.5
+    demand = hc.yaw_rate_demand(0.01, 0.0, YawFeedback(0.4, 0.0))   # turned right by 0.1 rad: turn left
+    assert demand > 0.19
+    hc.yaw_rate_demand(0.01, 0.0, YawFeedback(-2.0, 0.0))   # far off: the reference is dragged to 0.3 rad error
+    assert hc.error(-2.0) == pytest.approx(0.3)
+    for _ in range(10_000):   # anti-windup: the integral term stays bounded
+        hc.yaw_rate_demand(0.01, 0.0, YawFeedback(-2.0, 0.0))
+    assert abs(hc.integral * gains().ki_per_s2) <= gains().max_integral_rad_s + 1e-12
+
+
+def test_heading_reference_integrates_the_yaw_rate_command_and_wraps():
+    hc = HeadingController(gains())
+    hc.yaw_rate_demand(0.1, 0.5, YawFeedback(math.pi - 0.01, 0.5))
+    demand = hc.yaw_rate_demand(0.1, 0.5, YawFeedback(math.pi - 0.01, 0.5))   # robot stuck: it lags by 0.05
+    assert hc.error(math.pi - 0.01) == pytest.approx(0.1, abs=1e-9)   # across +-pi without a 2 pi jump
+    assert demand > 0.5
+
+
+def test_bad_twists_are_rejected_naming_the_component_and_the_allowed_range():
+    st = Steering(CONFIG, {"walk": toy_map()}, PROFILE)
+    assert st.check_command((0.2, 0.0, 0.0), (0.0, 0.0, -0.3)) == (0.2, -0.3)
+    cases = [((math.nan, 0, 0), (0, 0, 0), "linear.x"), ((0.1, 0.2, 0), (0, 0, 0), "linear.y"),
+             ((0.1, 0, 0), (0, 0, math.inf), "angular.z"), ((0.1, 0, 0), (0, 0, 99.0), r"angular.z = 99.0.*rad/s"),
+             ((-0.2, 0, 0), (0, 0, 0), "backwards"), ((0.1, 0, 0), (0.3, 0, 0), "angular.x")]
+    for linear, angular, pattern in cases:
+        with pytest.raises(CpgConfigError, match=pattern):
+            st.check_command(linear, angular)
+
+
+def test_swing_modulation_hook_scales_the_swing_and_keeps_the_velocity_consistent():
+    plain = LocomotionController(mapping="sim_tuned", gait="walk")
+    steered = LocomotionController(mapping="sim_tuned", gait="walk")
+    a, b = swing_coefficients(PROFILE, CONFIG.for_gait("walk"), 0.5, 0.0, CONFIG.coefficient_range)
+    steered.set_swing_modulation(a, b)   # at once
+    p, s = plain.step(0.005), steered.step(0.005)
+    centre = plain.mapping.for_gait("walk").centre
+    j1 = [k for k, j in enumerate(PROFILE.joints) if j.role == "j1"]
+    assert np.allclose(s.positions[j1] - centre[j1], 0.5 * (p.positions[j1] - centre[j1]))
+    rest = [k for k in range(12) if k not in j1]
+    assert np.allclose(s.positions[rest], p.positions[rest])
+    # slewing: the analytic velocity matches the finite difference of the positions
+    steered.set_swing_modulation(np.ones(12) * 1.2, np.full(12, 0.3), rate_per_s=2.0)
+    dt, prev = 0.002, steered.step(0.002)
+    for _ in range(20):
+        cur = steered.step(dt)
+        fd = (cur.positions - prev.positions) / dt
+        mid = 0.5 * (cur.velocities + prev.velocities)
+        assert np.allclose(fd, mid, atol=0.05), np.max(np.abs(fd - mid))
+        prev = cur
+    with pytest.raises(CpgConfigError):
+        steered.set_swing_modulation(np.full(12, math.nan), np.zeros(12))
+
+
+def test_steered_controller_takes_over_and_gives_back_on_an_all_zero_command():
+    ctrl = LocomotionController(mapping="sim_tuned", gait="walk", frequency_hz=1.8)
+    sc = SteeredController(ctrl, Steering(CONFIG, {"walk": toy_map()}, PROFILE))
+    out = sc.drive(0.005, 0.35, 0.0, None)
+    assert sc.active and ctrl.frequency_hz == pytest.approx(out.frequency_hz) and out.frequency_hz > 2.0
+    assert out.stride == 1.0
+    assert sc.drive(0.005, 0.0, 0.0, None) is None
+    assert not sc.active and not ctrl.running and ctrl.frequency_hz == 1.8
+    sc.drive(0.005, 0.0, 0.3, None)   # turning in place starts it again
+    assert ctrl.running and sc.last.differential == pytest.approx(0.3 / toy_map().yaw_gain(0.0))
+    ctrl.set_gait("pace")
+    with pytest.raises(CpgConfigError, match="pace"):
+        sc.check((0.1, 0.0, 0.0), (0.0, 0.0, 0.0))

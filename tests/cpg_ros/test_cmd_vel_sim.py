@@ -1,0 +1,91 @@
+"""cmd_vel through ROS: cpg_node and sim_node as separate processes, a Twist stream from the test like a teleop.
+
+One graph for the module (start-up is the expensive part); each test drives a few seconds and resets the robot.
+The numbers the issue asks for (tracking over 20 s, friction sweeps, square path) are in
+benchmarks/bench_steering.py; here each behaviour is shown with bounds that fail if it is broken.
+"""
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from cmd_vel_rig import CmdVelRig, planar
+
+pytestmark = pytest.mark.timeout(240)
+
+SETTLE_S = 2.0        # start of a drive (stance -> gait, heading loop settling): not judged
+
+
+@pytest.fixture(scope="module")
+def rig():
+    with CmdVelRig(cpg_args=["-p", "gait:=walk", "-p", "mapping:=sim_tuned"], name="test_cmd_vel") as r:
+        r.reset()
+        yield r
+        assert r.alive(), r.sim.output[-2000:] + r.cpg.output[-2000:]
+
+
+def judged_drive(rig: CmdVelRig, v: float, w: float, seconds: float) -> dict[str, float]:
+    rig.drive(v, w, SETTLE_S)
+    t0 = rig.now()
+    rig.drive(v, w, seconds)
+    result = planar(rig.odom_since(t0))
+    rig.reset()
+    return result
+
+
+def test_forward_command_walks_at_the_commanded_speed_and_holds_the_heading(rig):
+    m = judged_drive(rig, 0.2, 0.0, 5.0)
+    assert 0.12 < m["speed_mps"] < 0.28, m      # the benchmark measures +-15 % over 20 s
+    assert abs(math.degrees(m["heading_change_rad"])) < 10.0, m
+    assert rig.diagnostics and rig.diagnostics[-1]["feedback"] == "imu"
+
+
+@pytest.mark.parametrize("w", [0.3, -0.3])
+def test_yaw_rate_command_turns_the_right_way_at_about_the_rate(rig, w):
+    m = judged_drive(rig, 0.1, w, 5.0)
+    assert math.copysign(1.0, m["yaw_rate_rad_s"]) == math.copysign(1.0, w), m
+    assert abs(m["yaw_rate_rad_s"] - w) < 0.5 * abs(w), m
+
+
+def test_losing_the_cmd_vel_stream_stops_within_the_timeout_plus_a_cycle(rig):
+    rig.drive(0.2, 0.0, SETTLE_S)
+    assert rig.amplitude[-1][1] > 1.0               # walking: J1 amplitude near R_ref = 2
+    last_command = rig.now()
+    rig.silence(2.0)
+    stopped = [t for t, r in rig.amplitude if t > last_command and r < 0.1 * 2.0]
+    assert stopped, f"still swinging 2 s after the last cmd_vel: {rig.amplitude[-5:]}"
+    # timeout 0.5 s + one 0.5 s cycle, +0.3 s for the 10 Hz stream's phase and the state topic's period
+    assert stopped[0] - last_command < 0.5 + 0.5 + 0.3, stopped[0] - last_command
+    tail = planar(rig.odom_since(rig.now() - 0.5))
+    assert abs(tail["speed_mps"]) < 0.03, tail
+    assert int(rig.diagnostics[-1]["cmd_vel_timeouts_total"]) >= 1
+    rig.reset()
+
+
+def test_bad_twist_is_rejected_with_the_reason_and_the_motion_goes_on(rig):
+    rig.drive(0.2, 0.0, SETTLE_S)
+    for _ in range(3):
+        rig.publish(0.2, 0.0, linear_y=0.15)
+        rig.spin_for(0.1)
+    rig.publish(float("nan"), 0.0)
+    rig.drive(0.2, 0.0, 1.5)   # the good stream goes on; diagnostics come once a second
+    rig.spin_until(lambda: rig.diagnostics and "linear" in rig.diagnostics[-1]["last_rejection_reason"], 5,
+                   "the rejection on /diagnostics")
+    reasons = {d["last_rejection_reason"] for d in rig.diagnostics}
+    assert any("linear.y = 0.15" in r and "side-stepping" in r for r in reasons), reasons
+    assert any("linear.x = nan" in r for r in reasons), reasons
+    assert rig.amplitude[-1][1] > 1.0 and rig.diagnostics[-1]["cmd_vel_driving"] == "true"
+    rig.reset()
+
+
+def test_frequency_topic_is_refused_while_cmd_vel_drives(rig):
+    from std_msgs.msg import Float64
+    pub = rig.node.create_publisher(Float64, "cpg/frequency", 10)
+    rig.drive(0.2, 0.0, 1.0)
+    pub.publish(Float64(data=1.0))
+    rig.drive(0.2, 0.0, 1.5)
+    rig.spin_until(lambda: "cmd_vel drives" in rig.diagnostics[-1]["last_rejection_reason"], 5,
+                   "the refusal of cpg/frequency on /diagnostics")
+    rig.node.destroy_publisher(pub)
+    rig.reset()
