@@ -1,6 +1,8 @@
 # The demo's script (scripts/demo.py): what a user would type in a terminal, and when (seconds after the graph
 # is up). Each command is a literal `ros2` command line, carried out with rclpy exactly as the CLI would.
 # The CPG node and these commands are the same whichever bridge (sim or aibo) sits behind it.
+# A `-r 10 -t N` line streams N Twists at 10 Hz (cmd_vel stops the robot 0.5 s after a stream ends); the next
+# line on the same topic replaces a stream still running, as a new command in that terminal would.
 settle_s: 3.0          # metrics of a segment skip its first seconds (transition and settling)
 steps:
   - at_s: 0
@@ -19,4 +21,30 @@ steps:
     command: 'ros2 topic pub --once /cpg/amplitude std_msgs/msg/Float64 "{data: 0.7}"'
   - at_s: 57
     command: 'ros2 service call /cpg/stop std_srvs/srv/Trigger'
+  # Steering with cmd_vel (a 10 Hz stream, like teleop_twist_keyboard): forward, turn left, turn right
+  - at_s: 60
+    command: 'ros2 topic pub -r 10 -t 80 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'
+  - at_s: 68
+    command: 'ros2 topic pub -r 10 -t 60 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: 0.4}}"'
+  - at_s: 74
+    command: 'ros2 topic pub -r 10 -t 60 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: -0.4}}"'
+  # a square: 4 x (1 m forward, 90 deg left)
+  - at_s: 80
+    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'
+  - at_s: 84
+    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.1}, angular: {z: 0.3}}"'
+  - at_s: 89.2
+    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'
+  - at_s: 93.2
+    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.1}, angular: {z: 0.3}}"'
+  - at_s: 98.4
+    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'
+  - at_s: 102.4
+    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.1}, angular: {z: 0.3}}"'
+  - at_s: 107.6
+    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'
+  - at_s: 111.6
+    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.1}, angular: {z: 0.3}}"'
+  - at_s: 116.8
+    command: 'ros2 topic pub --once /cmd_vel geometry_msgs/msg/Twist "{}"'
     hold_s: 3

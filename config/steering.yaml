@@ -41,8 +41,8 @@ gaits:
   walk:
     stride_weights: {j1: 1.0}     # walk: the J1 stroke sets the speed (2 Hz: stride 0.5 0.19 m/s, 1.0 0.31 m/s)
     turn_weights: {j1: 1.0}       # J1 differential: right legs 1 + d, left legs 1 - d
-    path: [[1.0, 0.6], [1.5, 0.6], [2.0, 0.6], [2.0, 0.8], [2.0, 1.0], [2.0, 1.2], [2.5, 1.2]]
+    path: [[1.2, 0.6], [2.0, 0.6], [2.0, 0.9], [2.0, 1.2], [2.5, 1.2]]
   trot:
     stride_weights: {j1: 1.0, j2: 1.0, j3: 1.0}   # trot: the knees push; J1 alone does not change its speed
     turn_weights: {j1: 1.0}
-    path: [[1.5, 0.6], [2.0, 0.6], [2.0, 0.8], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25], [3.0, 1.25]]
+    path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25]]

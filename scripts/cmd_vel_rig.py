@@ -7,15 +7,16 @@ Shared by tests/cpg_ros/test_cmd_vel_sim.py and benchmarks/bench_steering.py:
         path = rig.odom_since(t0)                 # (t, x, y, yaw) rows from /odom
         rig.silence(1.5)                          # stop publishing: cmd_vel_timeout_s stops the robot
 
-By default the graph runs on simulated time (sim_node `sim_time:=true` at real-time factor 1, cpg_node
-`use_sim_time:=true`): every duration here (drive, silence) and every stamp is simulated seconds, so a loaded
-machine slows the run down but does not change what is measured.
+By default the graph runs on simulated time (sim_node `sim_time:=true` at real-time factor 0.5, cpg_node
+`use_sim_time:=true`): every duration here (drive, silence) and every stamp is simulated seconds, and each node
+has twice the wall time per simulated second, so a loaded machine (cpg_node missing its 200 Hz ticks) changes
+what is measured less. /diagnostics' achieved rate is recorded with the results.
 """
 from __future__ import annotations
 
 import math
 import time
-from typing import Iterable, Optional
+from typing import Iterable
 
 import numpy as np
 import rclpy
@@ -42,10 +43,10 @@ def stamp_s(msg) -> float:
 
 class CmdVelRig:
     def __init__(self, cpg_args: Iterable[str] = (), sim_args: Iterable[str] = (), name: str = "cmd_vel_rig",
-                 sim_time: bool = True) -> None:
+                 sim_time: bool = True, real_time_factor: float = 0.5) -> None:
         self.cpg_args, self.sim_args, self.name = list(cpg_args), list(sim_args), name
         if sim_time:
-            self.sim_args += ["-p", "sim_time:=true"]
+            self.sim_args += ["-p", "sim_time:=true", "-p", f"real_time_factor:={real_time_factor}"]
             self.cpg_args += ["-p", "use_sim_time:=true"]
         self.odom: list[tuple[float, float, float, float]] = []
         self.amplitude: list[tuple[float, float]] = []      # (t, mean J1 oscillator amplitude r) from cpg/state
@@ -150,8 +151,10 @@ class CmdVelRig:
         rows = [r for r in self.odom if t0 <= r[0] <= t1]
         return np.array(rows) if rows else np.zeros((0, 4))
 
-    def last_diagnostic(self, after_wall: Optional[float] = None) -> dict[str, str]:
-        return self.diagnostics[-1] if self.diagnostics else {}
+    def achieved_rate_hz(self) -> float:
+        """cpg_node's achieved joint_targets rate (node clock) over the last diagnostics reports."""
+        rates = [float(d["rate_hz_achieved"]) for d in self.diagnostics[-5:] if d.get("rate_hz_achieved")]
+        return float(np.median(rates)) if rates else math.nan
 
 
 def planar(path: np.ndarray) -> dict[str, float]:

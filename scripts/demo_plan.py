@@ -5,6 +5,7 @@ import shlex
 from dataclasses import dataclass
 
 import yaml
+from ros2_commands import pub_options
 
 from cpg_core.config import load_yaml
 
@@ -21,13 +22,25 @@ class Step:
         args = shlex.split(self.command)
         if args[1:3] != ["topic", "pub"]:
             return None
-        topic, payload = [a for a in args[3:] if not a.startswith("-")][0], yaml.safe_load(args[-1])
-        return topic, payload.get("data") if isinstance(payload, dict) else payload
+        _, rest = pub_options(args[3:])
+        topic, payload = [a for a in rest if not a.startswith("-")][0], yaml.safe_load(args[-1])
+        return topic, payload.get("data", payload) if isinstance(payload, dict) else payload
+
+    def twist(self) -> tuple[float, float] | None:
+        """(linear.x, angular.z) of a cmd_vel step, else None."""
+        command = self.topic_command()
+        if command is None or not command[0].endswith("cmd_vel"):
+            return None
+        payload = command[1] if isinstance(command[1], dict) else {}
+        return (float((payload.get("linear") or {}).get("x", 0.0)), float((payload.get("angular") or {}).get("z", 0.0)))
 
     @property
     def label(self) -> str:
         """Short name for plots and tables: `gait: trot`, `frequency: 1.5`, `stop`."""
         command = self.topic_command()
+        twist = self.twist()
+        if twist is not None:
+            return f"cmd_vel: x {twist[0]:g} m/s, z {twist[1]:g} rad/s"
         if command is not None:
             return f"{command[0].rsplit('/', 1)[-1]}: {command[1]}"
         args = shlex.split(self.command)

@@ -15,6 +15,7 @@ import numpy as np  # noqa: E402
 
 from cpg_core.config import load_yaml  # noqa: E402
 from demo_plan import Step  # noqa: E402
+from demo_steering_plots import plot_cmd_vel  # noqa: E402
 from demo_recorder import Recording  # noqa: E402
 
 LEGS = ("LF", "RF", "RH", "LH")
@@ -251,6 +252,7 @@ def write_report(rec: Recording, plan: list[Step], out: Path, bridge: str,
     if bridge == "sim":
         plots.append(plot_gait_diagram(rec, segs, out, t0))
         plots += plot_path_and_speed(rec, segs, out, t0)
+        plots += plot_cmd_vel(rec, out, t0)
         rows = sim_metrics(rec, segs, settle_s)
         table = sim_table(rows, t0)
     else:

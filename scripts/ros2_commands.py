@@ -7,6 +7,9 @@ performs the same ROS operation from an rclpy node:
     ros2 run PKG EXE [ARGS...]                        -> NodeProcess (ament-index look-up, lib/PKG/EXE)
     ros2 topic pub --once TOPIC TYPE 'YAML'           -> publish one message built from YAML (reliable, depth 1),
                                                          after waiting for a matching subscription (as --once does)
+    ros2 topic pub -r RATE [-t TIMES] TOPIC TYPE 'YAML' -> a stream at RATE Hz (TIMES messages, else until replaced),
+                                                         published from a timer while the caller spins; the next
+                                                         pub on the same topic replaces it (a Ctrl-C and a new line)
     ros2 topic echo --once TOPIC [TYPE]               -> wait for one message
     ros2 service call SERVICE TYPE ['YAML']           -> call the service, return the response
     ros2 param set NODE NAME VALUE                    -> SetParameters; VALUE parsed as YAML (so `2` is an integer)
@@ -88,6 +91,22 @@ def python_value(pv: ParameterValue) -> Any:
     }.get(pv.type, lambda: None)()
 
 
+PUB_OPTIONS = {"-r": "rate", "--rate": "rate", "-t": "times", "--times": "times"}
+
+
+def pub_options(args: list[str]) -> tuple[dict[str, str], list[str]]:
+    """`ros2 topic pub` options with a value (-r/--rate, -t/--times) and the remaining arguments."""
+    options, rest, k = {}, [], 0
+    while k < len(args):
+        if args[k] in PUB_OPTIONS and k + 1 < len(args):
+            options[PUB_OPTIONS[args[k]]] = args[k + 1]
+            k += 2
+            continue
+        rest.append(args[k])
+        k += 1
+    return options, rest
+
+
 def _service_name(node: str, suffix: str) -> str:
     return node.rstrip("/") + "/" + suffix
 
@@ -102,6 +121,7 @@ class Ros2Cli:
         # One publisher per topic, kept: a fresh writer per command could publish before the subscriber's side
         # has matched it (the same race `ros2 topic pub --once` has), and a kept one is matched after the first.
         self._publishers: dict = {}
+        self._streams: dict = {}   # topic -> timer of a `-r RATE` stream
 
     def spin_until(self, condition, timeout: float, what: str) -> None:
         deadline = time.monotonic() + timeout
@@ -137,6 +157,7 @@ class Ros2Cli:
         raise ValueError(f"unsupported ros2 command: {line!r}")
 
     def _pub(self, rest: list[str]) -> CliResult:
+        options, rest = pub_options(rest)
         topic, type_name = rest[0], rest[1]
         cls = import_interface(type_name)
         msg = fill_message(cls(), yaml.safe_load(rest[2]) if len(rest) > 2 else None)
@@ -145,11 +166,27 @@ class Ros2Cli:
             pub = self.node.create_publisher(cls, topic, QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
             self._publishers[(topic, cls)] = pub
         self.spin_until(lambda: pub.get_subscription_count() > 0, self.timeout, f"a subscriber on {topic}")
+        old = self._streams.pop(topic, None)
+        if old is not None:
+            self.node.destroy_timer(old)
+        if "rate" in options:
+            self._stream(topic, pub, msg, float(options["rate"]), int(options.get("times", 0)))
         pub.publish(msg)
         end = time.monotonic() + 0.05  # a few spins so the reliable write is handed to DDS before we return
         while time.monotonic() < end:
             self.executor.spin_once(timeout_sec=0.01)
         return CliResult(True, msg, f"publishing #1: {msg}")
+
+    def _stream(self, topic: str, pub, msg, rate_hz: float, times: int) -> None:
+        sent = [1]   # the first message is published right away, as the CLI does
+
+        def tick() -> None:
+            if times and sent[0] >= times:
+                self.node.destroy_timer(self._streams.pop(topic))
+                return
+            pub.publish(msg)
+            sent[0] += 1
+        self._streams[topic] = self.node.create_timer(1.0 / rate_hz, tick)
 
     def _echo(self, rest: list[str]) -> CliResult:
         topic = rest[0]
@@ -200,6 +237,9 @@ class Ros2Cli:
         return CliResult(value is not None, value, f"Parameter value is: {value}")
 
     def close(self) -> None:
+        for timer in self._streams.values():
+            self.node.destroy_timer(timer)
+        self._streams.clear()
         for pub in self._publishers.values():
             self.node.destroy_publisher(pub)
         self._publishers.clear()

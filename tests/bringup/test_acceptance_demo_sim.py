@@ -23,5 +23,6 @@ def test_demo_with_sim_node_drives_every_gait_and_writes_the_report(tmp_path):
     for r in rows:
         float(r[2])                                              # a measured speed in every row
         assert r[-1] in ("yes", "no")
-    check_report(tmp_path, ("gait_diagram.png", "joints.png", "body_path.png", "speed.png"),
+    check_report(tmp_path, ("gait_diagram.png", "joints.png", "body_path.png", "speed.png", "cmd_vel_path.png",
+                            "cmd_vel_speed_yaw.png"),
                  ("sim_node", "cpg_node"))

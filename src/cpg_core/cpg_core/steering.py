@@ -358,9 +358,9 @@ class SteeredController:
     """Drives a LocomotionController from velocity commands: the part cpg_node and the runner share.
 
     A non-zero command takes the controller over (frequency and swing coefficients each tick, starting it if it
-    was stopped); an all-zero command stops it (even a gait that was not started by a drive); `halt` ramps it
-    to the stance pose (LocomotionController.stop), puts
-    the swing coefficients back to the plain mapping and restores the frequency in force before the drive.
+    was stopped; the amplitude is 1, as in the speed map); an all-zero command stops it (even a gait that was not
+    started by a drive); `halt` ramps it to the stance pose (LocomotionController.stop), puts the swing
+    coefficients back to the plain mapping and restores the frequency and amplitude in force before the drive.
     """
 
     def __init__(self, ctrl: Any, steering: Steering) -> None:
@@ -368,6 +368,7 @@ class SteeredController:
         self.steering = steering
         self.active = False
         self._frequency_before: float | None = None
+        self._amplitude_before: float | None = None
         self.last: SteeringOutput | None = None
 
     def check(self, linear: Sequence[float], angular: Sequence[float]) -> tuple[float, float]:
@@ -393,6 +394,8 @@ class SteeredController:
             self.steering.reset()
             self.active = True
             self._frequency_before = ctrl.frequency_hz
+            self._amplitude_before = ctrl.amplitude
+            ctrl.set_amplitude(1.0)   # the speed map was measured at the nominal swing
         if not ctrl.running:
             ctrl.start()
         out = self.steering.update(dt, ctrl.gait, speed_mps, yaw_rate_rad_s, feedback)
@@ -413,6 +416,8 @@ class SteeredController:
         ctrl.set_swing_modulation(np.ones(n), np.zeros(n), self.steering.config.coefficient_rate_per_s)
         if self._frequency_before is not None:
             ctrl.set_frequency(self._frequency_before)
+        if self._amplitude_before is not None:
+            ctrl.set_amplitude(self._amplitude_before)   # stored; applied by the next start
         self.last = None
 
 

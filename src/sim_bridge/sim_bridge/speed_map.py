@@ -59,7 +59,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description="Measure the speed map of the steerable gaits in the simulator.")
     parser.add_argument("--mapping", default=runner_defaults()["mapping"])
     parser.add_argument("--gaits", nargs="+", default=sorted(cfg.gaits))
-    parser.add_argument("--duration", type=float, default=10.0, help="simulated s per run (3 s warm-up)")
+    parser.add_argument("--duration", type=float, default=8.0, help="simulated s per run (3 s warm-up)")
     parser.add_argument("--turn-differential", type=float, default=0.25)
     parser.add_argument("--friction", type=float, default=None)
     parser.add_argument("--out", default=None, help="output YAML (default: print)")
