@@ -89,3 +89,19 @@ def test_frequency_topic_is_refused_while_cmd_vel_drives(rig):
                    "the refusal of cpg/frequency on /diagnostics")
     rig.node.destroy_publisher(pub)
     rig.reset()
+
+
+def test_sim_node_imu_follows_rep_145(rig):
+    from sensor_msgs.msg import Imu
+    got: list = []
+    sub = rig.node.create_subscription(Imu, "imu", got.append, 50)
+    rig.spin_until(lambda: len(got) >= 20, 10, "imu messages")
+    rig.node.destroy_subscription(sub)
+    msg = got[-1]
+    assert msg.header.frame_id == "base_link"
+    az = [m.linear_acceleration.z for m in got]
+    assert 8.8 < sum(az) / len(az) < 10.8, az            # standing after the reset: gravity, z up
+    for cov in (msg.orientation_covariance, msg.angular_velocity_covariance, msg.linear_acceleration_covariance):
+        assert cov[0] > 0 and cov[4] > 0 and cov[8] > 0 and cov[1] == 0.0
+    q = msg.orientation
+    assert abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1.0) < 1e-6

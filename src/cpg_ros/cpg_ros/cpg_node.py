@@ -309,7 +309,7 @@ class CpgNode(Node):
             return SetParametersResult(successful=True)
         for q in parameters:
             try:
-                self._check(q.name, q.value)
+                self.cmd_vel.guard(q.name, self._check(q.name, q.value))
             except CpgConfigError as exc:
                 self._reject(f"parameter {q.name}", exc)
                 return SetParametersResult(successful=False, reason=str(exc))
