@@ -54,21 +54,22 @@ def straight_sweep(duration_s: float, frictions: list[float], gaits: list[str], 
 
 
 def ros_rows(quick: bool) -> dict:
+    """The ROS part. --quick: walk only, closed loop only, short runs, no square, at real-time factor 1."""
     from cmd_vel_rig import CmdVelRig, planar
-    out: dict = {"tracking": [], "turning": [], "square": [], "teleop_loss": [], "gait_switch": []}
-    judged = 6.0 if quick else 20.0
+    out: dict = {"tracking": [], "turning": [], "square": [], "teleop_loss": [], "gait_switch": [],
+                 "cpg_rate_hz": []}
+    judged = 4.0 if quick else 20.0
     maps = load_speed_map(MAPPING, load_steering_config())
-    speeds = {"walk": [0.2] if quick else [0.1, 0.2, 0.3],
-              "trot": [0.2] if quick else [0.2, 0.3, 0.45]}
+    speeds = {"walk": [0.2] if quick else [0.1, 0.2, 0.3], "trot": [0.2, 0.3, 0.45]}
     loops = ("closed",) if quick else ("open", "closed")
     for loop in loops:
         feedback = "imu" if loop == "closed" else "none"
-        for gait in ("walk", "trot"):
+        for gait in ("walk",) if quick else ("walk", "trot"):
             args = ["-p", f"gait:={gait}", "-p", f"mapping:={MAPPING}", "-p", f"feedback:={feedback}"]
-            with CmdVelRig(cpg_args=args, name="bench_steering") as rig:
+            with CmdVelRig(cpg_args=args, name="bench_steering", real_time_factor=1.0 if quick else 0.5) as rig:
                 rig.reset()
                 for v in speeds[gait]:
-                    rig.drive(v, 0.0, 3.0)
+                    rig.drive(v, 0.0, 2.0 if quick else 3.0)
                     t0 = rig.now()
                     rig.drive(v, 0.0, judged)
                     p = planar(rig.odom_since(t0))
@@ -76,22 +77,24 @@ def ros_rows(quick: bool) -> dict:
                                             "map_max_mps": maps[gait].speed_range_mps[1],
                                             "error_rel": (p["speed_mps"] - v) / v})
                     rig.reset()
-                for w in (0.3, -0.3):
+                for w in (0.3,) if quick else (0.3, -0.3):
                     rig.drive(0.1, w, 2.0)
                     t0 = rig.now()
-                    rig.drive(0.1, w, 4.0 if quick else 8.0)
+                    rig.drive(0.1, w, 3.0 if quick else 8.0)
                     p = planar(rig.odom_since(t0))
                     out["turning"].append({"gait": gait, "loop": loop, "command_rad_s": w, **p,
                                            "error_rel": (p["yaw_rate_rad_s"] - w) / abs(w)})
                     rig.reset()
-                if gait == "walk":
-                    out["square"].append({"loop": loop, **square(rig, sides=2 if quick else 4)})
+                if gait == "walk" and not quick:
+                    out["square"].append({"loop": loop, **square(rig)})
                     rig.reset()
+                if gait == "walk":
                     out["gait_switch"].append({"loop": loop, **gait_switches(rig, quick)})
                     rig.reset()
                 if loop == "closed":
                     out["teleop_loss"].append({"gait": gait, **teleop_loss(rig)})
                     rig.reset()
+                out["cpg_rate_hz"].append({"gait": gait, "loop": loop, "achieved": rig.achieved_rate_hz()})
                 print(f"# ROS {loop} {gait} done", file=sys.stderr, flush=True)
     return out
 
@@ -120,7 +123,7 @@ def gait_switches(rig, quick: bool) -> dict:
     t0 = rig.now()
     for gait in ("trot", "walk"):
         pub.publish(String(data=gait))
-        rig.drive(0.2, 0.0, 3.0 if quick else 5.0)
+        rig.drive(0.2, 0.0, 2.0 if quick else 5.0)
     path = rig.odom_since(t0)
     rig.node.destroy_publisher(pub)
     return {"heading_change_deg": math.degrees(float(np.unwrap(path[:, 3])[-1] - path[0, 3])),
@@ -144,7 +147,7 @@ def table(result: dict) -> str:
         cell = {k: f"{v['heading_deg_per_10s']:+.1f} deg, {v['lateral_m_per_10s']:+.2f} m" for k, v in d.items()}
         lines.append(f"| straight /10 s | {gait} | mu {mu} | {cell.get('open', '-')} | {cell.get('closed', '-')} "
                      f"| < 5 deg, < 0.3 m |")
-    ros = result.get("ros", {})
+    ros = result["ros"]
     for key, fmt, goal in (("tracking", lambda r: f"{r['speed_mps']:.3f} m/s ({r['error_rel']:+.0%})", "+-15 %"),
                            ("turning", lambda r: f"{r['yaw_rate_rad_s']:+.3f} rad/s ({r['error_rel']:+.0%})",
                             "+-25 %")):
@@ -165,6 +168,9 @@ def table(result: dict) -> str:
     for r in ros.get("teleop_loss", []):
         lines.append(f"| teleop loss | {r['gait']} | 10 Hz stream stops | - | stance after {r['stop_after_s']:.2f} s "
                      f"| <= {r['goal_s']:.2f} s |")
+    rates = ", ".join(f"{r['gait']}/{r['loop']} {r['achieved']:.0f} Hz" for r in ros.get("cpg_rate_hz", []))
+    if rates:
+        lines.append(f"\ncpg_node achieved rate (of 200 Hz, node clock): {rates}")
     return "\n".join(lines)
 
 
@@ -178,8 +184,10 @@ def main(argv: list[str] | None = None) -> int:
     result = {"benchmark": "steering", "quick": args.quick, "mapping": MAPPING, "goals": GOALS,
               "straight": straight_sweep(4.0 if args.quick else 10.0, [0.9] if args.quick else [0.6, 0.9, 1.2],
                                          ["walk"] if args.quick else ["walk", "trot"], 0.2)}
-    if not args.no_ros:
-        result["ros"] = ros_rows(args.quick)
+    opened = [r for r in result["straight"] if r["loop"] == "open"]
+    result["open_loop"] = {"runs": len(opened),   # the same-run baseline: open loop beside closed loop
+                           "worst_heading_deg_per_10s": max(abs(r["heading_deg_per_10s"]) for r in opened)}
+    result["ros"] = {} if args.no_ros else ros_rows(args.quick)
     result["wall_s"] = time.time() - started
     print(table(result))
     if args.json:

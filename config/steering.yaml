@@ -19,8 +19,9 @@ limits:
   angular_z_rad_s: [-1.5, 1.5]    # accepted cmd_vel.angular.z; beyond what the gait can turn it saturates
 stride:
   max_differential: 0.8           # |turn differential| at most this
-  coefficient_range: [0.1, 1.6]   # a joint's swing between these multiples of its mapped swing; never
-                                  # negative: a reversed J1 stroke does not turn the robot (measured)
+  coefficient_range: [0.35, 1.6]  # a joint's swing between these multiples of its mapped swing. Not lower:
+                                  # a stride cut to 0 (or reversed) does not turn the walk (measured: J1
+                                  # L0/R1 -0.01 rad/s, L0.5/R1 +0.37 rad/s); the shorter side is raised instead
   coefficient_rate_per_s: 3.0     # stride/turn coefficients slew at this rate (no step in the joint targets)
 heading:
   # yaw-rate demand = command + kp e + ki int(e) + kd (command - measured rate), e = reference - heading;

@@ -43,6 +43,7 @@ BENCHMARKS: tuple[Benchmark, ...] = (
     Benchmark("aibo", ("frame_timing", "baseline_timer", "mock_throughput", "goals"), "baseline_timer.ticks"),
     Benchmark("sim", ("bare_physics", "gait_runner", "controller_only", "goal_met"), "bare_physics.steps_per_s"),
     Benchmark("sim_ros", ("results", "goal"), "results.bare_publisher.stamp_to_receive.n"),
+    Benchmark("steering", ("straight", "ros", "goals", "open_loop"), "open_loop.runs"),
 )
 
 

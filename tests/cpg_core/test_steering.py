@@ -59,13 +59,17 @@ def test_swing_coefficients_turn_left_with_longer_right_strides():
     walk = CONFIG.for_gait("walk")
     a, b = swing_coefficients(PROFILE, walk, 1.0, 0.0, CONFIG.coefficient_range)
     assert np.all(a == 1.0) and np.all(b == 0.0)
-    a, _ = swing_coefficients(PROFILE, walk, 0.5, 0.2, CONFIG.coefficient_range)
+    a, _ = swing_coefficients(PROFILE, walk, 0.5, 0.2, (0.1, 1.6))
     j1 = {j.leg: a[k] for k, j in enumerate(PROFILE.joints) if j.role == "j1"}
     assert j1["RF"] == j1["RH"] == pytest.approx(0.7) and j1["LF"] == j1["LH"] == pytest.approx(0.3)
     others = [a[k] for k, j in enumerate(PROFILE.joints) if j.role != "j1"]
     assert np.allclose(others, 1.0)   # walk: stride and turn on J1 only
+    lo, hi = CONFIG.coefficient_range
+    a, _ = swing_coefficients(PROFILE, walk, 0.6, -0.4, (0.4, 1.6))   # right side would be 0.2: both raised
+    j1 = {j.leg: a[k] for k, j in enumerate(PROFILE.joints) if j.role == "j1"}
+    assert j1["RF"] == pytest.approx(0.4) and j1["LF"] == pytest.approx(1.2)
     a, _ = swing_coefficients(PROFILE, walk, 1.0, 5.0, CONFIG.coefficient_range)
-    assert np.max(a) == CONFIG.coefficient_range[1] and np.min(a) == CONFIG.coefficient_range[0]
+    assert np.max(a) == hi and np.min(a) == lo
 
 
 def gains() -> HeadingGains:

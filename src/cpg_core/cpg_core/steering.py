@@ -214,15 +214,22 @@ def swing_coefficients(profile: RobotProfile, gait: GaitSteering, stride: float,
                        coefficient_range: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
     """In-phase and quadrature coefficients (profile order) for LocomotionController.set_swing_modulation.
 
-    coefficient = 1 + w_stride (stride - 1) +- w_turn * differential (+ on the right legs, - on the left ones),
-    clipped to coefficient_range. stride 1 and differential 0 give the plain mapping (ones, zeros).
+    Side strides: right = stride + differential, left = stride - differential; if the shorter one is below
+    coefficient_range's low end, both are raised by the shortfall (the difference, which turns the robot, is kept:
+    a stride cut to almost nothing does not turn the walk, measured). Per joint:
+    coefficient = 1 + w_stride (stride - 1) + w_turn (side stride - stride), clipped to coefficient_range.
+    stride 1 and differential 0 give the plain mapping (ones, zeros).
     """
+    lo, hi = coefficient_range
+    right, left = stride + differential, stride - differential
+    shortfall = max(0.0, lo - min(right, left))
+    side_stride = {"right": right + shortfall, "left": left + shortfall}
     n = len(profile.joints)
     a = np.empty(n)
     for k, j in enumerate(profile.joints):
-        side = -1.0 if j.leg in LEFT_LEGS else 1.0
-        a[k] = 1.0 + gait.stride_weights[j.role] * (stride - 1.0) + side * gait.turn_weights[j.role] * differential
-    return np.clip(a, *coefficient_range), np.zeros(n)
+        side = side_stride["left" if j.leg in LEFT_LEGS else "right"]
+        a[k] = 1.0 + gait.stride_weights[j.role] * (stride - 1.0) + gait.turn_weights[j.role] * (side - stride)
+    return np.clip(a, lo, hi), np.zeros(n)
 
 
 # ------------------------------------------------------------------------------------------ heading loop
