@@ -137,6 +137,7 @@ class _SwingModulation:
         self.rate = np.zeros_like(self.coeff)   # d(coeff)/dt of the last sub-step
         self.slew = math.inf                     # max |d(coeff)/dt|, 1/s
         self.moving = False
+        self.active = False                      # anything but the plain mapping in force (or moving)
 
     def set(self, in_phase: np.ndarray, quadrature: np.ndarray, rate_per_s: float) -> None:
         target = np.array([in_phase, quadrature], dtype=float)
@@ -146,6 +147,7 @@ class _SwingModulation:
             raise CpgConfigError("swing modulation rate", rate_per_s, "a rate > 0 per second (inf: at once)")
         self.target, self.slew = target, float(rate_per_s)
         self.moving = not np.array_equal(self.coeff, self.target)
+        self.active = True
 
     def advance(self, h: float) -> None:
         delta = self.target - self.coeff
@@ -156,6 +158,7 @@ class _SwingModulation:
         self.moving = bool(np.any(step != delta))
         if not self.moving and not step.any():
             self.rate[:] = 0.0
+            self.active = not np.array_equal(self.coeff, _IDENTITY_SWING.repeat(self.coeff.shape[1], axis=1))
 
 
 class LocomotionController:
@@ -348,7 +351,7 @@ class LocomotionController:
                 self._omega = omega_target if abs(delta) <= limit else self._omega + math.copysign(limit, delta)
                 self._omega_slew = math.copysign(self._omega_rate, delta) if abs(delta) > limit else 0.0
                 sched.set_base_omega(self._omega)
-            if self._steer.moving or self._steer.rate.any():
+            if self._steer.active:
                 self._steer.advance(h)
             self._slew_schedule_amplitude(h)
             if lead_scheduled:
@@ -390,8 +393,7 @@ class LocomotionController:
         weight = 1.0 - sched.blend if sched.transition is not None else 0.0
         centre, signed_gain = b.in_force(weight)
         gain = signed_gain * self._inv_rref        # per unit of r sin(theta)
-        steer = self._steer
-        if steer.moving or steer.rate.any() or np.any(steer.coeff != _IDENTITY_SWING[:, :1]):
+        if self._steer.active:   # steering (cpg_core.steering) in force
             rs, rsdot = self._steered_swing(rs, rsdot, sin, cos, r, rdot, thdot)
         raw = gain * rs
         raw += centre
