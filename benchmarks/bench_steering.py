@@ -3,7 +3,8 @@
 Every closed-loop row has its open-loop run beside it (same command, no heading feedback).
 1. Straight at friction 0.6 / 0.9 / 1.2, walk and trot (sans-ROS runner, sim_bridge.drive, true yaw as
    feedback): heading and lateral drift over 10 s after a 3 s start. Goal: < 5 deg and < 0.3 m per 10 s.
-2. Through ROS (cpg_node + sim_node as separate processes, Twist at 10 Hz from this process, imu feedback):
+2. Through ROS (cpg_node + sim_node as separate processes on simulated time at 0.5x real time, Twist at 10 Hz
+   from this process, imu feedback; the open-loop rows, feedback:=none, for the walk):
    - speed tracking: 0.10 / 0.20 / 0.30 m/s walk, trot up to 0.45 m/s, 20 s judged after 3 s. Goal +-15 %;
    - turning: angular.z +-0.3 rad/s (at 0.1 m/s) in walk and trot, 8 s judged. Goal within +-25 %, sign right;
    - square: 4 x (1.5 m at 0.2 m/s, 90 deg left at 0.3 rad/s), closed within 0.3 m of the start;
@@ -64,11 +65,12 @@ def ros_rows(quick: bool) -> dict:
     loops = ("closed",) if quick else ("open", "closed")
     for loop in loops:
         feedback = "imu" if loop == "closed" else "none"
-        for gait in ("walk",) if quick else ("walk", "trot"):
+        # open loop through ROS: the walk only (the friction sweep has both gaits open and closed loop)
+        for gait in ("walk",) if quick or loop == "open" else ("walk", "trot"):
             args = ["-p", f"gait:={gait}", "-p", f"mapping:={MAPPING}", "-p", f"feedback:={feedback}"]
             with CmdVelRig(cpg_args=args, name="bench_steering", real_time_factor=1.0 if quick else 0.5) as rig:
                 rig.reset()
-                for v in speeds[gait]:
+                for v in speeds[gait] if loop == "closed" else [0.2]:
                     rig.drive(v, 0.0, 2.0 if quick else 3.0)
                     t0 = rig.now()
                     rig.drive(v, 0.0, judged)
