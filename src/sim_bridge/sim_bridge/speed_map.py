@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import datetime as _dt
 import math
+import os
 import sys
 from typing import Sequence
 
@@ -63,9 +64,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--turn-differential", type=float, default=0.25)
     parser.add_argument("--friction", type=float, default=None)
     parser.add_argument("--out", default=None, help="output YAML (default: print)")
+    parser.add_argument("--update", action="store_true",
+                        help="keep the other gaits of an existing --out file (each gait records its command)")
     args = parser.parse_args(argv)
     sim = AiboSim(friction=args.friction)
+    command = "sim_speed_map " + " ".join(sys.argv[1:] if argv is None else argv)
+    stamp = f"{command} on {_dt.date.today().isoformat()}"
     gaits = {}
+    if args.update and args.out and os.path.exists(args.out):
+        with open(args.out, encoding="utf-8") as f:
+            gaits = dict((yaml.safe_load(f) or {}).get("gaits", {}))
     try:
         for gait in args.gaits:
             points = []
@@ -79,17 +87,17 @@ def main(argv: Sequence[str] | None = None) -> int:
                 else:
                     print(f"#   dropped: {'fell' if p['fell'] else 'turn gain too small or of the wrong sign'}",
                           file=sys.stderr, flush=True)
-            gaits[gait] = {"path": points}
+            gaits[gait] = {"measured_by": stamp, "path": points}
     finally:
         sim.close()
-    command = "sim_speed_map " + " ".join(sys.argv[1:] if argv is None else argv)
     header = (f"# Speed map of mapping '{args.mapping}', measured in the simulator by:\n#   {command}\n"
               f"# on {_dt.date.today().isoformat()} ({args.duration:g} s runs, 3 s warm-up, friction "
               f"{sim.friction:g}). GENERATED: do not edit, rerun the command.\n"
               "# Per point of the gait's path (config/steering.yaml): speed_mps with the heading held (closed loop),\n"
               "# yaw_gain_rad_s = yaw rate per unit turn differential (open loop, +-d runs: yaw_rates_rad_s),\n"
               "# heading_held_deg = heading change over the judged window of the closed-loop run.\n"
-              "# Points that fell or could not turn the commanded way are left out.\n")
+              "# Points that fell or could not turn the commanded way are left out. Each gait says which\n"
+              "# command measured it (measured_by; --update re-measures some gaits and keeps the others).\n")
     text = header + yaml.safe_dump({"mapping": args.mapping, "gaits": gaits}, sort_keys=False,
                                    default_flow_style=None, width=120)
     if args.out:
