@@ -3,6 +3,8 @@
 Every closed-loop row has its open-loop run beside it (same command, no heading feedback).
 1. Straight at friction 0.6 / 0.9 / 1.2, walk and trot (sans-ROS runner, sim_bridge.drive, true yaw as
    feedback): heading and lateral drift over 10 s after a 3 s start. Goal: < 5 deg and < 0.3 m per 10 s.
+   Heading drift = mean heading over the last gait cycle - over the first (the trunk yaws +-5 deg within every
+   stride; the end-to-end sample difference is in the JSON too).
 2. Through ROS (cpg_node + sim_node as separate processes on simulated time at 0.5x real time, Twist at 10 Hz
    from this process, imu feedback; the open-loop rows, feedback:=none, for the walk):
    - speed tracking: 0.10 / 0.20 / 0.30 m/s walk, trot up to 0.45 m/s, 20 s judged after 3 s. Goal +-15 %;
@@ -30,6 +32,7 @@ from cpg_core.steering import load_speed_map, load_steering_config  # noqa: E402
 from sim_bridge.drive import Drive  # noqa: E402
 from sim_bridge.physics import AiboSim  # noqa: E402
 from sim_bridge.runner import run_gait  # noqa: E402
+from cmd_vel_rig import heading_change  # noqa: E402
 
 MAPPING = "sim_tuned"
 GOALS = {"straight_heading_deg": 5.0, "straight_lateral_m": 0.3, "tracking_rel": 0.15, "yaw_rel": 0.25,
@@ -43,11 +46,15 @@ def straight_sweep(duration_s: float, frictions: list[float], gaits: list[str], 
         for mu in frictions:
             with AiboSim(friction=mu) as sim:
                 for closed in (False, True):
-                    m = run_gait(gait, 3.0 + duration_s, mapping=MAPPING, sim=sim, friction=mu,
+                    m = run_gait(gait, 3.0 + duration_s, mapping=MAPPING, sim=sim, friction=mu, record_series=True,
                                  drive=Drive(lambda t: (speed, 0.0), closed_loop=closed))
                     per10 = 10.0 / m.window_s
+                    t, yaw = m.series["t"], np.unwrap(m.series["yaw"])
+                    judged = t >= 3.0
+                    heading = math.degrees(heading_change(t[judged], yaw[judged]))   # cycle means, see cmd_vel_rig
                     rows.append({"gait": gait, "friction": mu, "loop": "closed" if closed else "open",
-                                 "speed_mps": m.forward_speed_mps, "heading_deg_per_10s": m.heading_drift_deg * per10,
+                                 "speed_mps": m.forward_speed_mps, "heading_deg_per_10s": heading * per10,
+                                 "heading_end_to_end_deg_per_10s": m.heading_drift_deg * per10,
                                  "lateral_m_per_10s": m.lateral_drift_m * per10, "fell": m.fell})
                     print(f"# straight {gait} mu {mu} {rows[-1]['loop']}: {rows[-1]['heading_deg_per_10s']:+.1f} deg, "
                           f"{rows[-1]['lateral_m_per_10s']:+.3f} m per 10 s", file=sys.stderr, flush=True)
@@ -193,8 +200,7 @@ def main(argv: list[str] | None = None) -> int:
     result["wall_s"] = time.time() - started
     print(table(result))
     if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
-            json.dump(result, f, indent=2)
+        Path(args.json).write_text(json.dumps(result, indent=2), encoding="utf-8")
     return 0
 
 

@@ -157,14 +157,26 @@ class CmdVelRig:
         return float(np.median(rates)) if rates else math.nan
 
 
+CYCLE_AVERAGE_S = 0.5   # one gait cycle at 2 Hz: the trunk yaws +-5 deg within every stride
+
+
+def heading_change(t: np.ndarray, yaw_unwrapped: np.ndarray, average_s: float = CYCLE_AVERAGE_S) -> float:
+    """Mean heading over the window's last cycle minus over its first: drift, not the stride's own yaw swing."""
+    first = yaw_unwrapped[t <= t[0] + average_s]
+    last = yaw_unwrapped[t >= t[-1] - average_s]
+    return float(np.mean(last) - np.mean(first))
+
+
 def planar(path: np.ndarray) -> dict[str, float]:
-    """Forward speed along the start heading, lateral drift, heading change and mean yaw rate of an odom window."""
+    """Forward speed along the start heading, lateral drift, heading change (cycle means) and mean yaw rate of an
+    odom window."""
     t, x, y, yaw = path.T
     yaw_u = np.unwrap(yaw)
     dt = t[-1] - t[0]
+    turned = heading_change(t, yaw_u)
     c, s = math.cos(yaw_u[0]), math.sin(yaw_u[0])
     dx, dy = x[-1] - x[0], y[-1] - y[0]
     along = np.sum(np.diff(x) * np.cos(yaw_u[:-1]) + np.diff(y) * np.sin(yaw_u[:-1]))
     return {"duration_s": float(dt), "speed_mps": float(along / dt), "forward_m": float(c * dx + s * dy),
-            "lateral_m": float(-s * dx + c * dy), "heading_change_rad": float(yaw_u[-1] - yaw_u[0]),
-            "yaw_rate_rad_s": float((yaw_u[-1] - yaw_u[0]) / dt)}
+            "lateral_m": float(-s * dx + c * dy), "heading_change_rad": turned,
+            "yaw_rate_rad_s": turned / (dt - CYCLE_AVERAGE_S)}
