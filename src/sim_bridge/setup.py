@@ -28,6 +28,7 @@ setup(
             'sim_node = sim_bridge.sim_node:main',
             'sim_gait_metrics = sim_bridge.metrics_cli:main',
             'tune_gait = sim_bridge.tuning.cli:main',
+            'viz_node = sim_bridge.viz_node:main',
             'sim_speed_map = sim_bridge.speed_map:main',
         ],
     },
