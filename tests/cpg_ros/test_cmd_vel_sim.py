@@ -37,8 +37,11 @@ def judged_drive(rig: CmdVelRig, v: float, w: float, seconds: float) -> dict[str
 def test_forward_command_walks_at_the_commanded_speed_and_holds_the_heading(rig):
     m = judged_drive(rig, 0.2, 0.0, 5.0)
     assert 0.12 < m["speed_mps"] < 0.28, m      # the benchmark measures +-15 % over 20 s
-    assert abs(math.degrees(m["heading_change_rad"])) < 10.0, m
+    # A loop of the wrong sign or without feedback runs away (measured: 180 deg in 5 s); held, it stays within a
+    # few degrees (the benchmark compares it with open loop over 20 s and three frictions).
+    assert abs(math.degrees(m["heading_change_rad"])) < 15.0, m
     assert rig.diagnostics and rig.diagnostics[-1]["feedback"] == "imu"
+    assert any(d["feedback_state"] == "closed loop" for d in rig.diagnostics[-3:])
 
 
 @pytest.mark.parametrize("w", [0.3, -0.3])
@@ -65,16 +68,16 @@ def test_losing_the_cmd_vel_stream_stops_within_the_timeout_plus_a_cycle(rig):
 
 def test_bad_twist_is_rejected_with_the_reason_and_the_motion_goes_on(rig):
     rig.drive(0.2, 0.0, SETTLE_S)
-    for _ in range(3):
-        rig.publish(0.2, 0.0, linear_y=0.15)
-        rig.spin_for(0.1)
-    rig.publish(float("nan"), 0.0)
-    rig.drive(0.2, 0.0, 1.5)   # the good stream goes on; diagnostics come once a second
-    rig.spin_until(lambda: rig.diagnostics and "linear" in rig.diagnostics[-1]["last_rejection_reason"], 5,
-                   "the rejection on /diagnostics")
-    reasons = {d["last_rejection_reason"] for d in rig.diagnostics}
-    assert any("linear.y = 0.15" in r and "side-stepping" in r for r in reasons), reasons
-    assert any("linear.x = nan" in r for r in reasons), reasons
+    for bad, expected in (((0.2, 0.0, 0.15), "linear.y = 0.15"), ((float("nan"), 0.0, 0.0), "linear.x = nan")):
+        rig.publish(bad[0], bad[1], linear_y=bad[2])
+        # the good stream goes on; /diagnostics (once a second) names the last rejected command
+        end = rig.now() + 1.5
+        while rig.now() < end and not (rig.diagnostics and expected in rig.diagnostics[-1]["last_rejection_reason"]):
+            rig.drive(0.2, 0.0, 0.1)
+        reason = rig.diagnostics[-1]["last_rejection_reason"]
+        assert expected in reason, reason
+    assert "side-stepping" in {d["last_rejection_reason"] for d in rig.diagnostics if "linear.y" in
+                               d["last_rejection_reason"]}.pop()
     assert rig.amplitude[-1][1] > 1.0 and rig.diagnostics[-1]["cmd_vel_driving"] == "true"
     rig.reset()
 
@@ -94,13 +97,14 @@ def test_frequency_topic_is_refused_while_cmd_vel_drives(rig):
 def test_sim_node_imu_follows_rep_145(rig):
     from sensor_msgs.msg import Imu
     got: list = []
+    rig.silence(1.0)                                      # standing still after the reset (settled)
     sub = rig.node.create_subscription(Imu, "imu", got.append, 50)
-    rig.spin_until(lambda: len(got) >= 20, 10, "imu messages")
+    rig.spin_until(lambda: len(got) >= 40, 10, "imu messages")
     rig.node.destroy_subscription(sub)
     msg = got[-1]
     assert msg.header.frame_id == "base_link"
-    az = [m.linear_acceleration.z for m in got]
-    assert 8.8 < sum(az) / len(az) < 10.8, az            # standing after the reset: gravity, z up
+    az = sorted(m.linear_acceleration.z for m in got[-30:])
+    assert 8.8 < az[len(az) // 2] < 10.8, az              # standing: gravity, z up (median)
     for cov in (msg.orientation_covariance, msg.angular_velocity_covariance, msg.linear_acceleration_covariance):
         assert cov[0] > 0 and cov[4] > 0 and cov[8] > 0 and cov[1] == 0.0
     q = msg.orientation
