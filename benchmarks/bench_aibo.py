@@ -18,7 +18,7 @@ import select
 import socket
 import sys
 import time
-from dataclasses import MISSING, fields
+from dataclasses import MISSING, fields, replace
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -76,7 +76,8 @@ def link_config(params: dict, port: int, realtime_priority: int) -> LinkConfig:
 def frame_timing(port: int, duration: float, realtime_priority: int = 0) -> dict:
     p = node_defaults("aibo_node")
     encoder = UrbiEncoder(load_robot_profile(p["profile"]), int(p["value_decimals"]))
-    cfg = link_config(p, port, realtime_priority)
+    # the targets are set once below (a CPG would refresh them): they must not go stale within the window
+    cfg = replace(link_config(p, port, realtime_priority), targets_timeout=duration + 60.0)
     period = cfg.frame_period
     expected = int(duration / period) + 100
     link = UrbiLink(cfg, encoder, keep_write_latencies=expected)

@@ -4,6 +4,10 @@ It owns the 12-oscillator AIBO network (cpg_core.topology), the set-point schedu
 (cpg_core.transitions) and the output mapping (cpg_core.mapping). Time is passed in: ``step(dt)`` advances by
 dt seconds, sub-stepped so that no integration step exceeds ``integration.max_step_s``.
 
+The targets are clamped to the joint limits and, with ``limit_velocity=True``, slew-limited to the profile's
+max_velocity (cpg_core.limits; off by default, as in config/cpg_node.yaml: the raw eq. (4) output, whose excess
+over max_velocity is still measured).
+
 Commands (all validated first; a rejected command changes nothing):
 - ``set_gait``: moves the phase pattern to the new gait and blends the joint mapping (centre, polarity x gain)
   with the same profile s(t); the intra-leg leads are part of the pattern, so they move with it.
@@ -27,6 +31,7 @@ import numpy as np
 
 from .errors import CpgConfigError
 from .gaits import GaitTable, load_gait_table
+from .limits import VelocityLimiter
 from .mapping import MappingPoint, MappingProfile, ResolvedMapping, load_mapping
 from .network import check_dt
 from .network_config import NetworkConfig, load_network_config
@@ -35,13 +40,15 @@ from .topology import AiboTopology, aibo_network
 from .transitions import PatternScheduler
 
 TWO_PI = 2.0 * math.pi
+_IDENTITY_SWING = np.array([[1.0], [0.0]])
 MAX_PERTURBATION_S = 60.0   # longest hold `perturb` accepts (a sanity bound on a test input, not a tuning)
 
 
 @dataclass(slots=True)
 class JointTargets:
-    positions: np.ndarray    # (12,) rad, clamped to the profile limits
-    velocities: np.ndarray   # (12,) rad/s, analytic derivative of the unclamped target
+    positions: np.ndarray    # (12,) rad, clamped to the profile limits (then slew-limited if limit_velocity)
+    velocities: np.ndarray   # (12,) rad/s, analytic derivative of the unclamped target, capped at max_velocity
+    #                          (= ±max_velocity while a joint is slew-limited; see cpg_core.limits)
     clamped: int             # joints clamped in this step
 
 
@@ -122,6 +129,44 @@ class _Blend:
         self.offset_gain = gain - self.point.signed_gain
 
 
+class _SwingModulation:
+    """Steering hook: joint swing = a * (r sin theta) + b * (r cos theta) per joint, slewed to a target (a, b).
+
+    (a, b) = (1, 0) is the mapping as configured; (k, 0) scales a leg's stride; a negative scale with a phase
+    term plays a stride backwards. The oscillators are untouched, so the footfall pattern is kept.
+    """
+
+    def __init__(self, n: int) -> None:
+        self.coeff = np.zeros((2, n))
+        self.coeff[0] = 1.0
+        self.target = self.coeff.copy()
+        self.rate = np.zeros_like(self.coeff)   # d(coeff)/dt of the last sub-step
+        self.slew = math.inf                     # max |d(coeff)/dt|, 1/s
+        self.moving = False
+        self.active = False                      # anything but the plain mapping in force (or moving)
+
+    def set(self, in_phase: np.ndarray, quadrature: np.ndarray, rate_per_s: float) -> None:
+        target = np.array([in_phase, quadrature], dtype=float)
+        if target.shape != self.coeff.shape or not np.all(np.isfinite(target)):
+            raise CpgConfigError("swing modulation", target, f"2 x {self.coeff.shape[1]} finite coefficients")
+        if not (rate_per_s > 0):
+            raise CpgConfigError("swing modulation rate", rate_per_s, "a rate > 0 per second (inf: at once)")
+        self.target, self.slew = target, float(rate_per_s)
+        self.moving = not np.array_equal(self.coeff, self.target)
+        self.active = True
+
+    def advance(self, h: float) -> None:
+        delta = self.target - self.coeff
+        limit = self.slew * h
+        step = np.clip(delta, -limit, limit)
+        self.coeff = self.coeff + step
+        self.rate = step / h
+        self.moving = bool(np.any(step != delta))
+        if not self.moving and not step.any():
+            self.rate[:] = 0.0
+            self.active = not np.array_equal(self.coeff, _IDENTITY_SWING.repeat(self.coeff.shape[1], axis=1))
+
+
 class LocomotionController:
     """Gait, frequency and amplitude commands in, 12 joint targets (rad, rad/s) out. See module docstring."""
 
@@ -131,7 +176,7 @@ class LocomotionController:
                  network: NetworkConfig | str | os.PathLike = "cpg_network.yaml",
                  gait: str = "walk", frequency_hz: float | None = None, amplitude: float = 1.0,
                  frequency_range_hz: tuple[float, float] = (0.1, 5.0),
-                 amplitude_range: tuple[float, float] = (0.0, 1.5)) -> None:
+                 amplitude_range: tuple[float, float] = (0.0, 1.5), limit_velocity: bool = False) -> None:
         self.profile = profile if isinstance(profile, RobotProfile) else load_robot_profile(profile)
         self.gait_table = load_gait_table(gaits)
         self.mapping = load_mapping(mapping, self.profile)
@@ -174,8 +219,13 @@ class LocomotionController:
         self._scratch = tuple(np.zeros(self.network.n) for _ in range(4))
         self._inv_rref = 1.0 / self._rref
         self._state_views = tuple(self.network.y[:, 0])   # theta, r, dr/dt of the (only) network
+        self._steer = _SwingModulation(self.network.n)   # steering hook (cpg_core.steering); identity by default
         self._last = self._targets()
         self.clamp_count = 0   # count clamps of steps only
+        # limit_velocity: targets never move faster than the profile's max_velocity (cpg_core.limits); off, the
+        # raw eq. (4) targets go out and the limiter only measures how far they exceed it (for diagnostics).
+        self.velocity_limiter = VelocityLimiter(self.profile.max_velocity, self._last.positions,
+                                                enforce=limit_velocity)
 
     # ---- read-only properties ------------------------------------------------------------------------------
     @property
@@ -256,6 +306,20 @@ class LocomotionController:
         if self._running:
             self.network.set_amplitude(self._amplitude * self._rref)
 
+    def set_swing_modulation(self, in_phase: np.ndarray, quadrature: np.ndarray,
+                             rate_per_s: float = math.inf) -> None:
+        """Steering hook: swing of joint k = in_phase[k] r sin(theta_k) + quadrature[k] r cos(theta_k) (x gain).
+
+        Profile order; the coefficients slew to the new values at ``rate_per_s`` (per second). cpg_core.steering
+        computes them (stride per side, time-reversed strides); (1, 0) everywhere is the plain mapping.
+        """
+        self._steer.set(in_phase, quadrature, rate_per_s)
+
+    @property
+    def swing_modulation(self) -> np.ndarray:
+        """(2, 12): the in-phase and quadrature coefficients in force."""
+        return self._steer.coeff.copy()
+
     def stop(self) -> None:
         """Ramp the swing to zero (stance pose = mapping centres); the oscillators keep their phases."""
         self._running = False
@@ -297,6 +361,8 @@ class LocomotionController:
                 self._omega = omega_target if abs(delta) <= limit else self._omega + math.copysign(limit, delta)
                 self._omega_slew = math.copysign(self._omega_rate, delta) if abs(delta) > limit else 0.0
                 sched.set_base_omega(self._omega)
+            if self._steer.active:
+                self._steer.advance(h)
             self._slew_schedule_amplitude(h)
             if lead_scheduled:
                 self._follow_lead_schedule()
@@ -307,8 +373,14 @@ class LocomotionController:
                     self._hold_remaining = 0.0
                     net.hold(np.zeros(net.n, dtype=bool))
         self.time += dt
-        self._last = self._targets()
+        self._last = self._limited(self._targets(), dt)
         return self._last
+
+    def _limited(self, targets: JointTargets, dt: float) -> JointTargets:
+        pos, vel, _ = self.velocity_limiter.apply(targets.positions, targets.velocities, dt)
+        if not self.velocity_limiter.enforce:
+            return targets
+        return JointTargets(pos, vel, targets.clamped)
 
     def _slew_schedule_amplitude(self, h: float) -> None:
         delta = self._amplitude - self._schedule_amplitude
@@ -337,6 +409,8 @@ class LocomotionController:
         weight = 1.0 - sched.blend if sched.transition is not None else 0.0
         centre, signed_gain = b.in_force(weight)
         gain = signed_gain * self._inv_rref        # per unit of r sin(theta)
+        if self._steer.active:   # steering (cpg_core.steering) in force
+            rs, rsdot = self._steered_swing(rs, rsdot, sin, cos, r, rdot, thdot)
         raw = gain * rs
         raw += centre
         vel = gain * rsdot
@@ -351,6 +425,15 @@ class LocomotionController:
         clamped = int(np.count_nonzero(pos != raw))
         self.clamp_count += clamped
         return JointTargets(pos, vel, clamped)
+
+    def _steered_swing(self, rs, rsdot, sin, cos, r, rdot, thdot) -> tuple[np.ndarray, np.ndarray]:
+        """a r sin(theta) + b r cos(theta) and its time derivative (with the coefficients' slew)."""
+        (a, b), (da, db) = self._steer.coeff, self._steer.rate
+        rc = r * cos
+        rcdot = rdot * cos - rs * thdot            # d/dt (r cos theta)
+        swing = a * rs + b * rc
+        swing_dot = a * rsdot + b * rcdot + da * rs + db * rc
+        return swing, swing_dot
 
     @property
     def targets(self) -> JointTargets:

@@ -9,6 +9,10 @@ Published
                      names in profile order, position (rad, clamped to the joint limits) and velocity (rad/s, the
                      analytic time derivative of the UNCLAMPED target, so not zero while a joint sits at a
                      limit); header.stamp = node clock (sim time under ``use_sim_time``).
+                     Guarantee: no joint target moves faster than the profile's max_velocity: consecutive
+                     positions differ by at most max_velocity x the integrated step, and |velocity| <=
+                     max_velocity (cpg_core.limits; /diagnostics says how often and how much it limits),
+                     unless ``limit_joint_velocity`` is false (then the raw eq. (4) targets).
   ``cpg/state``      sensor_msgs/JointState at ``state_rate_hz``, one entry per OSCILLATOR (name = oscillator
                      name): position = phase theta_i wrapped to [0, 2 pi) rad, velocity = phase rate dtheta_i/dt
                      in rad/s (measured between two state messages), effort = amplitude r_i (the oscillator's
@@ -26,7 +30,8 @@ Commands
   Parameters ``gait``, ``frequency_hz``, ``amplitude`` and ``rate_hz`` can also be set with ``ros2 param set``
   (an integer is accepted for the floating-point ones); a topic command updates the parameter too, so
   ``ros2 param get`` always shows the value in force.
-Bad input (unknown gait, NaN, out of range, wrong type) is rejected with one reason text: logged as an error,
+Bad input (unknown gait, a control character such as NUL in it, NaN, out of range, wrong type, an undeclared
+parameter) is rejected with one reason text, quoting at most a short prefix of the value (cpg_core.errors.quote): logged as an error,
 returned by ``ros2 param set`` and shown in /diagnostics; the motion is left unchanged. The same rejection
 repeated within a second is logged once (with a count), so a flood of bad commands cannot flood the log.
 
@@ -46,29 +51,37 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
+from rclpy.exceptions import ParameterNotDeclaredException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, String
 from std_srvs.srv import Trigger
 
 from cpg_core import CpgConfigError, LocomotionController, load_gait_table, wrap_pi
+from cpg_core.errors import undeclared_parameter_reason
 from cpg_core.stop_request import StopRequest
 
+from .cmd_vel import CmdVelInput
 from .defaults import load_node_defaults
 from .timing import RateMonitor, StepClock
-from .validation import check_gait, check_number, check_range
+from .validation import cdr_string, check_gait, check_number, check_range
 
 # Parameters that can change while the node runs; every other parameter is read-only.
 RUNTIME_PARAMETERS = ("gait", "frequency_hz", "amplitude", "rate_hz")
 # Floating-point parameters: an integer (`ros2 param set /cpg_node frequency_hz 2`) is stored as a double.
 FLOAT_PARAMETERS = ("frequency_hz", "amplitude", "rate_hz", "state_rate_hz", "max_step_s",
-                    "diagnostics_period_s")
+                    "diagnostics_period_s", "cmd_vel_timeout_s", "feedback_timeout_s")
 
-# The same rejected command repeated within this time is logged once (a flood must not flood the log).
+# The same rejected command repeated within this time is logged once; different ones are logged from a bucket of
+# REJECTION_LOG_BURST lines refilled at REJECTION_LOG_RATE_HZ (a flood of all-different commands must not flood
+# the log either; a user's burst of typos is still logged line by line).
 REPEAT_LOG_PERIOD_S = 1.0
+REJECTION_LOG_BURST = 20
+REJECTION_LOG_RATE_HZ = 5.0
 
 RELIABLE_10 = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -83,7 +96,11 @@ class CpgNode(Node):
         self._rejections = 0
         self._suppressed_rejections = 0
         self._last_logged_rejection = -math.inf
+        self._last_logged_key: Optional[tuple[str, str]] = None
+        self._log_tokens = float(REJECTION_LOG_BURST)
+        self._log_tokens_at = time.monotonic()
         self._rejected_since_report = False
+        self._limiter_reported = (0, 0)   # (ticks, limited ticks) at the last /diagnostics
 
         defaults = load_node_defaults()
         defaults.setdefault("frequency_hz", None)   # None: the mapping's default frequency
@@ -110,7 +127,8 @@ class CpgNode(Node):
         self.ctrl = LocomotionController(
             profile=p["profile"], gaits=p["gaits_file"], mapping=p["mapping"], network=p["network_file"],
             gait=str(p["gait"]), frequency_hz=frequency_hz, amplitude=amplitude,
-            frequency_range_hz=self.frequency_range_hz, amplitude_range=self.amplitude_range)
+            frequency_range_hz=self.frequency_range_hz, amplitude_range=self.amplitude_range,
+            limit_velocity=self._check_bool("limit_joint_velocity", p["limit_joint_velocity"]))
         max_dt_s = self.ctrl.config.max_dt_s
         if max_step_s > max_dt_s:
             raise CpgConfigError("max_step_s", max_step_s, f"at most the network's max_dt_s ({max_dt_s:g} s)")
@@ -129,11 +147,13 @@ class CpgNode(Node):
         self._state_pub = self.create_publisher(JointState, "cpg/state", RELIABLE_10)
         self._outputs_pub = self.create_publisher(JointState, "cpg/outputs", RELIABLE_10)
         self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_10)
-        self.create_subscription(String, "cpg/gait", self._on_gait, RELIABLE_10)
+        # raw: the gait text as it was on the wire; rclpy's conversion would end 'walk\0trot' at the NUL
+        self.create_subscription(String, "cpg/gait", self._on_gait, RELIABLE_10, raw=True)
         self.create_subscription(Float64, "cpg/frequency", self._on_frequency, RELIABLE_10)
         self.create_subscription(Float64, "cpg/amplitude", self._on_amplitude, RELIABLE_10)
         self.create_service(Trigger, "cpg/stop", self._on_stop)
         self.create_service(Trigger, "cpg/start", self._on_start)
+        self.cmd_vel = CmdVelInput(self, self.ctrl, p, str(p["mapping"]), self._reject)   # cmd_vel + feedback
 
         self._targets_msg = JointState()
         self._targets_msg.name = list(self.ctrl.joint_names)
@@ -160,6 +180,7 @@ class CpgNode(Node):
         dt = self._step_clock.step(now_ns)
         if dt <= 0.0:   # the clock went backwards (simulator reset): restart the measurement
             return
+        self.cmd_vel.tick(dt, now_ns)
         targets = self.ctrl.step(dt)
         msg = self._targets_msg
         msg.header.stamp = now.to_msg()
@@ -217,6 +238,7 @@ class CpgNode(Node):
 
     def _apply(self, name: str, value: Any) -> None:
         value = self._check(name, value)
+        self.cmd_vel.guard(name, value)
         if name == "gait":
             self.ctrl.set_gait(value)
         elif name == "frequency_hz":
@@ -235,24 +257,31 @@ class CpgNode(Node):
         self._sync_parameters()
 
     def _reject(self, source: str, exc: Exception) -> None:
-        reason = str(exc)
+        reason = str(exc)   # the value in it is quoted short (cpg_core.errors.quote)
         now = time.monotonic()
-        repeated = self._last_rejection is not None and self._last_rejection[:2] == (source, reason) \
-            and now - self._last_logged_rejection < REPEAT_LOG_PERIOD_S
+        repeated = self._last_logged_key == (source, reason) and now - self._last_logged_rejection < REPEAT_LOG_PERIOD_S
+        refill = (now - self._log_tokens_at) * REJECTION_LOG_RATE_HZ
+        self._log_tokens = min(float(REJECTION_LOG_BURST), self._log_tokens + refill)
+        self._log_tokens_at = now
         self._last_rejection = (source, reason, now)
         self._rejections += 1
         self._rejected_since_report = True
-        if repeated:   # a flood of the same bad command: one line per period, the count in /diagnostics
-            self._suppressed_rejections += 1
+        if repeated or self._log_tokens < 1.0:
+            self._suppressed_rejections += 1   # a flood: a few lines per period, the count in /diagnostics
             return
-        suffix = f" ({self._suppressed_rejections} identical rejections not logged)" \
+        suffix = f" ({self._suppressed_rejections} rejections since the last line not logged)" \
             if self._suppressed_rejections else ""
         self._suppressed_rejections = 0
+        self._log_tokens -= 1.0
+        self._last_logged_key = (source, reason)
         self._last_logged_rejection = now
         self.get_logger().error(f"rejected {source}: {reason}; motion unchanged{suffix}")
 
-    def _on_gait(self, msg: String) -> None:
-        self._command(f"{self._subscription_name('cpg/gait')} command", "gait", msg.data)
+    def _on_gait(self, serialized: bytes) -> None:
+        text = cdr_string(serialized)
+        if text is None:   # not plain CDR: let rclpy decode it
+            text = deserialize_message(serialized, String).data
+        self._command(f"{self._subscription_name('cpg/gait')} command", "gait", text)
 
     def _on_frequency(self, msg: Float64) -> None:
         self._command(f"{self._subscription_name('cpg/frequency')} command", "frequency_hz", msg.data)
@@ -265,6 +294,7 @@ class CpgNode(Node):
         return f"{ns}/{relative}"
 
     def _on_stop(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+        self.cmd_vel.halt()   # the stop service wins over a running cmd_vel drive
         self.ctrl.stop()
         response.success = True
         response.message = "stopping: swing ramps to zero, holding the stance pose"
@@ -293,6 +323,14 @@ class CpgNode(Node):
             self.set_descriptor(name, ParameterDescriptor(
                 dynamic_typing=True, description=description, additional_constraints=constraints))
 
+    def set_parameters_atomically(self, parameter_list: list[Parameter]) -> SetParametersResult:
+        """As rclpy's, but setting an undeclared parameter returns a reason naming it (rclpy's names none)."""
+        try:
+            return super().set_parameters_atomically(parameter_list)
+        except ParameterNotDeclaredException:
+            return SetParametersResult(successful=False, reason=undeclared_parameter_reason(
+                parameter_list, self.list_parameters([], 0).names, list(RUNTIME_PARAMETERS)) + " (the settable ones)")
+
     def _coerce_parameters(self, parameters: list[Parameter]) -> list[Parameter]:
         """Pre-set: store an integer given for a floating-point parameter as a double."""
         return [Parameter(q.name, Parameter.Type.DOUBLE, float(q.value))
@@ -304,7 +342,7 @@ class CpgNode(Node):
             return SetParametersResult(successful=True)
         for q in parameters:
             try:
-                self._check(q.name, q.value)
+                self.cmd_vel.guard(q.name, self._check(q.name, q.value))
             except CpgConfigError as exc:
                 self._reject(f"parameter {q.name}", exc)
                 return SetParametersResult(successful=False, reason=str(exc))
@@ -336,6 +374,12 @@ class CpgNode(Node):
         changed = [Parameter(n, value=v) for n, v in in_force.items() if self.get_parameter_or(n).value != v]
         self._write_parameters(changed)
 
+    @staticmethod
+    def _check_bool(name: str, value: Any) -> bool:
+        if not isinstance(value, bool):
+            raise CpgConfigError(name, value, "true or false")
+        return value
+
     # ---------------------------------------------------------------------------------------- diagnostics
     def _on_diagnostics(self) -> None:
         stats = self._rate.summary()
@@ -347,9 +391,22 @@ class CpgNode(Node):
             level = DiagnosticStatus.WARN
             problems.append(f"rejected {self._last_rejection[0]}")
         self._rejected_since_report = False
+        drive_problems, drive_values = self.cmd_vel.diagnostics(self.get_clock().now().nanoseconds)
+        if drive_problems:
+            level = DiagnosticStatus.WARN
+            problems.extend(drive_problems)
         ctrl = self.ctrl
+        limiter = ctrl.velocity_limiter
+        limits = limiter.stats()
+        window_ratio = limiter.reset_worst()
+        window_ticks = limits.ticks - self._limiter_reported[0]
+        window_limited = limits.limited_ticks - self._limiter_reported[1]
+        self._limiter_reported = (limits.ticks, limits.limited_ticks)
         summary = (f"{ctrl.gait} {ctrl.frequency_hz:.3g} Hz amplitude {ctrl.amplitude:.3g}"
                    f"{'' if ctrl.running else ' (stopped)'}{' (transition)' if ctrl.transition_in_progress else ''}")
+        if window_ratio > 1.0:   # informative, not a fault: the servos saturate (see limit_joint_velocity)
+            summary += (f"; targets up to {window_ratio:.2f}x max_velocity"
+                        f"{', slew-limited' if limiter.enforce else ' (not limited)'}")
         if problems:
             summary += "; " + "; ".join(problems)
         source, reason, at = self._last_rejection or ("none", "", None)
@@ -367,11 +424,19 @@ class CpgNode(Node):
             "ticks_in_window": str(stats.ticks),
             "steps_clamped_total": str(self._step_clock.clamped_steps),
             "joint_clamps_total": str(ctrl.clamp_count),
+            # ticks in which a target asked for more than max_velocity (slowed down when velocity_limit is true),
+            # and the largest commanded/limit ratio
+            "velocity_limited_ticks_fraction": f"{window_limited / window_ticks if window_ticks else 0.0:.4f}",
+            "velocity_limited_ticks_total": str(limits.limited_ticks),
+            "velocity_limit": str(limiter.enforce).lower(),
+            "velocity_ratio_max": f"{window_ratio:.3f}",
+            "velocity_ratio_max_total": f"{limits.worst_ratio:.3f}",
             "use_sim_time": str(bool(self.get_parameter("use_sim_time").value)).lower(),
             "rejected_commands_total": str(self._rejections),
             "last_rejected_command": source,
             "last_rejection_reason": reason,
             "last_rejection_age_s": "" if at is None else f"{time.monotonic() - at:.1f}",
+            **drive_values,
         }
         status = DiagnosticStatus(level=level, name=f"{self.get_fully_qualified_name()}: CPG",
                                   message=summary, hardware_id=self.profile_name,
@@ -403,12 +468,13 @@ def main(args: Optional[list[str]] = None) -> int:
     except Exception:
         # Ctrl-C / SIGTERM shut the context down while a callback was publishing ("publisher's context is
         # invalid"): that is the requested shutdown, not an error. Anything else is a bug and is raised.
-        if not stop.expected(node is None or node.context.ok()):
+        if not stop.expected(rclpy.ok()):
             raise
     finally:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+        stop.finished()
     return code
 
 

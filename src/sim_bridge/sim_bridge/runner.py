@@ -16,13 +16,14 @@ from typing import Any, Callable
 
 import numpy as np
 
-from cpg_core.config import find_config, load_yaml
+from cpg_core.config import find_config, load_node_parameters, load_yaml
 from cpg_core.controller import LocomotionController
 from cpg_core.errors import CpgConfigError
 from cpg_core.gaits import GaitTable, load_gait_table
 from cpg_core.mapping import MappingProfile, load_mapping
 from cpg_core.network_config import NetworkConfig, load_network_config
 
+from .drive import Drive, DriveSession
 from .metrics import LEGS, GaitMetrics, compute_metrics
 from .physics import AiboSim
 
@@ -61,13 +62,24 @@ class TargetTrace:
     clamped: np.ndarray      # (ticks,) joints clamped in each tick
 
 
+def make_controller(gait: str, mapping: MappingProfile, profile: Any, gaits: str = "gaits.yaml",
+                    frequency_hz: float | None = None, amplitude: float = 1.0, network: str = "cpg_network.yaml",
+                    limit_velocity: bool | None = None) -> LocomotionController:
+    """The controller cpg_node would run. ``limit_velocity`` None: cpg_node's ``limit_joint_velocity``
+    (config/cpg_node.yaml), so the runner drives the robot with the targets the node would publish."""
+    if limit_velocity is None:
+        limit_velocity = bool(load_node_parameters(find_config("cpg_node.yaml"), "cpg_node")["limit_joint_velocity"])
+    return LocomotionController(profile=profile, gaits=_parsed("gaits", gaits, load_gait_table), mapping=mapping,
+                                network=_parsed("network", network, load_network_config), gait=gait,
+                                frequency_hz=frequency_hz, amplitude=amplitude, limit_velocity=limit_velocity)
+
+
 def controller_trace(gait: str, ticks: int, control_dt: float, mapping: MappingProfile, profile: Any,
                      gaits: str = "gaits.yaml", frequency_hz: float | None = None, amplitude: float = 1.0,
-                     network: str = "cpg_network.yaml") -> TargetTrace:
-    """Run the LocomotionController for ``ticks`` control periods (the first one included) and keep its targets."""
-    ctrl = LocomotionController(profile=profile, gaits=_parsed("gaits", gaits, load_gait_table), mapping=mapping,
-                                network=_parsed("network", network, load_network_config), gait=gait,
-                                frequency_hz=frequency_hz, amplitude=amplitude)
+                     network: str = "cpg_network.yaml", limit_velocity: bool | None = None) -> TargetTrace:
+    """Run the LocomotionController (`make_controller`) for ``ticks`` control periods (the first one included)
+    and keep its targets."""
+    ctrl = make_controller(gait, mapping, profile, gaits, frequency_hz, amplitude, network, limit_velocity)
     positions = np.empty((ticks, len(profile.joints)))
     clamped = np.empty(ticks, dtype=np.int64)
     for k in range(ticks):
@@ -90,7 +102,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
              torque_limit_nm: float | None = None, frequency_hz: float | None = None, amplitude: float = 1.0,
              warmup_s: float | None = None, record_series: bool = False, stop_on_fall: bool = True,
              profile: str = "aibo_ers7", config: str = "sim_physics.yaml", gaits: str = "gaits.yaml",
-             sim: AiboSim | None = None, mass_scale: float = 1.0, trace: TargetTrace | None = None) -> GaitMetrics:
+             sim: AiboSim | None = None, mass_scale: float = 1.0, trace: TargetTrace | None = None,
+             drive: Drive | None = None) -> GaitMetrics:
     """Simulate one gait for duration_s (simulated seconds) as fast as possible and measure it.
 
     The controller runs at controller_rate_hz; between two controller ticks the physics runs
@@ -103,6 +116,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     are the ones it was built with). ``mass_scale`` multiplies every link's mass and inertia.
     ``trace`` (from `controller_trace`, at least as long as the run, same control period) replays targets
     instead of running the controller; gait, mapping and command are then the trace's.
+    ``drive`` (sim_bridge.drive.Drive) steers with velocity commands, closed loop on the simulated yaw if it
+    says so; its log is ``series["drive"]``. A drive reads the robot, so it runs the controller live (no trace).
     """
     defaults = runner_defaults(config)
     duration_s = float(defaults["duration_s"] if duration_s is None else duration_s)
@@ -122,17 +137,29 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
         substeps = physics_steps_per_tick(rate, sim.dt)
         control_dt = substeps * sim.dt
         n_ticks = int(round(duration_s / control_dt))
-        if trace is None:
+        session = ctrl = None
+        if drive is not None:
+            if trace is not None:
+                raise CpgConfigError("trace", "a trace", "none with a drive (a closed loop reads the robot)")
+            map_profile = mapping if isinstance(mapping, MappingProfile) else load_mapping(mapping, sim.profile)
+            ctrl = make_controller(gait, map_profile, sim.profile, gaits, frequency_hz, amplitude)
+            session = DriveSession(drive, ctrl, map_profile.name)
+            live = ctrl.step(control_dt)
+            mapping_name, clamped_live = map_profile.name, live.clamped
+            sim.reset(positions=live.positions, seed=seed)
+            positions = None
+        elif trace is None:
             map_profile = mapping if isinstance(mapping, MappingProfile) else load_mapping(mapping, sim.profile)
             trace = controller_trace(gait, n_ticks, control_dt, map_profile, sim.profile, gaits, frequency_hz,
                                      amplitude)
         elif abs(trace.control_dt - control_dt) > 1e-12 or len(trace.positions) < n_ticks:
             raise CpgConfigError("trace", f"{len(trace.positions)} ticks of {trace.control_dt} s",
                                  f"at least {n_ticks} ticks of {control_dt} s (this run)")
-        gait = trace.gait
+        if trace is not None:
+            gait, mapping_name = trace.gait, trace.mapping
+            positions = trace.positions
+            sim.reset(positions=positions[0], seed=seed)
         table = _parsed("gaits", gaits, load_gait_table)
-        positions = trace.positions
-        sim.reset(positions=positions[0], seed=seed)
         started = time.perf_counter()  # wall time of the gait loop (set-up and settling excluded)
 
         t = np.empty(n_ticks)
@@ -140,7 +167,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
         contacts = np.empty((n_ticks, 4), dtype=bool)
         done = 0
         for k in range(n_ticks):
-            sim.apply_targets(positions[k])
+            sim.apply_targets(positions[k] if session is None else live.positions)
             sim.step(substeps)
             contacts[k] = sim.foot_contacts()[0]
             pos, orn = sim.base_pose()
@@ -148,18 +175,26 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
             done = k + 1
             if stop_on_fall and sim.fallen((pos, orn)):
                 break
+            if session is not None:
+                session.tick(sim.sim_time, control_dt, sim)
+                live = ctrl.step(control_dt)
+                clamped_live += live.clamped
         wall = time.perf_counter() - started
         metrics = compute_metrics(
-            gait=gait, mapping=trace.mapping, frequency_hz=trace.frequency_hz,
+            gait=gait, mapping=mapping_name,
+            frequency_hz=trace.frequency_hz if session is None else ctrl.frequency_hz,
             expected_lags={leg: table[gait].lag(leg) for leg in LEGS},
             t=t[:done], xyz=xyz[:done], quat=quat[:done], power_w=power[:done],
             contact_t=t[:done], contacts=contacts[:done],
             nominal_height=sim.nominal_height, mass_kg=sim.total_mass, warmup_s=warmup_s,
-            friction=sim.friction, clamped_targets=int(trace.clamped[:done].sum()),
+            friction=sim.friction,
+            clamped_targets=int(trace.clamped[:done].sum()) if session is None else int(clamped_live),
             debounce_cycles=float(defaults["contact_debounce_cycles"]),
             max_tilt_rad=sim.max_tilt_rad, min_height_fraction=sim.min_height_fraction,
             keep_series=record_series)
         metrics.wall_time_s = wall
+        if session is not None and record_series:
+            metrics.series["drive"] = session.series()
         return metrics
     finally:
         if own_sim:

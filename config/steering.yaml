@@ -1,0 +1,49 @@
+# Steering (cpg_core.steering): cmd_vel -> gait frequency + stride modulation, and the heading loop.
+# cpg_node (cmd_vel) and the sans-ROS runner (sim_bridge.runner, `drive=`) read this file. Units SI, radians.
+#
+# How a Twist becomes motion (details in cpg_core/steering.py):
+# - linear.x -> (frequency, stride) along the gait's path (below) through its measured speed map (speed_map,
+#   written by `sim_speed_map`, never by hand).
+# - angular.z -> a turn differential d: the joints listed in turn_weights swing (1 + w d) on the right legs and
+#   (1 - w d) on the left legs (positive d turns left, REP 103). The oscillators are untouched, so the footfall
+#   pattern stays the gait's.
+# - with heading feedback (cpg_node `feedback`, the runner's closed loop) a heading/yaw-rate loop adds to d.
+speed_map: speed_map_{mapping}.yaml   # per mapping profile: config/speed_map_<mapping>.yaml
+limits:
+  # Backwards walking is rejected: measured in the sim (8 s runs, 2 Hz, mu 0.9), a time-reversed stride
+  # (every joint's swing played backwards) still walks FORWARD (walk +0.24 m/s, trot +0.06 m/s), a mirrored J1
+  # alone goes nowhere (walk +0.02, trot +0.08), and the knee moved half a cycle walks backwards at only
+  # 0.10 m/s while spinning 0.23 rad/s (walk) or falls (trot).
+  linear_x_mps: [0.0, 1.0]        # accepted cmd_vel.linear.x; above the gait's measured maximum it saturates
+  backward_reason: "backwards walking is not supported: no time-reversed stride walks backwards in the simulator"
+  angular_z_rad_s: [-1.5, 1.5]    # accepted cmd_vel.angular.z; beyond what the gait can turn it saturates
+stride:
+  max_differential: 0.8           # |turn differential| at most this
+  coefficient_range: [0.35, 1.6]  # a joint's swing between these multiples of its mapped swing. Not lower:
+                                  # a stride cut to 0 (or reversed) does not turn the walk (measured: J1
+                                  # L0/R1 -0.01 rad/s, L0.5/R1 +0.37 rad/s); the shorter side is raised instead
+  coefficient_rate_per_s: 3.0     # stride/turn coefficients slew at this rate (no step in the joint targets)
+heading:
+  # yaw-rate demand = command + kp e + ki int(e) + kd (command - measured rate), e = reference - heading;
+  # demand / (the speed map's yaw gain) = differential.
+  kp_per_s: 1.5
+  ki_per_s2: 0.4
+  kd: 0.3
+  max_heading_error_rad: 0.4      # the reference is dragged along beyond this error (anti-windup)
+  max_integral_rad_s: 0.3         # the integral term's yaw rate is limited to this
+  filter_s: 0.5                   # low-pass of heading error and yaw rate: the trunk yaws +-5 deg (+-2 rad/s)
+                                  # within every stride, which the loop must not chase
+gaits:
+  # Which joint roles carry the stride (speed) and the turn differential, per gait (measured, see README).
+  # path: the (frequency Hz, stride) points a rising speed command moves through, slow to fast; sim_speed_map
+  # measures speed and yaw gain at each. The stride stays >= 0.6: with shorter J1 strides the J1 differential
+  # stops turning the robot the commanded way (measured at 2 Hz, stride 0-0.25: the heading loop spun the walk
+  # round), and the walk's turn gain changes sign at 3 Hz (measured -0.03 rad/s per unit), so it stops at 2.5 Hz.
+  walk:
+    stride_weights: {j1: 1.0}     # walk: the J1 stroke sets the speed (2 Hz: stride 0.5 0.19 m/s, 1.0 0.31 m/s)
+    turn_weights: {j1: 1.0}       # J1 differential: right legs 1 + d, left legs 1 - d
+    path: [[1.2, 0.6], [2.0, 0.6], [2.0, 0.9], [2.0, 1.2], [2.5, 1.2]]
+  trot:
+    stride_weights: {j1: 1.0, j2: 1.0, j3: 1.0}   # trot: the knees push; J1 alone does not change its speed
+    turn_weights: {j1: 1.0}
+    path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25]]
