@@ -77,8 +77,8 @@ def frame_timing(port: int, duration: float, realtime_priority: int = 0) -> dict
     p = node_defaults("aibo_node")
     encoder = UrbiEncoder(load_robot_profile(p["profile"]), int(p["value_decimals"]))
     # the targets are set once below (a CPG would refresh them): they must not go stale within the window
-    cfg = replace(link_config(p, port, realtime_priority), targets_timeout=duration + 60.0)
-    period = cfg.frame_period
+    cfg = replace(link_config(p, port, realtime_priority), targets_timeout_s=duration + 60.0)
+    period = cfg.frame_period_s
     expected = int(duration / period) + 100
     link = UrbiLink(cfg, encoder, keep_write_latencies=expected)
     link.set_targets({n: 0.2 for n in encoder.joint_names})
@@ -144,7 +144,7 @@ def main(argv=None) -> int:
                     help="run the frame thread SCHED_FIFO at priority N (as aibo_node's realtime_priority)")
     args = ap.parse_args(argv)
     duration = 2.0 if args.quick else 60.0
-    period = float(node_defaults("aibo_node")["frame_period"])
+    period = float(node_defaults("aibo_node")["frame_period_s"])
     mock, port = start_mock()
     try:
         base = baseline_timer(period, min(duration, 10.0))

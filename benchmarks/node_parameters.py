@@ -12,19 +12,16 @@ from typing import Any
 BUILTIN = ("use_sim_time",)
 
 
+# Each node's params file (the node modules are not imported: they install their signal handlers on import).
+PARAMS_FILES = {"cpg_node": "cpg_node.yaml", "sim_node": "sim_node.yaml", "aibo_node": "aibo_node.yaml"}
+
+
 def node_defaults(node: str) -> dict[str, Any]:
-    """The parameter defaults of cpg_node, sim_node or aibo_node, from the loader that node calls."""
-    if node == "cpg_node":
-        from cpg_ros.defaults import load_node_defaults
-        return load_node_defaults()
-    if node == "sim_node":
-        from sim_bridge.sim_node import parameter_defaults
-        return parameter_defaults()
-    if node == "aibo_node":
-        from aibo_bridge.aibo_node import DEFAULTS_FILE, NODE_NAME
-        from aibo_bridge.settings import node_defaults as aibo_defaults
-        return aibo_defaults(NODE_NAME, DEFAULTS_FILE)
-    raise KeyError(f"no parameter loader for node {node!r}: allowed cpg_node, sim_node, aibo_node")
+    """The parameter defaults of cpg_node, sim_node or aibo_node, from the loader the nodes use."""
+    from cpg_node_kit.parameters import load_defaults
+    if node not in PARAMS_FILES:
+        raise KeyError(f"no parameter loader for node {node!r}: allowed {', '.join(PARAMS_FILES)}")
+    return load_defaults(PARAMS_FILES[node], node)[0]
 
 
 def _ros_value(value: Any) -> str:

@@ -18,6 +18,15 @@
 # direction of each J1 on your robot with small motions before walking and flip `sign` where needed.
 name: aibo_ers7
 legs: [LF, RF, RH, LH]
+# Where each leg is on the body (x forward, y left: REP 103). Every package asks the profile, never the leg's name.
+# The output mapping cpg_node uses in front of the REAL robot (aibo.launch.py, bringup.launch.py bridge:=aibo,
+# make demo-aibo): eq. (4) as published. The sim_* mappings are tuned on PyBullet's servo model, not on a robot.
+hardware_mapping: paper
+leg_layout:
+  LF: {end: front, side: left}
+  RF: {end: front, side: right}
+  RH: {end: hind, side: right}
+  LH: {end: hind, side: left}
 joints:
   - {name: lf_j1_rotator, leg: LF, role: j1, lower: -2.094395, upper: 2.356194, max_velocity: 4.87,
      urbi: {device: legLF1, sign: 1.0, offset_deg: 0.0, range_deg: [-120, 134]}}

@@ -11,9 +11,8 @@
     # --- what the CPG does (settable at run time: `ros2 param set`, or the cpg/* command topics) ---
     gait: walk                    # one of the gaits in gaits_file (walk, trot, pace, bound)
     amplitude: 1.0                # swing scale; 1.0 = the paper's eq. (4) joint ranges
-    # frequency_hz is not given here on purpose: its default is the mapping's own frequency (paper mapping:
-    # 2.0 Hz = 12.6 rad/s), so the mapping file stays the one source of truth. Set it to override, e.g.
-    # frequency_hz: 2.5
+    frequency_hz: 0.0             # gait cycle frequency, Hz; 0.0 = the mapping's own frequency (2.0 Hz for the
+                                  # shipped mappings), so the mapping file stays its one source
 
     # --- allowed command ranges (read-only) ---
     frequency_range_hz: [0.1, 5.0]   # gait cycle frequency, Hz
@@ -26,6 +25,7 @@
     max_step_s: 0.05              # (read-only) longest time step integrated at once (at least two periods):
                                   # after a stall or a /clock jump the network advances by at most this
     diagnostics_period_s: 1.0     # (read-only) /diagnostics period, wall time (also while /clock is paused)
+    reject_log_period_s: 1.0      # (read-only) the same rejected command within this time is logged once, s
 
     # --- which robot, network and mapping (read-only) ---
     profile: aibo_ers7            # robot profile: joint names, order and limits (config/aibo_ers7.yaml)

@@ -12,18 +12,18 @@
     real_time_factor: 1.0           # sim seconds per wall second when sim_time is true; 0 = as fast as possible
     state_rate_hz: 200.0            # joint_states, odom, foot_contacts (in sim time); divides the physics rate
     clock_rate_hz: 250.0            # /clock updates per simulated second (sim_time only)
-    diagnostics_rate_hz: 1.0        # /diagnostics, wall clock
+    diagnostics_period_s: 1.0       # /diagnostics period, s of wall clock
     watchdog_timeout_s: 0.5         # no valid joint_targets for this long (sim time) -> stale: hold the last targets
     max_lag_s: 0.05                 # further behind the wall clock than this -> drop the backlog (counted)
-    odom_frame_id: odom
-    base_frame_id: base_link
-    reject_log_period_s: 2.0        # at most one log line per kind of rejected message per period
+    odom_frame_id: odom             # header.frame_id of odom (REP 105)
+    base_frame_id: base_link        # the trunk: odom's child frame, imu's header.frame_id
+    reject_log_period_s: 2.0        # the same rejection within this time is logged once, s (cpg_node_kit.rejections)
     debug_latency: false            # true: publish ~/apply_latency per applied target message (for benchmarks)
     # imu (sensor_msgs/Imu in base_frame_id, at state_rate_hz; sim_bridge.imu): noise std devs and biases.
-    # The covariances published are these variances. The orientation's yaw drifts at the gyro z bias.
-    imu_orientation_noise_rad: 0.002
-    imu_gyro_noise_rad_s: 0.005
-    imu_gyro_bias_z_rad_s: 0.0
-    imu_accel_noise_mps2: 0.05
-    imu_accel_bias_mps2: 0.0
-    imu_seed: 0
+    # The covariances published are these variances.
+    imu_orientation_noise_rad: 0.002  # imu orientation noise, std dev per axis, rad
+    imu_gyro_noise_rad_s: 0.005     # imu angular velocity noise, std dev, rad/s
+    imu_gyro_bias_z_rad_s: 0.0      # imu yaw-rate bias, rad/s; the orientation's yaw drifts at this rate
+    imu_accel_noise_mps2: 0.05      # imu linear acceleration noise, std dev, m/s^2
+    imu_accel_bias_mps2: 0.0        # imu linear acceleration bias on every axis, m/s^2
+    imu_seed: 0                     # seed of the imu noise

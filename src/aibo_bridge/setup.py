@@ -5,10 +5,7 @@ from setuptools import find_packages, setup
 
 package_name = 'aibo_bridge'
 
-# This package's node defaults live in the workspace's config folder (one source of truth); colcon needs
-# data_files relative to this file.
-CONFIG_DIR = os.path.join('..', '..', 'config')
-CONFIG_FILES = [os.path.join(CONFIG_DIR, name) for name in ('aibo_node.yaml', 'mock_urbi_server.yaml')]
+# Its node's defaults live in the workspace's config folder, installed once with cpg_core (share/cpg_core/config).
 
 setup(
     name=package_name,
@@ -18,7 +15,6 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
         (os.path.join('share', package_name, 'launch'), sorted(glob.glob('launch/*.launch.py'))),
-        (os.path.join('share', package_name, 'config'), CONFIG_FILES),
     ],
     install_requires=['setuptools'],
     zip_safe=True,

@@ -14,8 +14,6 @@ setup(
         ('share/' + package_name, ['package.xml']),
         (os.path.join('share', package_name, 'launch'), sorted(glob.glob('launch/*.launch.py'))),
         (os.path.join('share', package_name, 'rviz'), sorted(glob.glob('rviz/*.rviz'))),
-        # The node's params file lives in the workspace's one config folder; installed here for --params-file.
-        (os.path.join('share', package_name, 'config'), [os.path.join('..', '..', 'config', 'cpg_node.yaml')]),
     ],
     install_requires=['setuptools'],
     zip_safe=True,

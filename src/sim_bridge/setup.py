@@ -14,8 +14,6 @@ setup(
         ('share/' + package_name, ['package.xml']),
         (os.path.join('share', package_name, 'launch'), sorted(glob.glob('launch/*.launch.py'))),
         (os.path.join('share', package_name, 'urdf'), sorted(glob.glob('urdf/*.urdf'))),
-        # sim_node's parameter defaults (the root config/ file; also installed with cpg_core's config).
-        (os.path.join('share', package_name, 'config'), [os.path.join('..', '..', 'config', 'sim_node.yaml')]),
     ],
     install_requires=['setuptools'],
     zip_safe=True,

@@ -41,8 +41,8 @@ def link_status(probe):
 def test_refused_at_start_backs_off_exponentially_to_the_cap_then_connects(probe):
     port = free_port()                                         # nothing listens there (yet)
     status = link_status(probe)
-    args = ["--ros-args", "-p", f"port:={port}", "-p", "reconnect_backoff_initial:=0.1",
-            "-p", "reconnect_backoff_max:=0.4", "-p", "log_throttle:=0.0", "-p", "diagnostics_period:=0.2"]
+    args = ["--ros-args", "-p", f"port:={port}", "-p", "reconnect_backoff_initial_s:=0.1",
+            "-p", "reconnect_backoff_max_s:=0.4", "-p", "reject_log_period_s:=0.0", "-p", "diagnostics_period_s:=0.2"]
     with NodeProcess("aibo_bridge", "aibo_node", args) as node:
         # 0.1 -> 0.2 -> 0.4 -> 0.4 (doubling, capped), each a refused connect, never a crash.
         node.wait_for_line(lambda _: len(re.findall(r"retrying in \d\.\d\d s", node.output)) >= 5, 15)

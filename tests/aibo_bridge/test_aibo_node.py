@@ -111,21 +111,27 @@ def test_hostile_targets_are_rejected_with_a_log_and_never_reach_the_robot(serve
         target_deg = [math.degrees(p) for p in STANCE]
         topics.publish_until(STANCE, lambda: near(world_degrees(server), target_deg, 0.01), 10, "stance")
         statements_before = server.call(lambda s: s.world.statements)
+        # names the profile does not have are ignored and warned about (the bridges' one contract)
         topics.publish([0.0], names=["legLF1.val = 0; motors off"])
-        line = node.wait_for_line("rejected joint_targets", 10)
-        assert "legLF1.val = 0; motors off" in line and "expected one of" in line
+        line = node.wait_for_line("unknown joint", 10)
+        assert "legLF1.val = 0; motors off" in line and "ignored" in line
         topics.publish([0.0], names=["lf_j1_rotator\nmotors off;"])
         topics.publish([math.nan] + STANCE[1:])
         topics.publish([math.inf] + STANCE[1:])
-        topics.publish([1e308] + STANCE[1:])
         topics.publish(STANCE[:3])                                   # 12 names, 3 positions
         topics.publish(STANCE, velocity=[0.0])                       # 12 names, 1 velocity
-        probe.spin_until(lambda: topics.diag.get("rejected_targets") == "7", 10, "7 rejected messages")
+        probe.spin_until(lambda: topics.diag.get("rejected_total") == "4", 10, "4 rejected messages")
+        probe.spin_until(lambda: topics.diag.get("unknown_joint_name_occurrences") == "2", 10, "2 unknown names")
         assert node.alive()
         assert near(world_degrees(server), target_deg, 0.01)           # motion unchanged
         assert server.call(lambda s: [s.world.devices[d].load for d in DEVICES]) == [1.0] * 12
         assert server.call(lambda s: s.world.statements) > statements_before   # frames kept flowing
         assert topics.diag["robot_errors"] == "0"
+        # a target beyond the joint's limits is clamped to it, warned about with the value and range, counted
+        topics.publish([1e308] + STANCE[1:])
+        line = node.wait_for_line("is outside its limits", 10)
+        assert "lf_j1_rotator" in line and "1e+308" in line and "clamped to" in line
+        probe.spin_until(lambda: topics.diag.get("clamped_joints_total") == "1", 10, "the clamp counted")
         assert node.interrupt() == 0
 
 
@@ -147,8 +153,8 @@ def test_garbage_and_errors_from_the_robot_are_counted_not_fatal(server, probe):
 
 def test_silent_robot_is_detected_and_the_bridge_reconnects(server, probe):
     topics = Topics(probe)
-    with NodeProcess("aibo_bridge", "aibo_node", node_args(server.port, silence_timeout=0.5,
-                                                             reconnect_backoff_initial=0.1)) as node:
+    with NodeProcess("aibo_bridge", "aibo_node", node_args(server.port, silence_timeout_s=0.5,
+                                                             reconnect_backoff_initial_s=0.1)) as node:
         node.wait_for_line("connected to 127.0.0.1", 15)
         server.call(lambda s: setattr(s.faults, "silent", True))
         node.wait_for_line("robot silent for", 10)
@@ -165,7 +171,7 @@ def test_reconnects_after_the_server_is_killed_and_restarted_on_the_same_port(pr
         port = int(re.search(r"listening on 127\.0\.0\.1:(\d+)",
                              mock.wait_for_line("mock_urbi_server listening on", 10)).group(1))
         with NodeProcess("aibo_bridge", "aibo_node",
-                         node_args(port, reconnect_backoff_initial=0.1, reconnect_backoff_max=0.4)) as node:
+                         node_args(port, reconnect_backoff_initial_s=0.1, reconnect_backoff_max_s=0.4)) as node:
             node.wait_for_line("connected to 127.0.0.1", 15)
             topics.publish_until(STANCE, lambda: topics.states and near(topics.states[-1][2], STANCE, 1e-3), 10,
                                  "joint_states at the first targets")
@@ -182,7 +188,7 @@ def test_reconnects_after_the_server_is_killed_and_restarted_on_the_same_port(pr
             mock.wait_for_line("listening on", 10)
             probe.spin_until(lambda: len(re.findall("connected to 127.0.0.1", node.output)) == 2, 15,
                              "the second connection")
-            # the CPG keeps publishing (targets older than targets_timeout are held, not sent)
+            # the CPG keeps publishing (targets older than targets_timeout_s are held, not sent)
             topics.publish_until(moved, lambda: topics.states and near(topics.states[-1][2], moved, 1e-3), 10,
                                  "joint_states at the latest target")
             assert node.alive() and "Traceback" not in node.output
@@ -192,10 +198,10 @@ def test_reconnects_after_the_server_is_killed_and_restarted_on_the_same_port(pr
 
 
 def test_bad_parameters_exit_with_a_clear_message():
-    with NodeProcess("aibo_bridge", "aibo_node", node_args(54000, reconnect_backoff_max=0.01)) as node:
+    with NodeProcess("aibo_bridge", "aibo_node", node_args(54000, reconnect_backoff_max_s=0.01)) as node:
         node.proc.wait(20)
         assert node.proc.returncode == 2
-        assert "reconnect_backoff_max = 0.01 is not allowed" in node.output
+        assert "reconnect_backoff_max_s = 0.01 is not allowed" in node.output
 
 
 def test_whole_ros_path_cpg_node_to_aibo_node_to_mock_robot_and_back(server, probe):

@@ -25,7 +25,7 @@ def test_ros_args_format_values_as_ros_parameters():
 def test_a_parameter_the_node_does_not_declare_is_refused_naming_it_and_the_declared_ones():
     with pytest.raises(KeyError) as err:
         ros_args("aibo_node", robot_profile="aibo_ers7")
-    assert "robot_profile" in str(err.value) and "profile" in str(err.value) and "frame_period" in str(err.value)
+    assert "robot_profile" in str(err.value) and "profile" in str(err.value) and "frame_period_s" in str(err.value)
 
 
 def test_an_unknown_node_is_refused():

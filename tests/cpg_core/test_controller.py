@@ -34,15 +34,24 @@ def test_defaults_from_the_mapping_and_config():
 
 def test_set_frequency_slews_smoothly_to_the_new_rate():
     ctrl = LocomotionController()
+    rate_hz_per_s = ctrl.config.frequency_rate_hz_per_s      # config/cpg_network.yaml
     prev = ctrl.step(0.002)
     ctrl.set_frequency(3.0)
     assert ctrl.frequency_hz == 3.0
-    max_jump = 0.0
+    max_jump, dt = 0.0, 0.002
+    oscillator_hz = [ctrl._omega / (2 * math.pi)]
     for _ in range(200):
-        cur = ctrl.step(0.002)
+        cur = ctrl.step(dt)
+        oscillator_hz.append(ctrl._omega / (2 * math.pi))
         max_jump = max(max_jump, float(np.max(np.abs(cur.positions - prev.positions))))
         prev = cur
     assert max_jump < 0.04
+    # The oscillator frequency ramps at the configured rate (1 Hz at 4 Hz/s: 0.25 s), never jumps
+    steps = np.diff(oscillator_hz)
+    assert steps.max() <= rate_hz_per_s * dt * (1 + 1e-9) and steps.min() >= 0.0
+    ramp_s = 1.0 / rate_hz_per_s
+    assert oscillator_hz[int(0.5 * ramp_s / dt)] == pytest.approx(2.0 + 0.5, abs=0.02)   # half-way at half time
+    assert oscillator_hz[int(1.2 * ramp_s / dt)] == pytest.approx(3.0)
     assert _phase_rate(ctrl) == pytest.approx(2 * math.pi * 3.0, rel=1e-6)
 
 

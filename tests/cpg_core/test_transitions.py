@@ -73,6 +73,14 @@ def test_body_perturbation_recovers_within_one_cycle():
         net.step(DT)
         t += DT
     assert t < BODY_CYCLE
+    _assert_sustained_lock(lambda: (net.step(DT), net.error())[1], BODY_CYCLE, DT)
+    assert net.network.theta[0] != held       # the hold was released: LF runs again
+
+
+def _assert_sustained_lock(step_error, cycle_s, dt):
+    """Locked for two more cycles: the error stays below 0.05 at every step (not one dip as others sweep by)."""
+    worst = max(step_error() for _ in range(int(2 * cycle_s / dt)))
+    assert worst < 0.05, f"the lock did not hold: error up to {worst:.3f}"
 
 
 def _controller_switch(ctrl, new, dt=0.002):
@@ -93,7 +101,9 @@ def _controller_switch(ctrl, new, dt=0.002):
 
 @pytest.mark.parametrize("old,new", PAIRS)
 def test_controller_switch_completes_within_one_cycle_and_stays_continuous(old, new):
-    ctrl = LocomotionController(gait=old, limit_velocity=False)   # the transition itself, before the slew limit
+    # the transition itself, before the slew limit; sim_gaits has per-gait overrides for every gait, so the blend
+    # between two gaits' mappings (and its velocity term) is exercised
+    ctrl = LocomotionController(gait=old, limit_velocity=False, mapping="sim_gaits")
     ctrl.step(0.002)
     t, cycle, max_jump, vel_err = _controller_switch(ctrl, new)
     assert t < cycle, f"{old}->{new} took {t:.3f} s"
@@ -101,7 +111,9 @@ def test_controller_switch_completes_within_one_cycle_and_stays_continuous(old, 
     assert st.gait == new and not st.transition_in_progress
     # every oscillator (J2, J3 too) is on the new pattern
     assert ctrl.scheduler.error(np.arange(12)) < 0.05
-    assert max_jump < 0.04                     # rad per 2 ms step: continuous outputs
+    # rad per 2 ms step: continuous outputs (sim_gaits' fastest joints move ~0.04 rad a step while walking; an
+    # unblended switch of centres jumps by tenths of a radian)
+    assert max_jump < 0.06
     assert vel_err < 5e-4
 
 
@@ -118,3 +130,6 @@ def test_controller_perturbation_recovers_within_one_cycle():
         ctrl.step(0.005)
         t += 0.005
     assert t < 1.0 / ctrl.frequency_hz
+    lf = ctrl.state().phases[0]
+    _assert_sustained_lock(lambda: (ctrl.step(0.005), ctrl.scheduler.error())[1], 1.0 / ctrl.frequency_hz, 0.005)
+    assert ctrl.state().phases[0] != lf       # the hold was released

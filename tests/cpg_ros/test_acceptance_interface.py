@@ -4,7 +4,7 @@
   over DDS: it is read in src/cpg_ros/cpg_ros/cpg_node.py RELIABLE_10);
 - /diagnostics comes at 1 Hz;
 - a rejected `ros2 param set` is logged as an error naming the value and the range, and the same reason is
-  shown in /diagnostics (last_rejected_command / last_rejection_reason), the motion unchanged;
+  shown in /diagnostics (last_rejected / last_rejection_reason), the motion unchanged;
 - amplitude set by topic is what `ros2 param get amplitude` shows, and a parameter set is what the topic-driven
   state then reports (one value in force whichever way it was set).
 The module fixture `rig` (tests/cpg_ros/conftest.py) starts the node once for this file.
@@ -63,7 +63,7 @@ def test_rejected_parameter_set_is_logged_and_shown_in_diagnostics(rig):
     line = rig.proc.wait_for_line(lambda l: "rejected" in l and "amplitude" in l and "42.0" in l, timeout=5)
     assert "ERROR" in line and "[0.1, 1.5]" in line, line
     rig.probe.spin_until(lambda: (d := rig.latest_diagnostic()) is not None
-                         and "amplitude" in d["last_rejected_command"] and "42.0" in d["last_rejection_reason"],
+                         and "amplitude" in d["last_rejected"] and "42.0" in d["last_rejection_reason"],
                          timeout=5, what="the parameter rejection in /diagnostics")
     d = rig.latest_diagnostic()
     assert "[0.1, 1.5]" in d["last_rejection_reason"]

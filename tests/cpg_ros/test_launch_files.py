@@ -61,8 +61,8 @@ def test_cpg_launch_starts_cpg_node_with_its_params_file():
     assert set(nodes) == {("cpg_ros", "cpg_node")}
     executable_path("cpg_ros", "cpg_node")
     src = ast.unparse(tree)
-    assert 'FindPackageShare("cpg_ros"), "config", "cpg_node.yaml"' in src.replace("'", '"')
-    assert (Path(get_package_share_directory("cpg_ros")) / "config" / "cpg_node.yaml").is_file()
+    assert 'FindPackageShare("cpg_core"), "config", "cpg_node.yaml"' in src.replace("'", '"')
+    assert (Path(get_package_share_directory("cpg_core")) / "config" / "cpg_node.yaml").is_file()
 
 
 def test_bringup_launch_wires_the_bridges():

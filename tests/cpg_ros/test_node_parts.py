@@ -6,15 +6,16 @@ import math
 import pytest
 
 from cpg_core import CpgConfigError, load_yaml
-from cpg_ros.defaults import load_node_defaults
+from cpg_node_kit.parameters import load_defaults
 from cpg_ros.timing import RateMonitor, StepClock
 from cpg_ros.validation import check_gait, check_number, check_range
 
 
 def test_defaults_come_from_the_params_file():
-    defaults = load_node_defaults()
+    defaults, descriptions = load_defaults("cpg_node.yaml", "cpg_node")
     assert defaults == load_yaml("cpg_node.yaml")["/**"]["ros__parameters"]
     assert {"gait", "amplitude", "rate_hz", "max_step_s", "frequency_range_hz", "amplitude_range"} <= set(defaults)
+    assert all(descriptions.get(name) for name in defaults), "every parameter is described in the file"
 
 
 @pytest.mark.parametrize("value", [float("nan"), float("inf"), -1.0, 0.0, 5.0001, True, "2", None])

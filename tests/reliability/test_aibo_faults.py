@@ -8,6 +8,7 @@ import time
 
 import pytest
 
+from cpg_node_kit.joint_targets import UNKNOWN_NAMES_KEPT
 from support.faults import assert_clean_stop, signal_group, start_aibo_node
 from support.recording_urbi import RecordingUrbiServer
 
@@ -22,7 +23,7 @@ def wait_for(condition, timeout, what):
 def test_banner_then_close_reconnects_on_the_exponential_schedule_up_to_the_cap_and_logs_throttled():
     # before the fix the back-off reset on every ident line: a connection every 0.25 s, each one logged
     with RecordingUrbiServer("banner_then_close") as server, \
-            start_aibo_node(server.port, reconnect_backoff_initial=0.25, reconnect_backoff_max=1.0) as node:
+            start_aibo_node(server.port, reconnect_backoff_initial_s=0.25, reconnect_backoff_max_s=1.0) as node:
         wait_for(lambda: server.connection_count() >= 6, 20, "6 connections")
         opened = [c.opened_at for c in server.connections[:6]]
         signal_group(node, signal.SIGINT)
@@ -31,7 +32,7 @@ def test_banner_then_close_reconnects_on_the_exponential_schedule_up_to_the_cap_
     expected = [0.25, 0.5, 1.0, 1.0, 1.0]            # doubling, then the cap
     for gap, want in zip(gaps, expected):
         assert want * 0.9 <= gap <= want + 0.6, (gaps, expected)   # + connect, banner and scheduling time
-    # 6 connections and their failures in ~4 s: the log is throttled to a line per kind per log_throttle (2 s)
+    # 6 connections and their failures in ~4 s: the log is throttled to a line per kind per reject_log_period_s (2 s)
     assert len(re.findall("connected to 127.0.0.1", node.output)) <= 3, node.output[-3000:]
     assert len(re.findall("retrying in", node.output)) <= 3, node.output[-3000:]
 
@@ -43,8 +44,8 @@ def test_a_robot_that_never_reads_gets_a_blocked_write_reason_and_motors_off_on_
     profile = load_robot_profile("aibo_ers7")
     pub = probe.node.create_publisher(JointState, "joint_targets", 10)
     with RecordingUrbiServer("never_read") as server, \
-            start_aibo_node(server.port, frame_period=0.0005, targets_timeout=1000.0,
-                            reconnect_backoff_initial=5.0, reconnect_backoff_max=5.0) as node:
+            start_aibo_node(server.port, frame_period_s=0.0005, targets_timeout_s=1000.0,
+                            reconnect_backoff_initial_s=5.0, reconnect_backoff_max_s=5.0) as node:
         node.wait_for_line("connected to 127.0.0.1", 20)
         probe.spin_until(lambda: pub.get_subscription_count() > 0, 10, "aibo_node subscribed")
         pub.publish(JointState(name=list(profile.joint_names),
@@ -61,7 +62,7 @@ def test_a_robot_that_never_reads_gets_a_blocked_write_reason_and_motors_off_on_
 
 
 def test_garbage_from_the_robot_is_counted_logged_throttled_and_the_stop_is_clean():
-    with RecordingUrbiServer("garbage") as server, start_aibo_node(server.port, log_throttle=2.0) as node:
+    with RecordingUrbiServer("garbage") as server, start_aibo_node(server.port, reject_log_period_s=2.0) as node:
         node.wait_for_line("connected to 127.0.0.1", 20)
         node.wait_for_line("malformed line from the robot", 10)
         time.sleep(2.5)   # a measurement window: ~50 garbage lines arrive in it
@@ -77,7 +78,7 @@ def test_garbage_from_the_robot_is_counted_logged_throttled_and_the_stop_is_clea
 def test_a_robot_killed_and_restarted_on_the_same_port_gets_motors_off_from_the_new_connection():
     first = RecordingUrbiServer("readback").__enter__()
     port = first.port
-    node = start_aibo_node(port, reconnect_backoff_initial=0.2, reconnect_backoff_max=0.4, silence_timeout=0.5)
+    node = start_aibo_node(port, reconnect_backoff_initial_s=0.2, reconnect_backoff_max_s=0.4, silence_timeout_s=0.5)
     try:
         assert first.motors_on_seen.wait(20), node.output[-2000:]
         first.close()                                  # the robot dies: every socket closed, port free
@@ -113,25 +114,25 @@ def test_oversized_and_flooded_joint_targets_are_rejected_with_short_log_lines(p
         for i in range(200):                           # a flood, every name different, some 1 MB long
             name = ("x" * 1_000_000 if i % 50 == 0 else f"bad_joint_{i}") + "; motors off"
             pub.publish(JointState(name=[name], position=[0.0]))
-        node.wait_for_line("rejected joint_targets", 10)
+        node.wait_for_line("unknown joint", 10)
         time.sleep(1.0)   # the flood's tail arrives (a window, not synchronisation)
         signal_group(node, signal.SIGINT)
         assert_clean_stop(node, server)
-    rejected = [ln for ln in node.output.splitlines() if "rejected joint_targets" in ln]
-    assert 1 <= len(rejected) <= 3, len(rejected)
+    warned = [ln for ln in node.output.splitlines() if "unknown joint" in ln]
+    assert 1 <= len(warned) <= UNKNOWN_NAMES_KEPT, len(warned)   # each new name once, at most the ones kept
     assert max(len(ln) for ln in node.output.splitlines()) < 1000
     assert b"bad_joint" not in server.wire() and b"xxxx" not in server.wire()
 
 
 def test_no_new_targets_stops_the_frames_and_new_targets_resume_them(probe):
-    # the CPG node is gone: the bridge stops sending frames after targets_timeout (the servos hold the last ones)
+    # the CPG node is gone: the bridge stops sending frames after targets_timeout_s (the servos hold the last ones)
     from sensor_msgs.msg import JointState
     from cpg_core import load_robot_profile
     profile = load_robot_profile("aibo_ers7")
     stance = JointState(name=list(profile.joint_names), position=((profile.lower + profile.upper) / 2).tolist())
     pub = probe.node.create_publisher(JointState, "joint_targets", 10)
     frames = lambda: server.wire().count(b"legLF1.val =")   # noqa: E731
-    with RecordingUrbiServer("keepalive") as server, start_aibo_node(server.port, targets_timeout=0.3) as node:
+    with RecordingUrbiServer("keepalive") as server, start_aibo_node(server.port, targets_timeout_s=0.3) as node:
         node.wait_for_line("connected to 127.0.0.1", 20)
         probe.spin_until(lambda: pub.get_subscription_count() > 0, 10, "aibo_node subscribed")
         deadline = time.monotonic() + 10

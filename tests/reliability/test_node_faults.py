@@ -82,7 +82,7 @@ def test_cpg_node_quotes_hostile_strings_short_rejects_nul_and_names_undeclared_
         probe.spin_until(lambda: "last_rejection_reason" in diag, 10, "diagnostics")
         # 1 MB + NUL + the flood (the undeclared parameter is refused before the node's callbacks); a node
         # stalled by the machine's load may lose a few of the flood from its depth-10 queue
-        probe.spin_until(lambda: int(diag.get("rejected_commands_total", 0)) >= 100, 10, "100 rejections")
+        probe.spin_until(lambda: int(diag.get("rejected_total", 0)) >= 100, 10, "100 rejections")
         assert node.interrupt() == 0
     assert max(len(v) for v in diag.values()) < 400
     assert max(len(ln) for ln in node.output.splitlines()) < 600

@@ -82,7 +82,7 @@ def test_unknown_target_names_are_warned_once_and_ignored(probe):
     states: list = []
     probe.node.create_subscription(JointState, "joint_states", states.append, 10)
     pub = probe.node.create_publisher(JointState, "joint_targets", 10)
-    with NodeProcess("sim_bridge", "sim_node", ["--ros-args", "-p", "diagnostics_rate_hz:=10.0"]) as sim:
+    with NodeProcess("sim_bridge", "sim_node", ["--ros-args", "-p", "diagnostics_period_s:=0.1"]) as sim:
         sim.wait_for_line("sim_node ready", timeout=30)
         probe.spin_until(lambda: pub.get_subscription_count() > 0 and states, 20, "sim_node up")
         target = pose.copy()

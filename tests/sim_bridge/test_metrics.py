@@ -6,6 +6,7 @@ import pytest
 
 from sim_bridge import metrics as m
 
+LEGS = ("LF", "RF", "RH", "LH")   # the columns of the synthetic contacts (the profile order)
 GAIT_LAGS = {"walk": {"LF": 0.0, "RF": 0.5, "RH": 0.25, "LH": 0.75},
              "trot": {"LF": 0.0, "RF": 0.5, "RH": 0.0, "LH": 0.5}}
 
@@ -34,7 +35,7 @@ def test_touchdowns_and_duty_factor_of_a_square_wave():
 @pytest.mark.parametrize("gait", sorted(GAIT_LAGS))
 def test_footfall_lags_recover_the_pattern(gait):
     t = np.arange(0, 8, 0.001)
-    lags = [GAIT_LAGS[gait][leg] for leg in m.LEGS]
+    lags = [GAIT_LAGS[gait][leg] for leg in LEGS]
     c = synthetic_contacts(t, 2.0, lags, 0.6)
     tds = [m.touchdown_times(c[:, k], t) for k in range(4)]
     got, coherence, strides = m.footfall_lags(tds, 2.0)
@@ -95,7 +96,7 @@ def test_cost_of_transport_and_its_undefined_case():
 def test_compute_metrics_end_to_end_and_json_safe():
     t = np.arange(0, 12, 0.005)
     ct = np.arange(0, 12, 0.001)
-    lags = [GAIT_LAGS["walk"][leg] for leg in m.LEGS]
+    lags = [GAIT_LAGS["walk"][leg] for leg in LEGS]
     xyz = np.c_[0.1 * t, np.zeros_like(t), np.full_like(t, 0.14)]
     quat = np.tile([0, 0, 0, 1.0], (t.size, 1))
     r = m.compute_metrics(gait="walk", mapping="paper", frequency_hz=2.0, expected_lags=GAIT_LAGS["walk"],

@@ -32,7 +32,7 @@ pytestmark = pytest.mark.timeout(60)
 def sim():
     """One real-time sim_node: short watchdog, 10 Hz diagnostics, so the tests need not wait long."""
     with NodeProcess("sim_bridge", "sim_node", ["--ros-args", "-p", f"watchdog_timeout_s:={WATCHDOG_S}",
-                                                 "-p", "diagnostics_rate_hz:=10.0"]) as proc:
+                                                 "-p", "diagnostics_period_s:=0.1"]) as proc:
         proc.wait_for_line("sim_node ready", timeout=30)
         yield proc
 
@@ -158,10 +158,10 @@ def test_bad_targets_are_rejected_and_previous_targets_kept(sim, graph):
     graph.send(NAMES + ["tail_pan"], list(pose) + [3.0])          # unknown name: ignored, the rest applied
     sim.wait_for_line(lambda s: "unknown joint 'tail_pan'" in s, 5)
 
-    after = graph.wait_diag(lambda d: int(d["rejected_messages"]) >= int(before["rejected_messages"]) + 3
+    after = graph.wait_diag(lambda d: int(d["rejected_total"]) >= int(before["rejected_total"]) + 3
                             and "tail_pan" in d["unknown_joint_names"], "the rejections counted in diagnostics")
     assert sim.alive()
-    assert int(after["rejected_messages"]) == int(before["rejected_messages"]) + 3
+    assert int(after["rejected_total"]) == int(before["rejected_total"]) + 3
     assert int(after["rejected_length"]) >= 1 and int(after["rejected_non_finite"]) >= 2
     assert "tail_pan" in after["unknown_joint_names"]
     graph.probe.spin_for(0.3)  # a measurement window: the joints must still be at the good targets

@@ -24,7 +24,7 @@ WALKING_MAPPING = os.environ.get("SIM_TEST_MAPPING") or load_yaml("sim_physics.y
 WARMUP_S = 2.0          # start-up and gait settling, not judged
 WINDOW_S = 5.0          # judged (simulated seconds)
 MAX_LAG_S = 0.15        # servo lag allowed between a target and the measured joint
-MIN_CORRELATION = 0.7   # per joint, at the best lag: the trot knees are commanded above max_velocity (raw targets),
+MIN_CORRELATION = 0.5   # a bridge that does not drive the joints gives ~0; how well they track: benchmarks (sim_ros)
                         # the saturated servo traces a triangle that correlates ~0.8 with the sine; not following ~0
 MIN_FORWARD_M = 0.25    # trunk progress in the window (0.05 m/s; measured 0.9-1.5 m with sim_tuned)
 

@@ -1,4 +1,4 @@
-"""sim_node's pure parts: targets by name, step pacing, REP 105 twist frame, parameter defaults, launch file."""
+"""sim_node's pure parts: step pacing, REP 105 twist frame, parameter defaults, launch file."""
 from __future__ import annotations
 
 import ast
@@ -11,37 +11,6 @@ import pytest
 from cpg_core.config import load_yaml
 from sim_bridge.ros_messages import quaternion_to_matrix, world_twist_to_body
 from sim_bridge.ros_pacing import StepPacer
-from sim_bridge.ros_targets import TargetMerger, TargetRejected
-
-NAMES = ("a", "b", "c")
-
-
-def test_merge_by_name_in_any_order_and_subsets_keep_the_rest():
-    merger = TargetMerger(NAMES)
-    prev = np.array([1.0, 2.0, 3.0])
-    up = merger.merge(prev, ["c", "a"], [30.0, 10.0])
-    assert up.positions.tolist() == [10.0, 2.0, 30.0] and up.updated == 2 and up.unknown_names == ()
-    assert prev.tolist() == [1.0, 2.0, 3.0]          # the caller's array is not modified
-
-
-def test_unknown_names_are_reported_and_ignored():
-    up = TargetMerger(NAMES).merge(np.zeros(3), ["b", "tail"], [5.0, 9.0])
-    assert up.positions.tolist() == [0.0, 5.0, 0.0] and up.unknown_names == ("tail",)
-
-
-@pytest.mark.parametrize("names, positions, kind, text", [
-    (["a", "b"], [1.0], "length", "2 names but 1 positions"),
-    (["a", "b"], [1.0, math.nan], "non_finite", "'b' = nan"),
-    (["a"], [math.inf], "non_finite", "'a' = inf"),
-    (["tail"], [-math.inf], "non_finite", "'tail' = -inf"),      # even on a name we would ignore
-    (["a", "a"], [1.0, 2.0], "duplicate", "'a' twice"),
-    ([], [], "empty", "no names"),
-])
-def test_bad_messages_are_rejected_whole_with_a_reason(names, positions, kind, text):
-    with pytest.raises(TargetRejected) as err:
-        TargetMerger(NAMES).merge(np.zeros(3), names, positions)
-    assert err.value.kind == kind and text in err.value.reason
-
 
 def test_pacer_runs_steps_as_wall_time_passes():
     p = StepPacer(dt=0.001, real_time_factor=1.0, max_lag_s=0.05)
@@ -99,9 +68,9 @@ def test_odom_twist_is_expressed_in_the_body_frame():
 
 
 def test_every_default_is_documented_and_typed():
-    from sim_bridge.sim_node import DESCRIPTIONS, parameter_defaults
-    defaults = parameter_defaults()
-    assert set(defaults) == set(DESCRIPTIONS)
+    from cpg_node_kit.parameters import load_defaults
+    defaults, descriptions = load_defaults("sim_node.yaml", "sim_node")
+    assert all(descriptions.get(name) for name in defaults), "every parameter is described in the file"
     assert defaults["sim_time"] is False and defaults["gui"] is False     # real time, headless by default
     assert isinstance(defaults["state_rate_hz"], float)
 

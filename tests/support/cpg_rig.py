@@ -23,7 +23,7 @@ READY_LINE = "publishing 12 joint targets"
 
 
 def params_file() -> Path:
-    return Path(get_package_share_directory("cpg_ros")) / "config" / "cpg_node.yaml"
+    return Path(get_package_share_directory("cpg_core")) / "config" / "cpg_node.yaml"
 
 
 def start_cpg_node(*ros_args: str, params: bool = True) -> NodeProcess:

@@ -10,7 +10,7 @@ from .processes import NodeProcess
 
 
 def start_aibo_node(port: int, **params) -> NodeProcess:
-    args = ["--ros-args", "-p", f"port:={port}", "-p", "connect_timeout:=1.0"]
+    args = ["--ros-args", "-p", f"port:={port}", "-p", "connect_timeout_s:=1.0"]
     for k, v in params.items():
         args += ["-p", f"{k}:={v}"]
     return NodeProcess("aibo_bridge", "aibo_node", args)

@@ -6,115 +6,105 @@ publishes `joint_states` (sensor_msgs/JointState, radians, from the robot's stre
 sim_node's (see sensor_messages), and `/diagnostics` (diagnostic_msgs/DiagnosticArray: link state, frames,
 errors, round-trip time, rejected sensor values).
 Parameters and their defaults: config/aibo_node.yaml. The socket lives in `transport.UrbiLink`'s thread.
+Stops cleanly on SIGINT/SIGTERM at any moment (cpg_node_kit.stop: a flag, never an exception), so the link's
+close (stop the streams, `motors off`) always runs.
 """
 from __future__ import annotations
 
-from .stop_signals import STOP
+from cpg_node_kit.stop import STOP
 
-STOP.install()   # before the slow imports below: see stop_signals
+STOP.install()   # before the slow imports: a Ctrl-C from here on is a clean stop (cpg_node_kit.stop)
 
 import math  # noqa: E402
 import sys  # noqa: E402
 from typing import Optional  # noqa: E402
 
-import rclpy  # noqa: E402
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
-from rclpy.exceptions import ParameterNotDeclaredException
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
-from rclpy.node import Node
-from rclpy.parameter import Parameter
-from rclpy.signals import SignalHandlerOptions
-from sensor_msgs.msg import Imu, JointState
+import numpy as np  # noqa: E402
+from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from sensor_msgs.msg import Imu, JointState  # noqa: E402
 
-from cpg_core.errors import CpgConfigError, undeclared_parameter_reason
-from cpg_core.profile import load_robot_profile
+from cpg_core.errors import CpgConfigError  # noqa: E402
+from cpg_core.profile import load_robot_profile  # noqa: E402
+from cpg_node_kit.diagnostics import ERROR, OK, WARN, diagnostic_array, diagnostic_status  # noqa: E402
+from cpg_node_kit.joint_targets import JointTargetContract, TargetRejected  # noqa: E402
+from cpg_node_kit.main import run_node  # noqa: E402
+from cpg_node_kit.parameters import declare_parameters  # noqa: E402
+from cpg_node_kit.rejections import RejectionLog  # noqa: E402
 
-from . import sensor_messages
-from .sensor_readback import SensorReadback
-from .settings import node_defaults
-from .transport import LinkConfig, UrbiLink
-from .urbi import LocalProtocolError, UrbiEncoder
-from .urbi.sensors import load_sensor_map
+from . import sensor_messages  # noqa: E402
+from .sensor_readback import SensorReadback  # noqa: E402
+from .transport import LinkConfig, UrbiLink  # noqa: E402
+from .urbi import LocalProtocolError, UrbiEncoder  # noqa: E402
+from .urbi.sensors import load_sensor_map  # noqa: E402
 
 NODE_NAME = "aibo_node"
-DEFAULTS_FILE = "aibo_node.yaml"
-
-
-def _as(name: str, value, kind: type):
-    """A parameter value converted to its default's type, or CpgConfigError naming it."""
-    if kind is float and isinstance(value, (int, float)) and not isinstance(value, bool):
-        return float(value)
-    if kind is int and isinstance(value, int) and not isinstance(value, bool):
-        return value
-    if kind in (bool, str) and isinstance(value, kind):
-        return value
-    raise CpgConfigError(name, value, f"a {kind.__name__}")
+PARAMS_FILE = "aibo_node.yaml"
 
 
 class AiboNode(Node):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
-        defaults = node_defaults(NODE_NAME, DEFAULTS_FILE)
-        for name, value in defaults.items():
-            # dynamic typing: `-p frame_period:=1` (an int) is accepted for a double; `_as` checks types.
-            self.declare_parameter(name, value, ParameterDescriptor(read_only=True, dynamic_typing=True))
-        p = {name: _as(name, self.get_parameter(name).value, type(value)) for name, value in defaults.items()}
-        self.throttle = float(p["log_throttle"])
+        p = declare_parameters(self, PARAMS_FILE)
+        self.throttle = p["reject_log_period_s"]
+        self.rejections = RejectionLog(self.get_logger(), self.throttle)
+        self.warnings = RejectionLog(self.get_logger(), self.throttle, prefix="")   # unknown names, clamps (not counted)
         self.profile = load_robot_profile(p["profile"])
+        self.contract = JointTargetContract.for_profile(self.profile)
         self.sensor_map = load_sensor_map(p["profile"])
-        self.encoder = UrbiEncoder(self.profile, int(p["value_decimals"]), self.sensor_map.devices)
+        try:
+            self.encoder = UrbiEncoder(self.profile, p["value_decimals"], self.sensor_map.devices)
+        except LocalProtocolError as exc:   # a profile whose URBI devices cannot be written safely
+            raise CpgConfigError("profile", p["profile"], f"a profile with valid URBI devices ({exc})") from None
         self.sensors = SensorReadback(self.sensor_map)
         self.link_config = LinkConfig(
-            host=str(p["host"]), port=int(p["port"]), frame_period=float(p["frame_period"]),
-            connect_timeout=float(p["connect_timeout"]),
-            reconnect_backoff_initial=float(p["reconnect_backoff_initial"]),
-            reconnect_backoff_max=float(p["reconnect_backoff_max"]), silence_timeout=float(p["silence_timeout"]),
-            ping_period=float(p["ping_period"]), motors_off_on_shutdown=bool(p["motors_off_on_shutdown"]),
-            realtime_priority=int(p["realtime_priority"]),
-            reconnect_backoff_reset_after=float(p["reconnect_backoff_reset_after"]),
-            targets_timeout=float(p["targets_timeout"]))
+            host=p["host"], port=p["port"], frame_period_s=p["frame_period_s"],
+            connect_timeout_s=p["connect_timeout_s"], reconnect_backoff_initial_s=p["reconnect_backoff_initial_s"],
+            reconnect_backoff_max_s=p["reconnect_backoff_max_s"], silence_timeout_s=p["silence_timeout_s"],
+            ping_period_s=p["ping_period_s"], motors_off_on_shutdown=p["motors_off_on_shutdown"],
+            realtime_priority=p["realtime_priority"],
+            reconnect_backoff_reset_after_s=p["reconnect_backoff_reset_after_s"],
+            targets_timeout_s=p["targets_timeout_s"])
         self.targets: dict[str, float] = {}
-        self.rejected = 0
+        self._vector = np.zeros(len(self.contract.joint_names))   # the contract's merge target (unused joints 0)
         self._published_seq = -1
-        self.diagnostics_period = float(p["diagnostics_period"])
-        self.stats_window_s = max(self.diagnostics_period, 1.0)   # frame statistics span at least 1 s
-        window = math.ceil(self.stats_window_s / self.link_config.frame_period) + 2
+        self.diagnostics_period_s = p["diagnostics_period_s"]
+        self.stats_window_s = max(self.diagnostics_period_s, 1.0)   # frame statistics span at least 1 s
+        window = math.ceil(self.stats_window_s / self.link_config.frame_period_s) + 2
         self.link = UrbiLink(self.link_config, self.encoder, keep_write_latencies=window, sensors=self.sensors)
         self.state_pub = self.create_publisher(JointState, "joint_states", 10)
         self._create_sensor_publishers(str(p["base_frame_id"]))
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.create_subscription(JointState, "joint_targets", self.on_targets, 10)
-        self.create_timer(self.link_config.frame_period, self.on_poll)
-        self.create_timer(self.diagnostics_period, self.on_diagnostics)
-
-    def set_parameters_atomically(self, parameter_list: list[Parameter]) -> SetParametersResult:
-        """As rclpy's, but setting an undeclared parameter returns a reason naming it (rclpy's names none)."""
-        try:
-            return super().set_parameters_atomically(parameter_list)
-        except ParameterNotDeclaredException:
-            return SetParametersResult(successful=False, reason=undeclared_parameter_reason(
-                parameter_list, self.list_parameters([], 0).names) + " (all read-only)")
+        self.create_timer(self.link_config.frame_period_s, self.on_poll)
+        self.create_timer(self.diagnostics_period_s, self.on_diagnostics)
 
     def start_link(self) -> None:
-        """Start the link thread (connect, motors on, frames). Called by main inside the try whose finally
+        """Start the link thread (connect, motors on, frames). Called by run_node inside the try whose finally
         closes the link, never from the constructor: a failure after the motors are on must reach close."""
+        # The link thread must get the GIL soon after its frame tick; by default a busy callback keeps it 5 ms.
+        sys.setswitchinterval(0.0005)
         self.link.start()
         self.get_logger().info(
             f"driving {self.profile.name} at {self.link_config.host}:{self.link_config.port}, one frame every "
-            f"{self.link_config.frame_period * 1000:.1f} ms")
+            f"{self.link_config.frame_period_s * 1000:.1f} ms")
 
     def on_targets(self, msg: JointState) -> None:
         try:
-            if msg.velocity and len(msg.velocity) != len(msg.name):
-                raise LocalProtocolError(f"{len(msg.name)} joint names but {len(msg.velocity)} velocities: "
-                                         f"expected none or one per name")
-            checked = self.encoder.validate_targets(msg.name, msg.position)
-        except LocalProtocolError as exc:
-            self.rejected += 1
-            self.get_logger().warn(f"rejected joint_targets message: {exc}", throttle_duration_sec=self.throttle)
+            update = self.contract.merge(self._vector, msg.name, msg.position, msg.velocity, msg.effort)
+        except TargetRejected as exc:
+            self.rejections.reject(exc.kind, exc.reason, what="joint_targets",
+                                   consequence="keeping the previous targets")
             return
-        self.targets.update(checked)
+        for name in update.new_unknown_names:
+            self.warnings.reject("unknown_name", self.contract.unknown_name_warning(name), what="joint name",
+                                 warning=True)
+        if update.clamp_warning:
+            self.warnings.reject("clamped", update.clamp_warning, what="joint_targets", warning=True)
+        if not update.named:
+            return
+        self._vector = update.positions
+        self.targets.update(update.named)
         self.link.set_targets(self.targets)
 
     def _create_sensor_publishers(self, base_frame_id: str) -> None:
@@ -166,38 +156,33 @@ class AiboNode(Node):
 
     def on_diagnostics(self) -> None:
         link, cfg = self.link, self.link_config
-        st = DiagnosticStatus()
-        st.name = "aibo_bridge: URBI link"
-        st.hardware_id = f"urbi://{cfg.host}:{cfg.port}"
         if link.connected and link.targets_stale:
-            st.level = DiagnosticStatus.WARN
-            st.message = f"connected; no joint_targets for {cfg.targets_timeout:g} s: holding the last frame"
+            level = WARN
+            message = f"connected; no joint_targets for {cfg.targets_timeout_s:g} s: holding the last frame"
         elif link.connected:
-            st.level, st.message = DiagnosticStatus.OK, "connected, sending joint frames"
+            level, message = OK, "connected, sending joint frames"
         else:
             retry = f"; retrying in {link.retry_in_s:.2f} s" if link.retry_in_s is not None else ""
-            st.level, st.message = DiagnosticStatus.ERROR, f"not connected: {link.last_error or 'connecting'}{retry}"
+            level, message = ERROR, f"not connected: {link.last_error or 'connecting'}{retry}"
         values = {
-            "connected": str(link.connected).lower(),
+            "connected": link.connected,
             "connections": link.connections,
             "frames_sent": link.frames_sent,
             "frames_missed": link.frames_missed,
             "values_clamped": link.values_clamped,
             "robot_errors": link.robot_errors,
             "malformed_lines": link.malformed_lines,
-            "rejected_targets": self.rejected,
-            "targets_stale": str(link.targets_stale).lower(),
+            **self.rejections.diagnostic_values(),
+            **self.contract.diagnostic_values(),
+            "targets_stale": link.targets_stale,
             "frames_held": link.frames_held,
-            "round_trip_ms": f"{link.rtt_s * 1000:.3f}" if link.rtt_s is not None else "",
-            **{k: f"{v:.3f}" for k, v in link.frame_stats(self.stats_window_s).items()},
+            "round_trip_ms": link.rtt_s * 1000 if link.rtt_s is not None else None,
+            **link.frame_stats(self.stats_window_s),
             "last_error": link.last_error,
         }
         values.update(self._sensor_diagnostics())
-        st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
-        msg = DiagnosticArray()
-        msg.header.stamp = self.get_clock().now().to_msg()
-        msg.status = [st]
-        self.diag_pub.publish(msg)
+        status = diagnostic_status("aibo_bridge: URBI link", f"urbi://{cfg.host}:{cfg.port}", level, message, values)
+        self.diag_pub.publish(diagnostic_array(self.get_clock().now().to_msg(), status))
 
     def _sensor_diagnostics(self) -> dict:
         return {"sensor_values_accepted": self.sensors.accepted, "sensor_values_rejected": self.sensors.rejected,
@@ -218,42 +203,8 @@ class AiboNode(Node):
         super().destroy_node()
 
 
-SPIN_TIMEOUT_S = 0.05   # longest a stop request waits for the executor
-
-
 def main(args: Optional[list[str]] = None) -> int:
-    stop = STOP           # installed at import: a signal at any later point only sets the flag
-    if stop.event.is_set():
-        return 0
-    # rclpy installs no handler of its own, so the ROS context stays valid while the link closes and its last
-    # log lines go out.
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    # The link thread must get the GIL soon after its frame tick; by default a busy callback keeps it 5 ms.
-    sys.setswitchinterval(0.0005)
-    node: Optional[AiboNode] = None
-    try:
-        try:
-            node = AiboNode()
-        except (CpgConfigError, LocalProtocolError) as exc:
-            rclpy.logging.get_logger(NODE_NAME).error(f"bad configuration: {exc}")
-            return 2
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
-        if not stop.event.is_set():
-            node.start_link()
-        while not stop.event.is_set() and rclpy.ok():
-            executor.spin_once(timeout_sec=SPIN_TIMEOUT_S)
-    except ExternalShutdownException:
-        pass
-    except Exception:
-        if not stop.event.is_set():
-            raise
-    finally:
-        if node is not None:
-            node.destroy_node()       # closes the link first: stop streams, motors off
-        rclpy.try_shutdown()
-        stop.finished()
-    return 0
+    return run_node(NODE_NAME, AiboNode, args=args, start=AiboNode.start_link)
 
 
 if __name__ == "__main__":

@@ -1,11 +1,11 @@
 """The socket side of the bridge: one thread owns the TCP connection to the robot and the frame clock.
 
 The thread connects (with a timeout), drains the banner up to the ident line, switches the motors on, starts
-the read-back streams, then every `frame_period` writes ONE frame with the latest joint targets (older targets
+the read-back streams, then every `frame_period_s` writes ONE frame with the latest joint targets (older targets
 are overwritten, never queued), feeds received bytes to the sans-I/O `UrbiParser` and keeps the latest
 read-back. A refused, lost or silent connection is retried with exponential back-off up to a cap; the back-off
-starts afresh only after a connection proved healthy (up for `reconnect_backoff_reset_after` with read-back).
-Targets older than `targets_timeout` (the CPG node is gone) are not sent: the servos hold the last frame. `close()`
+starts afresh only after a connection proved healthy (up for `reconnect_backoff_reset_after_s` with read-back).
+Targets older than `targets_timeout_s` (the CPG node is gone) are not sent: the servos hold the last frame. `close()`
 stops the streams, optionally switches the motors off, and closes the socket. Nothing here imports ROS.
 
 Motors-off guarantee: once `motors on` has been written on any connection, the thread does not end without
@@ -27,6 +27,8 @@ from typing import Optional
 
 from cpg_core.errors import quote
 
+from cpg_node_kit.stats import summarise_ms
+
 from .urbi import (MalformedLine, NumberEvent, ServerError, SystemEvent, UrbiEncoder, UrbiParser,
                    LocalProtocolError)
 from .sensor_readback import SensorReadback
@@ -38,19 +40,19 @@ PING_TAG = "rtt"
 class LinkConfig:
     host: str
     port: int
-    frame_period: float
-    connect_timeout: float
-    reconnect_backoff_initial: float
-    reconnect_backoff_max: float
-    silence_timeout: float
-    ping_period: float
+    frame_period_s: float
+    connect_timeout_s: float
+    reconnect_backoff_initial_s: float
+    reconnect_backoff_max_s: float
+    silence_timeout_s: float
+    ping_period_s: float
     motors_off_on_shutdown: bool
     realtime_priority: int = 0        # > 0: run the link thread SCHED_FIFO at this priority (needs CAP_SYS_NICE)
     # the back-off starts afresh only after a connection stayed up this long with read-back arriving (a server
-    # that accepts and closes at once must not get a reconnect every reconnect_backoff_initial)
-    reconnect_backoff_reset_after: float = 3.0
+    # that accepts and closes at once must not get a reconnect every reconnect_backoff_initial_s)
+    reconnect_backoff_reset_after_s: float = 3.0
     # no new targets for this long (the CPG node is gone): stop sending frames; the servos hold the last ones
-    targets_timeout: float = 1.0
+    targets_timeout_s: float = 1.0
 
     def __post_init__(self) -> None:
         from cpg_core.errors import CpgConfigError
@@ -58,17 +60,17 @@ class LinkConfig:
             raise CpgConfigError("host", self.host, "a host name or IP address")
         if isinstance(self.port, bool) or not isinstance(self.port, int) or not 1 <= self.port <= 65535:
             raise CpgConfigError("port", self.port, "an int in 1..65535")
-        for name in ("frame_period", "connect_timeout", "reconnect_backoff_initial", "reconnect_backoff_max",
-                     "silence_timeout", "ping_period", "reconnect_backoff_reset_after", "targets_timeout"):
+        for name in ("frame_period_s", "connect_timeout_s", "reconnect_backoff_initial_s", "reconnect_backoff_max_s",
+                     "silence_timeout_s", "ping_period_s", "reconnect_backoff_reset_after_s", "targets_timeout_s"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
                 raise CpgConfigError(name, v, "a finite number of seconds > 0")
         if isinstance(self.realtime_priority, bool) or not isinstance(self.realtime_priority, int) \
                 or not 0 <= self.realtime_priority <= 99:
             raise CpgConfigError("realtime_priority", self.realtime_priority, "an int in 0..99 (0 = normal)")
-        if self.reconnect_backoff_max < self.reconnect_backoff_initial:
-            raise CpgConfigError("reconnect_backoff_max", self.reconnect_backoff_max,
-                                 f">= reconnect_backoff_initial ({self.reconnect_backoff_initial})")
+        if self.reconnect_backoff_max_s < self.reconnect_backoff_initial_s:
+            raise CpgConfigError("reconnect_backoff_max_s", self.reconnect_backoff_max_s,
+                                 f">= reconnect_backoff_initial_s ({self.reconnect_backoff_initial_s})")
 
 
 class LinkLost(Exception):
@@ -104,7 +106,7 @@ class UrbiLink:
         self.rtt_s: Optional[float] = None
         self.last_error = ""
         self.retry_in_s: Optional[float] = None
-        self.targets_stale = False       # targets older than targets_timeout: no frames sent (servos hold)
+        self.targets_stale = False       # targets older than targets_timeout_s: no frames sent (servos hold)
         self.frames_held = 0             # frame ticks without a frame because the targets were stale
         self._established = False
         self._motors_may_be_on = False   # `motors on` written and no `motors off` since (on any connection)
@@ -137,10 +139,9 @@ class UrbiLink:
         pairs = [(t, lat) for t, lat in samples if now - t <= window_s]
         if len(pairs) < 2:
             return {}
-        lat = sorted(p[1] for p in pairs)
-        pick = lambda q: lat[min(len(lat) - 1, int(round(q * (len(lat) - 1))))] * 1000.0
+        latency = summarise_ms(p[1] for p in pairs)
         return {"frame_rate_hz": (len(pairs) - 1) / (pairs[-1][0] - pairs[0][0]),
-                "write_latency_p50_ms": pick(0.5), "write_latency_p99_ms": pick(0.99)}
+                "write_latency_p50_ms": latency["p50_ms"], "write_latency_p99_ms": latency["p99_ms"]}
 
     @property
     def started(self) -> bool:
@@ -154,7 +155,7 @@ class UrbiLink:
     def shutdown_budget_s(self) -> float:
         """The longest the thread can take to stop after `close()`: a blocked write, the goodbye write and its
         drain on the live connection, then a last connection for `motors off` (connect, banner, write, drain)."""
-        t = self.config.connect_timeout
+        t = self.config.connect_timeout_s
         return 3 * t + 2 * min(t, 1.0) + 1.0
 
     def close(self, timeout: Optional[float] = None) -> None:
@@ -186,10 +187,10 @@ class UrbiLink:
         motors on is gone). Best effort: a robot that cannot be reached cannot be switched off."""
         cfg = self.config
         try:
-            with socket.create_connection((cfg.host, cfg.port), timeout=cfg.connect_timeout) as sock:
-                sock.settimeout(cfg.connect_timeout)
+            with socket.create_connection((cfg.host, cfg.port), timeout=cfg.connect_timeout_s) as sock:
+                sock.settimeout(cfg.connect_timeout_s)
                 parser = UrbiParser()
-                deadline = self.clock() + cfg.connect_timeout
+                deadline = self.clock() + cfg.connect_timeout_s
                 while self.clock() < deadline:      # wait for the ident line: the robot takes commands after it
                     if any(isinstance(ev, SystemEvent) and ev.ident
                            for ev in self._recv(sock, parser, deadline - self.clock())):
@@ -212,7 +213,7 @@ class UrbiLink:
         if cfg.motors_off_on_shutdown:
             self._motors_may_be_on = False
         sock.shutdown(socket.SHUT_WR)
-        deadline = self.clock() + min(cfg.connect_timeout, 1.0)
+        deadline = self.clock() + min(cfg.connect_timeout_s, 1.0)
         while self.clock() < deadline:
             ready, _, _ = select.select([sock], [], [], 0.05)
             if ready and not sock.recv(65536):
@@ -227,11 +228,11 @@ class UrbiLink:
             except (OSError, AttributeError) as exc:
                 self._notice("link", f"realtime_priority {cfg.realtime_priority} not applied ({exc}); "
                                      f"running with normal priority")
-        backoff = cfg.reconnect_backoff_initial
+        backoff = cfg.reconnect_backoff_initial_s
         while not self._stop.is_set():
             self.retry_in_s = None
             try:
-                sock = socket.create_connection((cfg.host, cfg.port), timeout=cfg.connect_timeout)
+                sock = socket.create_connection((cfg.host, cfg.port), timeout=cfg.connect_timeout_s)
             except OSError as exc:
                 self.last_error = f"cannot connect to {cfg.host}:{cfg.port}: {exc}"
             else:
@@ -241,7 +242,7 @@ class UrbiLink:
                 except (LinkLost, OSError) as exc:
                     self.last_error = f"connection to {cfg.host}:{cfg.port} lost: {exc}"
                     if self._established:                # it proved healthy: start the back-off afresh
-                        backoff = cfg.reconnect_backoff_initial
+                        backoff = cfg.reconnect_backoff_initial_s
                 finally:
                     self.connected = False
                     try:
@@ -252,7 +253,7 @@ class UrbiLink:
             self._notice("link", f"{self.last_error}; retrying in {backoff:.2f} s")
             if self._stop.wait(backoff):
                 return
-            backoff = min(backoff * 2.0, cfg.reconnect_backoff_max)
+            backoff = min(backoff * 2.0, cfg.reconnect_backoff_max_s)
 
     def _recv(self, sock: socket.socket, parser: UrbiParser, wait: float) -> list:
         ready, _, _ = select.select([sock], [], [], max(0.0, wait))
@@ -270,16 +271,16 @@ class UrbiLink:
     def _serve(self, sock: socket.socket) -> None:
         cfg = self.config
         self._established = False
-        sock.settimeout(cfg.connect_timeout)         # bounds a blocked write
+        sock.settimeout(cfg.connect_timeout_s)         # bounds a blocked write
         sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         parser = UrbiParser()
         self._last_rx = self.clock()
-        deadline = self._last_rx + cfg.connect_timeout
+        deadline = self._last_rx + cfg.connect_timeout_s
         ident = None
         while ident is None:
             now = self.clock()
             if now > deadline:
-                raise LinkLost(f"no ident line in the banner within {cfg.connect_timeout} s")
+                raise LinkLost(f"no ident line in the banner within {cfg.connect_timeout_s} s")
             if self._stop.is_set():
                 return
             for ev in self._recv(sock, parser, min(deadline - now, 0.05)):
@@ -293,8 +294,8 @@ class UrbiLink:
         self.connections += 1
         self._notice("up", f"connected to {cfg.host}:{cfg.port} as {ident} (connection {self.connections}); "
                            f"motors on, streaming read-back")
-        healthy_at, readback_at_connect = self.clock() + cfg.reconnect_backoff_reset_after, self._readback_seq
-        period = cfg.frame_period
+        healthy_at, readback_at_connect = self.clock() + cfg.reconnect_backoff_reset_after_s, self._readback_seq
+        period = cfg.frame_period_s
         next_frame = self.clock()
         next_ping = next_frame
         ping_sent: Optional[float] = None
@@ -317,14 +318,14 @@ class UrbiLink:
                 next_frame += period
             if not self._established and now >= healthy_at and self._readback_seq != readback_at_connect:
                 self._established = True              # up and streaming for a while: a failure resets back-off
-            if now - self._last_rx > cfg.silence_timeout:
-                raise LinkLost(f"robot silent for {now - self._last_rx:.2f} s (limit {cfg.silence_timeout} s)")
-            if ping_sent is not None and now - ping_sent > cfg.silence_timeout:
+            if now - self._last_rx > cfg.silence_timeout_s:
+                raise LinkLost(f"robot silent for {now - self._last_rx:.2f} s (limit {cfg.silence_timeout_s} s)")
+            if ping_sent is not None and now - ping_sent > cfg.silence_timeout_s:
                 ping_sent = None                      # lost reply; try again
             if ping_sent is None and now >= next_ping:
                 self._write(sock, self.encoder.query(PING_TAG, self.encoder.joint_names[0]))
                 ping_sent = self.clock()
-                next_ping = now + cfg.ping_period
+                next_ping = now + cfg.ping_period_s
         try:
             self._goodbye(sock)       # clean shutdown
         except OSError:
@@ -335,7 +336,7 @@ class UrbiLink:
         try:
             sock.sendall(data)
         except socket.timeout:
-            raise LinkLost(f"a write was blocked for {self.config.connect_timeout} s: the robot is not reading "
+            raise LinkLost(f"a write was blocked for {self.config.connect_timeout_s} s: the robot is not reading "
                            f"(its receive buffer is full)") from None
 
     def _send_frame(self, sock: socket.socket, tick: float) -> None:
@@ -343,10 +344,10 @@ class UrbiLink:
             targets, targets_at = self._targets, self._targets_at
         if not targets:
             return
-        stale = self.clock() - targets_at > self.config.targets_timeout
+        stale = self.clock() - targets_at > self.config.targets_timeout_s
         if stale != self.targets_stale:
             self.targets_stale = stale
-            self._notice("link", f"no joint_targets for {self.config.targets_timeout} s: no frames sent, the "
+            self._notice("link", f"no joint_targets for {self.config.targets_timeout_s} s: no frames sent, the "
                                  f"servos hold the last targets" if stale else "joint_targets resumed")
         if stale:
             self.frames_held += 1

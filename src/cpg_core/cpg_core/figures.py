@@ -306,7 +306,7 @@ def fig07(out: Path, cfg: NetworkConfig, gaits: GaitTable) -> Path:
         ax.plot(feet[stance, 0], feet[stance, 2], "k-", lw=2.5, label="stance: straight line" if leg == "LF" else None)
         ax.plot(feet[~stance, 0], feet[~stance, 2], "-", color="tab:blue", lw=2.5,
                 label="swing: parabola through the 3 nodes" if leg == "LF" else None)
-        nodes = to_body_frame(geom, swing_nodes(ref.locus(leg))) * 1000
+        nodes = to_body_frame(geom, swing_nodes(ref.locus(geom.is_front))) * 1000
         ax.plot(nodes[:, 0], nodes[:, 2], "o", color="tab:red", ms=7, zorder=5,
                 label="Lagrange nodes" if leg == "LF" else None)
         for name, phase in marks.items():
@@ -316,7 +316,7 @@ def fig07(out: Path, cfg: NetworkConfig, gaits: GaitTable) -> Path:
             ax.plot(pts[:, 0], pts[:, 2], "-o", color="0.55", lw=2, ms=3, zorder=1)
             ax.annotate(name, (pts[2, 0], pts[2, 2]), textcoords="offset points",
                         xytext=(0, -16 if name != "apex" else 8), ha="center", fontsize=8)
-        loc = ref.locus(leg)
+        loc = ref.locus(geom.is_front)
         ax.text(geom.hip[0] * 1000, 8, f"{leg}: step {loc.step_length * 1000:g} mm, lift "
                 f"{loc.step_height * 1000:g} mm", ha="center", fontsize=9)
     hips = np.array([geoms["LH"].hip, geoms["LF"].hip]) * 1000

@@ -36,9 +36,6 @@ from .errors import CpgConfigError
 from .profile import RobotProfile, load_robot_profile
 
 GEOMETRY_FILE = "aibo_ers7_geometry.yaml"
-FRONT_LEGS = ("LF", "RF")
-HIND_LEGS = ("LH", "RH")
-LEFT_LEGS = ("LF", "LH")
 # Tolerance on the reach tests, so points computed by FK at the edge of the workspace stay reachable.
 _REACH_EPS = 1e-9
 
@@ -59,15 +56,13 @@ class LegGeometry:
     shank_angle: float                # shank direction at knee = 0, in the knee's positive sense (rad)
     lower: tuple[float, float, float]  # joint limits j1, j2, j3 (rad), from the robot profile
     upper: tuple[float, float, float]
-
-    @property
-    def is_front(self) -> bool:
-        return self.leg in FRONT_LEGS
+    is_front: bool                    # from the profile's leg_layout
+    is_left: bool
 
     @property
     def mirror(self) -> np.ndarray:
         """diag(sx, sy, 1) as a vector: leg frame -> body frame axes."""
-        return np.array([1.0 if self.is_front else -1.0, 1.0 if self.leg in LEFT_LEGS else -1.0, 1.0])
+        return np.array([1.0 if self.is_front else -1.0, 1.0 if self.is_left else -1.0, 1.0])
 
     @property
     def straight_knee(self) -> float:
@@ -108,12 +103,12 @@ def load_leg_geometries(geometry: str | os.PathLike | dict = GEOMETRY_FILE,
     hx, hy = _positive("hip_offset.x", hip.get("x")), _positive("hip_offset.y", hip.get("y"))
     legs = {}
     for leg in prof.legs:
-        front = leg in FRONT_LEGS
+        front = prof.is_front(leg)
         part = shank.get("front" if front else "hind") or {}
         joints = [prof.joint(leg, role) for role in ("j1", "j2", "j3")]
         legs[leg] = LegGeometry(
             leg=leg,
-            hip=(hx if front else -hx, hy if leg in LEFT_LEGS else -hy, 0.0),
+            hip=(hx * prof.fore_sign(leg), hy * prof.side_sign(leg), 0.0),
             thigh_length=_positive("thigh.length", thigh.get("length")),
             thigh_fore_aft=_finite("thigh.fore_aft", thigh.get("fore_aft")),
             thigh_outward=_finite("thigh.outward", thigh.get("outward")),
@@ -122,6 +117,8 @@ def load_leg_geometries(geometry: str | os.PathLike | dict = GEOMETRY_FILE,
                                              part.get("angle_deg"))),
             lower=tuple(j.lower for j in joints),
             upper=tuple(j.upper for j in joints),
+            is_front=front,
+            is_left=prof.is_left(leg),
         )
     return legs
 

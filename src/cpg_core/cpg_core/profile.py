@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -40,6 +40,31 @@ class RobotProfile:
     name: str
     legs: tuple[str, ...]
     joints: tuple[Joint, ...]
+    leg_ends: dict[str, str] = field(default_factory=dict, hash=False)    # leg -> front | hind
+    leg_sides: dict[str, str] = field(default_factory=dict, hash=False)   # leg -> left | right (REP 103)
+    hardware_mapping: str = "paper"   # the mapping to drive the real robot with (the sim ones are tuned on PyBullet)
+
+    def is_front(self, leg: str) -> bool:
+        return self.leg_ends[leg] == "front"
+
+    def is_left(self, leg: str) -> bool:
+        return self.leg_sides[leg] == "left"
+
+    def fore_sign(self, leg: str) -> float:
+        """+1 for a front leg, -1 for a hind leg (the body x of its hip)."""
+        return 1.0 if self.is_front(leg) else -1.0
+
+    def side_sign(self, leg: str) -> float:
+        """+1 for a left leg, -1 for a right leg (the body y of its hip)."""
+        return 1.0 if self.is_left(leg) else -1.0
+
+    @property
+    def front_legs(self) -> tuple[str, ...]:
+        return tuple(leg for leg in self.legs if self.is_front(leg))
+
+    @property
+    def left_legs(self) -> tuple[str, ...]:
+        return tuple(leg for leg in self.legs if self.is_left(leg))
 
     @property
     def joint_names(self) -> tuple[str, ...]:
@@ -119,4 +144,17 @@ def load_robot_profile(name_or_path: str | os.PathLike = "aibo_ers7") -> RobotPr
         for role in ROLES:
             if sum(1 for j in joints if j.leg == leg and j.role == role) != 1:
                 raise CpgConfigError("profile joints", f"{leg}/{role}", "exactly one joint per leg and role")
-    return RobotProfile(str(data.get("name", ref)), legs, tuple(joints))
+    layout = data.get("leg_layout")
+    if not isinstance(layout, dict) or set(layout) != set(legs):
+        raise CpgConfigError("profile leg_layout", layout, f"one entry {{end: front|hind, side: left|right}} per leg "
+                                                           f"of {list(legs)}")
+    ends, sides = {}, {}
+    for leg in legs:
+        entry = layout[leg] if isinstance(layout[leg], dict) else {}
+        if entry.get("end") not in ("front", "hind") or entry.get("side") not in ("left", "right"):
+            raise CpgConfigError(f"profile leg_layout.{leg}", layout[leg], "{end: front|hind, side: left|right}")
+        ends[leg], sides[leg] = entry["end"], entry["side"]
+    hardware_mapping = data.get("hardware_mapping", "paper")
+    if not isinstance(hardware_mapping, str) or not hardware_mapping:
+        raise CpgConfigError("profile hardware_mapping", hardware_mapping, "a mapping name such as paper")
+    return RobotProfile(str(data.get("name", ref)), legs, tuple(joints), ends, sides, hardware_mapping)

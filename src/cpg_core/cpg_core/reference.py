@@ -30,7 +30,7 @@ import yaml
 
 from .config import load_yaml
 from .errors import CpgConfigError
-from .kinematics import LEFT_LEGS, LegGeometry, inverse_kinematics, load_leg_geometries
+from .kinematics import LegGeometry, inverse_kinematics, load_leg_geometries
 from .profile import ROLES
 
 REFERENCE_FILE = "reference_gait.yaml"
@@ -67,8 +67,9 @@ class ReferenceGait:
     front: FootLocus
     hind: FootLocus
 
-    def locus(self, leg: str) -> FootLocus:
-        return self.front if leg in ("LF", "RF") else self.hind
+    def locus(self, front: bool) -> FootLocus:
+        """The foot locus of a front (True) or hind leg (the profile's leg_layout says which a leg is)."""
+        return self.front if front else self.hind
 
 
 def _number(where: str, value: Any, lo: float = -math.inf, hi: float = math.inf, allowed: str = "") -> float:
@@ -173,7 +174,7 @@ def foot_locus(locus: FootLocus, duty_factor: float, phase: np.ndarray) -> np.nd
 
 def to_body_frame(geom: LegGeometry, hip_relative: np.ndarray) -> np.ndarray:
     """Hip-relative locus coordinates (x forward, y outward, z up) -> trunk frame."""
-    side = 1.0 if geom.leg in LEFT_LEGS else -1.0
+    side = 1.0 if geom.is_left else -1.0
     return np.asarray(geom.hip) + np.asarray(hip_relative) * np.array([1.0, side, 1.0])
 
 
@@ -206,7 +207,7 @@ def joint_trajectories(ref: ReferenceGait, geometries: dict[str, LegGeometry] | 
     phase = uniform_phase(ref.samples_per_cycle)
     angles, feet = {}, {}
     for leg, geom in geoms.items():
-        foot = foot_locus(ref.locus(leg), ref.duty_factor, phase)
+        foot = foot_locus(ref.locus(geom.is_front), ref.duty_factor, phase)
         angles[leg] = inverse_kinematics(geom, to_body_frame(geom, foot))
         feet[leg] = foot
     return JointTrajectories(ref.frequency_hz, phase, angles, feet)

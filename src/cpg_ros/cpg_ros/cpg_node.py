@@ -33,7 +33,8 @@ Commands
 Bad input (unknown gait, a control character such as NUL in it, NaN, out of range, wrong type, an undeclared
 parameter) is rejected with one reason text, quoting at most a short prefix of the value (cpg_core.errors.quote): logged as an error,
 returned by ``ros2 param set`` and shown in /diagnostics; the motion is left unchanged. The same rejection
-repeated within a second is logged once (with a count), so a flood of bad commands cannot flood the log.
+repeated within ``reject_log_period_s`` is logged once, and a flood of bad commands costs a few lines a second
+(cpg_node_kit.rejections).
 
 Time: the timer follows the node clock; each tick integrates the MEASURED time since the previous tick,
 clamped to ``max_step_s`` (at least two periods) after a stall, so the network never jumps; a clock that goes
@@ -41,47 +42,39 @@ backwards (simulator reset) skips one tick and restarts the measurement.
 """
 from __future__ import annotations
 
-import math
-import sys
-import time
-from typing import Any, Optional
+from cpg_node_kit.stop import STOP
 
-import numpy as np
-import rclpy
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
-from rclpy.clock import Clock, ClockType
-from rclpy.exceptions import ParameterNotDeclaredException
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
-from rclpy.node import Node
-from rclpy.parameter import Parameter
-from rclpy.qos import QoSProfile, ReliabilityPolicy
-from rclpy.serialization import deserialize_message
-from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64, String
-from std_srvs.srv import Trigger
+STOP.install()   # before the slow imports: a Ctrl-C from here on is a clean stop (cpg_node_kit.stop)
 
-from cpg_core import CpgConfigError, LocomotionController, load_gait_table, wrap_pi
-from cpg_core.errors import undeclared_parameter_reason
-from cpg_core.stop_request import StopRequest
+import sys  # noqa: E402
+from typing import Any, Optional  # noqa: E402
 
-from .cmd_vel import CmdVelInput
-from .defaults import load_node_defaults
-from .timing import RateMonitor, StepClock
-from .validation import cdr_string, check_gait, check_number, check_range
+import numpy as np  # noqa: E402
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult  # noqa: E402
+from rclpy.clock import Clock, ClockType  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
+from rclpy.serialization import deserialize_message  # noqa: E402
+from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
+from sensor_msgs.msg import JointState  # noqa: E402
+from std_msgs.msg import Float64, String  # noqa: E402
+from std_srvs.srv import Trigger  # noqa: E402
 
+from cpg_core import CpgConfigError, LocomotionController, load_gait_table, wrap_pi  # noqa: E402
+from cpg_node_kit.diagnostics import OK, WARN, diagnostic_array, diagnostic_status  # noqa: E402
+from cpg_node_kit.main import run_node  # noqa: E402
+from cpg_node_kit.parameters import declare_parameters  # noqa: E402
+from cpg_node_kit.rejections import RejectionLog  # noqa: E402
+
+from .cmd_vel import CmdVelInput  # noqa: E402
+from .timing import RateMonitor, StepClock  # noqa: E402
+from .validation import cdr_string, check_gait, check_number, check_range  # noqa: E402
+
+NODE_NAME = "cpg_node"
+PARAMS_FILE = "cpg_node.yaml"
 # Parameters that can change while the node runs; every other parameter is read-only.
 RUNTIME_PARAMETERS = ("gait", "frequency_hz", "amplitude", "rate_hz")
-# Floating-point parameters: an integer (`ros2 param set /cpg_node frequency_hz 2`) is stored as a double.
-FLOAT_PARAMETERS = ("frequency_hz", "amplitude", "rate_hz", "state_rate_hz", "max_step_s",
-                    "diagnostics_period_s", "cmd_vel_timeout_s", "feedback_timeout_s")
-
-# The same rejected command repeated within this time is logged once; different ones are logged from a bucket of
-# REJECTION_LOG_BURST lines refilled at REJECTION_LOG_RATE_HZ (a flood of all-different commands must not flood
-# the log either; a user's burst of typos is still logged line by line).
-REPEAT_LOG_PERIOD_S = 1.0
-REJECTION_LOG_BURST = 20
-REJECTION_LOG_RATE_HZ = 5.0
 
 RELIABLE_10 = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -90,25 +83,13 @@ class CpgNode(Node):
     """The ROS wiring around one `cpg_core.LocomotionController`; all dynamics live in the controller."""
 
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__("cpg_node", **kwargs)
+        super().__init__(NODE_NAME, **kwargs)
         self._syncing = False   # True while the node itself writes parameters (no validation, no re-apply)
-        self._last_rejection: Optional[tuple[str, str, float]] = None   # (source, reason, monotonic time)
-        self._rejections = 0
-        self._suppressed_rejections = 0
-        self._last_logged_rejection = -math.inf
-        self._last_logged_key: Optional[tuple[str, str]] = None
-        self._log_tokens = float(REJECTION_LOG_BURST)
-        self._log_tokens_at = time.monotonic()
-        self._rejected_since_report = False
         self._limiter_reported = (0, 0)   # (ticks, limited ticks) at the last /diagnostics
 
-        defaults = load_node_defaults()
-        defaults.setdefault("frequency_hz", None)   # None: the mapping's default frequency
-        for name, value in defaults.items():
-            self.declare_parameter(name, value, ParameterDescriptor(
-                dynamic_typing=True, read_only=name not in RUNTIME_PARAMETERS,
-                description=f"see config/cpg_node.yaml (default {value!r})"))
-        p = {name: self.get_parameter_or(name).value for name in defaults}
+        p = declare_parameters(self, PARAMS_FILE, runtime=RUNTIME_PARAMETERS)
+        self.rejections = RejectionLog(self.get_logger(), check_number(
+            "reject_log_period_s", p["reject_log_period_s"], (0.0, 3600.0), "s"))
 
         self.frequency_range_hz = check_range("frequency_range_hz", p["frequency_range_hz"])
         self.amplitude_range = check_range("amplitude_range", p["amplitude_range"])
@@ -118,9 +99,9 @@ class CpgNode(Node):
         state_rate_hz = check_number("state_rate_hz", p["state_rate_hz"], (0.1, rate_hz), "Hz")
         max_step_s = check_number("max_step_s", p["max_step_s"], (0.001, 1.0), "s")
         diag_period_s = check_number("diagnostics_period_s", p["diagnostics_period_s"], (0.1, 60.0), "s")
-        frequency_hz = p["frequency_hz"]
-        if frequency_hz is not None:
-            frequency_hz = check_number("frequency_hz", frequency_hz, self.frequency_range_hz, "Hz")
+        frequency_hz = p["frequency_hz"]   # 0: the mapping's own frequency
+        frequency_hz = None if frequency_hz == 0.0 else check_number("frequency_hz", frequency_hz,
+                                                                     self.frequency_range_hz, "Hz")
         amplitude = check_number("amplitude", p["amplitude"], self.amplitude_range)
         check_gait(p["gait"], load_gait_table(p["gaits_file"]).names)
 
@@ -128,18 +109,14 @@ class CpgNode(Node):
             profile=p["profile"], gaits=p["gaits_file"], mapping=p["mapping"], network=p["network_file"],
             gait=str(p["gait"]), frequency_hz=frequency_hz, amplitude=amplitude,
             frequency_range_hz=self.frequency_range_hz, amplitude_range=self.amplitude_range,
-            limit_velocity=self._check_bool("limit_joint_velocity", p["limit_joint_velocity"]))
+            limit_velocity=p["limit_joint_velocity"])
         max_dt_s = self.ctrl.config.max_dt_s
         if max_step_s > max_dt_s:
             raise CpgConfigError("max_step_s", max_step_s, f"at most the network's max_dt_s ({max_dt_s:g} s)")
         self.profile_name = str(p["profile"])
-        # Parameters hold the values in force, as doubles where a double is meant.
-        self._write_parameters([Parameter(n, value=float(p[n])) for n in FLOAT_PARAMETERS
-                                if n in p and p[n] is not None and not isinstance(p[n], float)])
-        self._sync_parameters()
+        self._sync_parameters()   # parameters hold the values in force, as doubles where a double is meant
         self._describe_runtime_parameters()
 
-        self.add_pre_set_parameters_callback(self._coerce_parameters)
         self.add_on_set_parameters_callback(self._validate_parameters)
         self.add_post_set_parameters_callback(self._apply_parameters)
 
@@ -257,25 +234,8 @@ class CpgNode(Node):
         self._sync_parameters()
 
     def _reject(self, source: str, exc: Exception) -> None:
-        reason = str(exc)   # the value in it is quoted short (cpg_core.errors.quote)
-        now = time.monotonic()
-        repeated = self._last_logged_key == (source, reason) and now - self._last_logged_rejection < REPEAT_LOG_PERIOD_S
-        refill = (now - self._log_tokens_at) * REJECTION_LOG_RATE_HZ
-        self._log_tokens = min(float(REJECTION_LOG_BURST), self._log_tokens + refill)
-        self._log_tokens_at = now
-        self._last_rejection = (source, reason, now)
-        self._rejections += 1
-        self._rejected_since_report = True
-        if repeated or self._log_tokens < 1.0:
-            self._suppressed_rejections += 1   # a flood: a few lines per period, the count in /diagnostics
-            return
-        suffix = f" ({self._suppressed_rejections} rejections since the last line not logged)" \
-            if self._suppressed_rejections else ""
-        self._suppressed_rejections = 0
-        self._log_tokens -= 1.0
-        self._last_logged_key = (source, reason)
-        self._last_logged_rejection = now
-        self.get_logger().error(f"rejected {source}: {reason}; motion unchanged{suffix}")
+        kind = exc.parameter if isinstance(exc, CpgConfigError) else "command"
+        self.rejections.reject(kind, str(exc), what=source, consequence="motion unchanged")
 
     def _on_gait(self, serialized: bytes) -> None:
         text = cdr_string(serialized)
@@ -323,20 +283,6 @@ class CpgNode(Node):
             self.set_descriptor(name, ParameterDescriptor(
                 dynamic_typing=True, description=description, additional_constraints=constraints))
 
-    def set_parameters_atomically(self, parameter_list: list[Parameter]) -> SetParametersResult:
-        """As rclpy's, but setting an undeclared parameter returns a reason naming it (rclpy's names none)."""
-        try:
-            return super().set_parameters_atomically(parameter_list)
-        except ParameterNotDeclaredException:
-            return SetParametersResult(successful=False, reason=undeclared_parameter_reason(
-                parameter_list, self.list_parameters([], 0).names, list(RUNTIME_PARAMETERS)) + " (the settable ones)")
-
-    def _coerce_parameters(self, parameters: list[Parameter]) -> list[Parameter]:
-        """Pre-set: store an integer given for a floating-point parameter as a double."""
-        return [Parameter(q.name, Parameter.Type.DOUBLE, float(q.value))
-                if q.name in FLOAT_PARAMETERS and q.type_ == Parameter.Type.INTEGER else q
-                for q in parameters]
-
     def _validate_parameters(self, parameters: list[Parameter]) -> SetParametersResult:
         if self._syncing:
             return SetParametersResult(successful=True)
@@ -374,26 +320,19 @@ class CpgNode(Node):
         changed = [Parameter(n, value=v) for n, v in in_force.items() if self.get_parameter_or(n).value != v]
         self._write_parameters(changed)
 
-    @staticmethod
-    def _check_bool(name: str, value: Any) -> bool:
-        if not isinstance(value, bool):
-            raise CpgConfigError(name, value, "true or false")
-        return value
-
     # ---------------------------------------------------------------------------------------- diagnostics
     def _on_diagnostics(self) -> None:
         stats = self._rate.summary()
-        level, problems = DiagnosticStatus.OK, []
+        level, problems = OK, []
         if stats.rate_hz < 0.95 * self.rate_hz:
-            level = DiagnosticStatus.WARN
+            level = WARN
             problems.append(f"rate {stats.rate_hz:.1f} Hz below {self.rate_hz:g} Hz")
-        if self._rejected_since_report:
-            level = DiagnosticStatus.WARN
-            problems.append(f"rejected {self._last_rejection[0]}")
-        self._rejected_since_report = False
+        if self.rejections.take_report() and self.rejections.last is not None:
+            level = WARN
+            problems.append(f"rejected {self.rejections.last.what}")
         drive_problems, drive_values = self.cmd_vel.diagnostics(self.get_clock().now().nanoseconds)
         if drive_problems:
-            level = DiagnosticStatus.WARN
+            level = WARN
             problems.extend(drive_problems)
         ctrl = self.ctrl
         limiter = ctrl.velocity_limiter
@@ -409,7 +348,6 @@ class CpgNode(Node):
                         f"{', slew-limited' if limiter.enforce else ' (not limited)'}")
         if problems:
             summary += "; " + "; ".join(problems)
-        source, reason, at = self._last_rejection or ("none", "", None)
         values = {
             "gait": ctrl.gait,
             "frequency_hz": f"{ctrl.frequency_hz:.6g}",
@@ -432,50 +370,16 @@ class CpgNode(Node):
             "velocity_ratio_max": f"{window_ratio:.3f}",
             "velocity_ratio_max_total": f"{limits.worst_ratio:.3f}",
             "use_sim_time": str(bool(self.get_parameter("use_sim_time").value)).lower(),
-            "rejected_commands_total": str(self._rejections),
-            "last_rejected_command": source,
-            "last_rejection_reason": reason,
-            "last_rejection_age_s": "" if at is None else f"{time.monotonic() - at:.1f}",
+            **self.rejections.diagnostic_values(),
             **drive_values,
         }
-        status = DiagnosticStatus(level=level, name=f"{self.get_fully_qualified_name()}: CPG",
-                                  message=summary, hardware_id=self.profile_name,
-                                  values=[KeyValue(key=k, value=v) for k, v in values.items()])
-        msg = DiagnosticArray(status=[status])
-        msg.header.stamp = self.get_clock().now().to_msg()
-        self._diag_pub.publish(msg)
+        status = diagnostic_status(f"{self.get_fully_qualified_name()}: CPG", self.profile_name, level, summary,
+                                   values)
+        self._diag_pub.publish(diagnostic_array(self.get_clock().now().to_msg(), status))
 
 
 def main(args: Optional[list[str]] = None) -> int:
-    stop = StopRequest()
-    stop.install()            # before rclpy.init, so rclpy's handler chains to it
-    rclpy.init(args=args)
-    stop.rclpy_ready()
-    node: Optional[CpgNode] = None
-    code = 0
-    try:
-        # The executor exists before the node announces itself, so a Ctrl-C right after the "publishing" line
-        # cannot interrupt the executor's construction (rclpy then prints an ignored-exception traceback).
-        executor = SingleThreadedExecutor()
-        node = CpgNode()
-        executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except CpgConfigError as exc:   # a bad params file: say what is wrong, no traceback
-        print(f"cpg_node: configuration error: {exc}", file=sys.stderr)
-        code = 2
-    except Exception:
-        # Ctrl-C / SIGTERM shut the context down while a callback was publishing ("publisher's context is
-        # invalid"): that is the requested shutdown, not an error. Anything else is a bug and is raised.
-        if not stop.expected(rclpy.ok()):
-            raise
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-        stop.finished()
-    return code
+    return run_node(NODE_NAME, CpgNode, args=args)
 
 
 if __name__ == "__main__":

@@ -7,6 +7,8 @@ from typing import Optional
 
 import numpy as np
 
+from cpg_node_kit.stats import summarise_ms
+
 
 class StepClock:
     """Turns tick times (ns, from the node clock) into integration steps.
@@ -73,9 +75,9 @@ class RateMonitor:
             return RateStats(0, 0.0, 0.0, 0.0, 0.0)
         intervals = np.diff(times) * 1e-9
         span = (times[-1] - times[0]) * 1e-9
-        dev = np.abs(intervals - 1.0 / self.nominal_rate_hz)
+        jitter = summarise_ms(np.abs(intervals - 1.0 / self.nominal_rate_hz))
         return RateStats(len(intervals), len(intervals) / span if span > 0 else 0.0,
-                         float(np.percentile(dev, 50)), float(np.percentile(dev, 99)), float(dev.max()))
+                         jitter["p50_ms"] * 1e-3, jitter["p99_ms"] * 1e-3, jitter["max_ms"] * 1e-3)
 
     def reset(self, nominal_rate_hz: float) -> None:
         self.nominal_rate_hz = nominal_rate_hz

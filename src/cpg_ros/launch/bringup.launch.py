@@ -7,10 +7,12 @@
 
 cpg_node comes from cpg.launch.py (its params file); sim_node and aibo_node read their own config files
 (config/sim_node.yaml, config/aibo_node.yaml). Only what this file connects is set here: the bridge choice, the
-robot's address (aibo_node's `host`) and simulated time (sim_node's `sim_time` drives cpg_node's
+robot's address (aibo_node's `host`), cpg_node's mapping (a real robot gets the profile's
+`hardware_mapping`, not the simulator's tuned one) and simulated time (sim_node's `sim_time` drives cpg_node's
 `use_sim_time`). mock_urbi_server is a plain TCP server, not a ROS node, so it starts as a process.
 """
 from cpg_core.config import load_node_parameters
+from cpg_core.profile import load_robot_profile
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument, ExecuteProcess, IncludeLaunchDescription
 from launch.conditions import IfCondition
@@ -25,6 +27,7 @@ def generate_launch_description() -> LaunchDescription:
     cpg_defaults = load_node_parameters("cpg_node.yaml", "cpg_node")
     sim_defaults = load_node_parameters("sim_node.yaml", "sim_node")
     aibo_defaults = load_node_parameters("aibo_node.yaml", "aibo_node")
+    hardware_mapping = load_robot_profile(aibo_defaults["profile"]).hardware_mapping
 
     bridge = LaunchConfiguration("bridge")
     mock = LaunchConfiguration("mock")
@@ -32,6 +35,8 @@ def generate_launch_description() -> LaunchDescription:
     is_sim = PythonExpression(["'", bridge, "' == 'sim'"])
     is_aibo = PythonExpression(["'", bridge, "' == 'aibo'"])
     is_mock = PythonExpression(["'", bridge, "' == 'aibo' and '", mock, "'.lower() == 'true'"])
+    mapping = PythonExpression(["'", hardware_mapping, "' if '", bridge, "' == 'aibo' else '",
+                                str(cpg_defaults["mapping"]), "'"])
     cpg_uses_sim_time = PythonExpression(["'", bridge, "' == 'sim' and '", sim_time, "'.lower() == 'true'"])
 
     return LaunchDescription([
@@ -50,6 +55,7 @@ def generate_launch_description() -> LaunchDescription:
             PythonLaunchDescriptionSource(PathJoinSubstitution([FindPackageShare("cpg_ros"), "launch",
                                                                 "cpg.launch.py"])),
             launch_arguments={"gait": LaunchConfiguration("gait"), "namespace": LaunchConfiguration("namespace"),
+                              "mapping": mapping,
                               "use_sim_time": cpg_uses_sim_time}.items()),
         Node(package="sim_bridge", executable="sim_node", name="sim_node", output="screen",
              namespace=LaunchConfiguration("namespace"), condition=IfCondition(is_sim),

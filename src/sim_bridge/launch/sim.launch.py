@@ -29,7 +29,7 @@ def generate_launch_description() -> LaunchDescription:
     real_time_factor = LaunchConfiguration("real_time_factor")
     gait = LaunchConfiguration("gait")
     mapping = LaunchConfiguration("mapping")
-    sim_params = PathJoinSubstitution([FindPackageShare("sim_bridge"), "config", "sim_node.yaml"])
+    sim_params = PathJoinSubstitution([FindPackageShare("cpg_core"), "config", "sim_node.yaml"])
 
     return LaunchDescription([
         DeclareLaunchArgument("gui", default_value=str(sim_defaults["gui"]).lower(),

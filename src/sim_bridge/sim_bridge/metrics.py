@@ -1,7 +1,8 @@
 """Gait quality from recorded time series: footfall lags, duty factors, speed, drift, stability, cost of transport.
 
 Pure numpy, no simulator: every function takes arrays (so it is tested on synthetic data) and the runner feeds it
-what the simulation recorded. Legs are in the order LF, RF, RH, LH; lags are cycle fractions behind LF in [0, 1).
+what the simulation recorded. Legs are in the robot profile's order (the keys of `expected_lags`, which are also
+the columns of `contacts`); lags are cycle fractions behind the first leg in [0, 1).
 """
 from __future__ import annotations
 
@@ -11,7 +12,6 @@ from typing import Any
 
 import numpy as np
 
-LEGS = ("LF", "RF", "RH", "LH")
 GRAVITY = 9.81
 
 
@@ -198,10 +198,11 @@ def compute_metrics(*, gait: str, mapping: str, frequency_hz: float, expected_la
     cw = (contact_t >= (warmup_s if np.count_nonzero(t >= warmup_s) else 0.0)) & (contact_t <= end_t)
     cdt = float(np.median(np.diff(contact_t))) if contact_t.size > 1 else 1.0
     min_run = max(1, int(round(debounce_cycles / (frequency_hz * cdt))))
-    clean = [debounce(np.asarray(contacts)[cw, k], min_run) for k in range(len(LEGS))]
+    legs = tuple(expected_lags)          # the profile's leg order, the columns of contacts
+    clean = [debounce(np.asarray(contacts)[cw, k], min_run) for k in range(len(legs))]
     tds = [touchdown_times(c, contact_t[cw]) for c in clean]
     lags, coherence, strides = footfall_lags(tds, frequency_hz, reference=0)
-    expected = np.array([float(expected_lags[leg]) for leg in LEGS])
+    expected = np.array([float(expected_lags[leg]) for leg in legs])
     err = wrap_cycles(lags - expected)
     series = {}
     if keep_series:
@@ -213,9 +214,9 @@ def compute_metrics(*, gait: str, mapping: str, frequency_hz: float, expected_la
         heading_drift_deg=math.degrees(heading) if heading == heading else float("nan"),
         roll_rms_rad=float(np.sqrt(np.mean(roll[w] ** 2))), pitch_rms_rad=float(np.sqrt(np.mean(pitch[w] ** 2))),
         fell=fall is not None, fall_time_s=float(t[fall]) if fall is not None else None,
-        duty_factor={leg: duty_factor(c) for leg, c in zip(LEGS, clean)},
-        footfall_lag=dict(zip(LEGS, lags.tolist())), expected_lag=dict(zip(LEGS, expected.tolist())),
-        lag_error=dict(zip(LEGS, np.asarray(err).tolist())), lag_coherence=dict(zip(LEGS, coherence.tolist())),
+        duty_factor={leg: duty_factor(c) for leg, c in zip(legs, clean)},
+        footfall_lag=dict(zip(legs, lags.tolist())), expected_lag=dict(zip(legs, expected.tolist())),
+        lag_error=dict(zip(legs, np.asarray(err).tolist())), lag_coherence=dict(zip(legs, coherence.tolist())),
         strides=strides, cost_of_transport=cot,
         froude=speed**2 / (GRAVITY * nominal_height) if speed == speed else float("nan"),
         clamped_targets=int(clamped_targets), series=series)

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from .metrics import LEGS, GaitMetrics
+from .metrics import GaitMetrics
 
 _COLUMNS = (("gait", "gait", "{}"), ("mapping", "mapping", "{}"), ("f Hz", "frequency_hz", "{:.2f}"),
             ("mu", "friction", "{:.2f}"), ("v m/s", "forward_speed_mps", "{:+.3f}"),
@@ -18,9 +18,9 @@ def _cell(m: GaitMetrics, key: str, fmt: str | None) -> str:
     if key == "fall_time_s":
         return f"at {m.fall_time_s:.1f} s" if m.fell else "no"
     if key == "footfall_lag":
-        return "/".join("-" if v != v else f"{v:.2f}" for v in (m.footfall_lag[leg] for leg in LEGS[1:]))
+        return "/".join("-" if v != v else f"{v:.2f}" for v in (m.footfall_lag[leg] for leg in list(m.footfall_lag)[1:]))
     if key == "duty_factor":
-        return "/".join(f"{m.duty_factor[leg]:.2f}" for leg in LEGS)
+        return "/".join(f"{m.duty_factor[leg]:.2f}" for leg in m.duty_factor)
     value = getattr(m, key)
     if isinstance(value, float) and value != value:
         return "-"

@@ -24,7 +24,6 @@ from cpg_core.config import load_yaml
 from cpg_core.errors import CpgConfigError
 from cpg_core.profile import RobotProfile, load_robot_profile
 
-FOOT_LEGS = ("LF", "RF", "RH", "LH")  # order of foot_contacts(); same as the profile's legs
 # physics.constraint_solver values: PyBullet's iterative sequential-impulse solver, or a direct (Dantzig) solve of
 # the mixed LCP, which for this small robot is exact and cheaper than 30 SI iterations.
 CONSTRAINT_SOLVERS = {"sequential_impulse": pb.CONSTRAINT_SOLVER_LCP_SI, "dantzig": pb.CONSTRAINT_SOLVER_LCP_DANTZIG}
@@ -157,7 +156,7 @@ class AiboSim:
         for j, vmax in zip(self._jidx, self.max_velocity):  # the servo speed limits, once (see set_targets)
             pb.setJointMotorControl2(self.robot, j, pb.POSITION_CONTROL, targetPosition=0.0, force=0.0,
                                      maxVelocity=float(vmax), physicsClientId=c)
-        self._foot_links = [self._foot_link(by_name, leg) for leg in FOOT_LEGS]
+        self._foot_links = [self._foot_link(by_name, leg) for leg in self.profile.legs]   # foot_contacts order
         self._foot_slot = {link: k for k, link in enumerate(self._foot_links)}
         # The foot-ball centre in its link's inertial frame (the collision shape's local frame).
         self._foot_local = [pb.getCollisionShapeData(self.robot, link, physicsClientId=c)[0][5:7]
@@ -197,7 +196,7 @@ class AiboSim:
         pose = self._reset_cfg["stand_pose_deg"]
         q = np.empty(len(self.joint_names))
         for k, j in enumerate(self.profile.joints):
-            q[k] = np.radians(float(pose["front" if j.leg in ("LF", "RF") else "hind"][j.role]))
+            q[k] = np.radians(float(pose["front" if self.profile.is_front(j.leg) else "hind"][j.role]))
         return np.clip(q, self.lower, self.upper)
 
     def reset(self, positions: Sequence[float] | None = None, seed: int | None = None) -> None:
@@ -299,7 +298,7 @@ class AiboSim:
         return np.array(v), np.array(w)
 
     def foot_contacts(self) -> tuple[np.ndarray, np.ndarray]:
-        """Feet touching the floor (bool) and their total normal force (N), legs LF, RF, RH, LH."""
+        """Feet touching the floor (bool) and their total normal force (N), in the profile's leg order."""
         force = np.zeros(4)
         for cp in pb.getContactPoints(self.robot, self.plane, physicsClientId=self.client_id):
             slot = self._foot_slot.get(cp[3])
@@ -308,7 +307,7 @@ class AiboSim:
         return force > self._contact_threshold, force
 
     def foot_positions(self) -> np.ndarray:
-        """World positions of the foot-ball centres (4, 3), legs LF, RF, RH, LH."""
+        """World positions of the foot-ball centres (legs, 3), in the profile's leg order."""
         c = self.client_id
         states = pb.getLinkStates(self.robot, self._foot_links, computeForwardKinematics=True, physicsClientId=c)
         return np.array([pb.multiplyTransforms(s[0], s[1], *local)[0]

@@ -13,7 +13,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .metrics import LEGS, GaitMetrics
+from .metrics import GaitMetrics
 from .metrics_table import metrics_table
 from .runner import run_gait, runner_defaults
 
@@ -29,16 +29,17 @@ def plot_gait(m: GaitMetrics, path: str | Path, cycles: float = 4.0) -> None:
     ct, contacts = np.asarray(s["contact_t"]), np.asarray(s["contacts"])
     end = ct[-1]
     window = ct >= end - cycles / m.frequency_hz
-    for row, leg in enumerate(LEGS):
+    legs = list(m.footfall_lag)          # the profile's leg order
+    for row, leg in enumerate(legs):
         c = contacts[window, row]
         t = ct[window]
         edges = np.flatnonzero(np.diff(np.r_[0, c.astype(np.int8), 0]))
         spans = [(t[a], t[min(b, len(t) - 1)] - t[a]) for a, b in zip(edges[::2], edges[1::2])]
         ax_g.broken_barh(spans, (row - 0.35, 0.7), color="0.2")
-    ax_g.set_yticks(range(len(LEGS)), LEGS)
+    ax_g.set_yticks(range(len(legs)), legs)
     ax_g.invert_yaxis()
     ax_g.set_xlabel("time (s)")
-    lags = "  ".join(f"{leg} {m.footfall_lag[leg]:.2f} ({m.expected_lag[leg]:.2f})" for leg in LEGS[1:])
+    lags = "  ".join(f"{leg} {m.footfall_lag[leg]:.2f} ({m.expected_lag[leg]:.2f})" for leg in legs[1:])
     ax_g.set_title(f"{m.gait}, mapping {m.mapping}: stance (dark); lag (table) {lags}", fontsize=9)
     xyz = np.asarray(s["xyz"])
     ax_p.plot(xyz[:, 0], xyz[:, 1], lw=1.2)

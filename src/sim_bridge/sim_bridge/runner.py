@@ -24,7 +24,7 @@ from cpg_core.mapping import MappingProfile, load_mapping
 from cpg_core.network_config import NetworkConfig, load_network_config
 
 from .drive import Drive, DriveSession
-from .metrics import LEGS, GaitMetrics, compute_metrics
+from .metrics import GaitMetrics, compute_metrics
 from .physics import AiboSim
 
 
@@ -183,7 +183,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
         metrics = compute_metrics(
             gait=gait, mapping=mapping_name,
             frequency_hz=trace.frequency_hz if session is None else ctrl.frequency_hz,
-            expected_lags={leg: table[gait].lag(leg) for leg in LEGS},
+            expected_lags={leg: table[gait].lag(leg) for leg in sim.profile.legs},
             t=t[:done], xyz=xyz[:done], quat=quat[:done], power_w=power[:done],
             contact_t=t[:done], contacts=contacts[:done],
             nominal_height=sim.nominal_height, mass_kg=sim.total_mass, warmup_s=warmup_s,

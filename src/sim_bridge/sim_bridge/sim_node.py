@@ -1,11 +1,11 @@
 """`sim_node`: the PyBullet AIBO driven by joint targets over ROS 2.
 
 Interfaces (all names relative, so they can be remapped):
-- subscribes `joint_targets` (sensor_msgs/JointState), matched BY NAME. Joints not named keep their target; unknown
-  names are ignored and warned about (a new name at most once per reject_log_period_s; the first 16 are shown on
-  /diagnostics, the rest counted); a message with names/positions of different lengths, a duplicate name,
-  or a NaN/inf position is rejected as a whole (throttled log, counted) and the previous targets are kept. Targets
-  beyond the joint limits are clamped by the simulator (counted).
+- subscribes `joint_targets` (sensor_msgs/JointState) under the bridges' one contract
+  (cpg_node_kit.joint_targets, the same as aibo_node's): matched BY NAME, joints not named keep their target,
+  unknown names ignored and warned about once (the first 16 shown on /diagnostics, the rest counted), a message
+  with names/positions/velocities of different lengths, a duplicate name or a NaN/inf value rejected as a whole
+  (throttled log, counted) with the previous targets kept; targets beyond the joint limits clamped (counted).
 - publishes `joint_states` (sensor_msgs/JointState: measured position, velocity, effort), `odom`
   (nav_msgs/Odometry of the trunk: pose in `odom`, twist in `base_link`, REP 105), `foot_contacts`
   (sensor_msgs/JointState, see sim_bridge.ros_messages), `imu` (sensor_msgs/Imu of the trunk in `base_link`, with
@@ -24,74 +24,45 @@ stamp->applied for every target message. The watchdog works in simulated time.
 """
 from __future__ import annotations
 
-import math
-import sys
-import threading
-import time
-from dataclasses import dataclass
-from typing import Any, Optional
+from cpg_node_kit.stop import STOP
 
-import numpy as np
-import rclpy
-from builtin_interfaces.msg import Time as TimeMsg
-from diagnostic_msgs.msg import DiagnosticArray
-from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.clock import Clock, ClockType
-from rclpy.exceptions import InvalidParameterTypeException
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
-from rclpy.node import Node
-from rosgraph_msgs.msg import Clock as ClockMsg
-from sensor_msgs.msg import Imu, JointState
-from std_msgs.msg import Float64MultiArray
-from std_srvs.srv import Trigger
+STOP.install()   # before the slow imports: a Ctrl-C from here on is a clean stop (cpg_node_kit.stop)
 
-from cpg_core.config import load_node_parameters, load_yaml
-from cpg_core.errors import CpgConfigError, quote
-from cpg_core.stop_request import StopRequest
-from cpg_core.profile import load_robot_profile
+import math  # noqa: E402
+import sys  # noqa: E402
+import threading  # noqa: E402
+import time  # noqa: E402
+from dataclasses import dataclass  # noqa: E402
+from typing import Any, Optional  # noqa: E402
 
-from . import ros_messages
-from .ros_diagnostics import LatencyWindow, SimCounters, sim_status
-from .imu import ImuModel, ImuNoise
-from .ros_pacing import StepPacer
-from .ros_targets import TargetMerger, TargetRejected
+import numpy as np  # noqa: E402
+from builtin_interfaces.msg import Time as TimeMsg  # noqa: E402
+from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
+from nav_msgs.msg import Odometry  # noqa: E402
+from rclpy.clock import Clock, ClockType  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from rosgraph_msgs.msg import Clock as ClockMsg  # noqa: E402
+from sensor_msgs.msg import Imu, JointState  # noqa: E402
+from std_msgs.msg import Float64MultiArray  # noqa: E402
+from std_srvs.srv import Trigger  # noqa: E402
+
+from cpg_core.config import load_yaml  # noqa: E402
+from cpg_core.errors import CpgConfigError  # noqa: E402
+from cpg_core.profile import load_robot_profile  # noqa: E402
+from cpg_node_kit.diagnostics import diagnostic_array  # noqa: E402
+from cpg_node_kit.joint_targets import JointTargetContract, TargetRejected  # noqa: E402
+from cpg_node_kit.main import run_node  # noqa: E402
+from cpg_node_kit.parameters import declare_parameters  # noqa: E402
+from cpg_node_kit.rejections import RejectionLog  # noqa: E402
+from cpg_node_kit.stats import SampleWindow  # noqa: E402
+
+from . import ros_messages  # noqa: E402
+from .ros_diagnostics import SimCounters, sim_status  # noqa: E402
+from .imu import ImuModel, ImuNoise  # noqa: E402
+from .ros_pacing import StepPacer  # noqa: E402
 
 NODE_NAME = "sim_node"
-DEFAULTS_FILE = "sim_node.yaml"
-
-DESCRIPTIONS = {
-    "profile": "robot profile name or path (joint names, order, limits)",
-    "physics_config": "PyBullet model settings file (sim_bridge.physics)",
-    "gui": "open the PyBullet window (false: headless DIRECT)",
-    "sim_time": "run on simulated time published on /clock (false: wall-paced real time)",
-    "real_time_factor": "sim seconds per wall second with sim_time (0 = as fast as possible)",
-    "state_rate_hz": "joint_states/odom/foot_contacts rate in sim time",
-    "clock_rate_hz": "/clock updates per simulated second (sim_time only)",
-    "diagnostics_rate_hz": "/diagnostics rate (wall clock)",
-    "watchdog_timeout_s": "no targets for this long (sim time) -> stale, hold the last targets",
-    "max_lag_s": "drop the step backlog when further behind the wall clock than this",
-    "odom_frame_id": "odom header frame",
-    "base_frame_id": "odom child frame (the trunk)",
-    "reject_log_period_s": "minimum period between log lines for one kind of rejected message",
-    "debug_latency": "publish ~/apply_latency for each applied target message",
-    "imu_orientation_noise_rad": "imu orientation noise (std dev per axis, rad)",
-    "imu_gyro_noise_rad_s": "imu angular velocity noise (std dev, rad/s)",
-    "imu_gyro_bias_z_rad_s": "imu yaw-rate bias (rad/s); the orientation's yaw drifts at this rate",
-    "imu_accel_noise_mps2": "imu linear acceleration noise (std dev, m/s^2)",
-    "imu_accel_bias_mps2": "imu linear acceleration bias on every axis (m/s^2)",
-    "imu_seed": "seed of the imu noise",
-}
-
-
-def parameter_defaults() -> dict[str, Any]:
-    """The node's parameter defaults, from config/sim_node.yaml."""
-    params = load_node_parameters(DEFAULTS_FILE, NODE_NAME)
-    unknown = sorted(set(params) - set(DESCRIPTIONS))
-    if unknown:
-        raise CpgConfigError(f"{DEFAULTS_FILE} parameter", unknown[0], f"one of {sorted(DESCRIPTIONS)}")
-    return params
-
+PARAMS_FILE = "sim_node.yaml"
 
 @dataclass
 class _Pending:
@@ -104,7 +75,7 @@ class _Pending:
 class SimNode(Node):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
-        p = self._declare_parameters(parameter_defaults())
+        p = declare_parameters(self, PARAMS_FILE)
         self._validate(p)
         self.params = p
         # Imported here so a bad parameter is reported before PyBullet starts.
@@ -135,18 +106,18 @@ class SimNode(Node):
         if self.get_parameter("use_sim_time").value:
             self.get_logger().warning("use_sim_time is ignored: sim_node is the clock source "
                                       "(set sim_time:=true to publish /clock)")
-        self.merger = TargetMerger(self.joint_names)
+        self.contract = JointTargetContract.for_profile(self.profile)
+        self.rejections = RejectionLog(self.get_logger(), p["reject_log_period_s"])
+        self.warnings = RejectionLog(self.get_logger(), p["reject_log_period_s"], prefix="")   # unknown names, clamps
         self.counters = SimCounters()
-        self.receive_to_apply = LatencyWindow()
-        self.stamp_to_apply = LatencyWindow()
+        self.receive_to_apply = SampleWindow()
+        self.stamp_to_apply = SampleWindow()
         self._sim_lock = threading.Lock()          # PyBullet is used by the physics thread and the reset service
         self._pending_lock = threading.Lock()
         self._pending: Optional[_Pending] = None
         self._steps = 0                            # physics steps since start: sim time = steps * dt (monotonic)
         self._last_target_step: Optional[int] = None
         self._stale_logged = False
-        self._reject_log_at: dict[str, float] = {}
-        self._reject_suppressed: dict[str, int] = {}
         self._stop = threading.Event()
         self._wake = threading.Event()             # set when targets arrive: the physics thread stops waiting
         self.failed: Optional[BaseException] = None
@@ -171,7 +142,7 @@ class SimNode(Node):
         self.create_service(Trigger, "reset", self._on_reset)
         # Diagnostics on the steady clock: 1 Hz of wall time whatever the simulation's pace.
         self._diag_wall = (time.monotonic(), 0)
-        self.create_timer(1.0 / p["diagnostics_rate_hz"], self._publish_diagnostics,
+        self.create_timer(p["diagnostics_period_s"], self._publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
 
         # The executor and the physics thread share the GIL: hand it over within 0.1 ms (default 5 ms) so neither
@@ -187,28 +158,9 @@ class SimNode(Node):
             f"{'GUI' if p['gui'] else 'headless'}")
 
     # ----------------------------------------------------------------------------------------------- parameters
-    def _declare_parameters(self, defaults: dict[str, Any]) -> dict[str, Any]:
-        values = {}
-        for name, default in defaults.items():
-            is_float = isinstance(default, float)
-            # Floats accept an integer on the command line (state_rate_hz:=100); checked and converted below.
-            desc = ParameterDescriptor(description=DESCRIPTIONS[name], read_only=True, dynamic_typing=is_float)
-            try:
-                value = self.declare_parameter(name, default, desc).value
-            except InvalidParameterTypeException as exc:
-                raise CpgConfigError(name, str(exc), f"a {type(default).__name__}") from None
-            if is_float:
-                if isinstance(value, bool) or not isinstance(value, (int, float)):
-                    raise CpgConfigError(name, value, "a number")
-                value = float(value)
-            elif type(value) is not type(default):
-                raise CpgConfigError(name, value, f"a {type(default).__name__}")
-            values[name] = value
-        return values
-
     @staticmethod
     def _validate(p: dict[str, Any]) -> None:
-        for name in ("state_rate_hz", "clock_rate_hz", "diagnostics_rate_hz", "watchdog_timeout_s", "max_lag_s",
+        for name in ("state_rate_hz", "clock_rate_hz", "diagnostics_period_s", "watchdog_timeout_s", "max_lag_s",
                      "reject_log_period_s"):
             if not (math.isfinite(p[name]) and p[name] > 0):
                 raise CpgConfigError(name, p[name], "a finite number > 0")
@@ -228,16 +180,17 @@ class SimNode(Node):
     def _on_targets(self, msg: JointState) -> None:
         received = time.monotonic_ns()
         try:
-            update = self.merger.merge(self._commanded, msg.name, msg.position)
+            update = self.contract.merge(self._commanded, msg.name, msg.position, msg.velocity, msg.effort)
         except TargetRejected as exc:
-            self.counters.rejected[exc.kind] = self.counters.rejected.get(exc.kind, 0) + 1
-            self._log_rejected(exc)
+            self.rejections.reject(exc.kind, exc.reason, what="joint_targets",
+                                   consequence="keeping the previous targets")
             return
-        for name in update.unknown_names:
-            if self.counters.note_unknown(name):   # a new name: one throttled line (a flood of names: one a period)
-                self._log_throttled("unknown_name", f"joint_targets names unknown joint {quote(name)}: ignored "
-                                                    f"(known: {', '.join(self.joint_names)})")
-        if update.updated == 0:
+        for name in update.new_unknown_names:
+            self.warnings.reject("unknown_name", self.contract.unknown_name_warning(name), what="joint name",
+                                 warning=True)
+        if update.clamp_warning:
+            self.warnings.reject("clamped", update.clamp_warning, what="joint_targets", warning=True)
+        if not update.named:
             return
         self._commanded = update.positions
         self.counters.targets_received += 1
@@ -245,25 +198,6 @@ class SimNode(Node):
         with self._pending_lock:
             self._pending = _Pending(update.positions, received, stamp_ns)
         self._wake.set()
-
-    def _log_rejected(self, exc: TargetRejected) -> None:
-        self._log_throttled(exc.kind, f"rejected joint_targets: {exc.reason}; keeping the previous targets",
-                            error=True)
-
-    def _log_throttled(self, kind: str, text: str, error: bool = False) -> None:
-        """At most one line of each kind per reject_log_period_s; the next one says how many were not logged."""
-        now = time.monotonic()
-        last = self._reject_log_at.get(kind)
-        if last is not None and now - last < self.params["reject_log_period_s"]:
-            self._reject_suppressed[kind] = self._reject_suppressed.get(kind, 0) + 1
-            return
-        more = self._reject_suppressed.pop(kind, 0)
-        self._reject_log_at[kind] = now
-        text += f" ({more} more like it since the last report)" if more else ""
-        if error:     # one call site per severity: rclpy refuses a call site whose severity changes
-            self.get_logger().error(text)
-        else:
-            self.get_logger().warning(text)
 
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         try:
@@ -289,13 +223,11 @@ class SimNode(Node):
         rtf = (steps - steps_then) * self.dt / (now - then) if now > then and steps_then > 0 else None
         since = self._since_target_s(steps)
         status = sim_status(
-            "sim_bridge: simulation", f"pybullet:{self.profile.name}", self.counters,
+            "sim_bridge: simulation", f"pybullet:{self.profile.name}", self.counters, self.contract, self.rejections,
             stale=self._is_stale(steps), since_target_s=since, sim_time_s=steps * self.dt, dt=self.dt,
             rtf_target=self.pacer.real_time_factor, rtf_measured=rtf, lag_resets=self.pacer.lag_resets,
             receive_to_apply=self.receive_to_apply.drain(), stamp_to_apply=self.stamp_to_apply.drain())
-        msg = DiagnosticArray(status=[status])
-        msg.header.stamp = self._stamp(steps)
-        self.pub_diag.publish(msg)
+        self.pub_diag.publish(diagnostic_array(self._stamp(steps), status))
 
     # ------------------------------------------------------------------------------------------ physics thread
     def _since_target_s(self, steps: int) -> Optional[float]:
@@ -312,25 +244,23 @@ class SimNode(Node):
             return TimeMsg(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
         return self._system_clock.now().to_msg()
 
-    def _apply_pending(self) -> Optional[tuple[_Pending, int, int, int]]:
+    def _apply_pending(self) -> Optional[tuple[_Pending, int, int]]:
         """Hand the newest targets to the physics engine (sim lock held, right before a step).
 
-        Returns (pending, clamped joints, applied monotonic ns, applied system ns), or None if nothing was waiting;
+        Returns (pending, applied monotonic ns, applied system ns), or None if nothing was waiting;
         the bookkeeping (`_record_applied`) happens after the step, outside the lock.
         """
         with self._pending_lock:
             pending, self._pending = self._pending, None
         if pending is None:
             return None
-        clamped = int(self.sim.set_targets(pending.positions))
-        return pending, clamped, time.monotonic_ns(), time.time_ns()
+        self.sim.apply_targets(pending.positions)   # checked and clamped by the contract
+        return pending, time.monotonic_ns(), time.time_ns()
 
-    def _record_applied(self, applied: tuple[_Pending, int, int, int], step: int) -> None:
+    def _record_applied(self, applied: tuple[_Pending, int, int], step: int) -> None:
         """Counters, watchdog and latency of targets applied before physics step number `step`."""
-        pending, clamped, applied_mono, applied_wall = applied
+        pending, applied_mono, applied_wall = applied
         self.counters.targets_applied += 1
-        self.counters.clamped_last = clamped
-        self.counters.clamped_total += clamped
         if self._last_target_step is not None and self._is_stale(step):
             self.get_logger().info("joint_targets resumed")
         self._stale_logged = False
@@ -396,6 +326,10 @@ class SimNode(Node):
             self.get_logger().fatal(f"physics loop failed: {exc!r}; shutting down")
             self.context.try_shutdown()
 
+    def destroy_node(self) -> None:
+        self.close()
+        super().destroy_node()
+
     def close(self) -> None:
         """Stop the physics thread and disconnect PyBullet (idempotent)."""
         self._stop.set()
@@ -408,42 +342,8 @@ class SimNode(Node):
 
 
 def main(args: Optional[list[str]] = None) -> int:
-    stop = StopRequest()
-    stop.install()            # before rclpy.init, so rclpy's handler chains to it
-    rclpy.init(args=args)
-    stop.rclpy_ready()
-    node: Optional[SimNode] = None
-    code = 0
-    try:
-        # The executor exists before the node announces itself: a signal right after "ready" must not
-        # interrupt the executor's construction (as in cpg_node).
-        executor = SingleThreadedExecutor()
-        node = SimNode()
-        executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except CpgConfigError as exc:          # a bad parameter or config file: say which, no traceback
-        rclpy.logging.get_logger(NODE_NAME).error(str(exc))
-        code = 2
-    except RuntimeError as exc:
-        # Ctrl-C / SIGTERM shut the context down while a callback was running (rclpy then raises from inside
-        # spin): that is the requested shutdown. Otherwise, e.g. PyBullet cannot open its GUI (no display).
-        if not stop.expected(rclpy.ok()):
-            rclpy.logging.get_logger(NODE_NAME).error(f"cannot start the simulator: {exc}")
-            code = 1
-    except Exception:
-        if not stop.expected(rclpy.ok()):  # otherwise a bug
-            raise
-    finally:
-        if node is not None:
-            node.close()
-            if node.failed is not None:
-                code = 1
-            node.destroy_node()
-        rclpy.try_shutdown()
-        stop.finished()
-    return code
+    # RuntimeError: PyBullet cannot start (e.g. no display for the GUI)
+    return run_node(NODE_NAME, SimNode, args=args, startup_errors=(RuntimeError,))
 
 
 if __name__ == "__main__":

@@ -16,8 +16,6 @@ from cpg_core.config import load_yaml
 from cpg_core.profile import RobotProfile, load_robot_profile
 
 # Which way each leg points: front legs +x, left legs +y.
-_FORE = {"LF": 1.0, "RF": 1.0, "RH": -1.0, "LH": -1.0}
-_SIDE = {"LF": 1.0, "RF": -1.0, "RH": -1.0, "LH": 1.0}
 
 
 def _f(v: float) -> str:
@@ -155,7 +153,7 @@ def generate_urdf(profile: RobotProfile | str = "aibo_ers7", geometry: str = "ai
     th, sh, ft, sd = geo["thigh"], geo["shank"], geo["foot"], geo["shoulder"]
     dynamics = {"damping": servo["joint_damping"]}
     for leg in prof.legs:
-        fore, side = _FORE[leg], _SIDE[leg]
+        fore, side = prof.fore_sign(leg), prof.side_sign(leg)
         prefix = leg.lower()
         # Positive J1 and knee: front legs forward (rotation about -y), hind legs backward (about +y).
         pitch_axis = (0.0, -fore, 0.0)

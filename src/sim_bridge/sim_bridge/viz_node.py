@@ -10,29 +10,31 @@ Parameters: config/viz_node.yaml.
 """
 from __future__ import annotations
 
-import xml.etree.ElementTree as ET
-from dataclasses import dataclass
-from pathlib import Path
-from typing import Any, Optional, Sequence
+from cpg_node_kit.stop import STOP
 
-import rclpy
-from geometry_msgs.msg import TransformStamped
-from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
-from rclpy.node import Node
-from rclpy.qos import qos_profile_sensor_data
-from sensor_msgs.msg import JointState
-from visualization_msgs.msg import Marker, MarkerArray
+STOP.install()   # before the slow imports: a Ctrl-C from here on is a clean stop (cpg_node_kit.stop)
 
-from cpg_core.config import load_node_parameters
-from cpg_core.errors import CpgConfigError
-from cpg_core.profile import RobotProfile, load_robot_profile
+import xml.etree.ElementTree as ET  # noqa: E402
+from dataclasses import dataclass  # noqa: E402
+from pathlib import Path  # noqa: E402
+from typing import Any, Optional, Sequence  # noqa: E402
 
-from .physics import find_urdf
+from geometry_msgs.msg import TransformStamped  # noqa: E402
+from nav_msgs.msg import Odometry  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from rclpy.qos import qos_profile_sensor_data  # noqa: E402
+from sensor_msgs.msg import JointState  # noqa: E402
+from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
+
+from cpg_core.errors import CpgConfigError  # noqa: E402
+from cpg_core.profile import RobotProfile, load_robot_profile  # noqa: E402
+from cpg_node_kit.main import run_node  # noqa: E402
+from cpg_node_kit.parameters import declare_parameters  # noqa: E402
+
+from .physics import find_urdf  # noqa: E402
 
 NODE_NAME = "viz_node"
-DEFAULTS_FILE = "viz_node.yaml"
+PARAMS_FILE = "viz_node.yaml"
 
 
 @dataclass(frozen=True)
@@ -116,10 +118,7 @@ def odom_transforms(msg: Odometry, urdf_root: str) -> list[TransformStamped]:
 class VizNode(Node):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
-        p: dict[str, Any] = {}
-        for name, default in load_node_parameters(DEFAULTS_FILE, NODE_NAME).items():
-            self.declare_parameter(name, default, ParameterDescriptor(read_only=True))
-            p[name] = self.get_parameter(name).value
+        p = declare_parameters(self, PARAMS_FILE)
         profile = load_robot_profile(p["profile"])
         urdf = find_urdf(f"{profile.name}.urdf")
         self.balls = foot_balls(profile, urdf)
@@ -150,19 +149,4 @@ class VizNode(Node):
 
 
 def main(args: Optional[list[str]] = None) -> int:
-    rclpy.init(args=args)
-    node: Optional[VizNode] = None
-    code = 0
-    try:
-        node = VizNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except CpgConfigError as exc:            # a bad parameter, profile or URDF: say which, no traceback
-        rclpy.logging.get_logger(NODE_NAME).error(str(exc))
-        code = 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return code
+    return run_node(NODE_NAME, VizNode, args=args)

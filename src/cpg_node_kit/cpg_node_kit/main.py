@@ -1,0 +1,70 @@
+"""`run_node`: the one main() of every node (start, spin, stop on SIGINT/SIGTERM, clean destroy, exit code)."""
+from __future__ import annotations
+
+from typing import Callable, Optional, Sequence
+
+import rclpy
+from rclpy.clock import Clock, ClockType
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+
+from cpg_core.errors import CpgConfigError
+
+from .stop import STOP
+
+# Longest a stop request waits for the executor: a no-op steady timer wakes the wait this often, so the Python
+# signal handler runs (it cannot while rcl_wait blocks) and the loop sees the flag. spin_once() without a timeout
+# keeps the executor's wait generator (with a timeout it builds a new one, and a timeout timer, every wait).
+WAKE_PERIOD_S = 0.05
+
+
+def run_node(name: str, factory: Callable[[], Node], *, args: Optional[Sequence[str]] = None,
+             start: Optional[Callable[[Node], None]] = None,
+             startup_errors: tuple[type[BaseException], ...] = ()) -> int:
+    """Build the node, spin it until a stop signal or a context shutdown, destroy it; return the exit code.
+
+    Exit codes: 0 after a requested stop; 2 for a configuration error (CpgConfigError while building: the
+    message is logged, no traceback); 1 for one of `startup_errors` while building ("cannot start") or when the
+    node set ``node.failed`` (an exception its own thread reported). `start(node)` runs inside the try whose
+    finally destroys the node, after the executor exists: a failure after a hardware link started still
+    reaches destroy_node. Anything else propagates (a bug).
+    """
+    if STOP.requested:              # a signal during the imports: nothing has been started
+        return 0
+    # No rclpy signal handler: the context stays valid while destroy_node runs and its last log lines go out.
+    rclpy.init(args=list(args) if args is not None else None, signal_handler_options=SignalHandlerOptions.NO)
+    logger = rclpy.logging.get_logger(name)
+    node: Optional[Node] = None
+    code = 0
+    try:
+        try:
+            node = factory()
+        except CpgConfigError as exc:
+            logger.error(f"configuration error: {exc}")
+            return 2
+        except startup_errors as exc:
+            if STOP.requested:
+                return 0
+            logger.error(f"cannot start {name}: {exc}")
+            return 1
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        node.create_timer(WAKE_PERIOD_S, lambda: None, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        if start is not None and not STOP.requested:
+            start(node)
+        while not STOP.requested and rclpy.ok():
+            executor.spin_once()
+    except ExternalShutdownException:
+        pass
+    except Exception:
+        if not STOP.requested and rclpy.ok():
+            raise
+    finally:
+        if node is not None:
+            node.destroy_node()
+            if getattr(node, "failed", None) is not None:
+                code = 1
+        rclpy.try_shutdown()
+        STOP.finished()
+    return code
