@@ -28,12 +28,11 @@ def nominal(rig):
 def test_publish_rate_joint_names_and_units(rig):
     s = rig.window(2.0)
     assert s.names == rig.profile.joint_names
-    # Rate from the node's own stamps and as received here.
-    stamp_rate = (len(s) - 1) / (s.stamp[-1] - s.stamp[0])
-    recv_rate = (len(s) - 1) / (s.recv[-1] - s.recv[0])
-    # Loose bounds: the CPU is shared; the speed goals live in benchmarks/bench_ros.py.
-    assert stamp_rate == pytest.approx(RATE_HZ, rel=0.3)
-    assert recv_rate == pytest.approx(RATE_HZ, rel=0.3)
+    # The configured rate took effect: the ticks that came on time are one period apart (a busy CI delays or
+    # skips others; how punctual the loop is, is bench_ros's job).
+    on_time_period = np.percentile(np.diff(s.stamp), 25)
+    assert on_time_period == pytest.approx(1.0 / RATE_HZ, rel=0.2)
+    assert len(s) > 0.2 * RATE_HZ * (s.stamp[-1] - s.stamp[0])
     # Radians within the joint limits (a degree value would be far outside them).
     assert np.all(s.position >= rig.profile.lower - 1e-9) and np.all(s.position <= rig.profile.upper + 1e-9)
     assert np.max(np.abs(s.position)) < math.radians(100)

@@ -54,6 +54,7 @@ def declare_parameters(node: Node, file_name: str, *, runtime: Iterable[str] = (
     defaults = {**defaults, **(extra or {})}
     runtime = tuple(runtime)
     source = Path(file_name).name
+    _doubles_for_integers(node, defaults)
     values: dict[str, Any] = {}
     for name, default in defaults.items():
         text = descriptions.get(name) or f"see config/{source}"
@@ -63,11 +64,20 @@ def declare_parameters(node: Node, file_name: str, *, runtime: Iterable[str] = (
         values[name] = typed(name, declared.value, default)
     floats = {n for n, d in defaults.items() if isinstance(d, float)}
     node.add_pre_set_parameters_callback(lambda ps: [_as_double(p) if p.name in floats else p for p in ps])
-    # `ros2 param get` shows a double where a double is meant, also when the command line gave an integer
-    node.set_parameters([Parameter(n, Parameter.Type.DOUBLE, values[n]) for n in runtime
-                         if n in floats and node.get_parameter(n).type_ == Parameter.Type.INTEGER])
     _name_undeclared(node, list(runtime) if runtime else None)
     return values
+
+
+def _doubles_for_integers(node: Node, defaults: Mapping[str, Any]) -> None:
+    """`-p rate_hz:=100` stores a double, so `ros2 param get` shows one where one is meant, read-only or not.
+
+    rclpy has no public hook between parsing the command line and declaring: the overrides are converted in
+    its table before the parameters are declared."""
+    overrides = getattr(node, "_parameter_overrides", {})
+    for name, default in defaults.items():
+        given = overrides.get(name)
+        if isinstance(default, float) and given is not None and given.type_ == Parameter.Type.INTEGER:
+            overrides[name] = Parameter(name, Parameter.Type.DOUBLE, float(given.value))
 
 
 def _as_double(p: Parameter) -> Parameter:
