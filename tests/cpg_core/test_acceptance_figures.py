@@ -8,6 +8,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import cpg_core.figures as figures  # noqa: E402
+from support.figures import EXPECTED, check_png  # noqa: E402
 
 PAPER_FIGURES = {"fig01", "fig04", "fig05", "fig06", "fig10", "fig12"}
 
@@ -27,6 +28,9 @@ def test_every_figure_is_labelled_and_fig6_has_its_three_panels(tmp_path, monkey
     monkeypatch.setattr(figures, "_save", spy)
     assert figures.main(["--out", str(tmp_path)]) == 0
     assert {n[:5] for n in seen} >= PAPER_FIGURES
+    assert set(EXPECTED) <= set(seen)
+    for name in EXPECTED:                                 # written, a real picture (not a blank canvas)
+        check_png(tmp_path / f"{name}.png")
     for name, info in seen.items():
         axes = info["axes"]
         assert axes and all(n > 0 for _, _, n in axes), (name, axes)           # every panel draws something
