@@ -40,7 +40,7 @@ bench: build
 	ROS_DOMAIN_ID=$(BENCH_DOMAIN) $(WS) python scripts/bench.py $(BENCH_ARGS)
 
 figures: build
-	$(WS) install/cpg_core/lib/cpg_core/cpg_figures --out reports/figures
+	$(WS) install/cpg_tools/lib/cpg_tools/cpg_figures --out reports/figures
 
 clean:
 	rm -rf build install log reports bench_results

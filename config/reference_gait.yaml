@@ -1,6 +1,6 @@
 # Trajectory-based reference gait (paper Sec. III.A): the foot locus each leg follows, from which
-# cpg_core.reference derives joint trajectories (inverse kinematics), their Fourier terms (paper Fig. 10) and the
-# CPG mapping config/mapping_reference.yaml (regenerate: scripts/in_workspace.sh python -m cpg_core.reference
+# cpg_tools.reference derives joint trajectories (inverse kinematics), their Fourier terms (paper Fig. 10) and the
+# CPG mapping config/mapping_reference.yaml (regenerate: scripts/in_workspace.sh python -m cpg_tools.reference
 # --out config/mapping_reference.yaml).
 #
 # Locus, per leg pair, in metres relative to the leg's hip (J1/J2 axes), x forward, y outward, z up:

@@ -3,13 +3,12 @@
 <package format="3">
   <name>cpg_core</name>
   <version>0.1.0</version>
-  <description>Coupled amplitude-controlled phase oscillator (CPG) network for quadruped gaits: gaits, transitions, joint mapping. Pure Python + numpy.</description>
+  <description>Coupled amplitude-controlled phase oscillator (CPG) network for quadruped gaits: gaits, transitions, joint mapping. Pure Python: numpy and PyYAML only (offline tools: cpg_tools).</description>
   <maintainer email="maintainers@cpg-locomotion.dev">CPG locomotion maintainers</maintainer>
   <license>Apache-2.0</license>
 
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>python3-matplotlib</exec_depend>  <!-- cpg_core.figures (cpg_figures) -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -25,9 +25,4 @@ setup(
     maintainer_email='maintainers@cpg-locomotion.dev',
     description='Coupled amplitude-controlled phase oscillator (CPG) network for quadruped gaits: gaits, transitions, joint mapping. Pure Python + numpy.',
     license='Apache-2.0',
-    entry_points={
-        'console_scripts': [
-            'cpg_figures = cpg_core.figures:main',
-        ],
-    },
 )

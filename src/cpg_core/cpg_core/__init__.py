@@ -6,7 +6,7 @@ from .errors import CpgConfigError
 from .gaits import Gait, GaitTable, gait_table_from_dict, load_gait_table
 from .integrators import EULER, METHODS, MIDPOINT, RK4, ButcherTableau, RungeKuttaStepper
 from .mapping import MappingProfile, ResolvedMapping, load_mapping, map_outputs, mapping_from_dict
-from .network import OscillatorNetwork, pattern_error, pattern_offsets, wrap_pi
+from .network import TWO_PI, OscillatorNetwork, pattern_error, pattern_offsets, wrap_pi
 from .network_config import NetworkConfig, load_network_config, network_config_from_dict
 from .profile import Joint, RobotProfile, UrbiDevice, load_robot_profile
 from .topology import AiboTopology, aibo_network, body_network
@@ -18,5 +18,5 @@ __all__ = [
     "OscillatorNetwork", "PatternScheduler", "PatternTransition", "RK4", "ResolvedMapping", "RobotProfile",
     "RungeKuttaStepper", "TransitionSettings", "UrbiDevice", "aibo_network", "body_network", "find_config",
     "gait_table_from_dict", "load_gait_table", "load_mapping", "load_network_config", "load_robot_profile",
-    "load_yaml", "map_outputs", "mapping_from_dict", "network_config_from_dict", "pattern_error", "pattern_offsets", "wrap_pi",
+    "TWO_PI", "load_yaml", "map_outputs", "mapping_from_dict", "network_config_from_dict", "pattern_error", "pattern_offsets", "wrap_pi",
 ]

@@ -33,13 +33,12 @@ from .errors import CpgConfigError
 from .gaits import GaitTable, load_gait_table
 from .limits import VelocityLimiter
 from .mapping import MappingPoint, MappingProfile, ResolvedMapping, load_mapping
-from .network import check_dt
+from .network import TWO_PI, check_dt
 from .network_config import NetworkConfig, load_network_config
 from .profile import RobotProfile, load_robot_profile
 from .topology import AiboTopology, aibo_network
 from .transitions import PatternScheduler
 
-TWO_PI = 2.0 * math.pi
 _IDENTITY_SWING = np.array([[1.0], [0.0]])
 MAX_PERTURBATION_S = 60.0   # longest hold `perturb` accepts (a sanity bound on a test input, not a tuning)
 

@@ -16,6 +16,7 @@ import numpy as np
 
 from .config import load_yaml
 from .errors import CpgConfigError
+from .network import TWO_PI
 
 PAPER_LEGS = ("LF", "RF", "RH", "LH")
 
@@ -35,13 +36,13 @@ class Gait:
     @property
     def pattern(self) -> np.ndarray:
         """Phase of each leg relative to the first (rad): -2 pi lag."""
-        return -2.0 * math.pi * np.array(self.lags)
+        return -TWO_PI * np.array(self.lags)
 
     @property
     def phase_offsets(self) -> np.ndarray:
         """The N x N dphi matrix of eq. (1): dphi_ij = 2 pi (lag_i - lag_j)."""
         lag = np.array(self.lags)
-        return 2.0 * math.pi * (lag[:, None] - lag[None, :])
+        return TWO_PI * (lag[:, None] - lag[None, :])
 
 
 @dataclass(frozen=True)

@@ -34,7 +34,7 @@ import numpy as np
 from .errors import CpgConfigError
 from .integrators import ButcherTableau, RungeKuttaStepper, get_method
 
-TWO_PI = 2.0 * math.pi
+TWO_PI = 2.0 * math.pi   # one cycle of an oscillator phase, rad: the one definition in the workspace
 PAPER_DAMPING = 1.5
 
 

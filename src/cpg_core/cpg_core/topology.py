@@ -8,17 +8,15 @@ The network starts exactly on that pattern, so no convergence is needed at start
 """
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
 from .errors import CpgConfigError
 from .gaits import Gait
-from .network import OscillatorNetwork, pattern_offsets
+from .network import TWO_PI, OscillatorNetwork, pattern_offsets
 from .network_config import AiboNetworkSpec, BodyNetworkSpec
 from .profile import RobotProfile
 
-TWO_PI = 2.0 * math.pi
 
 
 def body_network(gait: Gait, spec: BodyNetworkSpec, *, method: str = "rk4", batch: int | None = None,

@@ -33,9 +33,8 @@ from typing import Any, Callable, Mapping, Sequence
 import numpy as np
 
 from .errors import CpgConfigError
-from .network import OscillatorNetwork, pattern_error, pattern_offsets, wrap_pi
+from .network import TWO_PI, OscillatorNetwork, pattern_error, pattern_offsets, wrap_pi
 
-TWO_PI = 2.0 * math.pi
 
 
 def _linear(x: float) -> tuple[float, float]:

@@ -12,6 +12,8 @@ from typing import Any
 
 import numpy as np
 
+from cpg_core.network import TWO_PI
+
 GRAVITY = 9.81
 
 
@@ -47,7 +49,7 @@ def circular_mean_cycles(x: np.ndarray) -> tuple[float, float]:
     if x.size == 0:
         return float("nan"), 0.0
     z = np.exp(2j * np.pi * x).mean()
-    return float(np.angle(z) / (2 * np.pi) % 1.0), float(abs(z))
+    return float(np.angle(z) / (TWO_PI) % 1.0), float(abs(z))
 
 
 def wrap_cycles(x: float | np.ndarray) -> float | np.ndarray:

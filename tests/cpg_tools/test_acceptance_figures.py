@@ -7,7 +7,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import cpg_core.figures as figures  # noqa: E402
+import cpg_tools.figures as figures  # noqa: E402
 from support.figures import EXPECTED, check_png  # noqa: E402
 
 PAPER_FIGURES = {"fig01", "fig04", "fig05", "fig06", "fig10", "fig12"}

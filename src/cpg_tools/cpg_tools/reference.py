@@ -8,7 +8,7 @@ amplitude) and a phase lead over the leg's J1, plus the gait frequency. The pape
 
 Regenerate the committed mapping (``config/mapping_reference.yaml``) from ``config/reference_gait.yaml``::
 
-    scripts/in_workspace.sh python -m cpg_core.reference --out config/mapping_reference.yaml
+    scripts/in_workspace.sh python -m cpg_tools.reference --out config/mapping_reference.yaml
 
 Conventions: a leg's cycle phase is a fraction in [0, 1), 0 = touch-down; the stance lasts ``duty_factor`` of the
 cycle. A joint's first harmonic is ``centre + gain * sin(2 pi phase + psi)``. ``lead_cycles`` of J2/J3 is the phase
@@ -28,10 +28,10 @@ from typing import Any, Sequence
 import numpy as np
 import yaml
 
-from .config import load_yaml
-from .errors import CpgConfigError
+from cpg_core.config import load_yaml
+from cpg_core.errors import CpgConfigError
 from .kinematics import LegGeometry, inverse_kinematics, load_leg_geometries
-from .profile import ROLES
+from cpg_core.profile import ROLES
 
 REFERENCE_FILE = "reference_gait.yaml"
 PAPER_MAPPING_FILE = "mapping_paper.yaml"
@@ -201,7 +201,7 @@ def uniform_phase(samples: int) -> np.ndarray:
 def joint_trajectories(ref: ReferenceGait, geometries: dict[str, LegGeometry] | None = None) -> JointTrajectories:
     """The reference's joint angles per leg, by inverse kinematics of its foot loci.
 
-    Raises `cpg_core.kinematics.UnreachableTargetError` naming the leg and the first sample it cannot reach.
+    Raises `cpg_tools.kinematics.UnreachableTargetError` naming the leg and the first sample it cannot reach.
     """
     geoms = geometries or load_leg_geometries()
     phase = uniform_phase(ref.samples_per_cycle)
@@ -229,7 +229,7 @@ class FourierSeries:
         ph = np.asarray(phase, dtype=float)
         out = np.full(ph.shape, self.mean)
         for k in range(1, n + 1):
-            out = out + self.amplitude[k] * np.sin(2 * np.pi * k * ph + self.phase_rad[k])
+            out = out + self.amplitude[k] * np.sin(TWO_PI * k * ph + self.phase_rad[k])
         return out
 
 
@@ -245,7 +245,7 @@ def fourier_series(samples: np.ndarray) -> FourierSeries:
     if n % 2 == 0:
         amplitude[-1] /= 2.0  # the Nyquist bin is not doubled
     # A sin(w n + psi) has DFT bin (N A / 2) exp(i (psi - pi/2)).
-    phase = np.mod(np.angle(spectrum) + np.pi / 2, 2 * np.pi)
+    phase = np.mod(np.angle(spectrum) + np.pi / 2, TWO_PI)
     phase[0] = 0.0
     return FourierSeries(float(spectrum[0].real / n), amplitude, phase)
 
@@ -338,7 +338,7 @@ def _fit(signal_rad: np.ndarray, method: str) -> tuple[float, float, float, floa
     else:
         centre, gain = float(q.max() + q.min()) / 2, float(q.max() - q.min()) / 2
     psi = float(series.phase_rad[1])
-    residual = q - (centre + gain * np.sin(2 * np.pi * uniform_phase(len(q)) + psi))
+    residual = q - (centre + gain * np.sin(TWO_PI * uniform_phase(len(q)) + psi))
     span = float(np.ptp(q))
     error = float(np.sqrt(np.mean(residual ** 2)) / span) if span > 0 else 0.0
     second = float(series.amplitude[2] / series.amplitude[1]) if series.amplitude[1] > 0 else 0.0
@@ -372,17 +372,17 @@ def derive_cpg_mapping(trajectories: JointTrajectories, reference_leg: str = "LF
     timing: dict[str, float] = {}
     for leg, per_joint in series.items():
         psi1 = per_joint[0][2]
-        delta = float(np.mod(psi1 - psi_ref + np.pi, 2 * np.pi) - np.pi)       # (-pi, pi]
+        delta = float(np.mod(psi1 - psi_ref + np.pi, TWO_PI) - np.pi)       # (-pi, pi]
         anti = abs(delta) > np.pi / 2
         polarity = -1 if anti else 1
         # The J1 oscillator's phase: on the J1 waveform, half a cycle away if the joint is driven in anti-phase.
         theta_offset = psi1 - (np.pi if anti else 0.0)
-        timing[leg] = float(np.mod(theta_offset - psi_ref + np.pi, 2 * np.pi) - np.pi) / (2 * np.pi)
+        timing[leg] = float(np.mod(theta_offset - psi_ref + np.pi, TWO_PI) - np.pi) / (TWO_PI)
         fits[leg] = {}
         for k, role in enumerate(ROLES):
             centre, gain, psi, error, second = per_joint[k]
             q = np.degrees(trajectories.angles[leg][:, k])
-            lead = 0.0 if k == 0 else float(np.mod(psi - theta_offset, 2 * np.pi) / (2 * np.pi))
+            lead = 0.0 if k == 0 else float(np.mod(psi - theta_offset, TWO_PI) / (TWO_PI))
             if lead > 1.0 - 1e-9:
                 lead = 0.0
             fits[leg][role] = JointFit(
@@ -431,7 +431,7 @@ def report(derived: DerivedMapping, paper: dict | None = None) -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m cpg_core.reference [--reference FILE] [--out MAPPING.yaml]``: derive, print, optionally write."""
+    """``python -m cpg_tools.reference [--reference FILE] [--out MAPPING.yaml]``: derive, print, optionally write."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--reference", default=REFERENCE_FILE, help="reference gait YAML (name or path)")
     parser.add_argument("--out", help="write the derived mapping YAML here (e.g. config/mapping_reference.yaml)")
@@ -454,7 +454,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.out:
         header = (f"Mapping profile '{args.name}': derived automatically from the reference gait "
                   f"'{ref.name}' ({args.reference}).\nGENERATED FILE, do not edit by hand. Regenerate with:\n"
-                  f"  scripts/in_workspace.sh python -m cpg_core.reference"
+                  f"  scripts/in_workspace.sh python -m cpg_tools.reference"
                   f"{'' if args.gain == 'first_harmonic' else ' --gain ' + args.gain}"
                   f"{'' if args.name == 'reference' else ' --name ' + args.name}"
                   f" --out config/mapping_{args.name}.yaml\n\n"

@@ -1,4 +1,4 @@
-"""`cpg_figures` as a user runs it: the installed executable (found like `ros2 run cpg_core cpg_figures`)."""
+"""`cpg_figures` as a user runs it: the installed executable (found like `ros2 run cpg_tools cpg_figures`)."""
 import subprocess
 
 import pytest
@@ -10,7 +10,7 @@ from support.processes import executable_path, ros_env
 @pytest.mark.timeout(60)
 def test_installed_cpg_figures_writes_a_figure(tmp_path):
     """The executable end to end, on one figure (every figure: test_acceptance_figures, in process)."""
-    exe = executable_path("cpg_core", "cpg_figures")
+    exe = executable_path("cpg_tools", "cpg_figures")
     out = tmp_path / "figures"
     proc = subprocess.run([str(exe), "--out", str(out), "--only", "6"], env=ros_env({"MPLBACKEND": "Agg"}),
                           capture_output=True, text=True, timeout=60)
@@ -22,7 +22,7 @@ def test_installed_cpg_figures_writes_a_figure(tmp_path):
 
 
 def test_cpg_figures_rejects_an_unknown_figure(tmp_path):
-    exe = executable_path("cpg_core", "cpg_figures")
+    exe = executable_path("cpg_tools", "cpg_figures")
     proc = subprocess.run([str(exe), "--out", str(tmp_path), "--only", "1,99"], env=ros_env(),
                           capture_output=True, text=True, timeout=30)
     assert proc.returncode == 2

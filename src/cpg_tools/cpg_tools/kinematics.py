@@ -31,9 +31,9 @@ from typing import Any
 
 import numpy as np
 
-from .config import load_yaml
-from .errors import CpgConfigError
-from .profile import RobotProfile, load_robot_profile
+from cpg_core.config import load_yaml
+from cpg_core.errors import CpgConfigError
+from cpg_core.profile import RobotProfile, load_robot_profile
 
 GEOMETRY_FILE = "aibo_ers7_geometry.yaml"
 # Tolerance on the reach tests, so points computed by FK at the edge of the workspace stay reachable.
@@ -222,7 +222,7 @@ def inverse_kinematics(geom: LegGeometry, positions: np.ndarray, frame: str = "b
     # Rotator: (a, z2) turned by q1 is (p_x, p_z).
     z2 = d_o * np.sin(q2) - c_down * np.cos(q2)
     q1 = np.arctan2(pz, px) - np.arctan2(z2, a)
-    q1 = (q1 + np.pi) % (2 * np.pi) - np.pi
+    q1 = (q1 + np.pi) % (TWO_PI) - np.pi
     q = np.stack([q1, q2, q3], axis=-1)
 
     if check_limits:
