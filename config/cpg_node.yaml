@@ -22,8 +22,9 @@
     # --- loop timing ---
     rate_hz: 200.0                # joint_targets publish rate (settable at run time within rate_range_hz)
     state_rate_hz: 50.0           # cpg/state and cpg/outputs publish rate (read-only; at most rate_hz)
-    max_step_s: 0.05              # (read-only) longest time step integrated at once (at least two periods):
-                                  # after a stall or a /clock jump the network advances by at most this
+    max_tick_advance_s: 0.05      # (read-only) longest time the network advances in one tick (at least two
+                                  # periods): after a stall or a /clock jump it advances by at most this, s (not
+                                  # the integration sub-step: cpg_network.yaml integration.max_step_s)
     diagnostics_period_s: 1.0     # (read-only) /diagnostics period, wall time (also while /clock is paused)
     reject_log_period_s: 1.0      # (read-only) the same rejected command within this time is logged once, s
 

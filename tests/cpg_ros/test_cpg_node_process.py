@@ -90,7 +90,7 @@ def test_sim_time_stamps_follow_clock_and_a_stall_is_clamped(probe_node):
         # One 10 ms simulated step advances the phase by 2 pi f dt (f = 2 Hz): the loop integrates sim time.
         normal = (st.position[-1, 0] - st.position[-2, 0]) % (2 * math.pi)
         assert normal == pytest.approx(2 * math.pi * 2.0 * 0.01, rel=0.05)
-        # A 1.1 s stall of the simulator: the network advances by at most max_step_s (0.05 s), not 1.1 s.
+        # A 1.1 s stall of the simulator: the network advances by at most max_tick_advance_s (0.05 s), not 1.1 s.
         t += 1.1
         tick(t)
         st = state.samples()

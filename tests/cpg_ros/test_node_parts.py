@@ -14,7 +14,7 @@ from cpg_ros.validation import check_gait, check_number, check_range
 def test_defaults_come_from_the_params_file():
     defaults, descriptions = load_defaults("cpg_node.yaml", "cpg_node")
     assert defaults == load_yaml("cpg_node.yaml")["/**"]["ros__parameters"]
-    assert {"gait", "amplitude", "rate_hz", "max_step_s", "frequency_range_hz", "amplitude_range"} <= set(defaults)
+    assert {"gait", "amplitude", "rate_hz", "max_tick_advance_s", "frequency_range_hz", "amplitude_range"} <= set(defaults)
     assert all(descriptions.get(name) for name in defaults), "every parameter is described in the file"
 
 
@@ -45,7 +45,7 @@ def test_check_range(value):
 
 
 def test_step_clock_measures_and_clamps():
-    clock = StepClock(nominal_step_s=0.005, max_step_s=0.05)
+    clock = StepClock(nominal_step_s=0.005, max_tick_advance_s=0.05)
     assert clock.step(1_000_000_000) == 0.005                 # first tick: one nominal period
     assert clock.step(1_007_000_000) == pytest.approx(0.007)  # measured, not nominal
     assert clock.step(3_000_000_000) == 0.05 and clock.clamped_steps == 1   # a 2 s stall

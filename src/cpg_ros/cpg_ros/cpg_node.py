@@ -37,7 +37,7 @@ repeated within ``reject_log_period_s`` is logged once, and a flood of bad comma
 (cpg_node_kit.rejections).
 
 Time: the timer follows the node clock; each tick integrates the MEASURED time since the previous tick,
-clamped to ``max_step_s`` (at least two periods) after a stall, so the network never jumps; a clock that goes
+clamped to ``max_tick_advance_s`` (at least two periods) after a stall, so the network never jumps; a clock that goes
 backwards (simulator reset) skips one tick and restarts the measurement.
 """
 from __future__ import annotations
@@ -97,7 +97,7 @@ class CpgNode(Node):
         rate_hz = check_number("rate_hz", p["rate_hz"], self.rate_range_hz, "Hz")
         self.rate_hz = rate_hz
         state_rate_hz = check_number("state_rate_hz", p["state_rate_hz"], (0.1, rate_hz), "Hz")
-        max_step_s = check_number("max_step_s", p["max_step_s"], (0.001, 1.0), "s")
+        max_tick_advance_s = check_number("max_tick_advance_s", p["max_tick_advance_s"], (0.001, 1.0), "s")
         diag_period_s = check_number("diagnostics_period_s", p["diagnostics_period_s"], (0.1, 60.0), "s")
         frequency_hz = p["frequency_hz"]   # 0: the mapping's own frequency
         frequency_hz = None if frequency_hz == 0.0 else check_number("frequency_hz", frequency_hz,
@@ -111,8 +111,9 @@ class CpgNode(Node):
             frequency_range_hz=self.frequency_range_hz, amplitude_range=self.amplitude_range,
             limit_velocity=p["limit_joint_velocity"])
         max_dt_s = self.ctrl.config.max_dt_s
-        if max_step_s > max_dt_s:
-            raise CpgConfigError("max_step_s", max_step_s, f"at most the network's max_dt_s ({max_dt_s:g} s)")
+        if max_tick_advance_s > max_dt_s:
+            raise CpgConfigError("max_tick_advance_s", max_tick_advance_s,
+                                 f"at most the network's max_dt_s ({max_dt_s:g} s)")
         self.profile_name = str(p["profile"])
         self._sync_parameters()   # parameters hold the values in force, as doubles where a double is meant
         self._describe_runtime_parameters()
@@ -138,7 +139,7 @@ class CpgNode(Node):
         self._next_state_ns = 0
         self._last_phases: Optional[np.ndarray] = None
         self._last_state_ns = 0
-        self._max_step_s = max_step_s
+        self._max_tick_advance_s = max_tick_advance_s
         self._step_clock = StepClock(1.0 / rate_hz, self._effective_max_step(rate_hz))
         self._rate = RateMonitor(rate_hz)
         self._timer = self.create_timer(1.0 / rate_hz, self._on_tick)
@@ -187,8 +188,8 @@ class CpgNode(Node):
         self._outputs_pub.publish(outputs)
 
     def _effective_max_step(self, rate_hz: float) -> float:
-        """max_step_s, but never less than two periods: a normal tick at a low rate is not a stall."""
-        return max(self._max_step_s, 2.0 / rate_hz)
+        """max_tick_advance_s, but never less than two periods: a normal tick at a low rate is not a stall."""
+        return max(self._max_tick_advance_s, 2.0 / rate_hz)
 
     def _set_rate(self, rate_hz: float) -> None:
         if rate_hz == self.rate_hz:
@@ -196,7 +197,7 @@ class CpgNode(Node):
         self.destroy_timer(self._timer)
         self.rate_hz = rate_hz
         self._step_clock.nominal_step_s = 1.0 / rate_hz
-        self._step_clock.max_step_s = self._effective_max_step(rate_hz)
+        self._step_clock.max_tick_advance_s = self._effective_max_step(rate_hz)
         self._rate.reset(rate_hz)
         self._timer = self.create_timer(1.0 / rate_hz, self._on_tick)
 

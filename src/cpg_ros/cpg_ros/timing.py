@@ -13,16 +13,16 @@ from cpg_node_kit.stats import summarise_ms
 class StepClock:
     """Turns tick times (ns, from the node clock) into integration steps.
 
-    The step is the MEASURED time since the previous tick, clamped to ``max_step_s`` so a stall (a paused
+    The step is the MEASURED time since the previous tick, clamped to ``max_tick_advance_s`` so a stall (a paused
     simulator, a descheduled process) never makes the network jump. The first tick integrates one nominal
     period; a clock that goes backwards (a simulator reset) restarts the measurement and integrates nothing.
     """
 
-    def __init__(self, nominal_step_s: float, max_step_s: float) -> None:
+    def __init__(self, nominal_step_s: float, max_tick_advance_s: float) -> None:
         self.nominal_step_s = nominal_step_s
-        self.max_step_s = max_step_s
+        self.max_tick_advance_s = max_tick_advance_s
         self.last_ns: Optional[int] = None
-        self.clamped_steps = 0   # ticks whose measured step exceeded max_step_s
+        self.clamped_steps = 0   # ticks whose measured step exceeded max_tick_advance_s
         self.backward_jumps = 0
 
     def step(self, now_ns: int) -> float:
@@ -33,9 +33,9 @@ class StepClock:
         if dt < 0.0:
             self.backward_jumps += 1
             return 0.0
-        if dt > self.max_step_s:
+        if dt > self.max_tick_advance_s:
             self.clamped_steps += 1
-            return self.max_step_s
+            return self.max_tick_advance_s
         return dt
 
 
