@@ -37,7 +37,10 @@ transition:
   tie_tolerance_rad: 0.1  # half-cycle moves within this of pi all go forward (symmetry breaking)
   feed_forward: true      # offset each frequency by its set point's rate, so the network tracks it exactly
 
-# Online commands.
+# Online commands. The ranges are the one source of the allowed commands: LocomotionController's defaults, and
+# cpg_node's read-only frequency_range_hz / amplitude_range parameters unless given in its params file or by -p.
 commands:
   frequency_rate_hz_per_s: 4.0   # the oscillator frequency slews to a new command at this rate
   amplitude_rate_per_s: 2.0      # the amplitude that mapping schedules see slews at this rate (1/s)
+  frequency_range_hz: [0.1, 5.0]   # allowed gait cycle frequency commands, Hz, inclusive
+  amplitude_range: [0.1, 1.5]      # allowed amplitude commands, inclusive; zero is not an amplitude: stop instead

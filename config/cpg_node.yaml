@@ -15,8 +15,9 @@
                                   # shipped mappings), so the mapping file stays its one source
 
     # --- allowed command ranges (read-only) ---
-    frequency_range_hz: [0.1, 5.0]   # gait cycle frequency, Hz
-    amplitude_range: [0.1, 1.5]      # zero is not an amplitude command: use the cpg/stop service
+    # frequency_range_hz and amplitude_range are parameters of the node too (`ros2 param get`), but their one
+    # source is network_file's `commands:` section (config/cpg_network.yaml), which every user of the controller
+    # reads; give them here or with -p only to narrow them for one node.
     rate_range_hz: [10.0, 1000.0]    # publish rate of joint_targets
 
     # --- loop timing ---

@@ -155,6 +155,26 @@ def test_bad_construction_raises(kwargs, parameter):
     assert exc.value.parameter == parameter
 
 
+def test_command_ranges_default_to_the_network_files_commands_section():
+    """cpg_network.yaml `commands:` is the one source of the allowed commands (cpg_node's parameters default to
+    it as well): the controller's defaults are its values, and another network file's ranges take effect."""
+    from cpg_core import load_network_config, load_yaml, network_config_from_dict
+    ctrl = LocomotionController()
+    assert ctrl.frequency_range_hz == load_network_config().frequency_range_hz == (0.1, 5.0)
+    assert ctrl.amplitude_range == load_network_config().amplitude_range == (0.1, 1.5)
+    with pytest.raises(CpgConfigError, match=r"amplitude = 0.0 .*\[0.1, 1.5\]"):
+        ctrl.set_amplitude(0.0)      # zero is not an amplitude command (use stop())
+    data = load_yaml("cpg_network.yaml")
+    data["commands"]["amplitude_range"] = [0.5, 1.2]
+    narrow = LocomotionController(network=network_config_from_dict(data))
+    assert narrow.amplitude_range == (0.5, 1.2)
+    with pytest.raises(CpgConfigError, match=r"\[0.5, 1.2\]"):
+        narrow.set_amplitude(0.4)
+    data["commands"]["amplitude_range"] = [1.0, 0.5]
+    with pytest.raises(CpgConfigError, match="commands.amplitude_range"):
+        network_config_from_dict(data)
+
+
 def test_caller_ranges_are_enforced():
     ctrl = LocomotionController(frequency_range_hz=(1.0, 3.0), amplitude_range=(0.2, 1.0))
     ctrl.set_frequency(3.0)

@@ -156,6 +156,11 @@ def test_parameters_via_real_parameter_services(rig):
     assert rig.params.describe("frequency_hz").additional_constraints == "a finite number in [0.1, 5]"
     assert "trot" in rig.params.describe("gait").additional_constraints
     assert rig.params.describe("profile").read_only
+    # The command ranges are read-only parameters whose default is the network file's `commands:` section.
+    from cpg_core import load_network_config
+    assert rig.params.get("amplitude_range") == list(load_network_config().amplitude_range) == [0.1, 1.5]
+    assert rig.params.get("frequency_range_hz") == [0.1, 5.0]
+    assert rig.params.describe("amplitude_range").read_only
     res = rig.params.set("profile", "other_robot")
     assert not res.successful and "read-only" in res.reason.lower()
     # The publish rate is a parameter too.

@@ -6,15 +6,18 @@ import math
 import pytest
 
 from cpg_core import CpgConfigError, load_yaml
+from cpg_core.errors import finite_range
 from cpg_node_kit.parameters import load_defaults
 from cpg_ros.timing import RateMonitor, StepClock
-from cpg_ros.validation import check_gait, check_number, check_range
+from cpg_ros.validation import check_gait, check_number
 
 
 def test_defaults_come_from_the_params_file():
     defaults, descriptions = load_defaults("cpg_node.yaml", "cpg_node")
     assert defaults == load_yaml("cpg_node.yaml")["/**"]["ros__parameters"]
-    assert {"gait", "amplitude", "rate_hz", "max_tick_advance_s", "frequency_range_hz", "amplitude_range"} <= set(defaults)
+    assert {"gait", "amplitude", "rate_hz", "max_tick_advance_s", "rate_range_hz"} <= set(defaults)
+    # the command ranges' one source is the network file (cpg_node declares them from it)
+    assert not {"frequency_range_hz", "amplitude_range"} & set(defaults)
     assert all(descriptions.get(name) for name in defaults), "every parameter is described in the file"
 
 
@@ -38,10 +41,10 @@ def test_check_gait(value):
 
 
 @pytest.mark.parametrize("value", [[1.0], [2.0, 1.0], [0.0, math.inf], "ab", 3])
-def test_check_range(value):
+def test_finite_range(value):
     with pytest.raises(CpgConfigError):
-        check_range("frequency_range_hz", value)
-    assert check_range("r", [0, 5]) == (0.0, 5.0)
+        finite_range("frequency_range_hz", value)
+    assert finite_range("r", [0, 5]) == (0.0, 5.0)
 
 
 def test_step_clock_measures_and_clamps():

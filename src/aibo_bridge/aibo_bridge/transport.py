@@ -55,19 +55,14 @@ class LinkConfig:
     targets_timeout_s: float = 1.0
 
     def __post_init__(self) -> None:
-        from cpg_core.errors import CpgConfigError
+        from cpg_core.errors import CpgConfigError, finite, integer
         if not self.host or not isinstance(self.host, str):
             raise CpgConfigError("host", self.host, "a host name or IP address")
-        if isinstance(self.port, bool) or not isinstance(self.port, int) or not 1 <= self.port <= 65535:
-            raise CpgConfigError("port", self.port, "an int in 1..65535")
+        integer("port", self.port, 1, 65535, "an int in 1..65535")
         for name in ("frame_period_s", "connect_timeout_s", "reconnect_backoff_initial_s", "reconnect_backoff_max_s",
                      "silence_timeout_s", "ping_period_s", "reconnect_backoff_reset_after_s", "targets_timeout_s"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
-                raise CpgConfigError(name, v, "a finite number of seconds > 0")
-        if isinstance(self.realtime_priority, bool) or not isinstance(self.realtime_priority, int) \
-                or not 0 <= self.realtime_priority <= 99:
-            raise CpgConfigError("realtime_priority", self.realtime_priority, "an int in 0..99 (0 = normal)")
+            finite(name, getattr(self, name), 0.0, allowed="a finite number of seconds > 0", lo_open=True)
+        integer("realtime_priority", self.realtime_priority, 0, 99, "an int in 0..99 (0 = normal)")
         if self.reconnect_backoff_max_s < self.reconnect_backoff_initial_s:
             raise CpgConfigError("reconnect_backoff_max_s", self.reconnect_backoff_max_s,
                                  f">= reconnect_backoff_initial_s ({self.reconnect_backoff_initial_s})")

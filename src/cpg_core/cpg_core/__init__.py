@@ -2,7 +2,7 @@
 from .config import find_config, load_yaml
 from .body import BodyGaitNetwork
 from .controller import ControllerState, JointTargets, LocomotionController
-from .errors import CpgConfigError
+from .errors import CpgConfigError, finite, integer
 from .gaits import Gait, GaitTable, gait_table_from_dict, load_gait_table
 from .integrators import EULER, METHODS, MIDPOINT, RK4, ButcherTableau, RungeKuttaStepper
 from .mapping import MappingProfile, ResolvedMapping, load_mapping, map_outputs, mapping_from_dict
@@ -13,7 +13,7 @@ from .topology import AiboTopology, aibo_network, body_network
 from .transitions import PatternScheduler, PatternTransition, TransitionSettings
 
 __all__ = [
-    "AiboTopology", "BodyGaitNetwork", "ButcherTableau", "ControllerState", "CpgConfigError", "EULER", "Gait", "GaitTable",
+    "AiboTopology", "BodyGaitNetwork", "ButcherTableau", "ControllerState", "CpgConfigError", "EULER", "finite", "integer", "Gait", "GaitTable",
     "Joint", "JointTargets", "LocomotionController", "METHODS", "MIDPOINT", "MappingProfile", "NetworkConfig",
     "OscillatorNetwork", "PatternScheduler", "PatternTransition", "RK4", "ResolvedMapping", "RobotProfile",
     "RungeKuttaStepper", "TransitionSettings", "UrbiDevice", "aibo_network", "body_network", "find_config",

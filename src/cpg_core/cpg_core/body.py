@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import CpgConfigError
+from .errors import integer
 from .gaits import GaitTable, load_gait_table
 from .network import check_dt
 from .network_config import NetworkConfig, load_network_config
@@ -48,8 +48,7 @@ class BodyGaitNetwork:
     def perturb(self, index: int, duration_s: float) -> None:
         """Hold oscillator ``index`` for ``duration_s`` seconds (paper Fig. 5)."""
         n = self.network.n
-        if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < n:
-            raise CpgConfigError("oscillator index", index, f"an integer in [0, {n - 1}]")
+        index = integer("oscillator index", index, 0, n - 1)
         mask = np.zeros(n, dtype=bool)
         mask[index] = True
         self.network.hold(mask)

@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import CpgConfigError
+from .errors import CpgConfigError, finite, finite_range, integer
 from .gaits import GaitTable, load_gait_table
 from .limits import VelocityLimiter
 from .mapping import MappingPoint, MappingProfile, ResolvedMapping, load_mapping
@@ -59,34 +59,6 @@ class ControllerState:
     oscillator_names: tuple[str, ...]
     gait: str
     transition_in_progress: bool
-
-
-def _finite(name: str, value: Any, allowed: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise CpgConfigError(name, value, allowed)
-    v = float(value)
-    if not math.isfinite(v):
-        raise CpgConfigError(name, value, allowed)
-    return v
-
-
-def _bounded(name: str, value: Any, lo: float, hi: float, allowed: str) -> float:
-    v = _finite(name, value, allowed)
-    if not lo <= v <= hi:
-        raise CpgConfigError(name, value, allowed)
-    return v
-
-
-def _range(name: str, value: Any, minimum: float) -> tuple[float, float]:
-    allowed = f"a pair (low, high) of finite numbers with {minimum} <= low < high"
-    try:
-        lo, hi = value
-    except (TypeError, ValueError):
-        raise CpgConfigError(name, value, allowed) from None
-    lo, hi = _finite(name, lo, allowed), _finite(name, hi, allowed)
-    if not minimum <= lo < hi:
-        raise CpgConfigError(name, value, allowed)
-    return lo, hi
 
 
 class _Blend:
@@ -174,16 +146,17 @@ class LocomotionController:
                  mapping: MappingProfile | str | os.PathLike = "paper",
                  network: NetworkConfig | str | os.PathLike = "cpg_network.yaml",
                  gait: str = "walk", frequency_hz: float | None = None, amplitude: float = 1.0,
-                 frequency_range_hz: tuple[float, float] = (0.1, 5.0),
-                 amplitude_range: tuple[float, float] = (0.0, 1.5), limit_velocity: bool = False) -> None:
+                 frequency_range_hz: tuple[float, float] | None = None,
+                 amplitude_range: tuple[float, float] | None = None, limit_velocity: bool = False) -> None:
         self.profile = profile if isinstance(profile, RobotProfile) else load_robot_profile(profile)
         self.gait_table = load_gait_table(gaits)
         self.mapping = load_mapping(mapping, self.profile)
         self.config = load_network_config(network)
-        self.frequency_range_hz = _range("frequency_range_hz", frequency_range_hz, 0.0)
-        if self.frequency_range_hz[0] <= 0.0:
-            raise CpgConfigError("frequency_range_hz", frequency_range_hz, "a range of positive frequencies")
-        self.amplitude_range = _range("amplitude_range", amplitude_range, 0.0)
+        # the command ranges: the network file's `commands:` unless given (cpg_node passes its parameters)
+        self.frequency_range_hz = self.config.frequency_range_hz if frequency_range_hz is None \
+            else finite_range("frequency_range_hz", frequency_range_hz, 0.0, strict=True)
+        self.amplitude_range = self.config.amplitude_range if amplitude_range is None \
+            else finite_range("amplitude_range", amplitude_range, 0.0)
         for g in self.mapping.resolved:
             if g is not None and g not in self.gait_table:
                 raise CpgConfigError(f"mapping {self.mapping.name} gaits", g, f"one of {list(self.gait_table.names)}")
@@ -265,11 +238,11 @@ class LocomotionController:
     # ---- commands --------------------------------------------------------------------------------------------
     def _check_frequency(self, frequency_hz: Any) -> float:
         lo, hi = self.frequency_range_hz
-        return _bounded("frequency_hz", frequency_hz, lo, hi, f"a finite frequency in Hz within [{lo}, {hi}]")
+        return finite("frequency_hz", frequency_hz, lo, hi, f"a finite frequency in Hz within [{lo}, {hi}]")
 
     def _check_amplitude(self, amplitude: Any) -> float:
         lo, hi = self.amplitude_range
-        return _bounded("amplitude", amplitude, lo, hi, f"a finite swing scale within [{lo}, {hi}] (1.0 = nominal)")
+        return finite("amplitude", amplitude, lo, hi, f"a finite swing scale within [{lo}, {hi}] (1.0 = nominal)")
 
     def _pattern(self, gait: str) -> np.ndarray:
         m = self._maps[gait]
@@ -331,10 +304,8 @@ class LocomotionController:
     def perturb(self, oscillator_index: int, duration_s: float) -> None:
         """Hold one oscillator's state (phase, amplitude) for ``duration_s`` seconds (paper Fig. 5)."""
         n = self.network.n
-        if isinstance(oscillator_index, bool) or not isinstance(oscillator_index, (int, np.integer)) \
-                or not 0 <= oscillator_index < n:
-            raise CpgConfigError("oscillator_index", oscillator_index, f"an integer in [0, {n - 1}]")
-        d = _bounded("duration_s", duration_s, 0.0, MAX_PERTURBATION_S,
+        oscillator_index = integer("oscillator_index", oscillator_index, 0, n - 1)
+        d = finite("duration_s", duration_s, 0.0, MAX_PERTURBATION_S,
                      f"a finite duration in seconds within [0, {MAX_PERTURBATION_S:g}]")
         mask = np.zeros(n, dtype=bool)
         mask[int(oscillator_index)] = d > 0.0

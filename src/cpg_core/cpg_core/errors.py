@@ -1,7 +1,10 @@
-"""The one error type of cpg_core (a bad parameter, named with its value and what is allowed) and `quote`, the
-one way every node echoes a rejected value: a short prefix, never the whole of a hostile 1 MB string."""
+"""The one error type of cpg_core (a bad parameter, named with its value and what is allowed), `quote`, the
+one way every node echoes a rejected value (a short prefix, never the whole of a hostile 1 MB string), and
+`is_finite_real`, `finite` / `integer` / `finite_range`, the one check of a number from a file, a parameter or a message."""
 from __future__ import annotations
 
+import math
+import numbers
 from typing import Any, Optional
 
 QUOTE_MAX_CHARS = 60   # longest repr of a rejected value put into a log line, a reason or /diagnostics
@@ -42,3 +45,67 @@ def undeclared_parameter_reason(parameters: list, declared: list[str], settable:
     name = next((p.name for p in parameters if p.name not in declared), "?")
     return (f"parameter {quote(name)} is not declared by this node: expected one of "
             f"{sorted(declared if settable is None else settable)}")
+
+
+def _bounds_text(lo: float, hi: float, lo_open: bool, hi_open: bool) -> str:
+    if lo == -math.inf and hi == math.inf:
+        return ""
+    if hi == math.inf:
+        return f" {'>' if lo_open else '>='} {lo:g}"
+    if lo == -math.inf:
+        return f" {'<' if hi_open else '<='} {hi:g}"
+    return f" in {'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+
+
+def is_finite_real(value: Any) -> bool:
+    """True for a finite real number: int, float or a numpy scalar, not a bool, not a string, not inf/nan (an int
+    beyond the float range, 10**400, is not finite here either)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        return False
+    try:
+        return math.isfinite(value)
+    except OverflowError:
+        return False
+
+
+def finite(where: str, value: Any, lo: float = -math.inf, hi: float = math.inf, allowed: str = "", *,
+           lo_open: bool = False, hi_open: bool = False, unit: str = "") -> float:
+    """`value` as a float if it is a finite real number (int, float or numpy scalar; not a bool, not a string)
+    within [lo, hi] (an end excluded with `lo_open` / `hi_open`); else CpgConfigError naming `where`, the value
+    and `allowed` (default: "a finite number in [lo, hi] unit", from the bounds)."""
+    allowed = allowed or f"a finite number{_bounds_text(lo, hi, lo_open, hi_open)}" + (f" {unit}" if unit else "")
+    if not is_finite_real(value):
+        raise CpgConfigError(where, value, allowed)
+    v = float(value)
+    if v < lo or v > hi or (lo_open and v == lo) or (hi_open and v == hi):
+        raise CpgConfigError(where, value, allowed)
+    return v
+
+
+def integer(where: str, value: Any, lo: float = -math.inf, hi: float = math.inf, allowed: str = "") -> int:
+    """`value` as an int if it is an integer (int or numpy integer, not a bool) in [lo, hi]; else
+    CpgConfigError naming `where`, the value and `allowed` (default: "an integer in [lo, hi]")."""
+    allowed = allowed or f"an integer{_bounds_text(lo, hi, False, False)}"
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or not lo <= value <= hi:
+        raise CpgConfigError(where, value, allowed)
+    return int(value)
+
+
+def finite_range(where: str, value: Any, minimum: float = -math.inf, *, strict: bool = False) -> tuple[float, float]:
+    """`value` as ``(low, high)`` if it is a pair (list or tuple) of finite real numbers with low < high and
+    low >= `minimum` (> with `strict`); else CpgConfigError naming `where`, the whole pair and what is allowed."""
+    floor = "" if minimum == -math.inf else f" and min {'>' if strict else '>='} {minimum:g}"
+    allowed = f"[min, max], two finite numbers with min < max{floor}"
+    try:   # any sequence of two (list, tuple, numpy array, a ROS double array); not a string or a mapping
+        pair = [] if isinstance(value, (str, bytes, dict)) else list(value)
+    except TypeError:
+        pair = []
+    if len(pair) != 2:
+        raise CpgConfigError(where, value, allowed)
+    try:
+        lo, hi = (finite(where, v) for v in pair)
+    except CpgConfigError:
+        raise CpgConfigError(where, pair, allowed) from None
+    if not minimum <= lo < hi or (strict and lo == minimum):
+        raise CpgConfigError(where, pair, allowed)
+    return lo, hi

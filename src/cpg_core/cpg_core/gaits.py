@@ -7,7 +7,6 @@ dphi_ij = theta_j - theta_i = 2 pi (lag_i - lag_j). Adding a gait is a YAML edit
 """
 from __future__ import annotations
 
-import math
 import os
 from dataclasses import dataclass
 from typing import Any, Mapping
@@ -15,7 +14,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from .config import load_yaml
-from .errors import CpgConfigError
+from .errors import CpgConfigError, finite
 from .network import TWO_PI
 
 PAPER_LEGS = ("LF", "RF", "RH", "LH")
@@ -67,11 +66,7 @@ class GaitTable:
 
 
 def _lag(where: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise CpgConfigError(where, value, "a finite number in [0, 1) (cycle fraction)")
-    if not 0.0 <= value < 1.0:
-        raise CpgConfigError(where, value, "a cycle fraction in [0, 1)")
-    return float(value)
+    return finite(where, value, 0.0, 1.0, "a cycle fraction in [0, 1)", hi_open=True)
 
 
 def gait_table_from_dict(data: Mapping[str, Any], legs: tuple[str, ...] = PAPER_LEGS) -> GaitTable:
@@ -94,9 +89,7 @@ def gait_table_from_dict(data: Mapping[str, Any], legs: tuple[str, ...] = PAPER_
         values = tuple(_lag(f"gaits.{name}.lags.{leg}", lags[leg]) for leg in legs)
         duty = spec.get("duty_factor")
         if duty is not None:
-            if isinstance(duty, bool) or not isinstance(duty, (int, float)) or not 0.0 < duty < 1.0:
-                raise CpgConfigError(f"gaits.{name}.duty_factor", duty, "a number in (0, 1)")
-            duty = float(duty)
+            duty = finite(f"gaits.{name}.duty_factor", duty, 0.0, 1.0, "a number in (0, 1)", lo_open=True, hi_open=True)
         gaits[name] = Gait(name, values, tuple(legs), duty, str(spec.get("description", "")))
     return GaitTable(tuple(legs), gaits)
 

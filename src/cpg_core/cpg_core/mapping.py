@@ -31,7 +31,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from .config import load_yaml
-from .errors import CpgConfigError
+from .errors import CpgConfigError, finite
 from .profile import ROLES, RobotProfile
 
 FIELDS = ("centre_deg", "gain_deg", "lead_cycles", "polarity")
@@ -148,17 +148,11 @@ class MappingProfile:
         return self.resolved[None].frequency_hz
 
 
-def _number(where: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise CpgConfigError(where, value, "a finite number")
-    return float(value)
-
-
 def _knots(where: str, value: Any) -> tuple[float, ...]:
     allowed = "a non-empty list of finite numbers > 0, strictly increasing"
     if not isinstance(value, (list, tuple)) or not value:
         raise CpgConfigError(where, value, allowed)
-    knots = tuple(_number(where, x) for x in value)
+    knots = tuple(finite(where, x) for x in value)
     if knots[0] <= 0 or any(b <= a for a, b in zip(knots, knots[1:])):
         raise CpgConfigError(where, value, allowed)
     return knots
@@ -191,7 +185,7 @@ def _schedule(where: str, field: str, spec: Mapping[str, Any]) -> Schedule:
 def _check_field(where: str, field: str, value: Any) -> float | Schedule:
     if isinstance(value, Mapping):
         return _schedule(where, field, value)
-    v = _number(where, value)
+    v = finite(where, value)
     if field == "gain_deg" and v < 0:
         raise CpgConfigError(where, v, "a gain >= 0 degrees (use polarity -1 to mirror)")
     if field == "polarity" and v not in (-1.0, 1.0):
@@ -223,7 +217,7 @@ def _apply_legs(where: str, spec: Any, per_leg: Mapping[str, Mapping[str, dict[s
 
 
 def _frequency(where: str, value: Any) -> float:
-    v = _number(where, value)
+    v = finite(where, value)
     if v <= 0:
         raise CpgConfigError(where, v, "a frequency > 0 Hz")
     return v

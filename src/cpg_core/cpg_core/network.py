@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import CpgConfigError
+from .errors import CpgConfigError, finite, integer
 from .integrators import ButcherTableau, RungeKuttaStepper, get_method
 
 TWO_PI = 2.0 * math.pi   # one cycle of an oscillator phase, rad: the one definition in the workspace
@@ -78,13 +78,9 @@ def _matrix(name: str, value: Any, n: int, *, minimum: float | None = None) -> n
 
 def check_dt(dt: Any, maximum: float | None = None) -> float:
     """Validate a time step: a finite positive number (at most ``maximum`` if given)."""
-    if isinstance(dt, bool) or not isinstance(dt, (int, float, np.floating, np.integer)):
-        raise CpgConfigError("dt", dt, "a finite number of seconds > 0")
-    dt = float(dt)
-    if not math.isfinite(dt) or dt <= 0.0 or (maximum is not None and dt > maximum):
-        limit = f" and <= {maximum}" if maximum is not None else ""
-        raise CpgConfigError("dt", dt, f"a finite number of seconds > 0{limit}")
-    return dt
+    limit = f" and <= {maximum}" if maximum is not None else ""
+    return finite("dt", dt, 0.0, math.inf if maximum is None else maximum,
+                  f"a finite number of seconds > 0{limit}", lo_open=True)
 
 
 class OscillatorNetwork:
@@ -116,10 +112,9 @@ class OscillatorNetwork:
                 raise CpgConfigError("number of oscillators", None,
                                      "n, or omega / phase_offsets / coupling given as arrays")
             n = int(shapes[0][0])
-        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-            raise CpgConfigError("number of oscillators", n, "an integer >= 1")
-        if batch is not None and (isinstance(batch, bool) or not isinstance(batch, (int, np.integer)) or batch < 1):
-            raise CpgConfigError("batch", batch, "None or an integer >= 1")
+        n = integer("number of oscillators", n, 1)
+        if batch is not None:
+            batch = integer("batch", batch, 1, allowed="None or an integer >= 1")
         self.n = n
         self.batched = batch is not None
         self.batch_size = int(batch) if batch is not None else 1
@@ -338,9 +333,7 @@ class OscillatorNetwork:
     def run(self, duration: float, dt: float) -> None:
         """Advance by ``duration`` seconds in steps of at most ``dt`` (validated)."""
         dt = check_dt(dt)
-        if isinstance(duration, bool) or not isinstance(duration, (int, float)) or not math.isfinite(duration) \
-                or duration < 0:
-            raise CpgConfigError("duration", duration, "a finite number of seconds >= 0")
+        duration = finite("duration", duration, 0.0, allowed="a finite number of seconds >= 0")
         if duration == 0:
             return
         steps = max(1, int(math.ceil(duration / dt - 1e-9)))

@@ -1,15 +1,13 @@
 """Robot profile: joint names, order, limits and the URBI boundary, read from config (e.g. aibo_ers7.yaml)."""
 from __future__ import annotations
 
-import math
 import os
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
 from .config import load_yaml
-from .errors import CpgConfigError
+from .errors import CpgConfigError, finite
 
 ROLES = ("j1", "j2", "j3")
 
@@ -95,12 +93,6 @@ class RobotProfile:
         raise CpgConfigError("joint", f"{leg}/{role}", f"a leg in {list(self.legs)} and a role in {list(ROLES)}")
 
 
-def _number(where: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise CpgConfigError(where, value, "a finite number")
-    return float(value)
-
-
 def load_robot_profile(name_or_path: str | os.PathLike = "aibo_ers7") -> RobotProfile:
     """Load and validate a robot profile: a name (``'aibo_ers7'`` -> ``aibo_ers7.yaml``) or a path."""
     ref = str(name_or_path)
@@ -117,25 +109,25 @@ def load_robot_profile(name_or_path: str | os.PathLike = "aibo_ers7") -> RobotPr
             raise CpgConfigError(f"{where}.leg", raw.get("leg"), f"one of {list(legs)}")
         if raw.get("role") not in ROLES:
             raise CpgConfigError(f"{where}.role", raw.get("role"), f"one of {list(ROLES)}")
-        lower, upper = _number(f"{where}.lower", raw.get("lower")), _number(f"{where}.upper", raw.get("upper"))
+        lower, upper = finite(f"{where}.lower", raw.get("lower")), finite(f"{where}.upper", raw.get("upper"))
         if not lower < upper:
             raise CpgConfigError(f"{where}.lower/upper", (lower, upper), "lower < upper (radians)")
-        vmax = _number(f"{where}.max_velocity", raw.get("max_velocity"))
+        vmax = finite(f"{where}.max_velocity", raw.get("max_velocity"))
         if vmax <= 0:
             raise CpgConfigError(f"{where}.max_velocity", vmax, "a positive speed in rad/s")
         urbi = None
         if raw.get("urbi") is not None:
             u = raw["urbi"]
-            rng = tuple(_number(f"{where}.urbi.range_deg", v) for v in u.get("range_deg", ()))
+            rng = tuple(finite(f"{where}.urbi.range_deg", v) for v in u.get("range_deg", ()))
             if len(rng) != 2 or not rng[0] < rng[1]:
                 raise CpgConfigError(f"{where}.urbi.range_deg", u.get("range_deg"), "[min, max] degrees, min < max")
-            sign = _number(f"{where}.urbi.sign", u.get("sign", 1.0))
+            sign = finite(f"{where}.urbi.sign", u.get("sign", 1.0))
             if sign not in (-1.0, 1.0):
                 raise CpgConfigError(f"{where}.urbi.sign", sign, "+1 or -1")
             device = str(u.get("device", ""))
             if not device.isidentifier():
                 raise CpgConfigError(f"{where}.urbi.device", device, "a URBI identifier such as legLF1")
-            urbi = UrbiDevice(device, sign, _number(f"{where}.urbi.offset_deg", u.get("offset_deg", 0.0)), rng)
+            urbi = UrbiDevice(device, sign, finite(f"{where}.urbi.offset_deg", u.get("offset_deg", 0.0)), rng)
         joints.append(Joint(str(raw["name"]), raw["leg"], raw["role"], lower, upper, vmax, urbi))
     names = [j.name for j in joints]
     if len(set(names)) != len(names):

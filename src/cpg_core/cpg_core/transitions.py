@@ -32,7 +32,7 @@ from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
-from .errors import CpgConfigError
+from .errors import CpgConfigError, finite
 from .network import TWO_PI, OscillatorNetwork, pattern_error, pattern_offsets, wrap_pi
 
 
@@ -75,9 +75,7 @@ class TransitionSettings:
 
     def validate(self) -> None:
         for name in ("duration_s", "tolerance_rad", "tie_tolerance_rad"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
-                raise CpgConfigError(f"transition.{name}", v, "a finite number >= 0")
+            finite(f"transition.{name}", getattr(self, name), 0.0)
         if self.tie_tolerance_rad >= math.pi / 2:
             raise CpgConfigError("transition.tie_tolerance_rad", self.tie_tolerance_rad, "a number < pi/2")
         if not isinstance(self.feed_forward, bool):

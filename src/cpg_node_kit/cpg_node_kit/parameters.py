@@ -6,8 +6,9 @@ where the default is a float (`-p frequency_hz:=2`, `ros2 param set ... rate_hz 
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any, Callable, Iterable, Mapping
 
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.exceptions import ParameterNotDeclaredException
@@ -37,6 +38,14 @@ def typed(name: str, value: Any, default: Any) -> Any:
     return value
 
 
+@dataclass(frozen=True)
+class Derived:
+    """A parameter whose default lives in another file (its one source), read from the values declared before
+    it, e.g. cpg_node's command ranges from the `network_file` the node was given."""
+    default: Callable[[Mapping[str, Any]], Any]
+    description: str
+
+
 def load_defaults(file_name: str, node_name: str) -> tuple[dict[str, Any], dict[str, str]]:
     """(defaults, descriptions) of `node_name` from the params file `file_name` (cpg_core.config lookup)."""
     path = find_config(file_name)
@@ -47,8 +56,8 @@ def declare_parameters(node: Node, file_name: str, *, runtime: Iterable[str] = (
                        extra: Mapping[str, Any] | None = None) -> dict[str, Any]:
     """Declare every parameter of the node's params file; return {name: value in force, typed as its default}.
 
-    `extra` are parameters with no YAML default (value None = unset, e.g. cpg_node's frequency_hz: the
-    mapping's frequency), described in the file's comments like the others.
+    `extra` are parameters not in the node's file, declared after its parameters: a value (None = unset), or
+    a `Derived` default computed from the parameters declared so far, with its own description.
     """
     defaults, descriptions = load_defaults(file_name, node.get_name())
     defaults = {**defaults, **(extra or {})}
@@ -58,6 +67,8 @@ def declare_parameters(node: Node, file_name: str, *, runtime: Iterable[str] = (
     values: dict[str, Any] = {}
     for name, default in defaults.items():
         text = descriptions.get(name) or f"see config/{source}"
+        if isinstance(default, Derived):
+            text, default = default.description, default.default(values)
         # dynamic typing: rclpy would refuse an int for a double parameter; `typed` checks the type instead
         declared = node.declare_parameter(name, default, ParameterDescriptor(
             dynamic_typing=True, read_only=name not in runtime, description=f"{text} (default {default!r})"))

@@ -61,20 +61,33 @@ from sensor_msgs.msg import JointState  # noqa: E402
 from std_msgs.msg import Float64, String  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
-from cpg_core import CpgConfigError, LocomotionController, load_gait_table, wrap_pi  # noqa: E402
+from cpg_core import (CpgConfigError, LocomotionController, load_gait_table, load_network_config,  # noqa: E402
+                      wrap_pi)
+from cpg_core.errors import finite_range  # noqa: E402
 from cpg_node_kit.diagnostics import OK, WARN, diagnostic_array, diagnostic_status  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
-from cpg_node_kit.parameters import declare_parameters  # noqa: E402
+from cpg_node_kit.parameters import Derived, declare_parameters  # noqa: E402
 from cpg_node_kit.rejections import RejectionLog  # noqa: E402
 
 from .cmd_vel import CmdVelInput  # noqa: E402
 from .timing import RateMonitor, StepClock  # noqa: E402
-from .validation import cdr_string, check_gait, check_number, check_range  # noqa: E402
+from .validation import cdr_string, check_gait, check_number  # noqa: E402
 
 NODE_NAME = "cpg_node"
 PARAMS_FILE = "cpg_node.yaml"
 # Parameters that can change while the node runs; every other parameter is read-only.
 RUNTIME_PARAMETERS = ("gait", "frequency_hz", "amplitude", "rate_hz")
+# Parameters whose default is the network file's `commands:` section, the one source of the command ranges.
+COMMAND_RANGES = {
+    "frequency_range_hz": Derived(
+        lambda p: list(load_network_config(p["network_file"]).frequency_range_hz),
+        "(read-only) allowed gait cycle frequency commands [min, max], Hz; default: network_file's "
+        "commands.frequency_range_hz"),
+    "amplitude_range": Derived(
+        lambda p: list(load_network_config(p["network_file"]).amplitude_range),
+        "(read-only) allowed amplitude commands [min, max]; zero is not an amplitude command: use the cpg/stop "
+        "service; default: network_file's commands.amplitude_range"),
+}
 
 RELIABLE_10 = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -87,13 +100,13 @@ class CpgNode(Node):
         self._syncing = False   # True while the node itself writes parameters (no validation, no re-apply)
         self._limiter_reported = (0, 0)   # (ticks, limited ticks) at the last /diagnostics
 
-        p = declare_parameters(self, PARAMS_FILE, runtime=RUNTIME_PARAMETERS)
+        p = declare_parameters(self, PARAMS_FILE, runtime=RUNTIME_PARAMETERS, extra=COMMAND_RANGES)
         self.rejections = RejectionLog(self.get_logger(), check_number(
             "reject_log_period_s", p["reject_log_period_s"], (0.0, 3600.0), "s"))
 
-        self.frequency_range_hz = check_range("frequency_range_hz", p["frequency_range_hz"])
-        self.amplitude_range = check_range("amplitude_range", p["amplitude_range"])
-        self.rate_range_hz = check_range("rate_range_hz", p["rate_range_hz"])
+        self.frequency_range_hz = finite_range("frequency_range_hz", p["frequency_range_hz"])
+        self.amplitude_range = finite_range("amplitude_range", p["amplitude_range"])
+        self.rate_range_hz = finite_range("rate_range_hz", p["rate_range_hz"])
         rate_hz = check_number("rate_hz", p["rate_hz"], self.rate_range_hz, "Hz")
         self.rate_hz = rate_hz
         state_rate_hz = check_number("state_rate_hz", p["state_rate_hz"], (0.1, rate_hz), "Hz")

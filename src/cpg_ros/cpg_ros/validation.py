@@ -5,38 +5,20 @@ allowed, so a topic command, `ros2 param set` and /diagnostics all report the sa
 """
 from __future__ import annotations
 
-import math
 import re
 import struct
 from typing import Any, Optional, Sequence
 
-from cpg_core import CpgConfigError
+from cpg_core import CpgConfigError, finite
 
 # CDR encapsulation ids of a serialized message (big/little endian, XCDR1 and XCDR2 plain): byte order of lengths
 _CDR_BYTE_ORDER = {0: ">", 1: "<", 6: ">", 7: "<"}
 _CONTROL_CHARACTER = re.compile(r"[\x00-\x1f\x7f]")
 
 
-def check_range(name: str, value: Sequence[Any]) -> tuple[float, float]:
-    """A ``[min, max]`` pair from the params file: finite numbers with min < max."""
-    try:
-        lo, hi = (float(v) for v in value)
-    except (TypeError, ValueError):
-        raise CpgConfigError(name, value, "[min, max], two numbers") from None
-    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-        raise CpgConfigError(name, list(value), "[min, max] with finite min < max")
-    return lo, hi
-
-
 def check_number(name: str, value: Any, allowed: tuple[float, float], unit: str = "") -> float:
     """A finite real number inside the inclusive range ``allowed``."""
-    lo, hi = allowed
-    what = f"a finite number in [{lo:g}, {hi:g}]" + (f" {unit}" if unit else "")
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise CpgConfigError(name, value, what)
-    if not math.isfinite(value) or not lo <= value <= hi:
-        raise CpgConfigError(name, value, what)
-    return float(value)
+    return finite(name, value, *allowed, unit=unit)
 
 
 def check_gait(value: Any, allowed: Sequence[str]) -> str:

@@ -32,7 +32,8 @@ from typing import Any
 import numpy as np
 
 from cpg_core.config import load_yaml
-from cpg_core.errors import CpgConfigError
+from cpg_core.errors import CpgConfigError, finite
+from cpg_core.network import TWO_PI
 from cpg_core.profile import RobotProfile, load_robot_profile
 
 GEOMETRY_FILE = "aibo_ers7_geometry.yaml"
@@ -78,15 +79,7 @@ class LegGeometry:
 
 
 def _positive(where: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
-        raise CpgConfigError(where, value, "a positive finite length in metres")
-    return float(value)
-
-
-def _finite(where: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise CpgConfigError(where, value, "a finite number")
-    return float(value)
+    return finite(where, value, 0.0, allowed="a positive finite length in metres", lo_open=True)
 
 
 def load_leg_geometries(geometry: str | os.PathLike | dict = GEOMETRY_FILE,
@@ -110,10 +103,10 @@ def load_leg_geometries(geometry: str | os.PathLike | dict = GEOMETRY_FILE,
             leg=leg,
             hip=(hx * prof.fore_sign(leg), hy * prof.side_sign(leg), 0.0),
             thigh_length=_positive("thigh.length", thigh.get("length")),
-            thigh_fore_aft=_finite("thigh.fore_aft", thigh.get("fore_aft")),
-            thigh_outward=_finite("thigh.outward", thigh.get("outward")),
+            thigh_fore_aft=finite("thigh.fore_aft", thigh.get("fore_aft")),
+            thigh_outward=finite("thigh.outward", thigh.get("outward")),
             shank_length=_positive(f"shank.{'front' if front else 'hind'}.length", part.get("length")),
-            shank_angle=math.radians(_finite(f"shank.{'front' if front else 'hind'}.angle_deg",
+            shank_angle=math.radians(finite(f"shank.{'front' if front else 'hind'}.angle_deg",
                                              part.get("angle_deg"))),
             lower=tuple(j.lower for j in joints),
             upper=tuple(j.upper for j in joints),

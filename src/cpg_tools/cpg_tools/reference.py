@@ -18,7 +18,6 @@ leg's hip (J1/J2 axes): x forward (body), y outward, z up.
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import sys
 from dataclasses import dataclass, field
@@ -29,7 +28,8 @@ import numpy as np
 import yaml
 
 from cpg_core.config import load_yaml
-from cpg_core.errors import CpgConfigError
+from cpg_core.errors import CpgConfigError, finite, integer
+from cpg_core.network import TWO_PI
 from .kinematics import LegGeometry, inverse_kinematics, load_leg_geometries
 from cpg_core.profile import ROLES
 
@@ -72,13 +72,6 @@ class ReferenceGait:
         return self.front if front else self.hind
 
 
-def _number(where: str, value: Any, lo: float = -math.inf, hi: float = math.inf, allowed: str = "") -> float:
-    ok = not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
-    if not ok or not lo <= float(value) <= hi:
-        raise CpgConfigError(where, value, allowed or f"a finite number in [{lo}, {hi}]")
-    return float(value)
-
-
 def parse_reference_gait(data: dict) -> ReferenceGait:
     """Validate a reference-gait mapping (the contents of ``reference_gait.yaml``)."""
     if not isinstance(data, dict):
@@ -94,23 +87,22 @@ def parse_reference_gait(data: dict) -> ReferenceGait:
         if unknown:
             raise CpgConfigError(f"{key} keys", sorted(unknown), f"only {sorted(known)}")
         return FootLocus(
-            step_length=_number(f"{key}.step_length_m", raw.get("step_length_m"), 0.0, 0.2),
-            step_height=_number(f"{key}.step_height_m", raw.get("step_height_m"), 0.0, 0.1),
-            stance_height=_number(f"{key}.stance_height_m", raw.get("stance_height_m"), 0.01, 0.2),
-            neutral_x=_number(f"{key}.neutral_x_m", raw.get("neutral_x_m"), -0.2, 0.2),
-            lateral=_number(f"{key}.lateral_m", raw.get("lateral_m"), -0.2, 0.2),
-            swing_outward=_number(f"{key}.swing_outward_m", raw.get("swing_outward_m", 0.0), -0.1, 0.1),
+            step_length=finite(f"{key}.step_length_m", raw.get("step_length_m"), 0.0, 0.2),
+            step_height=finite(f"{key}.step_height_m", raw.get("step_height_m"), 0.0, 0.1),
+            stance_height=finite(f"{key}.stance_height_m", raw.get("stance_height_m"), 0.01, 0.2),
+            neutral_x=finite(f"{key}.neutral_x_m", raw.get("neutral_x_m"), -0.2, 0.2),
+            lateral=finite(f"{key}.lateral_m", raw.get("lateral_m"), -0.2, 0.2),
+            swing_outward=finite(f"{key}.swing_outward_m", raw.get("swing_outward_m", 0.0), -0.1, 0.1),
         )
 
     samples = data.get("samples_per_cycle")
-    if isinstance(samples, bool) or not isinstance(samples, int) or not 16 <= samples <= 65536:
-        raise CpgConfigError("samples_per_cycle", samples, "an integer in [16, 65536]")
+    samples = integer("samples_per_cycle", samples, 16, 65536)
     return ReferenceGait(
         name=str(data.get("name", "reference")),
         gait=str(data.get("gait", "walk")),
-        frequency_hz=_number("frequency_hz", data.get("frequency_hz"), 1e-3, 50.0,
+        frequency_hz=finite("frequency_hz", data.get("frequency_hz"), 1e-3, 50.0,
                              "a positive gait frequency in Hz, at most 50"),
-        duty_factor=_number("duty_factor", data.get("duty_factor"), 0.05, 0.95, "a stance fraction in [0.05, 0.95]"),
+        duty_factor=finite("duty_factor", data.get("duty_factor"), 0.05, 0.95, "a stance fraction in [0.05, 0.95]"),
         samples_per_cycle=samples,
         front=locus("front"),
         hind=locus("hind"),
@@ -363,8 +355,7 @@ def derive_cpg_mapping(trajectories: JointTrajectories, reference_leg: str = "LF
     n = len(trajectories.phase)
     if not np.allclose(trajectories.phase, uniform_phase(n)):
         raise CpgConfigError("trajectory phase", "non-uniform samples", "phase[n] = n / N over one cycle")
-    if not (math.isfinite(trajectories.frequency_hz) and trajectories.frequency_hz > 0):
-        raise CpgConfigError("frequency_hz", trajectories.frequency_hz, "a positive finite frequency")
+    finite("frequency_hz", trajectories.frequency_hz, 0.0, allowed="a positive finite frequency", lo_open=True)
 
     series = {leg: [_fit(q[:, k], gain_method) for k in range(3)] for leg, q in trajectories.angles.items()}
     psi_ref = series[reference_leg][0][2]

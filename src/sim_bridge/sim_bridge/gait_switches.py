@@ -18,7 +18,7 @@ import numpy as np
 
 from cpg_core.config import load_yaml
 from cpg_core.controller import LocomotionController
-from cpg_core.errors import CpgConfigError
+from cpg_core.errors import CpgConfigError, finite
 from cpg_core.mapping import MappingProfile, load_mapping
 
 from .metrics import tilt_from_quaternions
@@ -57,8 +57,7 @@ def run_switch_sequence(sequence: Sequence[str] | None = None, frequency_hz: flo
     cycles = float(plan["cycles_per_gait"] if cycles_per_gait is None else cycles_per_gait)
     if not sequence:
         raise CpgConfigError("sequence", sequence, "a non-empty list of gait names")
-    if not math.isfinite(cycles) or cycles <= 0:
-        raise CpgConfigError("cycles_per_gait", cycles, "a positive number of gait cycles")
+    finite("cycles_per_gait", cycles, 0.0, allowed="a positive number of gait cycles", lo_open=True)
     with AiboSim(config=config, friction=friction) as sim:
         profile = mapping if isinstance(mapping, MappingProfile) else load_mapping(mapping or runner["mapping"],
                                                                                    sim.profile)

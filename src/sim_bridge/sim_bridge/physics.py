@@ -21,7 +21,7 @@ import numpy as np
 import pybullet as pb
 
 from cpg_core.config import load_yaml
-from cpg_core.errors import CpgConfigError
+from cpg_core.errors import CpgConfigError, finite
 from cpg_core.profile import RobotProfile, load_robot_profile
 
 # physics.constraint_solver values: PyBullet's iterative sequential-impulse solver, or a direct (Dantzig) solve of
@@ -67,10 +67,7 @@ def find_urdf(name: str = "aibo_ers7.urdf") -> Path:
 
 
 def _positive(section: dict[str, Any], key: str, where: str) -> float:
-    value = section.get(key)
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value) or value <= 0:
-        raise CpgConfigError(f"{where}.{key}", value, "a positive finite number")
-    return float(value)
+    return finite(f"{where}.{key}", section.get(key), 0.0, allowed="a positive finite number", lo_open=True)
 
 
 class AiboSim:
@@ -94,16 +91,13 @@ class AiboSim:
         cfg = load_yaml(config)
         phys, servo, reset, fall = cfg["physics"], cfg["servo"], cfg["reset"], cfg["fall"]
         self.dt = _positive(phys, "timestep_s", "physics")
-        self.friction = float(phys["foot_friction"]) if friction is None else float(friction)
-        if not np.isfinite(self.friction) or self.friction < 0:
-            raise CpgConfigError("friction", friction, "a finite friction coefficient >= 0")
+        self.friction = finite("friction", phys["foot_friction"] if friction is None else friction, 0.0,
+                               "a finite friction coefficient >= 0")
         self.torque_limit_nm = (_positive(servo, "torque_limit_nm", "servo") if torque_limit_nm is None
-                                else float(torque_limit_nm))
-        if not np.isfinite(self.torque_limit_nm) or self.torque_limit_nm <= 0:
-            raise CpgConfigError("torque_limit_nm", torque_limit_nm, "a positive torque in N m")
-        self.mass_scale = float(mass_scale) if isinstance(mass_scale, (int, float)) else float("nan")
-        if not np.isfinite(self.mass_scale) or not 0.1 <= self.mass_scale <= 10.0:
-            raise CpgConfigError("mass_scale", mass_scale, "a finite factor within [0.1, 10] (1.0 = the URDF's masses)")
+                                else finite("torque_limit_nm", torque_limit_nm, 0.0, allowed="a positive torque in N m",
+                                            lo_open=True))
+        self.mass_scale = finite("mass_scale", mass_scale, 0.1, 10.0,
+                                 "a finite factor within [0.1, 10] (1.0 = the URDF's masses)")
         self._bandwidth = _positive(servo, "bandwidth_per_s", "servo")
         self._joint_damping = float(servo.get("joint_damping", 0.0))
         self._contact_threshold = float(phys.get("contact_threshold_n", 0.0))

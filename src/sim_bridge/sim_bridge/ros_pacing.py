@@ -12,19 +12,16 @@ clock, and the schedule itself does not move.
 """
 from __future__ import annotations
 
-import math
+from cpg_core.errors import finite
 
 
 class StepPacer:
     """Decides how many physics steps are due at a given wall time."""
 
     def __init__(self, dt: float, real_time_factor: float, max_lag_s: float, batch_steps: int = 1) -> None:
-        if not (math.isfinite(dt) and dt > 0):
-            raise ValueError(f"dt = {dt!r} is not allowed: expected a finite step > 0 s")
-        if not (math.isfinite(real_time_factor) and real_time_factor >= 0):
-            raise ValueError(f"real_time_factor = {real_time_factor!r} is not allowed: expected >= 0 (0 = unpaced)")
-        if not (math.isfinite(max_lag_s) and max_lag_s > 0):
-            raise ValueError(f"max_lag_s = {max_lag_s!r} is not allowed: expected a finite time > 0 s")
+        finite("dt", dt, 0.0, allowed="a finite step > 0 s", lo_open=True)
+        finite("real_time_factor", real_time_factor, 0.0, allowed=">= 0 (0 = unpaced)")
+        finite("max_lag_s", max_lag_s, 0.0, allowed="a finite time > 0 s", lo_open=True)
         self.dt = dt
         self.real_time_factor = real_time_factor
         self.max_lag_s = max_lag_s

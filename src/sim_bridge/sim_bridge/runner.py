@@ -18,7 +18,7 @@ import numpy as np
 
 from cpg_core.config import find_config, load_node_parameters, load_yaml
 from cpg_core.controller import LocomotionController
-from cpg_core.errors import CpgConfigError
+from cpg_core.errors import CpgConfigError, finite
 from cpg_core.gaits import GaitTable, load_gait_table
 from cpg_core.mapping import MappingProfile, load_mapping
 from cpg_core.network_config import NetworkConfig, load_network_config
@@ -124,10 +124,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     mapping = defaults["mapping"] if mapping is None else mapping
     rate = float(defaults["controller_rate_hz"] if controller_rate_hz is None else controller_rate_hz)
     warmup_s = float(defaults["warmup_s"] if warmup_s is None else warmup_s)
-    if not np.isfinite(duration_s) or duration_s <= 0:
-        raise CpgConfigError("duration_s", duration_s, "a positive simulated time in seconds")
-    if not np.isfinite(rate) or rate <= 0:
-        raise CpgConfigError("controller_rate_hz", rate, "a positive rate in Hz")
+    finite("duration_s", duration_s, 0.0, allowed="a positive simulated time in seconds", lo_open=True)
+    finite("controller_rate_hz", rate, 0.0, allowed="a positive rate in Hz", lo_open=True)
 
     own_sim = sim is None
     if sim is None:

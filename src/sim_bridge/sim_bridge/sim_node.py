@@ -28,7 +28,6 @@ from cpg_node_kit.stop import STOP
 
 STOP.install()   # before the slow imports: a Ctrl-C from here on is a clean stop (cpg_node_kit.stop)
 
-import math  # noqa: E402
 import sys  # noqa: E402
 import threading  # noqa: E402
 import time  # noqa: E402
@@ -47,7 +46,7 @@ from std_msgs.msg import Float64MultiArray  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
 from cpg_core.config import load_yaml  # noqa: E402
-from cpg_core.errors import CpgConfigError  # noqa: E402
+from cpg_core.errors import CpgConfigError, finite  # noqa: E402
 from cpg_core.profile import load_robot_profile  # noqa: E402
 from cpg_node_kit.diagnostics import diagnostic_array  # noqa: E402
 from cpg_node_kit.joint_targets import JointTargetContract, TargetRejected  # noqa: E402
@@ -162,11 +161,9 @@ class SimNode(Node):
     def _validate(p: dict[str, Any]) -> None:
         for name in ("state_rate_hz", "clock_rate_hz", "diagnostics_period_s", "watchdog_timeout_s", "max_lag_s",
                      "reject_log_period_s"):
-            if not (math.isfinite(p[name]) and p[name] > 0):
-                raise CpgConfigError(name, p[name], "a finite number > 0")
-        rtf = p["real_time_factor"]
-        if not (math.isfinite(rtf) and rtf >= 0):
-            raise CpgConfigError("real_time_factor", rtf, "a finite number >= 0 (0 = as fast as possible)")
+            finite(name, p[name], 0.0, lo_open=True)
+        rtf = finite("real_time_factor", p["real_time_factor"], 0.0,
+                     allowed="a finite number >= 0 (0 = as fast as possible)")
         if not p["sim_time"] and rtf != 1.0:
             raise CpgConfigError("real_time_factor", rtf, "1.0 in real-time mode (set sim_time:=true to change it)")
 

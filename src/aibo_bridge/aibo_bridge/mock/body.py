@@ -23,7 +23,7 @@ from typing import Mapping, Optional, Sequence
 import numpy as np
 
 from cpg_core.config import load_yaml
-from cpg_core.errors import CpgConfigError
+from cpg_core.errors import CpgConfigError, finite
 from cpg_tools.kinematics import GEOMETRY_FILE, LegGeometry, forward_kinematics, load_leg_geometries
 
 from ..urbi.encoder import DeviceMap, UrbiEncoder
@@ -32,10 +32,6 @@ from ..urbi.sensors import SensorMap
 ROLES = ("j1", "j2", "j3")
 
 
-def _finite(where: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise CpgConfigError(where, value, "a finite number")
-    return float(value)
 
 
 def parse_tilt_script(raw: Optional[Sequence]) -> list[tuple[float, float, float]]:
@@ -44,11 +40,11 @@ def parse_tilt_script(raw: Optional[Sequence]) -> list[tuple[float, float, float
     for k, key in enumerate(raw or ()):
         if not isinstance(key, Mapping):
             raise CpgConfigError(f"body.tilt_script[{k}]", key, "{t_s: s, roll_deg: deg, pitch_deg: deg}")
-        t_ms = _finite(f"body.tilt_script[{k}].t_s", key.get("t_s")) * 1000.0
+        t_ms = finite(f"body.tilt_script[{k}].t_s", key.get("t_s")) * 1000.0
         if keys and t_ms <= keys[-1][0]:
             raise CpgConfigError(f"body.tilt_script[{k}].t_s", key.get("t_s"), "times in increasing order")
-        keys.append((t_ms, _finite(f"body.tilt_script[{k}].roll_deg", key.get("roll_deg", 0.0)),
-                     _finite(f"body.tilt_script[{k}].pitch_deg", key.get("pitch_deg", 0.0))))
+        keys.append((t_ms, finite(f"body.tilt_script[{k}].roll_deg", key.get("roll_deg", 0.0)),
+                     finite(f"body.tilt_script[{k}].pitch_deg", key.get("pitch_deg", 0.0))))
     return keys
 
 
@@ -57,15 +53,15 @@ class BodySensors:
 
     def __init__(self, profile, sensors: SensorMap, cfg: Mapping) -> None:
         self.sensors = sensors
-        self.gravity = _finite("body.gravity_mps2", cfg.get("gravity_mps2"))
-        self.stance_height_m = _finite("body.paw_stance_height_m", cfg.get("paw_stance_height_m"))
+        self.gravity = finite("body.gravity_mps2", cfg.get("gravity_mps2"))
+        self.stance_height_m = finite("body.paw_stance_height_m", cfg.get("paw_stance_height_m"))
         tilt = cfg.get("tilt") or {}
-        self._tilt = (_finite("body.tilt.roll_deg", tilt.get("roll_deg", 0.0)),
-                      _finite("body.tilt.pitch_deg", tilt.get("pitch_deg", 0.0)))
+        self._tilt = (finite("body.tilt.roll_deg", tilt.get("roll_deg", 0.0)),
+                      finite("body.tilt.pitch_deg", tilt.get("pitch_deg", 0.0)))
         self._script = parse_tilt_script(cfg.get("tilt_script"))
         geometry_cfg = _geometry_config()
         geometry = load_leg_geometries(geometry_cfg, profile)
-        self._foot_radius = _finite("foot.radius", (geometry_cfg.get("foot") or {}).get("radius"))
+        self._foot_radius = finite("foot.radius", (geometry_cfg.get("foot") or {}).get("radius"))
         self._pressed: dict[str, tuple[tuple[float, ...], bool]] = {}   # paw -> (its leg's degrees, pressed)
         by_joint = UrbiEncoder(profile).by_joint
         # per paw: its leg's geometry and the J1, J2, J3 device maps (URBI degrees -> profile radians)
@@ -75,7 +71,7 @@ class BodySensors:
 
     def set_tilt(self, roll_deg: float, pitch_deg: float) -> None:
         """Hold the trunk at this roll and pitch from now on (replaces the script)."""
-        self._tilt = (_finite("roll_deg", roll_deg), _finite("pitch_deg", pitch_deg))
+        self._tilt = (finite("roll_deg", roll_deg), finite("pitch_deg", pitch_deg))
         self._script = []
 
     def tilt_at(self, now_ms: float) -> tuple[float, float]:

@@ -8,12 +8,11 @@ tags must match ``[A-Za-z0-9_]+``. Anything else raises `LocalProtocolError` and
 from __future__ import annotations
 
 import math
-import numbers
 import re
 from dataclasses import dataclass
 from typing import Iterable, Mapping
 
-from cpg_core.errors import quote
+from cpg_core.errors import is_finite_real, quote
 
 from .errors import LocalProtocolError
 
@@ -43,12 +42,9 @@ class DeviceMap:
 
 
 def _finite(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+    if not is_finite_real(value) or not math.isfinite(math.degrees(value)):   # 1e308 rad overflows in degrees
         raise LocalProtocolError(f"{name} = {value!r} is not allowed: expected a finite number (radians)")
-    v = float(value)
-    if not math.isfinite(v) or not math.isfinite(math.degrees(v)):   # 1e308 rad overflows in degrees
-        raise LocalProtocolError(f"{name} = {value!r} is not allowed: expected a finite number (radians)")
-    return v
+    return float(value)
 
 
 def check_tag(tag) -> str:

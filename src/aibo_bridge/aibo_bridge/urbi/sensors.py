@@ -8,14 +8,12 @@ its range, or not a finite number) raises `SensorValueError` naming the device, 
 """
 from __future__ import annotations
 
-import math
-import numbers
 import os
 from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
 from cpg_core.config import load_yaml
-from cpg_core.errors import CpgConfigError
+from cpg_core.errors import CpgConfigError, finite, is_finite_real
 
 from .encoder import _IDENT
 from .errors import RemoteProtocolError
@@ -66,7 +64,7 @@ class SensorMap:
             lo, hi = self.paw_range
         else:
             raise SensorValueError(f"{device!r} is not a sensor of the profile: expected one of {list(self.devices)}")
-        if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value):
+        if not is_finite_real(value):
             raise SensorValueError(f"{device} = {value!r} rejected: expected a finite number in [{lo:g}, {hi:g}]")
         if not lo <= value <= hi:
             raise SensorValueError(f"{device} = {value!r} rejected: outside the sensor's range [{lo:g}, {hi:g}]")
@@ -87,16 +85,12 @@ class SensorMap:
         return value >= self.paw_pressed_at
 
 
-def _number(where: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise CpgConfigError(where, value, "a finite number")
-    return float(value)
 
 
 def _range(where: str, value: Any) -> tuple[float, float]:
     if not isinstance(value, (list, tuple)) or len(value) != 2:
         raise CpgConfigError(where, value, "[min, max]")
-    lo, hi = (_number(where, v) for v in value)
+    lo, hi = (finite(where, v) for v in value)
     if not lo < hi:
         raise CpgConfigError(where, value, "[min, max] with min < max")
     return lo, hi
@@ -120,14 +114,14 @@ def sensor_map_from_config(data: Mapping, legs: Sequence[str]) -> SensorMap:
         raw = acc.get(axis)
         if not isinstance(raw, Mapping):
             raise CpgConfigError(f"sensors.accelerometer.{axis}", raw, "{device: <name>, sign: +1 or -1}")
-        sign = _number(f"sensors.accelerometer.{axis}.sign", raw.get("sign", 1.0))
+        sign = finite(f"sensors.accelerometer.{axis}.sign", raw.get("sign", 1.0))
         if sign not in (-1.0, 1.0):
             raise CpgConfigError(f"sensors.accelerometer.{axis}.sign", sign, "+1 or -1")
         axes.append(AccelAxis(axis, _device(f"sensors.accelerometer.{axis}.device", raw.get("device")), sign))
-    scale = _number("sensors.accelerometer.scale", acc.get("scale", 1.0))
+    scale = finite("sensors.accelerometer.scale", acc.get("scale", 1.0))
     if scale <= 0:
         raise CpgConfigError("sensors.accelerometer.scale", scale, "a positive factor (device unit -> m/s^2)")
-    noise = _number("sensors.accelerometer.noise_mps2", acc.get("noise_mps2"))
+    noise = finite("sensors.accelerometer.noise_mps2", acc.get("noise_mps2"))
     if noise <= 0:
         raise CpgConfigError("sensors.accelerometer.noise_mps2", noise,
                              "a positive standard deviation in m/s^2 (a covariance of 0 means 'unknown')")
@@ -139,7 +133,7 @@ def sensor_map_from_config(data: Mapping, legs: Sequence[str]) -> SensorMap:
         raise CpgConfigError("sensors.paws.devices", sorted(by_leg), f"one paw device for each leg of {list(legs)}")
     paw_devices = tuple(_device(f"sensors.paws.devices.{leg}", by_leg[leg]) for leg in legs)
     paw_range = _range("sensors.paws.range", paws.get("range"))
-    pressed_at = _number("sensors.paws.pressed_at", paws.get("pressed_at"))
+    pressed_at = finite("sensors.paws.pressed_at", paws.get("pressed_at"))
     if not paw_range[0] < pressed_at <= paw_range[1]:
         raise CpgConfigError("sensors.paws.pressed_at", pressed_at, f"a threshold inside {list(paw_range)}")
     every = [a.device for a in axes] + list(paw_devices)
