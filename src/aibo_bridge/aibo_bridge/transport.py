@@ -22,55 +22,21 @@ import select
 import socket
 import threading
 import time
-from dataclasses import dataclass
 from typing import Optional
 
 from cpg_core.errors import quote
 
 from cpg_node_kit.stats import summarise_ms
 
+from .link_config import LinkConfig
+from .link_session import LinkSession
 from .urbi import (MalformedLine, NumberEvent, ServerError, SystemEvent, UrbiEncoder, UrbiParser,
                    LocalProtocolError)
 from .sensor_readback import SensorReadback
 
+__all__ = ["LinkConfig", "LinkLost", "UrbiLink"]
+
 PING_TAG = "rtt"
-
-
-@dataclass(frozen=True)
-class LinkConfig:
-    host: str
-    port: int
-    frame_period_s: float
-    connect_timeout_s: float
-    reconnect_backoff_initial_s: float
-    reconnect_backoff_max_s: float
-    silence_timeout_s: float
-    ping_period_s: float
-    motors_off_on_shutdown: bool
-    realtime_priority: int = 0        # > 0: run the link thread SCHED_FIFO at this priority (needs CAP_SYS_NICE)
-    # the back-off starts afresh only after a connection stayed up this long with read-back arriving (a server
-    # that accepts and closes at once must not get a reconnect every reconnect_backoff_initial_s)
-    reconnect_backoff_reset_after_s: float = 3.0
-    # no new targets for this long (the CPG node is gone): stop sending frames; the servos hold the last ones
-    targets_timeout_s: float = 1.0
-
-    def __post_init__(self) -> None:
-        from cpg_core.errors import CpgConfigError
-        if not self.host or not isinstance(self.host, str):
-            raise CpgConfigError("host", self.host, "a host name or IP address")
-        if isinstance(self.port, bool) or not isinstance(self.port, int) or not 1 <= self.port <= 65535:
-            raise CpgConfigError("port", self.port, "an int in 1..65535")
-        for name in ("frame_period_s", "connect_timeout_s", "reconnect_backoff_initial_s", "reconnect_backoff_max_s",
-                     "silence_timeout_s", "ping_period_s", "reconnect_backoff_reset_after_s", "targets_timeout_s"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
-                raise CpgConfigError(name, v, "a finite number of seconds > 0")
-        if isinstance(self.realtime_priority, bool) or not isinstance(self.realtime_priority, int) \
-                or not 0 <= self.realtime_priority <= 99:
-            raise CpgConfigError("realtime_priority", self.realtime_priority, "an int in 0..99 (0 = normal)")
-        if self.reconnect_backoff_max_s < self.reconnect_backoff_initial_s:
-            raise CpgConfigError("reconnect_backoff_max_s", self.reconnect_backoff_max_s,
-                                 f">= reconnect_backoff_initial_s ({self.reconnect_backoff_initial_s})")
 
 
 class LinkLost(Exception):
@@ -99,7 +65,6 @@ class UrbiLink:
         self.connected = False
         self.connections = 0
         self.frames_sent = 0
-        self.frames_missed = 0
         self.values_clamped = 0
         self.robot_errors = 0
         self.malformed_lines = 0
@@ -108,9 +73,8 @@ class UrbiLink:
         self.retry_in_s: Optional[float] = None
         self.targets_stale = False       # targets older than targets_timeout_s: no frames sent (servos hold)
         self.frames_held = 0             # frame ticks without a frame because the targets were stale
-        self._established = False
+        self.session = LinkSession(config)   # back-off, frame clock, silence, pings: pure state (link_session)
         self._motors_may_be_on = False   # `motors on` written and no `motors off` since (on any connection)
-        self._last_rx = 0.0
         # the last frames: (tick -> write returned) latency and write time, for /diagnostics and the benchmark
         self.write_latencies: collections.deque = collections.deque(maxlen=max(1, keep_write_latencies))
         self.frame_times: collections.deque = collections.deque(maxlen=max(1, keep_write_latencies))
@@ -142,6 +106,11 @@ class UrbiLink:
         latency = summarise_ms(p[1] for p in pairs)
         return {"frame_rate_hz": (len(pairs) - 1) / (pairs[-1][0] - pairs[0][0]),
                 "write_latency_p50_ms": latency["p50_ms"], "write_latency_p99_ms": latency["p99_ms"]}
+
+    @property
+    def frames_missed(self) -> int:
+        """Frame ticks skipped because the thread woke up more than a period late."""
+        return self.session.frames_missed
 
     @property
     def started(self) -> bool:
@@ -228,7 +197,6 @@ class UrbiLink:
             except (OSError, AttributeError) as exc:
                 self._notice("link", f"realtime_priority {cfg.realtime_priority} not applied ({exc}); "
                                      f"running with normal priority")
-        backoff = cfg.reconnect_backoff_initial_s
         while not self._stop.is_set():
             self.retry_in_s = None
             try:
@@ -241,19 +209,17 @@ class UrbiLink:
                     return                               # clean stop (motors off written if it could be)
                 except (LinkLost, OSError) as exc:
                     self.last_error = f"connection to {cfg.host}:{cfg.port} lost: {exc}"
-                    if self._established:                # it proved healthy: start the back-off afresh
-                        backoff = cfg.reconnect_backoff_initial_s
                 finally:
                     self.connected = False
                     try:
                         sock.close()
                     except OSError:
                         pass
+            backoff = self.session.failed()              # afresh only after a connection proved healthy
             self.retry_in_s = backoff
             self._notice("link", f"{self.last_error}; retrying in {backoff:.2f} s")
             if self._stop.wait(backoff):
                 return
-            backoff = min(backoff * 2.0, cfg.reconnect_backoff_max_s)
 
     def _recv(self, sock: socket.socket, parser: UrbiParser, wait: float) -> list:
         ready, _, _ = select.select([sock], [], [], max(0.0, wait))
@@ -265,17 +231,16 @@ class UrbiLink:
             return []
         if not data:
             raise LinkLost("closed by the robot")
-        self._last_rx = self.clock()
+        self.session.received(self.clock())
         return parser.feed(data)
 
     def _serve(self, sock: socket.socket) -> None:
-        cfg = self.config
-        self._established = False
+        cfg, session = self.config, self.session
         sock.settimeout(cfg.connect_timeout_s)         # bounds a blocked write
         sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         parser = UrbiParser()
-        self._last_rx = self.clock()
-        deadline = self._last_rx + cfg.connect_timeout_s
+        session.opened(self.clock())
+        deadline = self.clock() + cfg.connect_timeout_s
         ident = None
         while ident is None:
             now = self.clock()
@@ -294,38 +259,26 @@ class UrbiLink:
         self.connections += 1
         self._notice("up", f"connected to {cfg.host}:{cfg.port} as {ident} (connection {self.connections}); "
                            f"motors on, streaming read-back")
-        healthy_at, readback_at_connect = self.clock() + cfg.reconnect_backoff_reset_after_s, self._readback_seq
-        period = cfg.frame_period_s
-        next_frame = self.clock()
-        next_ping = next_frame
-        ping_sent: Optional[float] = None
+        session.streaming(self.clock(), self._readback_seq)
         while not self._stop.is_set():
-            now = self.clock()
-            for ev in self._recv(sock, parser, next_frame - now):
-                if isinstance(ev, NumberEvent) and ev.tag == PING_TAG and ping_sent is not None:
-                    self.rtt_s = self.clock() - ping_sent
-                    ping_sent = None
+            for ev in self._recv(sock, parser, session.wait_s(self.clock())):
+                rtt = session.ping_reply(self.clock()) if isinstance(ev, NumberEvent) and ev.tag == PING_TAG \
+                    else None
+                if rtt is not None:
+                    self.rtt_s = rtt
                 else:
                     self._on_event(ev)
             now = self.clock()
-            if now >= next_frame:
-                late = now - next_frame
-                if late >= period:                    # woke up too late: skip the lost ticks, never burst
-                    skipped = int(late // period)
-                    self.frames_missed += skipped
-                    next_frame += skipped * period
-                self._send_frame(sock, next_frame)
-                next_frame += period
-            if not self._established and now >= healthy_at and self._readback_seq != readback_at_connect:
-                self._established = True              # up and streaming for a while: a failure resets back-off
-            if now - self._last_rx > cfg.silence_timeout_s:
-                raise LinkLost(f"robot silent for {now - self._last_rx:.2f} s (limit {cfg.silence_timeout_s} s)")
-            if ping_sent is not None and now - ping_sent > cfg.silence_timeout_s:
-                ping_sent = None                      # lost reply; try again
-            if ping_sent is None and now >= next_ping:
+            tick = session.frame_due(now)
+            if tick is not None:
+                self._send_frame(sock, tick)
+            session.check_health(now, self._readback_seq)
+            silent = session.silence(now)
+            if silent:
+                raise LinkLost(silent)
+            if session.ping_due(now):
                 self._write(sock, self.encoder.query(PING_TAG, self.encoder.joint_names[0]))
-                ping_sent = self.clock()
-                next_ping = now + cfg.ping_period_s
+                session.ping_sent(self.clock())
         try:
             self._goodbye(sock)       # clean shutdown
         except OSError:
@@ -344,7 +297,7 @@ class UrbiLink:
             targets, targets_at = self._targets, self._targets_at
         if not targets:
             return
-        stale = self.clock() - targets_at > self.config.targets_timeout_s
+        stale = self.session.targets_stale(self.clock(), targets_at)
         if stale != self.targets_stale:
             self.targets_stale = stale
             self._notice("link", f"no joint_targets for {self.config.targets_timeout_s} s: no frames sent, the "
