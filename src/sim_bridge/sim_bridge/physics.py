@@ -92,7 +92,7 @@ class AiboSim:
         phys, servo, reset, fall = cfg["physics"], cfg["servo"], cfg["reset"], cfg["fall"]
         self.dt = _positive(phys, "timestep_s", "physics")
         self.friction = finite("friction", phys["foot_friction"] if friction is None else friction, 0.0,
-                               "a finite friction coefficient >= 0")
+                               allowed="a finite friction coefficient >= 0")
         self.torque_limit_nm = (_positive(servo, "torque_limit_nm", "servo") if torque_limit_nm is None
                                 else finite("torque_limit_nm", torque_limit_nm, 0.0, allowed="a positive torque in N m",
                                             lo_open=True))
