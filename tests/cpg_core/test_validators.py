@@ -1,0 +1,51 @@
+"""The one number check (cpg_core.errors.finite / integer / finite_range): what it accepts, and a message that
+names the parameter, the value and what is allowed."""
+import math
+
+import numpy as np
+import pytest
+
+from cpg_core.errors import CpgConfigError, finite, finite_range, integer, is_finite_real
+
+
+@pytest.mark.parametrize("value", [0, -3, 2.5, np.float64(1.5), np.int32(7), np.float32(0.25)])
+def test_finite_reals_are_accepted_as_floats(value):
+    assert is_finite_real(value)
+    out = finite("x", value)
+    assert isinstance(out, float) and out == float(value)
+
+
+@pytest.mark.parametrize("value", [True, False, np.bool_(True), "1.0", None, [1.0], math.nan, math.inf, -math.inf,
+                                   10 ** 400, complex(1, 0)])
+def test_anything_else_is_rejected_naming_the_value(value):
+    assert not is_finite_real(value)
+    with pytest.raises(CpgConfigError) as exc:
+        finite("gain", value)
+    assert exc.value.parameter == "gain" and str(exc.value).startswith("gain = ")
+    assert "expected a finite number" in str(exc.value)
+
+
+def test_bounds_and_their_text():
+    assert finite("a", 0.0, 0.0, 1.0) == 0.0 and finite("a", 1.0, 0.0, 1.0) == 1.0   # inclusive by default
+    with pytest.raises(CpgConfigError, match=r"a = 1.5 is not allowed: expected a finite number in \[0, 1\] Hz$"):
+        finite("a", 1.5, 0.0, 1.0, unit="Hz")
+    with pytest.raises(CpgConfigError, match=r"expected a finite number > 0$"):
+        finite("dt", 0.0, 0.0, lo_open=True)
+    with pytest.raises(CpgConfigError, match=r"in \[0, 1\)$"):
+        finite("lag", 1.0, 0.0, 1.0, hi_open=True)
+    with pytest.raises(CpgConfigError, match="a cycle fraction"):
+        finite("lag", -0.1, 0.0, 1.0, "a cycle fraction in [0, 1)")
+
+
+def test_integer_and_range():
+    assert integer("n", np.int64(3), 1) == 3
+    for bad in (True, 2.0, "3", 0):
+        with pytest.raises(CpgConfigError, match=r"expected an integer >= 1"):
+            integer("n", bad, 1)
+    assert finite_range("r", (0, 5)) == (0.0, 5.0)
+    assert finite_range("r", np.array([0.1, 0.2])) == (0.1, 0.2)
+    for bad in ([1.0], [2.0, 1.0], [0.0, math.inf], "ab", 3, {"a": 1, "b": 2}, [True, 2.0]):
+        with pytest.raises(CpgConfigError, match=r"r = .* expected \[min, max\], two finite numbers with min < max"):
+            finite_range("r", bad)
+    with pytest.raises(CpgConfigError, match=r"and min > 0$"):
+        finite_range("f", [0.0, 5.0], 0.0, strict=True)
