@@ -60,6 +60,8 @@ def _bounds_text(lo: float, hi: float, lo_open: bool, hi_open: bool) -> str:
 def is_finite_real(value: Any) -> bool:
     """True for a finite real number: int, float or a numpy scalar, not a bool, not a string, not inf/nan (an int
     beyond the float range, 10**400, is not finite here either)."""
+    if type(value) is float:       # the common case first: this check runs on every controller tick
+        return math.isfinite(value)
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         return False
     try:
