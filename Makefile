@@ -10,7 +10,7 @@ DEMO_DOMAIN ?= 43
 BENCH_DOMAIN ?= 44
 WS := scripts/in_workspace.sh
 
-.PHONY: all venv build test demo demo-aibo bench figures clean
+.PHONY: all venv build test demo demo-aibo bench figures mutation clean
 
 all: build
 
@@ -38,6 +38,14 @@ demo-aibo: build
 
 bench: build
 	ROS_DOMAIN_ID=$(BENCH_DOMAIN) $(WS) python scripts/bench.py $(BENCH_ARGS)
+
+# Mutation testing (cosmic-ray) of the core and the URBI boundary: reports/mutation/<target>.md lists survivors.
+$(VENV)/.mutation-installed: requirements-mutation.txt $(VENV)/.installed
+	$(VENV)/bin/pip install --quiet -r requirements-mutation.txt
+	touch $@
+
+mutation: build $(VENV)/.mutation-installed
+	$(WS) python scripts/mutation.py $(MUTATION_ARGS)
 
 figures: build
 	$(WS) install/cpg_core/lib/cpg_core/cpg_figures --out reports/figures

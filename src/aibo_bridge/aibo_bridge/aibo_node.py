@@ -21,6 +21,7 @@ from typing import Optional  # noqa: E402
 
 import numpy as np  # noqa: E402
 from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
+from rclpy.clock import Clock, ClockType  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from sensor_msgs.msg import Imu, JointState  # noqa: E402
 
@@ -76,8 +77,10 @@ class AiboNode(Node):
         self._create_sensor_publishers(str(p["base_frame_id"]))
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.create_subscription(JointState, "joint_targets", self.on_targets, 10)
-        self.create_timer(self.link_config.frame_period_s, self.on_poll)
-        self.create_timer(self.diagnostics_period_s, self.on_diagnostics)
+        # steady timers: the robot's pace is the wall clock's, also when other nodes run on simulated time
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(self.link_config.frame_period_s, self.on_poll, clock=steady)
+        self.create_timer(self.diagnostics_period_s, self.on_diagnostics, clock=steady)
 
     def start_link(self) -> None:
         """Start the link thread (connect, motors on, frames). Called by run_node inside the try whose finally

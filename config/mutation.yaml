@@ -1,0 +1,30 @@
+# What `make mutation` mutates and which tests must kill the mutants (scripts/mutation.py, cosmic-ray).
+# Each target: the source files (mutated in place in src/, restored after every mutant) and the fast unit tests
+# that cover them. A mutant that survives every test is listed in reports/mutation/<target>.md: a behaviour
+# the suite does not pin down. timeout_s bounds one test run (a mutant that loops forever counts as killed).
+targets:
+  urbi_parser:
+    modules: [src/aibo_bridge/aibo_bridge/urbi/parser.py]
+    tests: [tests/aibo_bridge/test_urbi_parser.py]
+    timeout_s: 60
+  urbi_encoder:
+    modules: [src/aibo_bridge/aibo_bridge/urbi/encoder.py]
+    tests: [tests/aibo_bridge/test_urbi_encoder.py]
+    timeout_s: 60
+  link_session:
+    modules: [src/aibo_bridge/aibo_bridge/link_session.py]
+    tests: [tests/aibo_bridge/test_link_session.py]
+    timeout_s: 60
+  joint_targets:
+    modules: [src/cpg_node_kit/cpg_node_kit/joint_targets.py]
+    tests: [tests/cpg_node_kit/test_joint_targets.py]
+    timeout_s: 60
+  cpg_core_network:
+    modules: [src/cpg_core/cpg_core/network.py, src/cpg_core/cpg_core/transitions.py, src/cpg_core/cpg_core/gaits.py]
+    tests: [tests/cpg_core/test_network.py, tests/cpg_core/test_transitions.py, tests/cpg_core/test_gaits.py]
+    timeout_s: 300
+  cpg_core_mapping:
+    modules: [src/cpg_core/cpg_core/mapping.py, src/cpg_core/cpg_core/controller.py, src/cpg_core/cpg_core/limits.py]
+    tests: [tests/cpg_core/test_mapping.py, tests/cpg_core/test_mapping_schedules.py, tests/cpg_core/test_controller.py,
+            tests/cpg_core/test_limits.py]
+    timeout_s: 300
