@@ -49,25 +49,25 @@ def test_frames_are_due_once_per_period_and_a_late_wakeup_skips_the_lost_ticks()
 
 def test_silence_is_measured_from_the_last_byte():
     s = LinkSession(CFG)
-    s.opened(5.0)
-    assert s.silence(5.9) is None
-    s.received(5.9)
-    assert s.silence(6.8) is None
-    reason = s.silence(7.0)
-    assert reason and "silent for 1.10 s" in reason and "limit 1.0 s" in reason
+    s.opened(0.5)
+    assert s.silence(1.4) is None
+    reason = s.silence(1.8)
+    assert reason and "silent for 1.30 s" in reason and "limit 1.0 s" in reason
+    s.received(1.8)
+    assert s.silence(2.7) is None and s.silence(2.9)
 
 
 def test_pings_every_period_a_reply_gives_the_rtt_and_a_lost_reply_is_retried():
     s = LinkSession(CFG)
-    s.opened(0.0)
-    s.streaming(0.0, 0)
-    assert s.ping_due(0.0)
-    s.ping_sent(0.0)
-    assert not s.ping_due(0.5)
-    assert s.ping_reply(0.004) == pytest.approx(0.004) and s.ping_reply(0.005) is None
-    assert not s.ping_due(0.9) and s.ping_due(1.0)
-    s.ping_sent(1.0)                                          # never answered
-    assert not s.ping_due(1.9) and s.ping_due(2.1)           # given up after silence_timeout_s
+    s.opened(10.0)
+    s.streaming(10.0, 0)
+    assert s.ping_due(10.0)
+    s.ping_sent(10.0)
+    assert not s.ping_due(10.5)                               # outstanding, not yet given up
+    assert s.ping_reply(10.6) == pytest.approx(0.6) and s.ping_reply(10.7) is None
+    assert not s.ping_due(10.9) and s.ping_due(11.0)
+    s.ping_sent(11.0)                                         # never answered
+    assert not s.ping_due(11.9) and s.ping_due(12.1)         # given up after silence_timeout_s
 
 
 def test_targets_go_stale_after_the_timeout():
