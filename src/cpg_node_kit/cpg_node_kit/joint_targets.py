@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import Any, Optional, Sequence
 
 import numpy as np
 
@@ -135,3 +135,19 @@ class JointTargetContract:
     def unknown_name_warning(self, name: str) -> str:
         return (f"joint_targets names unknown joint {quote(name)}: ignored (known: {', '.join(self.joint_names)}; "
                 f"the first {UNKNOWN_NAMES_KEPT} unknown names are shown on /diagnostics)")
+
+
+def receive(contract: JointTargetContract, previous: np.ndarray, msg: Any, rejections: Any,
+            warnings: Any) -> Optional[TargetUpdate]:
+    """One JointState through the contract, logged as both bridges log it: a rejection with its reason on
+    `rejections`, each new unknown name and a clamp on `warnings` (RejectionLogs). None if rejected."""
+    try:
+        update = contract.merge(previous, msg.name, msg.position, msg.velocity, msg.effort)
+    except TargetRejected as exc:
+        rejections.reject(exc.kind, exc.reason, what="joint_targets", consequence="keeping the previous targets")
+        return None
+    for name in update.new_unknown_names:
+        warnings.reject("unknown_name", contract.unknown_name_warning(name), what="joint name", warning=True)
+    if update.clamp_warning:
+        warnings.reject("clamped", update.clamp_warning, what="joint_targets", warning=True)
+    return update

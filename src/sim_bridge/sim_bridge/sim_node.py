@@ -50,7 +50,8 @@ from cpg_core.config import load_yaml  # noqa: E402
 from cpg_core.errors import CpgConfigError  # noqa: E402
 from cpg_core.profile import load_robot_profile  # noqa: E402
 from cpg_node_kit.diagnostics import diagnostic_array  # noqa: E402
-from cpg_node_kit.joint_targets import JointTargetContract, TargetRejected  # noqa: E402
+from cpg_node_kit.joint_targets import JointTargetContract  # noqa: E402
+from cpg_node_kit.joint_targets import receive as receive_targets  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.parameters import declare_parameters  # noqa: E402
 from cpg_node_kit.rejections import RejectionLog  # noqa: E402
@@ -179,18 +180,8 @@ class SimNode(Node):
     # --------------------------------------------------------------------------------------- executor callbacks
     def _on_targets(self, msg: JointState) -> None:
         received = time.monotonic_ns()
-        try:
-            update = self.contract.merge(self._commanded, msg.name, msg.position, msg.velocity, msg.effort)
-        except TargetRejected as exc:
-            self.rejections.reject(exc.kind, exc.reason, what="joint_targets",
-                                   consequence="keeping the previous targets")
-            return
-        for name in update.new_unknown_names:
-            self.warnings.reject("unknown_name", self.contract.unknown_name_warning(name), what="joint name",
-                                 warning=True)
-        if update.clamp_warning:
-            self.warnings.reject("clamped", update.clamp_warning, what="joint_targets", warning=True)
-        if not update.named:
+        update = receive_targets(self.contract, self._commanded, msg, self.rejections, self.warnings)
+        if update is None or not update.named:
             return
         self._commanded = update.positions
         self.counters.targets_received += 1
