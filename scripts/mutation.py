@@ -20,7 +20,7 @@ from pathlib import Path
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
-PACKAGES = ("cpg_core", "cpg_node_kit", "cpg_ros", "sim_bridge", "aibo_bridge")
+PACKAGES = ("cpg_core", "cpg_tools", "cpg_node_kit", "cpg_ros", "sim_bridge", "aibo_bridge")
 
 
 def run(cmd: list[str], env: dict[str, str]) -> subprocess.CompletedProcess:
