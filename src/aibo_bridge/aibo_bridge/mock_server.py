@@ -141,7 +141,7 @@ class MockUrbiServer:
         client = _Client(session, writer)
         self.clients.append(client)
         writer_task = asyncio.create_task(self._writer(client))
-        self._tasks.extend((asyncio.current_task(), writer_task))
+        self._tasks.extend(t for t in (asyncio.current_task(), writer_task) if t is not None)
         if self.faults.drop_after_s is not None:
             asyncio.get_running_loop().call_later(self.faults.drop_after_s, self._close_client, client)
         self._send(client, session.greeting())
@@ -216,13 +216,18 @@ class ServerThread:
             raise RuntimeError(f"mock URBI server did not start: {self._error!r}")
         return self
 
+    def _started(self) -> MockUrbiServer:
+        if self.server is None:
+            raise RuntimeError("mock URBI server not started: call start() first")
+        return self.server
+
     @property
     def port(self) -> int:
-        return self.server.port
+        return self._started().port
 
     @property
     def world(self) -> World:
-        return self.server.world
+        return self._started().world
 
     def call(self, fn: Callable[[MockUrbiServer], Any], timeout: float = 5.0) -> Any:
         """Run fn(server) on the server's loop and return its result (thread-safe)."""

@@ -338,6 +338,7 @@ class UrbiLink:
 
     def _on_sensor_line(self, ev) -> bool:
         """A sensor device's stream line: stored by `sensors`, or rejected (counted there) and reported."""
+        assert self.sensors is not None   # only called with sensors
         rejected = self.sensors.offer(ev)
         if rejected:
             self._notice("robot", f"sensor value rejected, not published: {rejected}")

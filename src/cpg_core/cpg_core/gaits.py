@@ -100,7 +100,7 @@ def gait_table_from_dict(data: Mapping[str, Any], legs: tuple[str, ...] = PAPER_
     return GaitTable(tuple(legs), gaits)
 
 
-def load_gait_table(name_or_path: str | os.PathLike = "gaits.yaml",
+def load_gait_table(name_or_path: "GaitTable | str | os.PathLike" = "gaits.yaml",
                     legs: tuple[str, ...] = PAPER_LEGS) -> GaitTable:
     """Load and validate a gait table file (a config name such as ``'gaits.yaml'`` or a path)."""
     if isinstance(name_or_path, GaitTable):

@@ -290,7 +290,7 @@ def mapping_from_dict(data: Mapping[str, Any], profile: RobotProfile, source: st
     return MappingProfile(str(data.get("name", source)), str(data.get("description", "")), resolved)
 
 
-def load_mapping(name_or_path: str | os.PathLike, profile: RobotProfile) -> MappingProfile:
+def load_mapping(name_or_path: "MappingProfile | str | os.PathLike", profile: RobotProfile) -> MappingProfile:
     """Load a mapping profile: a name (``'paper'`` -> ``mapping_paper.yaml``) or a path to a YAML file."""
     if isinstance(name_or_path, MappingProfile):
         return name_or_path

@@ -90,7 +90,7 @@ class TransitionSettings:
 class PatternTree:
     """Tree coordinates of a phase pattern: q_k = psi_k - psi_parent(k); the root (parent = itself) has psi = 0."""
 
-    def __init__(self, parents: Sequence[int]) -> None:
+    def __init__(self, parents: Sequence[int] | np.ndarray) -> None:
         parents = [int(p) for p in parents]
         n = len(parents)
         roots = [k for k, p in enumerate(parents) if p == k]
@@ -145,8 +145,8 @@ class PatternTransition:
 class PatternScheduler:
     """Owns the set-point pattern of a network and drives its dphi matrix through transitions."""
 
-    def __init__(self, network: OscillatorNetwork, parents: Sequence[int], pattern: Any,
-                 settings: TransitionSettings = TransitionSettings(), body: Sequence[int] | None = None) -> None:
+    def __init__(self, network: OscillatorNetwork, parents: Sequence[int] | np.ndarray, pattern: Any,
+                 settings: TransitionSettings = TransitionSettings(), body: Sequence[int] | np.ndarray | None = None) -> None:
         settings.validate()
         self.network = network
         self.tree = PatternTree(parents)

@@ -107,18 +107,18 @@ class JointTargetContract:
         new_unknown: list[str] = []
         clamped, warning = 0, ""
         for name, value in zip(names, positions):
-            i = self._index.get(name)
-            if i is None:
+            index = self._index.get(name)
+            if index is None:
                 unknown.append(name)
                 if self.unknown.note(name):
                     new_unknown.append(name)
                 continue
-            q = min(max(float(value), self.lower[i]), self.upper[i])
+            q = min(max(float(value), self.lower[index]), self.upper[index])
             if q != value:
                 clamped += 1
                 warning = warning or (f"joint_targets position of {quote(name)} = {value!r} is outside its limits "
-                                      f"[{self.lower[i]:.4g}, {self.upper[i]:.4g}] rad: clamped to {q:.4g}")
-            merged[i] = named[name] = q
+                                      f"[{self.lower[index]:.4g}, {self.upper[index]:.4g}] rad: clamped to {q:.4g}")
+            merged[index] = named[name] = q
         self.accepted += 1
         self.clamped_last = clamped
         self.clamped_total += clamped

@@ -96,4 +96,4 @@ def _name_undeclared(node: Node, settable: list[str] | None) -> None:
             return SetParametersResult(successful=False, reason=undeclared_parameter_reason(
                 parameter_list, node.list_parameters([], 0).names, settable) + suffix)
 
-    node.set_parameters_atomically = set_parameters_atomically   # type: ignore[method-assign]
+    setattr(node, "set_parameters_atomically", set_parameters_atomically)   # the service looks it up on the node

@@ -24,7 +24,7 @@ def _cell(m: GaitMetrics, key: str, fmt: str | None) -> str:
     value = getattr(m, key)
     if isinstance(value, float) and value != value:
         return "-"
-    return fmt.format(value)
+    return (fmt or "{}").format(value)
 
 
 def metrics_table(rows: Sequence[GaitMetrics], markdown: bool = False) -> str:

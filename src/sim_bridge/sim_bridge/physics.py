@@ -199,7 +199,7 @@ class AiboSim:
             q[k] = np.radians(float(pose["front" if self.profile.is_front(j.leg) else "hind"][j.role]))
         return np.clip(q, self.lower, self.upper)
 
-    def reset(self, positions: Sequence[float] | None = None, seed: int | None = None) -> None:
+    def reset(self, positions: Sequence[float] | np.ndarray | None = None, seed: int | None = None) -> None:
         """Put the robot in a start pose (default: `stand_pose`), feet just above the floor, and let it settle.
 
         The clock restarts at 0 after settling; `nominal_height` is the settled trunk height.
@@ -227,7 +227,7 @@ class AiboSim:
         self.nominal_height = float(self.base_pose()[0][2])
 
     # ------------------------------------------------------------- commands
-    def _validated(self, positions: Sequence[float]) -> np.ndarray:
+    def _validated(self, positions: Sequence[float] | np.ndarray) -> np.ndarray:
         q = np.asarray(positions, dtype=float)
         if q.shape != (len(self.joint_names),):
             raise CpgConfigError("joint targets", f"shape {q.shape}", f"({len(self.joint_names)},) in profile order")
@@ -236,7 +236,7 @@ class AiboSim:
             raise CpgConfigError("joint targets", f"non-finite values for {bad}", "finite angles in rad")
         return q
 
-    def set_targets(self, positions: Sequence[float]) -> int:
+    def set_targets(self, positions: Sequence[float] | np.ndarray) -> int:
         """Command joint positions (rad, profile order). Clamps to the joint limits; returns how many were clamped.
 
         Raises CpgConfigError (and keeps the old targets) on a wrong shape or non-finite values.

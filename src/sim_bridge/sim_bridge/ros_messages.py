@@ -14,7 +14,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState
 
 
-def quaternion_to_matrix(q_xyzw: Sequence[float]) -> np.ndarray:
+def quaternion_to_matrix(q_xyzw: Sequence[float] | np.ndarray) -> np.ndarray:
     """Rotation matrix (3, 3) of a unit quaternion given as x, y, z, w (PyBullet's and ROS's order)."""
     x, y, z, w = (float(c) for c in q_xyzw)
     n = x * x + y * y + z * z + w * w
@@ -26,8 +26,8 @@ def quaternion_to_matrix(q_xyzw: Sequence[float]) -> np.ndarray:
     ])
 
 
-def world_twist_to_body(q_xyzw: Sequence[float], v_world: Sequence[float],
-                        w_world: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+def world_twist_to_body(q_xyzw: Sequence[float] | np.ndarray, v_world: Sequence[float] | np.ndarray,
+                        w_world: Sequence[float] | np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Express a world-frame linear/angular velocity in the body frame (REP 105: odom twist is in child frame)."""
     r_t = quaternion_to_matrix(q_xyzw).T
     return r_t @ np.asarray(v_world, dtype=float), r_t @ np.asarray(w_world, dtype=float)
@@ -53,8 +53,8 @@ def foot_contacts(stamp: Time, foot_names: Sequence[str], in_contact: np.ndarray
     return msg
 
 
-def odometry(stamp: Time, frame_id: str, child_frame_id: str, position: Sequence[float], q_xyzw: Sequence[float],
-             v_world: Sequence[float], w_world: Sequence[float]) -> Odometry:
+def odometry(stamp: Time, frame_id: str, child_frame_id: str, position: Sequence[float] | np.ndarray, q_xyzw: Sequence[float] | np.ndarray,
+             v_world: Sequence[float] | np.ndarray, w_world: Sequence[float] | np.ndarray) -> Odometry:
     """Trunk odometry: pose in `frame_id` (the simulator's world), twist in `child_frame_id` (the body)."""
     msg = Odometry()
     msg.header.stamp = stamp
@@ -71,8 +71,8 @@ def odometry(stamp: Time, frame_id: str, child_frame_id: str, position: Sequence
     return msg  # covariances stay zero: this is the simulator's ground truth, not an estimate
 
 
-def imu(stamp: Time, frame_id: str, q_xyzw: Sequence[float], angular_velocity: Sequence[float],
-        linear_acceleration: Sequence[float], covariances: tuple[list[float], list[float], list[float]]) -> Imu:
+def imu(stamp: Time, frame_id: str, q_xyzw: Sequence[float] | np.ndarray, angular_velocity: Sequence[float] | np.ndarray,
+        linear_acceleration: Sequence[float] | np.ndarray, covariances: tuple[list[float], list[float], list[float]]) -> Imu:
     """sensor_msgs/Imu (REP 145): orientation, body angular velocity, body specific force, covariances."""
     msg = Imu()
     msg.header.stamp = stamp

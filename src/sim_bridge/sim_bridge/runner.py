@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any, Callable, cast
 
 import numpy as np
 
@@ -147,7 +147,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
             live = ctrl.step(control_dt)
             mapping_name, clamped_live = map_profile.name, live.clamped
             sim.reset(positions=live.positions, seed=seed)
-            positions = None
+            positions = np.empty((0, len(sim.joint_names)))   # the live controller gives the targets
         elif trace is None:
             map_profile = mapping if isinstance(mapping, MappingProfile) else load_mapping(mapping, sim.profile)
             trace = controller_trace(gait, n_ticks, control_dt, map_profile, sim.profile, gaits, frequency_hz,
@@ -177,18 +177,19 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
                 break
             if session is not None:
                 session.tick(sim.sim_time, control_dt, sim)
-                live = ctrl.step(control_dt)
+                live = cast(LocomotionController, ctrl).step(control_dt)
                 clamped_live += live.clamped
         wall = time.perf_counter() - started
         metrics = compute_metrics(
             gait=gait, mapping=mapping_name,
-            frequency_hz=trace.frequency_hz if session is None else ctrl.frequency_hz,
+            frequency_hz=cast(TargetTrace, trace).frequency_hz if session is None
+            else cast(LocomotionController, ctrl).frequency_hz,
             expected_lags={leg: table[gait].lag(leg) for leg in sim.profile.legs},
             t=t[:done], xyz=xyz[:done], quat=quat[:done], power_w=power[:done],
             contact_t=t[:done], contacts=contacts[:done],
             nominal_height=sim.nominal_height, mass_kg=sim.total_mass, warmup_s=warmup_s,
             friction=sim.friction,
-            clamped_targets=int(trace.clamped[:done].sum()) if session is None else int(clamped_live),
+            clamped_targets=int(cast(TargetTrace, trace).clamped[:done].sum()) if session is None else int(clamped_live),
             debounce_cycles=float(defaults["contact_debounce_cycles"]),
             max_tilt_rad=sim.max_tilt_rad, min_height_fraction=sim.min_height_fraction,
             keep_series=record_series)

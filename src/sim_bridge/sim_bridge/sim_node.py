@@ -84,6 +84,7 @@ class SimNode(Node):
 
         self.profile = load_robot_profile(p["profile"])
         self.sim = AiboSim(profile=p["profile"], config=p["physics_config"], gui=p["gui"])
+        self._sim_closed = False
         try:
             self._start(p)
         except BaseException:   # any start-up failure: disconnect PyBullet, whatever step failed
@@ -306,7 +307,7 @@ class SimNode(Node):
                         self._record_applied(applied, self._steps - 1)
                     if self._steps % self.publish_every == 0:
                         self._publish_states()
-                    if self.clock_every and self._steps % self.clock_every == 0:
+                    if self.pub_clock is not None and self._steps % self.clock_every == 0:
                         self.pub_clock.publish(ClockMsg(clock=self._stamp(self._steps)))
                 if not self.pacer.paced:
                     time.sleep(0)  # unpaced: let the executor thread take new targets between batches
@@ -327,9 +328,9 @@ class SimNode(Node):
         if self._thread.is_alive():
             self._thread.join(timeout=5.0)
         with self._sim_lock:
-            if self.sim is not None:
+            if not self._sim_closed:
+                self._sim_closed = True
                 self.sim.close()
-                self.sim = None
 
 
 def main(args: Optional[list[str]] = None) -> int:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-from typing import Any
+from typing import Any, Sequence
 from xml.sax.saxutils import quoteattr
 
 from cpg_core.config import load_yaml
@@ -44,8 +44,8 @@ def _rod_inertia(m: float, r: float, length: float) -> tuple[float, float, float
 class _Part:
     """A rigid piece of a link: mass at com with a diagonal inertia (about com, link axes) and an optional shape."""
 
-    def __init__(self, mass: float, com: tuple[float, float, float], inertia: tuple[float, float, float],
-                 geometry: str | None = None, xyz: tuple[float, float, float] = (0, 0, 0),
+    def __init__(self, mass: float, com: Sequence[float], inertia: Sequence[float],
+                 geometry: str | None = None, xyz: Sequence[float] = (0, 0, 0),
                  rpy: tuple[float, float, float] = (0, 0, 0), collide: bool = False) -> None:
         self.mass, self.com, self.inertia = float(mass), tuple(float(c) for c in com), inertia
         self.geometry, self.xyz, self.rpy, self.collide = geometry, xyz, rpy, collide

@@ -46,6 +46,14 @@ class FootBall:
     radius: float
 
 
+def _attr(element: ET.Element | None, name: str, where: str) -> str:
+    """An attribute the URDF must have (CpgConfigError naming where it is missing)."""
+    value = None if element is None else element.get(name)
+    if value is None:
+        raise CpgConfigError(f"urdf {where}", f"no {name}", f"a {name} attribute")
+    return value
+
+
 def foot_balls(profile: RobotProfile, urdf: Path) -> list[FootBall]:
     """Each leg's foot ball from the URDF: the sphere collision of the knee (j3) joint's child link."""
     root = ET.parse(urdf).getroot()
@@ -56,22 +64,22 @@ def foot_balls(profile: RobotProfile, urdf: Path) -> list[FootBall]:
         knee = profile.joint(leg, "j3").name
         if knee not in joints:
             raise CpgConfigError("urdf joint", knee, f"a joint of {urdf}")
-        link_name = joints[knee].find("child").get("link")
+        link_name = _attr(joints[knee].find("child"), "link", f"joint {knee} child")
         sphere = next((c for c in links[link_name].iter("collision") if c.find("geometry/sphere") is not None), None)
         if sphere is None:
             raise CpgConfigError(f"urdf link {link_name}", "no sphere collision", "the foot ball of the leg")
         origin = sphere.find("origin")
-        xyz = tuple(float(v) for v in (origin.get("xyz", "0 0 0") if origin is not None else "0 0 0").split())
-        balls.append(FootBall(f"{leg.lower()}_foot", link_name, xyz,
-                              float(sphere.find("geometry/sphere").get("radius"))))
+        x, y, z = (float(v) for v in (origin.get("xyz", "0 0 0") if origin is not None else "0 0 0").split())
+        radius = float(_attr(sphere.find("geometry/sphere"), "radius", f"link {link_name} sphere"))
+        balls.append(FootBall(f"{leg.lower()}_foot", link_name, (x, y, z), radius))
     return balls
 
 
 def root_link(urdf: Path) -> str:
     """The URDF's root: the one link that is no joint's child."""
     root = ET.parse(urdf).getroot()
-    children = {j.find("child").get("link") for j in root.iter("joint")}
-    roots = [link.get("name") for link in root.iter("link") if link.get("name") not in children]
+    children = {_attr(j.find("child"), "link", f"joint {j.get('name')} child") for j in root.iter("joint")}
+    roots = [_attr(link, "name", "link") for link in root.iter("link") if link.get("name") not in children]
     if len(roots) != 1:
         raise CpgConfigError("urdf root links", roots, f"exactly one in {urdf}")
     return roots[0]
@@ -145,7 +153,8 @@ class VizNode(Node):
         self.pub_markers.publish(contact_markers(msg, self.balls, self.scale, *self.colours))
 
     def on_odom(self, msg: Odometry) -> None:
-        self.pub_tf.publish(self._TFMessage(transforms=odom_transforms(msg, self.root)))
+        if self.pub_tf is not None:
+            self.pub_tf.publish(self._TFMessage(transforms=odom_transforms(msg, self.root)))
 
 
 def main(args: Optional[list[str]] = None) -> int:

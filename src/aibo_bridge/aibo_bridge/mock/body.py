@@ -40,7 +40,7 @@ def _finite(where: str, value) -> float:
 
 def parse_tilt_script(raw: Optional[Sequence]) -> list[tuple[float, float, float]]:
     """``[{t_s, roll_deg, pitch_deg}, ...]`` -> [(t_ms, roll_deg, pitch_deg)] with strictly increasing times."""
-    keys = []
+    keys: list[tuple[float, float, float]] = []
     for k, key in enumerate(raw or ()):
         if not isinstance(key, Mapping):
             raise CpgConfigError(f"body.tilt_script[{k}]", key, "{t_s: s, roll_deg: deg, pitch_deg: deg}")

@@ -63,19 +63,19 @@ class Ref:
 
 @dataclass(frozen=True)
 class ListExpr:
-    items: tuple
+    items: tuple["Expr", ...]
 
 
 @dataclass(frozen=True)
 class BinOp:
     op: str
-    left: object
-    right: object
+    left: "Expr"
+    right: "Expr"
 
 
 @dataclass(frozen=True)
 class Neg:
-    operand: object
+    operand: "Expr"
 
 
 Expr = Union[Num, Str, Ref, ListExpr, BinOp, Neg]
@@ -87,7 +87,7 @@ class Statement:
     kind: str
     tag: Optional[str] = None
     target: Optional[Ref] = None
-    expr: object = None
+    expr: Optional[Expr] = None
     modifiers: tuple = ()             # ((name, expr), ...)
     body: Optional["Statement"] = None
     arg: Optional[str] = None         # stop: tag; motors: 'on'/'off'
@@ -172,7 +172,8 @@ class _Parser:
         return tok
 
     def statement(self) -> Statement:
-        tag, flags = None, ()
+        tag: Optional[str] = None
+        flags: tuple[str, ...] = ()
         first = self.peek()
         if first.kind == "ident" and self.peek(1).text in (":", "+") and self.peek(1).kind == "op":
             j, fl = 1, []
@@ -257,10 +258,11 @@ class _Parser:
         tok = self.peek()
         if tok.kind == "number":
             self.take()
+            assert isinstance(tok.value, float)   # the lexer gives a number token its float value
             return Num(tok.value)
         if tok.kind == "string":
             self.take()
-            return Str(tok.value)
+            return Str(str(tok.value))
         if tok.kind == "ident":
             return self.ref()
         if tok.kind == "op" and tok.text == "(":

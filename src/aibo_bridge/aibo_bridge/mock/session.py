@@ -9,7 +9,7 @@ whatever the separator; `stop` acts on this connection's loops only.
 from __future__ import annotations
 
 import math
-from typing import Optional, Union
+from typing import Optional, TypeVar, Union
 
 from .language import (BinOp, Expr, ListExpr, Neg, Num, ParseError, Ref, Statement, Str, is_blank,
                        parse_statement, split_statements)
@@ -18,6 +18,8 @@ from .world import Device, World
 JOINT_FIELDS = ("val", "load", "PGain", "IGain", "DGain", "rangemin", "rangemax")
 MAX_PENDING_CHARS = 64 * 1024     # an unterminated statement longer than this is discarded with an error
 MAX_LOOPS = 256                   # per connection
+
+T = TypeVar("T")
 
 
 # What a URBI expression evaluates to: a number, a string or a list of values.
@@ -45,7 +47,7 @@ class Session:
         self.world = world
         self.conn_id = conn_id
         self.banner = list(banner)
-        self.variables: dict[str, object] = {}
+        self.variables: dict[str, Value] = {}
         self.loops: list[tuple[str, Statement]] = []
         self.strict = False
         self._pending = ""
@@ -113,7 +115,7 @@ class Session:
     def _execute(self, stmt: Statement, tag: str) -> list[bytes]:
         kind = stmt.kind
         if kind == "query":
-            return [self.line(tag, format_value(self.evaluate(stmt.expr)))]
+            return [self.line(tag, format_value(self.evaluate(_expression(stmt))))]
         if kind == "assign":
             self.assign(stmt)
             if "end" in stmt.flags:
@@ -122,7 +124,7 @@ class Session:
         if kind == "loop":
             if len(self.loops) >= MAX_LOOPS:
                 raise UrbiRuntimeError(f"too many loops on this connection (limit {MAX_LOOPS})")
-            self.loops.append((tag, stmt.body))
+            self.loops.append((tag, _part(stmt.body, "a loop body")))
             return []
         if kind == "stop":
             self.loops = [(t, body) for t, body in self.loops if t != stmt.arg]
@@ -178,8 +180,8 @@ class Session:
         return float(dev.gains.get(fld, 0.0))
 
     def assign(self, stmt: Statement) -> None:
-        value = self.evaluate(stmt.expr)
-        ref = stmt.target
+        value = self.evaluate(_expression(stmt))
+        ref = _part(stmt.target, "a target")
         found = self._device_field(ref)
         if found is None:
             if self.strict:
@@ -241,3 +243,16 @@ class Session:
                 raise UrbiRuntimeError("Division by zero")
             return a / b
         raise UrbiRuntimeError(f"cannot evaluate {type(expr).__name__}")
+
+
+def _expression(stmt: Statement) -> Expr:
+    if stmt.expr is None:
+        raise UrbiRuntimeError("statement without an expression")
+    return stmt.expr
+
+
+def _part(value: Optional[T], what: str) -> T:
+    """A part the parser always fills for this kind of statement (a parse error otherwise, never a crash)."""
+    if value is None:
+        raise UrbiRuntimeError(f"statement without {what}")
+    return value

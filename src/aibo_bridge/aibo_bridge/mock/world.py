@@ -62,6 +62,8 @@ class World:
 
     def set_tilt(self, roll_deg: float, pitch_deg: float) -> None:
         """Hold the simulated trunk at this roll and pitch (degrees) from now on; the accelerometer reads it at once."""
+        if self.body is None:
+            raise ValueError("this world simulates no body sensors (no accelerometer to tilt)")
         self.body.set_tilt(roll_deg, pitch_deg)
         self.body.update(self.devices, self.now_ms)
 

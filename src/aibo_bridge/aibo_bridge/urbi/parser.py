@@ -57,7 +57,7 @@ class UrbiParser:
     def feed(self, data: bytes) -> list:
         """Convenience: `receive_data(data)` then every event now available (without the sentinels)."""
         self.receive_data(data)
-        out = []
+        out: list = []
         while True:
             ev = self.next_event()
             if ev is NEED_DATA or ev is END_OF_INPUT:

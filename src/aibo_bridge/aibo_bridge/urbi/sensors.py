@@ -68,13 +68,14 @@ class SensorMap:
             raise SensorValueError(f"{device!r} is not a sensor of the profile: expected one of {list(self.devices)}")
         if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value):
             raise SensorValueError(f"{device} = {value!r} rejected: expected a finite number in [{lo:g}, {hi:g}]")
-        if not lo <= value <= hi:
+        if not lo <= float(value) <= hi:
             raise SensorValueError(f"{device} = {value!r} rejected: outside the sensor's range [{lo:g}, {hi:g}]")
         return float(value)
 
     def acceleration(self, values: Mapping[str, float]) -> tuple[float, float, float]:
         """Trunk-frame (REP 103) specific force in m/s^2 from the accelerometer devices' (checked) values."""
-        return tuple(a.sign * self.accel_scale * float(values[a.device]) for a in self.accel)
+        x, y, z = (a.sign * self.accel_scale * float(values[a.device]) for a in self.accel)
+        return x, y, z
 
     def device_values(self, trunk_mps2: Sequence[float]) -> dict[str, float]:
         """The inverse of `acceleration`: what each device reads for a trunk-frame specific force, saturated
@@ -145,7 +146,8 @@ def sensor_map_from_config(data: Mapping, legs: Sequence[str]) -> SensorMap:
     every = [a.device for a in axes] + list(paw_devices)
     if len(set(every)) != len(every):
         raise CpgConfigError("sensor devices", every, "a different device for every axis and paw")
-    return SensorMap(tuple(axes), scale, _range("sensors.accelerometer.range", acc.get("range")), noise,
+    ax, ay, az = axes
+    return SensorMap((ax, ay, az), scale, _range("sensors.accelerometer.range", acc.get("range")), noise,
                      tuple(legs), paw_devices, paw_range, pressed_at)
 
 
