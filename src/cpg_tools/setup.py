@@ -14,7 +14,8 @@ setup(
     zip_safe=True,
     maintainer='CPG locomotion maintainers',
     maintainer_email='maintainers@cpg-locomotion.dev',
-    description='Offline tools around cpg_core: the paper figures (cpg_figures), the reference gait and its CPG mapping (cpg_reference), ERS-7 leg kinematics.',
+    description=('Offline tools around cpg_core: the paper figures (cpg_figures), the reference gait and its CPG '
+                 'mapping (cpg_reference), ERS-7 leg kinematics.'),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

@@ -1,6 +1,7 @@
 """The one error type of cpg_core (a bad parameter, named with its value and what is allowed), `quote`, the
 one way every node echoes a rejected value (a short prefix, never the whole of a hostile 1 MB string), and
-`is_finite_real`, `finite` / `integer` / `finite_range`, the one check of a number from a file, a parameter or a message."""
+`is_finite_real`, `finite`, `integer`, `finite_range`: the one check of a number from a file, a parameter or a
+message."""
 from __future__ import annotations
 
 import math
@@ -88,7 +89,7 @@ def integer(where: str, value: Any, lo: float = -math.inf, hi: float = math.inf,
     """`value` as an int if it is an integer (int or numpy integer, not a bool) in [lo, hi]; else
     CpgConfigError naming `where`, the value and `allowed` (default: "an integer in [lo, hi]")."""
     allowed = allowed or f"an integer{_bounds_text(lo, hi, False, False)}"
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or not lo <= value <= hi:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or not lo <= int(value) <= hi:
         raise CpgConfigError(where, value, allowed)
     return int(value)
 

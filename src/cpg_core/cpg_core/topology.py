@@ -8,7 +8,6 @@ The network starts exactly on that pattern, so no convergence is needed at start
 """
 from __future__ import annotations
 
-
 import numpy as np
 
 from .errors import CpgConfigError
@@ -16,7 +15,6 @@ from .gaits import Gait
 from .network import TWO_PI, OscillatorNetwork, pattern_offsets
 from .network_config import AiboNetworkSpec, BodyNetworkSpec
 from .profile import RobotProfile
-
 
 
 def body_network(gait: Gait, spec: BodyNetworkSpec, *, method: str = "rk4", batch: int | None = None,

@@ -36,7 +36,6 @@ from .errors import CpgConfigError, finite
 from .network import TWO_PI, OscillatorNetwork, pattern_error, pattern_offsets, wrap_pi
 
 
-
 def _linear(x: float) -> tuple[float, float]:
     return x, 1.0
 

@@ -50,19 +50,18 @@ import sys  # noqa: E402
 from typing import Any, Optional  # noqa: E402
 
 import numpy as np  # noqa: E402
+from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult  # noqa: E402
 from rclpy.clock import Clock, ClockType  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
 from rclpy.serialization import deserialize_message  # noqa: E402
-from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 from std_msgs.msg import Float64, String  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
-from cpg_core import (CpgConfigError, LocomotionController, load_gait_table, load_network_config,  # noqa: E402
-                      wrap_pi)
+from cpg_core import CpgConfigError, LocomotionController, load_gait_table, load_network_config, wrap_pi  # noqa: E402
 from cpg_core.errors import finite_range  # noqa: E402
 from cpg_node_kit.diagnostics import OK, WARN, diagnostic_array, diagnostic_status  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402

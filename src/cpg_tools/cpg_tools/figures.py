@@ -37,12 +37,21 @@ from cpg_core.errors import CpgConfigError  # noqa: E402
 from cpg_core.gaits import GaitTable, load_gait_table  # noqa: E402
 from cpg_core.network import TWO_PI, OscillatorNetwork, wrap_pi  # noqa: E402
 from cpg_core.network_config import NetworkConfig, load_network_config  # noqa: E402
-from .kinematics import forward_kinematics, knee_position, load_leg_geometries  # noqa: E402
-from .reference import (PAPER_MAPPING_FILE, amplitude_spectrum, derive_cpg_mapping,  # noqa: E402
-                        fourier_series, joint_trajectories, load_reference_gait, swing_nodes, to_body_frame,
-                        uniform_phase)
 from cpg_core.topology import body_network  # noqa: E402
 from cpg_core.transitions import PatternScheduler  # noqa: E402
+
+from .kinematics import forward_kinematics, knee_position, load_leg_geometries  # noqa: E402
+from .reference import (  # noqa: E402
+    PAPER_MAPPING_FILE,
+    amplitude_spectrum,
+    derive_cpg_mapping,
+    fourier_series,
+    joint_trajectories,
+    load_reference_gait,
+    swing_nodes,
+    to_body_frame,
+    uniform_phase,
+)
 
 DPI = 110
 LEG_COLOURS = {"LF": "tab:blue", "RF": "tab:orange", "RH": "tab:green", "LH": "tab:red"}

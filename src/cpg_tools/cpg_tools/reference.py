@@ -30,8 +30,9 @@ import yaml
 from cpg_core.config import load_yaml
 from cpg_core.errors import CpgConfigError, finite, integer
 from cpg_core.network import TWO_PI
-from .kinematics import LegGeometry, inverse_kinematics, load_leg_geometries
 from cpg_core.profile import ROLES
+
+from .kinematics import LegGeometry, inverse_kinematics, load_leg_geometries
 
 REFERENCE_FILE = "reference_gait.yaml"
 PAPER_MAPPING_FILE = "mapping_paper.yaml"

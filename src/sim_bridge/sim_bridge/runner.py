@@ -19,14 +19,13 @@ import numpy as np
 from cpg_core.config import find_config, load_node_parameters, load_yaml
 from cpg_core.controller import LocomotionController
 from cpg_core.errors import CpgConfigError, finite
-from cpg_core.gaits import GaitTable, load_gait_table
+from cpg_core.gaits import load_gait_table
 from cpg_core.mapping import MappingProfile, load_mapping
-from cpg_core.network_config import NetworkConfig, load_network_config
+from cpg_core.network_config import load_network_config
 
 from .drive import Drive, DriveSession
 from .metrics import GaitMetrics, compute_metrics
 from .physics import AiboSim
-
 
 _PARSED: dict[tuple[str, str], tuple[float, Any]] = {}
 
