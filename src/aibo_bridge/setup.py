@@ -20,7 +20,8 @@ setup(
     zip_safe=True,
     maintainer='CPG locomotion maintainers',
     maintainer_email='maintainers@cpg-locomotion.dev',
-    description='ROS 2 bridge that drives a real Sony AIBO ERS-7 over the URBI 1 TCP protocol, plus a mock URBI server for dry runs.',
+    description=('ROS 2 bridge that drives a real Sony AIBO ERS-7 over the URBI 1 TCP protocol, plus a mock URBI '
+                 'server for dry runs.'),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

@@ -23,7 +23,8 @@ setup(
     zip_safe=True,
     maintainer='CPG locomotion maintainers',
     maintainer_email='maintainers@cpg-locomotion.dev',
-    description='Coupled amplitude-controlled phase oscillator (CPG) network for quadruped gaits: gaits, transitions, joint mapping. Pure Python + numpy.',
+    description=('Coupled amplitude-controlled phase oscillator (CPG) network for quadruped gaits: gaits, '
+                 'transitions, joint mapping. Pure Python + numpy.'),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

@@ -50,7 +50,8 @@ class AiboNode(Node):
         p = declare_parameters(self, PARAMS_FILE)
         self.throttle = p["reject_log_period_s"]
         self.rejections = RejectionLog(self.get_logger(), self.throttle)
-        self.warnings = RejectionLog(self.get_logger(), self.throttle, prefix="")   # unknown names, clamps (not counted)
+        # unknown names and clamps: logged the same way, not counted as rejections
+        self.warnings = RejectionLog(self.get_logger(), self.throttle, prefix="")
         self.profile = load_robot_profile(p["profile"])
         self.contract = JointTargetContract.for_profile(self.profile)
         self.sensor_map = load_sensor_map(p["profile"])

@@ -44,7 +44,9 @@ class LinkLost(Exception):
 
 
 class UrbiLink:
-    """Drive one URBI robot from a background thread. Thread-safe: `set_targets`, `readback`, `frame_stats`, `notices`."""
+    """Drive one URBI robot from a background thread.
+
+    Thread-safe: `set_targets`, `readback`, `frame_stats`, `notices`."""
 
     def __init__(self, config: LinkConfig, encoder: UrbiEncoder, clock=time.monotonic,
                  keep_write_latencies: int = 64, sensors: Optional[SensorReadback] = None) -> None:

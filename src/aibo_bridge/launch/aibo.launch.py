@@ -2,7 +2,8 @@
 
   ros2 launch aibo_bridge aibo.launch.py host:=192.168.0.7        # a real robot
   ros2 launch aibo_bridge aibo.launch.py mock:=true               # rehearse against mock_urbi_server
-Parameters come from share/cpg_core/config/aibo_node.yaml (the workspace's config folder); `host` and `port` override it.
+Parameters come from share/cpg_core/config/aibo_node.yaml (the workspace's config folder); `host` and `port`
+override it.
 """
 import os
 

@@ -1,4 +1,5 @@
-"""Coupled amplitude-controlled phase oscillator (CPG) network for quadruped gaits: gaits, transitions, joint mapping. Pure Python + numpy."""
+"""Coupled amplitude-controlled phase oscillator (CPG) network for quadruped gaits: gaits, transitions, joint
+mapping. Pure Python + numpy."""
 from .config import find_config, load_yaml
 from .body import BodyGaitNetwork
 from .controller import ControllerState, JointTargets, LocomotionController
@@ -13,10 +14,11 @@ from .topology import AiboTopology, aibo_network, body_network
 from .transitions import PatternScheduler, PatternTransition, TransitionSettings
 
 __all__ = [
-    "AiboTopology", "BodyGaitNetwork", "ButcherTableau", "ControllerState", "CpgConfigError", "EULER", "Gait", "GaitTable",
-    "Joint", "JointTargets", "LocomotionController", "METHODS", "MIDPOINT", "MappingProfile", "NetworkConfig",
-    "OscillatorNetwork", "PatternScheduler", "PatternTransition", "RK4", "ResolvedMapping", "RobotProfile",
-    "RungeKuttaStepper", "TransitionSettings", "UrbiDevice", "aibo_network", "body_network", "find_config",
-    "gait_table_from_dict", "load_gait_table", "load_mapping", "load_network_config", "load_robot_profile",
-    "load_yaml", "map_outputs", "mapping_from_dict", "network_config_from_dict", "pattern_error", "pattern_offsets", "wrap_pi",
+    "AiboTopology", "BodyGaitNetwork", "ButcherTableau", "ControllerState", "CpgConfigError", "EULER", "Gait",
+    "GaitTable", "Joint", "JointTargets", "LocomotionController", "METHODS", "MIDPOINT", "MappingProfile",
+    "NetworkConfig", "OscillatorNetwork", "PatternScheduler", "PatternTransition", "RK4", "ResolvedMapping",
+    "RobotProfile", "RungeKuttaStepper", "TransitionSettings", "UrbiDevice", "aibo_network", "body_network",
+    "find_config", "gait_table_from_dict", "load_gait_table", "load_mapping", "load_network_config",
+    "load_robot_profile", "load_yaml", "map_outputs", "mapping_from_dict", "network_config_from_dict",
+    "pattern_error", "pattern_offsets", "wrap_pi",
 ]

@@ -169,7 +169,8 @@ def _schedule(where: str, field: str, spec: Mapping[str, Any]) -> Schedule:
         raise CpgConfigError(where, dict(spec), "+1 or -1 (polarity cannot be scheduled)")
     if not set(spec) <= set(SCHEDULE_KEYS) or "frequency_hz" not in spec or "values" not in spec:
         raise CpgConfigError(where, dict(spec), "a schedule {frequency_hz: [knots], values: [one per knot]} "
-                                                "with an optional amplitude: [knots] (then values: one row per amplitude knot)")
+                                                "with an optional amplitude: [knots] (then values: one row per "
+                                                "amplitude knot)")
     fk = _knots(f"{where}.frequency_hz", spec["frequency_hz"])
     ak = None if spec.get("amplitude") is None else _knots(f"{where}.amplitude", spec["amplitude"])
     values = spec["values"]

@@ -146,7 +146,8 @@ class PatternScheduler:
     """Owns the set-point pattern of a network and drives its dphi matrix through transitions."""
 
     def __init__(self, network: OscillatorNetwork, parents: Sequence[int] | np.ndarray, pattern: Any,
-                 settings: TransitionSettings = TransitionSettings(), body: Sequence[int] | np.ndarray | None = None) -> None:
+                 settings: TransitionSettings = TransitionSettings(),
+                 body: Sequence[int] | np.ndarray | None = None) -> None:
         settings.validate()
         self.network = network
         self.tree = PatternTree(parents)

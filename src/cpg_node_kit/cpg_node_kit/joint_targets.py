@@ -97,10 +97,10 @@ class JointTargetContract:
             if name in seen:
                 raise TargetRejected("duplicate", f"joint_targets names {quote(name)} twice: expected each joint once")
             seen.add(name)
-            for what, values in (("position", positions), ("velocity", velocities)):
+            for what, unit, values in (("position", "rad", positions), ("velocity", "rad/s", velocities)):
                 if values and not math.isfinite(values[i]):
                     raise TargetRejected("non_finite", f"joint_targets {what} of {quote(name)} = {values[i]!r}: "
-                                                       f"expected a finite number ({'rad' if what == 'position' else 'rad/s'})")
+                                                       f"expected a finite number ({unit})")
         merged = np.array(previous, dtype=float, copy=True)
         named: dict[str, float] = {}
         unknown: list[str] = []

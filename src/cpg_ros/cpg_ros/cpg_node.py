@@ -31,7 +31,8 @@ Commands
   (an integer is accepted for the floating-point ones); a topic command updates the parameter too, so
   ``ros2 param get`` always shows the value in force.
 Bad input (unknown gait, a control character such as NUL in it, NaN, out of range, wrong type, an undeclared
-parameter) is rejected with one reason text, quoting at most a short prefix of the value (cpg_core.errors.quote): logged as an error,
+parameter) is rejected with one reason text, quoting at most a short prefix of the value
+(cpg_core.errors.quote): logged as an error,
 returned by ``ros2 param set`` and shown in /diagnostics; the motion is left unchanged. The same rejection
 repeated within ``reject_log_period_s`` is logged once, and a flood of bad commands costs a few lines a second
 (cpg_node_kit.rejections).

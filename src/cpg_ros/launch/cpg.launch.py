@@ -5,7 +5,8 @@
     ros2 launch cpg_ros cpg.launch.py params_file:=/path/to/my_cpg_node.yaml
     ros2 launch cpg_ros cpg.launch.py mapping:=paper        # e.g. in front of a real robot
 
-Every default lives in config/cpg_node.yaml (installed as share/cpg_core/config/cpg_node.yaml, with every config file); the `gait` and
+Every default lives in config/cpg_node.yaml (installed as share/cpg_core/config/cpg_node.yaml, with every config
+file); the `gait` and
 `mapping` arguments' defaults are read from that file, so this launch file adds no defaults of its own.
 """
 from cpg_core.config import load_node_parameters
@@ -22,7 +23,8 @@ def generate_launch_description() -> LaunchDescription:
     params_file = LaunchConfiguration("params_file")
     return LaunchDescription([
         DeclareLaunchArgument(
-            "params_file", default_value=PathJoinSubstitution([FindPackageShare("cpg_core"), "config", "cpg_node.yaml"]),
+            "params_file",
+            default_value=PathJoinSubstitution([FindPackageShare("cpg_core"), "config", "cpg_node.yaml"]),
             description="cpg_node's parameters (ROS params-file format)"),
         DeclareLaunchArgument("namespace", default_value="", description="namespace of the node and its topics"),
         DeclareLaunchArgument("gait", default_value=str(defaults["gait"]), description="initial gait"),

@@ -60,8 +60,9 @@ def footfall_lags(touchdowns: list[np.ndarray], frequency_hz: float,
     """Each leg's touchdown phase behind the reference leg's, in cycles of the gait clock.
 
     The CPG runs at a known frequency f, so a touchdown at time t has clock phase f t (mod 1); a leg's footfall
-    phase is the circular mean over all its touchdowns (robust to a missed or an extra step), and its lag is its phase minus the
-    reference's (later touchdown = larger lag). Returns (lags (n_legs,), resultant lengths (n_legs,) = how consistent each
+    phase is the circular mean over all its touchdowns (robust to a missed or an extra step), and its lag is its
+    phase minus the reference's (later touchdown = larger lag). Returns (lags (n_legs,), resultant lengths (n_legs,) =
+    how consistent each
     leg's touchdown phase is (1 = identical every stride), strides = reference touchdowns).
     """
     n = len(touchdowns)

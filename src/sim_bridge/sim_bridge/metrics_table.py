@@ -18,7 +18,8 @@ def _cell(m: GaitMetrics, key: str, fmt: str | None) -> str:
     if key == "fall_time_s":
         return f"at {m.fall_time_s:.1f} s" if m.fell else "no"
     if key == "footfall_lag":
-        return "/".join("-" if v != v else f"{v:.2f}" for v in (m.footfall_lag[leg] for leg in list(m.footfall_lag)[1:]))
+        lags = [m.footfall_lag[leg] for leg in list(m.footfall_lag)[1:]]   # behind the first leg
+        return "/".join("-" if v != v else f"{v:.2f}" for v in lags)
     if key == "duty_factor":
         return "/".join(f"{m.duty_factor[leg]:.2f}" for leg in m.duty_factor)
     value = getattr(m, key)

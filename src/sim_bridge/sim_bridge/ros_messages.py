@@ -6,15 +6,17 @@ effort = normal contact force in N, velocity empty. A standard type every ROS to
 """
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Sequence, Union
 
 import numpy as np
 from builtin_interfaces.msg import Time
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState
 
+Vector = Union[Sequence[float], np.ndarray]   # a 3- or 4-vector as a sequence or an array
 
-def quaternion_to_matrix(q_xyzw: Sequence[float] | np.ndarray) -> np.ndarray:
+
+def quaternion_to_matrix(q_xyzw: Vector) -> np.ndarray:
     """Rotation matrix (3, 3) of a unit quaternion given as x, y, z, w (PyBullet's and ROS's order)."""
     x, y, z, w = (float(c) for c in q_xyzw)
     n = x * x + y * y + z * z + w * w
@@ -26,8 +28,8 @@ def quaternion_to_matrix(q_xyzw: Sequence[float] | np.ndarray) -> np.ndarray:
     ])
 
 
-def world_twist_to_body(q_xyzw: Sequence[float] | np.ndarray, v_world: Sequence[float] | np.ndarray,
-                        w_world: Sequence[float] | np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def world_twist_to_body(q_xyzw: Vector, v_world: Vector,
+                        w_world: Vector) -> tuple[np.ndarray, np.ndarray]:
     """Express a world-frame linear/angular velocity in the body frame (REP 105: odom twist is in child frame)."""
     r_t = quaternion_to_matrix(q_xyzw).T
     return r_t @ np.asarray(v_world, dtype=float), r_t @ np.asarray(w_world, dtype=float)
@@ -44,7 +46,8 @@ def joint_state(stamp: Time, names: Sequence[str], position: np.ndarray, velocit
     return msg
 
 
-def foot_contacts(stamp: Time, foot_names: Sequence[str], in_contact: np.ndarray, normal_force: np.ndarray) -> JointState:
+def foot_contacts(stamp: Time, foot_names: Sequence[str], in_contact: np.ndarray,
+                  normal_force: np.ndarray) -> JointState:
     msg = JointState()
     msg.header.stamp = stamp
     msg.name = list(foot_names)
@@ -53,8 +56,8 @@ def foot_contacts(stamp: Time, foot_names: Sequence[str], in_contact: np.ndarray
     return msg
 
 
-def odometry(stamp: Time, frame_id: str, child_frame_id: str, position: Sequence[float] | np.ndarray, q_xyzw: Sequence[float] | np.ndarray,
-             v_world: Sequence[float] | np.ndarray, w_world: Sequence[float] | np.ndarray) -> Odometry:
+def odometry(stamp: Time, frame_id: str, child_frame_id: str, position: Vector, q_xyzw: Vector,
+             v_world: Vector, w_world: Vector) -> Odometry:
     """Trunk odometry: pose in `frame_id` (the simulator's world), twist in `child_frame_id` (the body)."""
     msg = Odometry()
     msg.header.stamp = stamp
@@ -71,8 +74,8 @@ def odometry(stamp: Time, frame_id: str, child_frame_id: str, position: Sequence
     return msg  # covariances stay zero: this is the simulator's ground truth, not an estimate
 
 
-def imu(stamp: Time, frame_id: str, q_xyzw: Sequence[float] | np.ndarray, angular_velocity: Sequence[float] | np.ndarray,
-        linear_acceleration: Sequence[float] | np.ndarray, covariances: tuple[list[float], list[float], list[float]]) -> Imu:
+def imu(stamp: Time, frame_id: str, q_xyzw: Vector, angular_velocity: Vector,
+        linear_acceleration: Vector, covariances: tuple[list[float], list[float], list[float]]) -> Imu:
     """sensor_msgs/Imu (REP 145): orientation, body angular velocity, body specific force, covariances."""
     msg = Imu()
     msg.header.stamp = stamp

@@ -19,9 +19,9 @@ import numpy as np
 from cpg_core.config import find_config, load_node_parameters, load_yaml
 from cpg_core.controller import LocomotionController
 from cpg_core.errors import CpgConfigError
-from cpg_core.gaits import GaitTable, load_gait_table
+from cpg_core.gaits import load_gait_table
 from cpg_core.mapping import MappingProfile, load_mapping
-from cpg_core.network_config import NetworkConfig, load_network_config
+from cpg_core.network_config import load_network_config
 
 from .drive import Drive, DriveSession
 from .metrics import GaitMetrics, compute_metrics
@@ -109,8 +109,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     The controller runs at controller_rate_hz; between two controller ticks the physics runs
     1 / (rate * timestep) steps with the targets held, as a servo bus would. Foot contacts, the trunk pose and the
     joint power are sampled once per controller tick (5 ms at 200 Hz = 0.01 cycle at 2 Hz: fine enough for
-    footfall lags, and contact runs shorter than contact_debounce_cycles are chatter anyway). ``mapping`` is a profile name
-    (config/mapping_<name>.yaml), a path or a MappingProfile. ``seed`` adds small start-pose noise (None: none).
+    footfall lags, and contact runs shorter than contact_debounce_cycles are chatter anyway). ``mapping`` is a profile
+    name (config/mapping_<name>.yaml), a path or a MappingProfile. ``seed`` adds small start-pose noise (None: none).
     A fall ends the run early (``stop_on_fall``); metrics cover the time up to the fall.
     Pass ``sim`` to reuse a simulator (it is reset, and not closed; its friction, torque limit and mass scale
     are the ones it was built with). ``mass_scale`` multiplies every link's mass and inertia.
@@ -189,7 +189,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
             contact_t=t[:done], contacts=contacts[:done],
             nominal_height=sim.nominal_height, mass_kg=sim.total_mass, warmup_s=warmup_s,
             friction=sim.friction,
-            clamped_targets=int(cast(TargetTrace, trace).clamped[:done].sum()) if session is None else int(clamped_live),
+            clamped_targets=(int(cast(TargetTrace, trace).clamped[:done].sum()) if session is None
+                             else int(clamped_live)),
             debounce_cycles=float(defaults["contact_debounce_cycles"]),
             max_tilt_rad=sim.max_tilt_rad, min_height_fraction=sim.min_height_fraction,
             keep_series=record_series)

@@ -134,7 +134,8 @@ class SimNode(Node):
         self.pub_imu = self.create_publisher(Imu, "imu", 10)
         self.imu_model = ImuModel(ImuNoise(p["imu_orientation_noise_rad"], p["imu_gyro_noise_rad_s"],
                                            p["imu_gyro_bias_z_rad_s"], p["imu_accel_noise_mps2"],
-                                           p["imu_accel_bias_mps2"], p["imu_seed"]), float(load_yaml(p["physics_config"])["physics"]["gravity"]))
+                                           p["imu_accel_bias_mps2"], p["imu_seed"]),
+                                  float(load_yaml(p["physics_config"])["physics"]["gravity"]))
         self._imu_covariances = self.imu_model.noise.covariances()
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.pub_clock = self.create_publisher(ClockMsg, "/clock", 10) if self.sim_time_mode else None

@@ -17,7 +17,7 @@ STOP.install()   # before the slow imports: a Ctrl-C from here on is a clean sto
 import xml.etree.ElementTree as ET  # noqa: E402
 from dataclasses import dataclass  # noqa: E402
 from pathlib import Path  # noqa: E402
-from typing import Any, Optional, Sequence  # noqa: E402
+from typing import Optional, Sequence  # noqa: E402
 
 from geometry_msgs.msg import TransformStamped  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
