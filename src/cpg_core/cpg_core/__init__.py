@@ -1,4 +1,5 @@
-"""Coupled amplitude-controlled phase oscillator (CPG) network for quadruped gaits: gaits, transitions, joint mapping. Pure Python + numpy."""
+"""Coupled amplitude-controlled phase oscillator (CPG) network for quadruped gaits: gaits, transitions, joint
+mapping. Pure Python: numpy and PyYAML only (the offline tools are in cpg_tools)."""
 from .body import BodyGaitNetwork
 from .config import find_config, load_yaml
 from .controller import ControllerState, JointTargets, LocomotionController
