@@ -10,7 +10,7 @@ DEMO_DOMAIN ?= 43
 BENCH_DOMAIN ?= 44
 WS := scripts/in_workspace.sh
 
-.PHONY: all venv build test demo demo-aibo bench figures mutation clean
+.PHONY: all venv build lint test demo demo-aibo bench figures mutation clean
 
 all: build
 
@@ -24,6 +24,11 @@ venv: $(VENV)/.installed
 # colcon's own stamps make a rebuild cheap; the install tree is what `ros2 run` would use.
 build: venv
 	$(WS) flock .build.lock colcon build --base-paths src --event-handlers console_cohesion- summary-
+
+# ruff and mypy over src/, configured in pyproject.toml: both must be clean.
+lint: venv
+	$(VENV)/bin/ruff check src
+	$(VENV)/bin/mypy --config-file pyproject.toml
 
 # The tuner's database test runs a real PostgreSQL 15 server: its binaries are installed when missing.
 test: build
