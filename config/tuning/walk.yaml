@@ -1,39 +1,56 @@
 # Search space and evaluation conditions of `tune_gait walk` (sim_bridge.tuning; schema in
 # src/sim_bridge/sim_bridge/tuning/space.py). Starts from the walk of mapping_sim_gaits.yaml (trial 0).
-# The knees decide when a foot lifts and lands (see mapping_sim_tuned.yaml): their leads are schedules over the
-# commanded frequency, because the servo's lag behind a faster swing moves the realised timing with frequency.
+# Every parameter is a schedule over the commanded frequency with its knots at the grid's frequencies, so the
+# study runs frequency by frequency (`tune_gait walk --frequency 2.0`: that frequency's conditions and knots
+# only, a third of the dimensions) and `assemble_mapping` joins the slices' best trials into the schedules.
+# Why these parameters: J1 centre and gain per front/hind pair set where each foot touches down and how far it
+# pushes (stride); the knee's lead, centre and gain decide when and for how long a foot is off the ground (the
+# duty factor and the footfall timing; the hind legs are mirrored, so their knees need other values), J2's centre
+# and gain the stance width and side sway (roll). Servo speed caps the swing that is realised: J1 4.87 rad/s
+# covers at most +-4.87/(4 f) rad (28 deg at 2.5 Hz), the knee +-5.28/(4 f) (30 deg at 2.5 Hz).
 study: walk
 gait: walk
 profile: aibo_ers7
 base_mapping: sim_gaits
 output_mapping: walk_tuned
 parameters:
-  - name: hind_knee_lead
-    paths: [gaits.walk.legs.RH.j3.lead_cycles, gaits.walk.legs.LH.j3.lead_cycles]
-    low: -0.05
-    high: 0.25
-    knots: {frequency_hz: [1.5, 2.0, 2.5]}
-  - name: front_knee_lead
-    paths: [gaits.walk.legs.LF.j3.lead_cycles, gaits.walk.legs.RF.j3.lead_cycles]
-    low: 0.1
-    high: 0.4
-    knots: {frequency_hz: [1.5, 2.0, 2.5]}
-  - name: hind_knee_centre
-    paths: [gaits.walk.legs.RH.j3.centre_deg, gaits.walk.legs.LH.j3.centre_deg]
-    low: 65.0
-    high: 85.0
-conditions:
+  - {name: front_j1_centre, paths: [gaits.walk.legs.LF.j1.centre_deg, gaits.walk.legs.RF.j1.centre_deg],
+     low: -30.0, high: 10.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: front_j1_gain, paths: [gaits.walk.legs.LF.j1.gain_deg, gaits.walk.legs.RF.j1.gain_deg],
+     low: 15.0, high: 40.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: hind_j1_centre, paths: [gaits.walk.legs.RH.j1.centre_deg, gaits.walk.legs.LH.j1.centre_deg],
+     low: -30.0, high: 10.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: hind_j1_gain, paths: [gaits.walk.legs.RH.j1.gain_deg, gaits.walk.legs.LH.j1.gain_deg],
+     low: 15.0, high: 40.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: front_knee_centre, paths: [gaits.walk.legs.LF.j3.centre_deg, gaits.walk.legs.RF.j3.centre_deg],
+     low: 35.0, high: 80.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: front_knee_gain, paths: [gaits.walk.legs.LF.j3.gain_deg, gaits.walk.legs.RF.j3.gain_deg],
+     low: 15.0, high: 50.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: front_knee_lead, paths: [gaits.walk.legs.LF.j3.lead_cycles, gaits.walk.legs.RF.j3.lead_cycles],
+     low: 0.05, high: 0.45, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: hind_knee_centre, paths: [gaits.walk.legs.RH.j3.centre_deg, gaits.walk.legs.LH.j3.centre_deg],
+     low: 55.0, high: 90.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: hind_knee_gain, paths: [gaits.walk.legs.RH.j3.gain_deg, gaits.walk.legs.LH.j3.gain_deg],
+     low: 25.0, high: 60.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: hind_knee_lead, paths: [gaits.walk.legs.RH.j3.lead_cycles, gaits.walk.legs.LH.j3.lead_cycles],
+     low: -0.1, high: 0.25, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: j2_centre, path: gaits.walk.joints.j2.centre_deg, low: 0.0, high: 30.0,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: j2_gain, path: gaits.walk.joints.j2.gain_deg, low: 0.0, high: 20.0,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+conditions:                     # the grid's corners in amplitude and friction (its middle values lie in between)
   frequency_hz: [1.5, 2.0, 2.5]
-  amplitude: [1.0]
-  friction: [0.9]
+  amplitude: [0.8, 1.2]
+  friction: [0.6, 1.2]
   mass_scale: [1.0]
   seeds: [0]
-  duration_s: 8.0
+  duration_s: 7.0
   warmup_s: 2.5
 objective:
   max_lag_error_cycles: 0.05
   max_roll_pitch_rms_deg: 4.0
   speed_rising_with_frequency: true
+  min_mean_duty_factor: 0.55    # a walk keeps >= 2-3 feet down (issue 9's best-cell floor, asked of every condition)
 prune:
   screen_s: 4.0
   max_lag_error_cycles: 0.2

@@ -29,6 +29,7 @@ setup(
             'sim_gait_metrics = sim_bridge.metrics_cli:main',
             'sim_gait_grid = sim_bridge.gait_grid:main',
             'tune_gait = sim_bridge.tuning.cli:main',
+            'assemble_mapping = sim_bridge.tuning.assemble:main',
             'viz_node = sim_bridge.viz_node:main',
             'sim_speed_map = sim_bridge.speed_map:main',
         ],

@@ -19,8 +19,9 @@ from typing import Sequence
 
 from cpg_core.errors import CpgConfigError
 
-from .space import find_tuning_file, load_tuning_spec
-from .study import FINISHED, create_or_load, fail_orphans, finished_count, storage_location, worker_process
+from .space import find_tuning_file
+from .study import (FINISHED, create_or_load, fail_orphans, finished_count, load_spec, storage_location,
+                    worker_process)
 
 EXIT_INTERRUPTED = 130
 POLL_S = 0.5
@@ -36,6 +37,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=1, help="worker processes sharing the study (default 1)")
     p.add_argument("--storage", help="SQLAlchemy database URL (e.g. postgresql://user@host:5432/db); "
                                      "default: a journal file in the report folder")
+    p.add_argument("--frequency", type=float,
+                   help="tune only the slice at this commanded frequency (one of the conditions' frequencies): its "
+                        "conditions, and each frequency schedule's knot there; study name <study>_f<F>")
     p.add_argument("--study", help="study name (default: the tuning file's `study`)")
     p.add_argument("--report", help="report folder (default reports/tuning/<study>)")
     p.add_argument("--output", help="mapping YAML to write (default config/mapping_<output_mapping>.yaml)")
@@ -108,7 +112,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.timeout is not None and not args.timeout > 0:
             raise CpgConfigError("--timeout", args.timeout, "a positive number of seconds")
         tuning_file = str(find_tuning_file(args.tuning_file))
-        spec = load_tuning_spec(tuning_file)
+        spec = load_spec(tuning_file, args.frequency)
         study_name = args.study or spec.study
         report = Path(args.report or Path("reports") / "tuning" / study_name)
         location = storage_location(args.storage, report)
@@ -131,7 +135,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     ctx = mp.get_context("spawn")   # fresh interpreters: no PyBullet or database handle is inherited
     ask_lock = ctx.Lock()
     workers = [ctx.Process(target=worker_process, name=f"tune_gait-{k}",
-                           args=(tuning_file, location, study_name, args.trials, deadline, args.seed + k, ask_lock))
+                           args=(tuning_file, location, study_name, args.trials, deadline, args.seed + k, ask_lock,
+                                 args.frequency))
                for k in range(args.workers)]
     interrupted = False
     try:

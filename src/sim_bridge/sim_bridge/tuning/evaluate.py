@@ -2,9 +2,12 @@
 
 Objective and constraints (constrained single objective, documented in the README):
 - value (maximised): the worst forward speed over the conditions, m/s;
-- constraints (<= 0 is feasible, Optuna's constraints_func convention): falls (count), worst footfall-lag error
-  minus ``max_lag_error_cycles``, worst roll/pitch RMS minus ``max_roll_pitch_rms_deg``, and optionally the
-  largest speed drop from one frequency to the next.
+- constraints (<= 0 is feasible, Optuna's constraints_func convention), each in units of its own tolerance so
+  that their sum (what TPE ranks infeasible trials by) weighs them alike: falls (count), worst footfall-lag error
+  minus ``max_lag_error_cycles`` (per ``max_lag_error_cycles``), worst roll/pitch RMS minus
+  ``max_roll_pitch_rms_deg`` (per ``max_roll_pitch_rms_deg``), optionally the largest speed drop from one
+  frequency to the next (per SPEED_SCALE_MPS) and the smallest mean duty factor's shortfall below
+  ``min_mean_duty_factor`` (per DUTY_SCALE).
 - reported, not optimised: mean cost of transport, worst heading drift, per-condition metrics.
 Early stop: a short screening run of the first condition (lags far off or a fall -> pruned), then a fall in any
 condition prunes the trial without running the rest.
@@ -25,6 +28,8 @@ from ..runner import TargetTrace, controller_trace, physics_steps_per_tick, run_
 from .space import Condition, TuningSpec
 
 NO_LAG_ERROR = 0.5   # a leg without measurable touchdowns counts as the worst possible lag error
+SPEED_SCALE_MPS = 0.05   # a speed drop of this much between frequencies weighs one unit of violation
+DUTY_SCALE = 0.05        # a mean duty factor this far below the floor weighs one unit of violation
 
 
 class Hopeless(Exception):
@@ -40,13 +45,19 @@ class Evaluation:
     speed_drop_worst_mps: float
     cost_of_transport_mean: float
     heading_drift_worst_deg: float
+    duty_mean_worst: float = float("nan")
     runs: list[dict[str, Any]] = field(default_factory=list)
 
     def constraints(self, spec: TuningSpec) -> list[float]:
-        c = [float(self.falls), self.lag_error_worst - spec.objective.max_lag_error_cycles,
-             self.roll_pitch_rms_worst_deg - spec.objective.max_roll_pitch_rms_deg]
-        if spec.objective.speed_rising_with_frequency:
-            c.append(self.speed_drop_worst_mps)
+        o = spec.objective
+        c = [float(self.falls),
+             (self.lag_error_worst - o.max_lag_error_cycles) / max(o.max_lag_error_cycles, 1e-3),
+             (self.roll_pitch_rms_worst_deg - o.max_roll_pitch_rms_deg) / max(o.max_roll_pitch_rms_deg, 0.1)]
+        if o.speed_rising_with_frequency:
+            c.append(self.speed_drop_worst_mps / SPEED_SCALE_MPS)
+        if o.min_mean_duty_factor is not None:
+            duty = self.duty_mean_worst if self.duty_mean_worst == self.duty_mean_worst else 0.0
+            c.append((o.min_mean_duty_factor - duty) / DUTY_SCALE)
         return c
 
     def attrs(self) -> dict[str, Any]:
@@ -54,12 +65,28 @@ class Evaluation:
                 "roll_pitch_rms_worst_deg": self.roll_pitch_rms_worst_deg, "falls": self.falls,
                 "speed_drop_worst_mps": self.speed_drop_worst_mps,
                 "cost_of_transport_mean": self.cost_of_transport_mean,
-                "heading_drift_worst_deg": self.heading_drift_worst_deg, "runs": self.runs}
+                "heading_drift_worst_deg": self.heading_drift_worst_deg, "duty_mean_worst": self.duty_mean_worst,
+                "runs": self.runs}
+
+
+def constraint_names(spec: TuningSpec) -> list[str]:
+    """What each entry of Evaluation.constraints measures (in units of its tolerance)."""
+    names = ["falls", "(lag error - bound) / bound", "(roll/pitch RMS - bound) / bound"]
+    if spec.objective.speed_rising_with_frequency:
+        names.append(f"speed drop over f / {SPEED_SCALE_MPS:g} m/s")
+    if spec.objective.min_mean_duty_factor is not None:
+        names.append(f"(duty floor - worst mean duty) / {DUTY_SCALE:g}")
+    return names
 
 
 def lag_error(m: GaitMetrics) -> float:
     errs = [abs(v) for v in m.lag_error.values()]
     return NO_LAG_ERROR if not errs or any(e != e for e in errs) else max(errs)
+
+
+def mean_duty(m: GaitMetrics) -> float:
+    duties = [v for v in m.duty_factor.values() if v == v]
+    return float(np.mean(duties)) if duties else float("nan")
 
 
 def run_summary(c: Condition, m: GaitMetrics) -> dict[str, Any]:
@@ -168,4 +195,5 @@ def evaluate_mapping(spec: TuningSpec, mapping_data: dict[str, Any], pool: SimPo
         speed_drop_worst_mps=float(drop),
         cost_of_transport_mean=float(np.mean(cots)) if cots else float("nan"),
         heading_drift_worst_deg=float(max(abs(m.heading_drift_deg) for _, m in rows)),
+        duty_mean_worst=float(min((mean_duty(m) for _, m in rows), key=lambda d: d if d == d else -1.0)),
         runs=[run_summary(c, m) for c, m in rows])

@@ -20,11 +20,9 @@ from optuna.trial import FrozenTrial, TrialState
 from cpg_core.mapping import mapping_from_dict
 
 from ..report import plot_gait
-from .evaluate import SimPool, run_condition
+from .evaluate import SimPool, constraint_names, run_condition
 from .space import TuningSpec
 from .study import best_trial, constraints_of, feasible
-
-CONSTRAINT_NAMES = ("falls", "lag error - bound (cycle)", "roll/pitch RMS - bound (deg)", "speed drop over f (m/s)")
 
 
 def trial_params(spec: TuningSpec, trial: FrozenTrial) -> dict[str, float]:
@@ -57,13 +55,18 @@ def write_mapping(spec: TuningSpec, study: optuna.Study, trial: FrozenTrial, pat
     data["name"] = spec.output_mapping
     data["description"] = (f"{spec.gait} tuned by tune_gait from {spec.base_mapping} "
                            f"(study {study.study_name}, trial {trial.number})")
-    mapping_from_dict(data, spec.profile, source=spec.output_mapping)   # what is written must load
+    return write_mapping_file(data, provenance(spec, study, trial, location), path, spec.profile)
+
+
+def write_mapping_file(data: dict[str, Any], header: list[str], path: str | Path, profile: Any) -> Path:
+    """A mapping YAML with ``header`` as its comment block; refuses (CpgConfigError) what would not load."""
+    mapping_from_dict(data, profile, source=str(data.get("name", path)))   # what is written must load
     ordered = {k: data[k] for k in ("name", "description", "frequency_hz", "joints", "legs", "gaits") if k in data}
-    header = "".join(f"# {line}\n" for line in provenance(spec, study, trial, location))
-    header += "# Schema: see mapping_paper.yaml (schedules: values at frequency knots, linear, clamped at the ends).\n"
+    text = "".join(f"# {line}\n" for line in header)
+    text += "# Schema: see mapping_paper.yaml (schedules: values at frequency knots, linear, clamped at the ends).\n"
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(header + yaml.safe_dump(ordered, sort_keys=False, default_flow_style=None, width=110),
+    out.write_text(text + yaml.safe_dump(ordered, sort_keys=False, default_flow_style=None, width=110),
                    encoding="utf-8")
     return out
 
@@ -141,7 +144,7 @@ def write_report(spec: TuningSpec, study: optuna.Study, report_dir: str | Path, 
         lines += [f"Best trial: {best.number}{'' if feasible(best) else ' (infeasible: closest to the constraints)'}",
                   "", *[f"- {line}" for line in provenance(spec, study, best, location)],
                   f"- Constraints (<= 0 met): " + ", ".join(
-                      f"{n} {c:+.3f}" for n, c in zip(CONSTRAINT_NAMES, constraints_of(best))),
+                      f"{n} {c:+.3f}" for n, c in zip(constraint_names(spec), constraints_of(best))),
                   f"- Mapping written to: {mapping_path}" if mapping_path else "", "",
                   "| f Hz | A | mu | mass | seed | v m/s | lag err | roll rms deg | pitch rms deg | yaw deg | CoT |",
                   "|---|---|---|---|---|---|---|---|---|---|---|"]

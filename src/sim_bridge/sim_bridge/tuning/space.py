@@ -26,6 +26,7 @@ Schema (every key is checked; an error names the key path and what is allowed):
       max_lag_error_cycles: 0.05     #   every footfall lag within this of the gait table
       max_roll_pitch_rms_deg: 4.0    #   roll and pitch RMS at most this
       speed_rising_with_frequency: false   # optional: speed must not drop from one frequency to the next
+      min_mean_duty_factor: 0.55     #   optional: every condition's mean duty factor (over the legs) at least this
     prune:                           # hopeless trials stop early (Optuna state PRUNED)
       screen_s: 4.0                  # first a short run of the first condition ...
       max_lag_error_cycles: 0.2      # ... pruned if any lag is further off than this, or if it fell;
@@ -34,6 +35,7 @@ Schema (every key is checked; an error names the key path and what is allowed):
 from __future__ import annotations
 
 import copy
+import dataclasses
 import hashlib
 import itertools
 import json
@@ -53,7 +55,8 @@ TOP_KEYS = ("study", "gait", "profile", "base_mapping", "output_mapping", "param
             "prune")
 PARAMETER_KEYS = ("name", "path", "paths", "low", "high", "knots")
 CONDITION_KEYS = ("frequency_hz", "amplitude", "friction", "mass_scale", "seeds", "duration_s", "warmup_s")
-OBJECTIVE_KEYS = ("max_lag_error_cycles", "max_roll_pitch_rms_deg", "speed_rising_with_frequency")
+OBJECTIVE_KEYS = ("max_lag_error_cycles", "max_roll_pitch_rms_deg", "speed_rising_with_frequency",
+                  "min_mean_duty_factor")
 PRUNE_KEYS = ("screen_s", "max_lag_error_cycles")
 
 
@@ -109,6 +112,7 @@ class Objective:
     max_lag_error_cycles: float = 0.05
     max_roll_pitch_rms_deg: float = 4.0
     speed_rising_with_frequency: bool = False
+    min_mean_duty_factor: float | None = None
 
 
 @dataclass(frozen=True)
@@ -136,8 +140,13 @@ class TuningSpec:
 
     def mapping_data(self, params: Mapping[str, float]) -> dict[str, Any]:
         """The base mapping with a trial's parameters written at their paths (a new dict, named output_mapping)."""
-        data = copy.deepcopy(self.base_mapping_data)
+        data = self.apply_params(self.base_mapping_data, params)
         data["name"] = self.output_mapping
+        return data
+
+    def apply_params(self, mapping_data: Mapping[str, Any], params: Mapping[str, float]) -> dict[str, Any]:
+        """A copy of ``mapping_data`` with the parameters' values written at their paths."""
+        data = copy.deepcopy(dict(mapping_data))
         for p in self.parameters:
             value = p.value_for(params)
             for path in p.paths:
@@ -163,10 +172,33 @@ class TuningSpec:
                 out[name] = min(max(value, p.low), p.high)
         return out
 
+    def at_frequency(self, frequency_hz: float) -> "TuningSpec":
+        """The study's slice at one commanded frequency (``tune_gait --frequency``): only that frequency's
+        conditions, and every frequency schedule cut to its knot there, so the slice searches a third of the
+        dimensions; the knots of several slices' best trials make the schedules again (tuning.assemble)."""
+        freqs = sorted({c.frequency_hz for c in self.conditions})
+        if frequency_hz not in freqs:
+            raise CpgConfigError("--frequency", frequency_hz, f"one of the conditions' frequencies {freqs}")
+        params = []
+        for p in self.parameters:
+            if p.frequency_knots is None:
+                raise CpgConfigError(f"{self.source}.parameters ({p.name}).knots", None,
+                                     "frequency knots on every parameter of a study run --frequency by frequency")
+            if frequency_hz not in p.frequency_knots:
+                raise CpgConfigError(f"{self.source}.parameters ({p.name}).knots.frequency_hz", list(p.frequency_knots),
+                                     f"knots that include the sliced frequency {frequency_hz:g}")
+            params.append(dataclasses.replace(p, frequency_knots=(frequency_hz,)))
+        return dataclasses.replace(self, study=f"{self.study}_f{frequency_hz:g}", parameters=tuple(params),
+                                   conditions=tuple(c for c in self.conditions if c.frequency_hz == frequency_hz),
+                                   raw={**self.raw, "frequency_slice": frequency_hz})
+
     def fingerprint(self) -> str:
         """A hash of what defines the study (space, conditions, objective): a rerun must match it."""
         keys = ("gait", "profile", "base_mapping", "parameters", "conditions", "objective", "prune")
-        text = json.dumps({k: self.raw.get(k) for k in keys}, sort_keys=True, default=str)
+        defining = {k: self.raw.get(k) for k in keys}
+        if "frequency_slice" in self.raw:
+            defining["frequency_slice"] = self.raw["frequency_slice"]
+        text = json.dumps(defining, sort_keys=True, default=str)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
@@ -341,7 +373,9 @@ def tuning_spec_from_dict(data: Any, source: str = "tuning", default_study: str 
     objective = Objective(
         _number(f"{source}.objective.max_lag_error_cycles", obj.get("max_lag_error_cycles", 0.05), 0.0, 0.5),
         _number(f"{source}.objective.max_roll_pitch_rms_deg", obj.get("max_roll_pitch_rms_deg", 4.0), 0.0, 90.0),
-        bool(obj.get("speed_rising_with_frequency", False)))
+        bool(obj.get("speed_rising_with_frequency", False)),
+        None if obj.get("min_mean_duty_factor") is None else
+        _number(f"{source}.objective.min_mean_duty_factor", obj["min_mean_duty_factor"], 0.0, 1.0))
     if not isinstance(obj.get("speed_rising_with_frequency", False), bool):
         raise CpgConfigError(f"{source}.objective.speed_rising_with_frequency",
                              obj["speed_rising_with_frequency"], "true or false")

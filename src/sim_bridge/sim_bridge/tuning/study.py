@@ -31,6 +31,7 @@ from .space import TuningSpec, load_tuning_spec
 
 JOURNAL_NAME = "study.journal"
 FINISHED = (TrialState.COMPLETE, TrialState.PRUNED)
+PRUNED_VIOLATION = 10.0   # per constraint: a pruned trial ranks below every complete one (their sum is < ~20)
 HEARTBEAT_S = 60          # RDB storages: a worker silent this long (x2 grace) has its running trial failed
 
 
@@ -150,7 +151,8 @@ def run_one_trial(study: optuna.Study, spec: TuningSpec, pool: SimPool, trial: o
                     trial.report(v, k)
         except Hopeless as why:
             trial.set_user_attr("pruned", str(why))
-            trial.set_user_attr("constraints", [1.0] * (3 + spec.objective.speed_rising_with_frequency))
+            n = 3 + spec.objective.speed_rising_with_frequency + (spec.objective.min_mean_duty_factor is not None)
+            trial.set_user_attr("constraints", [PRUNED_VIOLATION] * n)
             study.tell(trial, state=TrialState.PRUNED)
             return TrialState.PRUNED
         for key, value in ev.attrs().items():
@@ -168,8 +170,14 @@ def finished_count(study: optuna.Study, with_running: bool = False) -> int:
     return len(study.get_trials(deepcopy=False, states=states))
 
 
+def load_spec(tuning_file: str, frequency_hz: float | None = None) -> TuningSpec:
+    """The tuning file's spec, or its slice at one frequency (``--frequency``)."""
+    spec = load_tuning_spec(tuning_file)
+    return spec if frequency_hz is None else spec.at_frequency(frequency_hz)
+
+
 def worker_main(tuning_file: str, location: str, study_name: str, n_trials: int | None, deadline: float | None,
-                seed: int | None, ask_lock: Any = None) -> int:
+                seed: int | None, ask_lock: Any = None, frequency_hz: float | None = None) -> int:
     """One worker process: trials until the study has n_trials finished ones, the deadline, or Ctrl-C.
 
     ``ask_lock`` (shared by the workers of one command) makes count-then-ask atomic among them, so they stop at
@@ -179,7 +187,7 @@ def worker_main(tuning_file: str, location: str, study_name: str, n_trials: int 
     guard = Interruptible()
     guard.install()
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    spec = load_tuning_spec(tuning_file)
+    spec = load_spec(tuning_file, frequency_hz)
     study = create_or_load(spec, location, study_name, seed)
     pool = SimPool(spec.profile)
     try:
