@@ -1,13 +1,7 @@
 # Search space and evaluation conditions of `tune_gait walk` (sim_bridge.tuning; schema in
 # src/sim_bridge/sim_bridge/tuning/space.py). Starts from the walk of mapping_sim_gaits.yaml (trial 0).
-# Every parameter is a schedule over the commanded frequency with its knots at the grid's frequencies, so the
-# study runs frequency by frequency (`tune_gait walk --frequency 2.0`: that frequency's conditions and knots
-# only, a third of the dimensions) and `assemble_mapping` joins the slices' best trials into the schedules.
-# Why these parameters: J1 centre and gain per front/hind pair set where each foot touches down and how far it
-# pushes (stride); the knee's lead, centre and gain decide when and for how long a foot is off the ground (the
-# duty factor and the footfall timing; the hind legs are mirrored, so their knees need other values), J2's centre
-# and gain the stance width and side sway (roll). Servo speed caps the swing that is realised: J1 4.87 rad/s
-# covers at most +-4.87/(4 f) rad (28 deg at 2.5 Hz), the knee +-5.28/(4 f) (30 deg at 2.5 Hz).
+# Same structure as trot.yaml (see there why these parameters): frequency schedules tuned slice by slice
+# (`tune_gait walk --frequency F`), joined by `assemble_mapping`.
 study: walk
 gait: walk
 profile: aibo_ers7
