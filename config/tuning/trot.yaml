@@ -8,6 +8,9 @@
 # duty factor and the footfall timing; the hind legs are mirrored, so their knees need other values), J2's centre
 # and gain the stance width and side sway (roll). Servo speed caps the swing that is realised: J1 4.87 rad/s
 # covers at most +-4.87/(4 f) rad (28 deg at 2.5 Hz), the knee +-5.28/(4 f) (30 deg at 2.5 Hz).
+# Bounds: a box around today's trot (eq. 4 values, sim_tuned's hind knees), wider in the knee leads. A first
+# slice at 2.5 Hz over twice these ranges (J1 centres -30..10, gains 15..40, knee centres 35..90) pruned 37 of
+# 64 trials (falls, feet off the pattern) and found nothing better than the base values.
 study: trot
 gait: trot
 profile: aibo_ers7
@@ -15,28 +18,28 @@ base_mapping: sim_gaits
 output_mapping: trot_tuned
 parameters:
   - {name: front_j1_centre, paths: [gaits.trot.legs.LF.j1.centre_deg, gaits.trot.legs.RF.j1.centre_deg],
-     low: -30.0, high: 10.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+     low: -22.0, high: -2.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
   - {name: front_j1_gain, paths: [gaits.trot.legs.LF.j1.gain_deg, gaits.trot.legs.RF.j1.gain_deg],
-     low: 15.0, high: 40.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+     low: 20.0, high: 36.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
   - {name: hind_j1_centre, paths: [gaits.trot.legs.RH.j1.centre_deg, gaits.trot.legs.LH.j1.centre_deg],
-     low: -30.0, high: 10.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+     low: -22.0, high: -2.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
   - {name: hind_j1_gain, paths: [gaits.trot.legs.RH.j1.gain_deg, gaits.trot.legs.LH.j1.gain_deg],
-     low: 15.0, high: 40.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+     low: 20.0, high: 36.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
   - {name: front_knee_centre, paths: [gaits.trot.legs.LF.j3.centre_deg, gaits.trot.legs.RF.j3.centre_deg],
-     low: 35.0, high: 80.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+     low: 45.0, high: 70.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
   - {name: front_knee_gain, paths: [gaits.trot.legs.LF.j3.gain_deg, gaits.trot.legs.RF.j3.gain_deg],
-     low: 15.0, high: 50.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+     low: 22.0, high: 45.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
   - {name: front_knee_lead, paths: [gaits.trot.legs.LF.j3.lead_cycles, gaits.trot.legs.RF.j3.lead_cycles],
-     low: 0.05, high: 0.45, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+     low: 0.1, high: 0.4, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
   - {name: hind_knee_centre, paths: [gaits.trot.legs.RH.j3.centre_deg, gaits.trot.legs.LH.j3.centre_deg],
-     low: 55.0, high: 90.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+     low: 62.0, high: 80.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
   - {name: hind_knee_gain, paths: [gaits.trot.legs.RH.j3.gain_deg, gaits.trot.legs.LH.j3.gain_deg],
-     low: 25.0, high: 60.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+     low: 40.0, high: 60.0, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
   - {name: hind_knee_lead, paths: [gaits.trot.legs.RH.j3.lead_cycles, gaits.trot.legs.LH.j3.lead_cycles],
-     low: -0.1, high: 0.25, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
-  - {name: j2_centre, path: gaits.trot.joints.j2.centre_deg, low: 0.0, high: 25.0,
+     low: -0.08, high: 0.2, knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: j2_centre, path: gaits.trot.joints.j2.centre_deg, low: 5.0, high: 20.0,
      knots: {frequency_hz: [1.5, 2.0, 2.5]}}
-  - {name: j2_gain, path: gaits.trot.joints.j2.gain_deg, low: 0.0, high: 20.0,
+  - {name: j2_gain, path: gaits.trot.joints.j2.gain_deg, low: 5.0, high: 20.0,
      knots: {frequency_hz: [1.5, 2.0, 2.5]}}
 conditions:                     # the grid's corners in amplitude and friction (its middle values lie in between)
   frequency_hz: [1.5, 2.0, 2.5]
