@@ -21,6 +21,8 @@ from cpg_core.errors import CpgConfigError
 
 from .space import TuningSpec, load_tuning_spec
 
+DECIMALS = 3   # written values: 0.001 deg / 0.001 cycle is far below what the servos resolve
+
 
 @dataclass(frozen=True)
 class SliceResult:
@@ -40,7 +42,7 @@ def knot_params(spec: TuningSpec, slices: Sequence[SliceResult]) -> dict[str, fl
             raise CpgConfigError(f"slice {spec.study} at {s.frequency_hz:g} Hz", missing[0],
                                  f"a value for every parameter of {spec.source} at that knot")
         params.update({n: float(s.params[n]) for n in expected})
-    return params
+    return {n: round(v, DECIMALS) for n, v in params.items()}
 
 
 def assemble(base_data: Mapping[str, Any], parts: Sequence[tuple[TuningSpec, Sequence[SliceResult]]]) -> dict[str, Any]:
