@@ -2,8 +2,16 @@
 # (config/sim_physics.yaml runner.mapping, config/cpg_node.yaml mapping). Schema: see mapping_paper.yaml.
 #
 # Per gait (front = LF, RF; hind = RH, LH; everything not listed is the paper's eq. (4)):
-# - walk, trot: the hind knees of mapping_sim_tuned.yaml (lead, centre, gain; see that file for why the hind
-#   knees must be re-phased: the mirrored hind legs otherwise land about 0.2 cycle early).
+# - walk: the hind knees of mapping_sim_tuned.yaml (lead, centre, gain; see that file for why the hind knees must
+#   be re-phased: the mirrored hind legs otherwise land about 0.2 cycle early). Unchanged by the 2026-12-15
+#   studies (below): none of their trials was better at the grid's conditions and kept the walk's pattern at
+#   2 Hz, amplitude 1, mu 0.9.
+# - trot: every field tune_gait searches (config/tuning/trot.yaml: front/hind J1 centre and gain, front/hind knee
+#   centre, gain and lead, J2 centre and gain) is a schedule over the commanded frequency with knots 1.5/2.0/2.5
+#   Hz, interpolated linearly. 2.0 and 2.5 Hz keep sim_tuned's values (the base: no trial of the studies beat
+#   them); 1.5 Hz is trial 21 of the 1.5 Hz study: front J1 further back (centre -21 deg), front knee leading by
+#   0.35 cycle with less swing, J2 swinging 5 deg instead of 14 (lags within 0.085 cycle at its four conditions
+#   instead of 0.21+, roll/pitch RMS up to 6.8 deg instead of 8-12, but only 0.05-0.07 m/s at amplitude 0.8).
 # - pace: with the paper's quarter-cycle knee lead (and with trot's hind knees) the lateral pairs lift together,
 #   the trunk rolls onto the lifted side and the feet land out of order (measured with trot's hind knees, 7 s at
 #   2 Hz, mu 0.9: lags RF/RH/LH 0.50/0.97/0.71 instead of 0.50/0.50/0.00, pace error 0.47 cycle). Found by an
@@ -22,15 +30,33 @@
 #   Every bound trial that landed on its pattern went backwards (best: lag error 0.035 at v -0.091 m/s), and no
 #   trial had a pitch RMS below 4.3 deg: with the front feet ~0.1 m ahead of the centre of mass and the hind feet
 #   ~0.12 m behind it, the pair in stance cannot hold the trunk level while the other pair swings.
-# Over the command grid (sim_gait_grid --grid main --duration 8, 2026-12-15; README "Simulated gaits"): lags within
-# 0.05 cycle in walk 4/27, trot 10/27, pace 4/27, bound 0/27 cells; falls only in the bound (4/27); no gait meets
-# all of issue 9's floors. Values below are for the commanded frequency (no frequency schedules yet: the
-# studies above ran at 2 Hz only); config/tuning/<gait>.yaml hold the knee-lead schedules a longer study would tune.
-# tune_gait (sim_bridge.tuning, config/tuning/<gait>.yaml: knee-lead schedules over 1.5/2.0/2.5 Hz) started from
-# these values for pace and bound (5 trials each, 3 x 8 s per trial): its trial 0 was pruned at 1.5 Hz (lag error
-# 0.28 / 0.29 > 0.2 in the screening run) and no trial was feasible, so its output was not shipped.
+#
+# Studies of 2026-12-15 (tune_gait --frequency F, TPE with constraints, 2 workers, nice 10, on a machine at load
+# 4-9 from other jobs, so about 3-6 trials a minute; each trial = a 4 s screening run + 4 runs of 7 s, warm-up
+# 2.5 s, at amplitude 0.8/1.2 x friction 0.6/1.2 at that frequency; constraints: no fall, lags within 0.05 cycle,
+# roll/pitch RMS <= 4 deg, walk also mean duty >= 0.55; objective: worst speed):
+#   trot 2.5 Hz: 64 trials over a wide box (J1 centres -30..10, gains 15..40, knee centres 35..90; 37 pruned) and
+#     26 over the box of config/tuning/trot.yaml: the base stayed the closest to feasible (worst lag error 0.057,
+#     v 0.21-0.43 m/s, roll/pitch <= 3.2 deg); trial 20 of the wide box reached 0.46 m/s at amplitude 1.2, mu 1.2.
+#   trot 2.0 Hz: 45 trials; best trial 11 (violation 2.25) vs the base (2.40): within noise, slower, kept base.
+#   trot 1.5 Hz: 50 trials (base pruned: lag error 0.21 in the screening run); trial 21 shipped.
+#   walk 2.0 Hz: 31+ trials; the ones with mean duty >= 0.55 and roll <= 4.1 deg (e.g. trial 17: J2 centre 24
+#     deg with 4 deg of swing, a wide stance) were off the walk's pattern (hind feet 0.2 cycle early, lag error
+#     0.19 at 2 Hz/A 1/mu 0.9, up to 0.39) or stood still (v < 0.07 m/s): the lag constraint binds.
+#   walk 1.5 Hz: 16 trials (10 pruned); best trial 12 lags <= 0.14 but v 0.02-0.09 m/s: kept base.
+# What binds: the footfall-lag constraint in every slice (no trial of any slice was feasible); for the trot's
+# 0.5 m/s the J1 servo speed: 4.87 rad/s x ~0.117 m hip-to-foot = at most ~0.57 m/s foot speed relative to the
+# trunk from J1, and at 2.5 Hz J1's commanded 28 deg swing needs 7.7 rad/s, so the realised swing is set by the
+# servo, not by the gain.
+# Over the command grid: README "Simulated gaits" (sim_gait_grid --grid main --duration 8).
+# assemble_mapping trot --trial trot_f2=0 --trial trot_f2.5=0 --trial trot_f1.5=21:
+#   trot at 1.5 Hz: trot_f1.5: trial 21 of 50 (INFEASIBLE), worst v +0.049 m/s, lag err 0.085, roll/pitch RMS 6.8 deg
+#   trot at 2 Hz: trot_f2: trial 0 of 45 (INFEASIBLE), worst v +0.146 m/s, lag err 0.160, roll/pitch RMS 4.8 deg
+#   trot at 2.5 Hz: trot_f2.5: trial 0 of 26 (INFEASIBLE), worst v +0.209 m/s, lag err 0.057, roll/pitch RMS 3.2 deg
+# Schema: see mapping_paper.yaml (schedules: values at frequency knots, linear, clamped at the ends).
 name: sim_gaits
-description: 'Tuned on the PyBullet ERS-7: walk and trot as sim_tuned, pace re-tuned at 2 Hz, bound best found (not on its pattern)'
+description: 'Tuned on the PyBullet ERS-7: walk as sim_tuned, trot scheduled over frequency (re-tuned at 1.5 Hz), pace
+  re-tuned at 2 Hz, bound best found (not on its pattern)'
 frequency_hz: 2.0
 joints:
   j1: {centre_deg: -12.1358, gain_deg: 28.2629, lead_cycles: 0.0, polarity: 1}
@@ -51,9 +77,85 @@ gaits:
   trot:
     legs:
       RH:
-        j3: {centre_deg: 70.0, gain_deg: 55.0, lead_cycles: 0.05}
+        j3:
+          centre_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [67.20608328584537, 70.0, 70.0]
+          gain_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [55.45695508717982, 55.0, 55.0]
+          lead_cycles:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [0.08914631965258873, 0.05, 0.05]
+        j1:
+          centre_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [-7.6350122548560515, -12.135800000000001, -12.135800000000001]
+          gain_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [30.55153443097282, 28.2629, 28.2629]
       LH:
-        j3: {centre_deg: 70.0, gain_deg: 55.0, lead_cycles: 0.05}
+        j3:
+          centre_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [67.20608328584537, 70.0, 70.0]
+          gain_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [55.45695508717982, 55.0, 55.0]
+          lead_cycles:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [0.08914631965258873, 0.05, 0.05]
+        j1:
+          centre_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [-7.6350122548560515, -12.135800000000001, -12.135800000000001]
+          gain_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [30.55153443097282, 28.2629, 28.2629]
+      LF:
+        j1:
+          centre_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [-21.219637681121906, -12.135800000000001, -12.135800000000001]
+          gain_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [27.392293622902415, 28.2629, 28.2629]
+        j3:
+          centre_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [55.19851253792564, 57.4698, 57.4698]
+          gain_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [25.18459112767178, 33.5249, 33.5249]
+          lead_cycles:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [0.3481890797760845, 0.25, 0.25]
+      RF:
+        j1:
+          centre_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [-21.219637681121906, -12.135800000000001, -12.135800000000001]
+          gain_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [27.392293622902415, 28.2629, 28.2629]
+        j3:
+          centre_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [55.19851253792564, 57.4698, 57.4698]
+          gain_deg:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [25.18459112767178, 33.5249, 33.5249]
+          lead_cycles:
+            frequency_hz: [1.5, 2.0, 2.5]
+            values: [0.3481890797760845, 0.25, 0.25]
+    joints:
+      j2:
+        centre_deg:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [13.643814363586582, 12.0754, 12.0754]
+        gain_deg:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [5.147595881622778, 13.9287, 13.9287]
   pace:
     legs:
       LF:
@@ -71,15 +173,74 @@ gaits:
   bound:
     legs:
       LF:
-        j1: {centre_deg: -18.409, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[24.186], [21.163]]}}
-        j3: {centre_deg: 50.174, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[35.551], [31.107]]}, lead_cycles: 0.394}
+        j1:
+          centre_deg: -18.409
+          gain_deg:
+            frequency_hz: [2.0]
+            amplitude: [1.0, 1.2]
+            values:
+            - [24.186]
+            - [21.163]
+        j3:
+          centre_deg: 50.174
+          gain_deg:
+            frequency_hz: [2.0]
+            amplitude: [1.0, 1.2]
+            values:
+            - [35.551]
+            - [31.107]
+          lead_cycles: 0.394
       RF:
-        j1: {centre_deg: -18.409, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[24.186], [21.163]]}}
-        j3: {centre_deg: 50.174, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[35.551], [31.107]]}, lead_cycles: 0.394}
+        j1:
+          centre_deg: -18.409
+          gain_deg:
+            frequency_hz: [2.0]
+            amplitude: [1.0, 1.2]
+            values:
+            - [24.186]
+            - [21.163]
+        j3:
+          centre_deg: 50.174
+          gain_deg:
+            frequency_hz: [2.0]
+            amplitude: [1.0, 1.2]
+            values:
+            - [35.551]
+            - [31.107]
+          lead_cycles: 0.394
       RH:
-        j1: {centre_deg: -32.062, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[16.637], [14.557]]}}
-        j3: {centre_deg: 56.149, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[20.594], [18.02]]}, lead_cycles: -0.153}
+        j1:
+          centre_deg: -32.062
+          gain_deg:
+            frequency_hz: [2.0]
+            amplitude: [1.0, 1.2]
+            values:
+            - [16.637]
+            - [14.557]
+        j3:
+          centre_deg: 56.149
+          gain_deg:
+            frequency_hz: [2.0]
+            amplitude: [1.0, 1.2]
+            values:
+            - [20.594]
+            - [18.02]
+          lead_cycles: -0.153
       LH:
-        j1: {centre_deg: -32.062, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[16.637], [14.557]]}}
-        j3: {centre_deg: 56.149, gain_deg: {frequency_hz: [2.0], amplitude: [1.0, 1.2], values: [[20.594], [18.02]]}, lead_cycles: -0.153}
-
+        j1:
+          centre_deg: -32.062
+          gain_deg:
+            frequency_hz: [2.0]
+            amplitude: [1.0, 1.2]
+            values:
+            - [16.637]
+            - [14.557]
+        j3:
+          centre_deg: 56.149
+          gain_deg:
+            frequency_hz: [2.0]
+            amplitude: [1.0, 1.2]
+            values:
+            - [20.594]
+            - [18.02]
+          lead_cycles: -0.153

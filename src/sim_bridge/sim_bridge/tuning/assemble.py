@@ -70,7 +70,8 @@ def slice_from_study(spec: TuningSpec, frequency_hz: float, reports: Path,
     a = trial.user_attrs
     n = sum(t.state.is_finished() for t in study.get_trials(deepcopy=False))
     origin = (f"{sliced.study}: trial {trial.number} of {n} ({'feasible' if feasible(trial) else 'INFEASIBLE'}), "
-              f"worst v {trial.value:+.3f} m/s, lag err {a.get('lag_error_worst', float('nan')):.3f}, "
+              + (f"pruned ({a.get('pruned', '')})" if trial.value is None else f"worst v {trial.value:+.3f} m/s")
+              + f", lag err {a.get('lag_error_worst', float('nan')):.3f}, "
               f"roll/pitch RMS {a.get('roll_pitch_rms_worst_deg', float('nan')):.1f} deg")
     return SliceResult(frequency_hz, {k: float(v) for k, v in trial.params.items()}, origin)
 
