@@ -40,10 +40,11 @@
 #     v 0.21-0.43 m/s, roll/pitch <= 3.2 deg); trial 20 of the wide box reached 0.46 m/s at amplitude 1.2, mu 1.2.
 #   trot 2.0 Hz: 45 trials; best trial 11 (violation 2.25) vs the base (2.40): within noise, slower, kept base.
 #   trot 1.5 Hz: 50 trials (base pruned: lag error 0.21 in the screening run); trial 21 shipped.
-#   walk 2.0 Hz: 31+ trials; the ones with mean duty >= 0.55 and roll <= 4.1 deg (e.g. trial 17: J2 centre 24
-#     deg with 4 deg of swing, a wide stance) were off the walk's pattern (hind feet 0.2 cycle early, lag error
-#     0.19 at 2 Hz/A 1/mu 0.9, up to 0.39) or stood still (v < 0.07 m/s): the lag constraint binds.
-#   walk 1.5 Hz: 16 trials (10 pruned); best trial 12 lags <= 0.14 but v 0.02-0.09 m/s: kept base.
+#   walk 2.0 Hz: 34 trials (9 pruned), none with every lag within 0.08 cycle; the ones with roll/pitch RMS <= 4.2
+#     deg (trials 17, 23, 31; e.g. 17: J2 centre 24 deg with 4 deg of swing, a wide stance, mean duty >= 0.55)
+#     were off the walk's pattern (lag error 0.28-0.39; trial 17 at 2 Hz/A 1/mu 0.9: hind feet 0.2 cycle early)
+#     or went backwards: the lag constraint binds.
+#   walk 1.5 Hz: 16 trials (10 pruned, the base among them); best trial 12 lags <= 0.14 but v 0.02-0.09 m/s: kept base.
 # What binds: the footfall-lag constraint in every slice (no trial of any slice was feasible); for the trot's
 # 0.5 m/s the J1 servo speed: 4.87 rad/s x ~0.117 m hip-to-foot = at most ~0.57 m/s foot speed relative to the
 # trunk from J1, and at 2.5 Hz J1's commanded 28 deg swing needs 7.7 rad/s, so the realised swing is set by the
@@ -80,82 +81,82 @@ gaits:
         j3:
           centre_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [67.20608328584537, 70.0, 70.0]
+            values: [67.2061, 70.0, 70.0]
           gain_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [55.45695508717982, 55.0, 55.0]
+            values: [55.457, 55.0, 55.0]
           lead_cycles:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [0.08914631965258873, 0.05, 0.05]
+            values: [0.0891, 0.05, 0.05]
         j1:
           centre_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [-7.6350122548560515, -12.135800000000001, -12.135800000000001]
+            values: [-7.635, -12.1358, -12.1358]
           gain_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [30.55153443097282, 28.2629, 28.2629]
+            values: [30.5515, 28.2629, 28.2629]
       LH:
         j3:
           centre_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [67.20608328584537, 70.0, 70.0]
+            values: [67.2061, 70.0, 70.0]
           gain_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [55.45695508717982, 55.0, 55.0]
+            values: [55.457, 55.0, 55.0]
           lead_cycles:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [0.08914631965258873, 0.05, 0.05]
+            values: [0.0891, 0.05, 0.05]
         j1:
           centre_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [-7.6350122548560515, -12.135800000000001, -12.135800000000001]
+            values: [-7.635, -12.1358, -12.1358]
           gain_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [30.55153443097282, 28.2629, 28.2629]
+            values: [30.5515, 28.2629, 28.2629]
       LF:
         j1:
           centre_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [-21.219637681121906, -12.135800000000001, -12.135800000000001]
+            values: [-21.2196, -12.1358, -12.1358]
           gain_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [27.392293622902415, 28.2629, 28.2629]
+            values: [27.3923, 28.2629, 28.2629]
         j3:
           centre_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [55.19851253792564, 57.4698, 57.4698]
+            values: [55.1985, 57.4698, 57.4698]
           gain_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [25.18459112767178, 33.5249, 33.5249]
+            values: [25.1846, 33.5249, 33.5249]
           lead_cycles:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [0.3481890797760845, 0.25, 0.25]
+            values: [0.3482, 0.25, 0.25]
       RF:
         j1:
           centre_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [-21.219637681121906, -12.135800000000001, -12.135800000000001]
+            values: [-21.2196, -12.1358, -12.1358]
           gain_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [27.392293622902415, 28.2629, 28.2629]
+            values: [27.3923, 28.2629, 28.2629]
         j3:
           centre_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [55.19851253792564, 57.4698, 57.4698]
+            values: [55.1985, 57.4698, 57.4698]
           gain_deg:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [25.18459112767178, 33.5249, 33.5249]
+            values: [25.1846, 33.5249, 33.5249]
           lead_cycles:
             frequency_hz: [1.5, 2.0, 2.5]
-            values: [0.3481890797760845, 0.25, 0.25]
+            values: [0.3482, 0.25, 0.25]
     joints:
       j2:
         centre_deg:
           frequency_hz: [1.5, 2.0, 2.5]
-          values: [13.643814363586582, 12.0754, 12.0754]
+          values: [13.6438, 12.0754, 12.0754]
         gain_deg:
           frequency_hz: [1.5, 2.0, 2.5]
-          values: [5.147595881622778, 13.9287, 13.9287]
+          values: [5.1476, 13.9287, 13.9287]
   pace:
     legs:
       LF:

@@ -21,7 +21,7 @@ from cpg_core.errors import CpgConfigError
 
 from .space import TuningSpec, load_tuning_spec
 
-DECIMALS = 3   # written values: 0.001 deg / 0.001 cycle is far below what the servos resolve
+DECIMALS = 4   # written values (as many as the hand-written mappings: a base value is copied exactly)
 
 
 @dataclass(frozen=True)
