@@ -1,5 +1,5 @@
 # Speed map of mapping 'sim_gaits', measured in the simulator by:
-#   sim_speed_map --mapping sim_gaits --out config/speed_map_sim_gaits.yaml
+#   sim_speed_map --mapping sim_gaits --gaits trot --update --out config/speed_map_sim_gaits.yaml
 # on 2026-12-15 (8 s runs, 3 s warm-up, friction 0.9). GENERATED: do not edit, rerun the command.
 # Per point of the gait's path (config/steering.yaml): speed_mps with the heading held (closed loop),
 # yaw_gain_rad_s = yaw rate per unit turn differential (open loop, +-d runs: yaw_rates_rad_s),
@@ -9,14 +9,14 @@
 mapping: sim_gaits
 gaits:
   trot:
-    measured_by: sim_speed_map --mapping sim_gaits --out config/speed_map_sim_gaits.yaml on 2026-12-15
+    measured_by: sim_speed_map --mapping sim_gaits --gaits trot --update --out config/speed_map_sim_gaits.yaml on 2026-12-15
     path:
     - frequency_hz: 1.5
       stride: 0.6
-      speed_mps: 0.1043
-      yaw_gain_rad_s: 0.7685
-      heading_held_deg: -18.1
-      yaw_rates_rad_s: [0.1397, -0.2445]
+      speed_mps: 0.0325
+      yaw_gain_rad_s: 0.784
+      heading_held_deg: 11.4
+      yaw_rates_rad_s: [0.1617, -0.2302]
       fell: false
     - frequency_hz: 2.0
       stride: 0.6
