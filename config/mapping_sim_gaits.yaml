@@ -12,6 +12,10 @@
 #   them); 1.5 Hz is trial 21 of the 1.5 Hz study: front J1 further back (centre -21 deg), front knee leading by
 #   0.35 cycle with less swing, J2 swinging 5 deg instead of 14 (lags within 0.085 cycle at its four conditions
 #   instead of 0.21+, roll/pitch RMS up to 6.8 deg instead of 8-12, but only 0.05-0.07 m/s at amplitude 0.8).
+#   A knot at 1.75 Hz repeats the 2 Hz values (added by hand after assembling): halfway between the 1.5 and 2 Hz
+#   values the feet landed 0.12-0.25 cycle off at 1.75 Hz (sim_gait_grid --grid unseen --gaits trot --duration
+#   10: 0 of 4 cells at 1.75 Hz on the pattern), so the 1.5 Hz values act only below 1.75 Hz. The unseen grid's
+#   1.75 Hz cells are therefore no longer unseen for the trot.
 # - pace: with the paper's quarter-cycle knee lead (and with trot's hind knees) the lateral pairs lift together,
 #   the trunk rolls onto the lifted side and the feet land out of order (measured with trot's hind knees, 7 s at
 #   2 Hz, mu 0.9: lags RF/RH/LH 0.50/0.97/0.71 instead of 0.50/0.50/0.00, pace error 0.47 cycle). Found by an
@@ -80,83 +84,83 @@ gaits:
       RH:
         j3:
           centre_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [67.2061, 70.0, 70.0]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [67.2061, 70.0, 70.0, 70.0]
           gain_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [55.457, 55.0, 55.0]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [55.457, 55.0, 55.0, 55.0]
           lead_cycles:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [0.0891, 0.05, 0.05]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [0.0891, 0.05, 0.05, 0.05]
         j1:
           centre_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [-7.635, -12.1358, -12.1358]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [-7.635, -12.1358, -12.1358, -12.1358]
           gain_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [30.5515, 28.2629, 28.2629]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [30.5515, 28.2629, 28.2629, 28.2629]
       LH:
         j3:
           centre_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [67.2061, 70.0, 70.0]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [67.2061, 70.0, 70.0, 70.0]
           gain_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [55.457, 55.0, 55.0]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [55.457, 55.0, 55.0, 55.0]
           lead_cycles:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [0.0891, 0.05, 0.05]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [0.0891, 0.05, 0.05, 0.05]
         j1:
           centre_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [-7.635, -12.1358, -12.1358]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [-7.635, -12.1358, -12.1358, -12.1358]
           gain_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [30.5515, 28.2629, 28.2629]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [30.5515, 28.2629, 28.2629, 28.2629]
       LF:
         j1:
           centre_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [-21.2196, -12.1358, -12.1358]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [-21.2196, -12.1358, -12.1358, -12.1358]
           gain_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [27.3923, 28.2629, 28.2629]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [27.3923, 28.2629, 28.2629, 28.2629]
         j3:
           centre_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [55.1985, 57.4698, 57.4698]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [55.1985, 57.4698, 57.4698, 57.4698]
           gain_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [25.1846, 33.5249, 33.5249]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [25.1846, 33.5249, 33.5249, 33.5249]
           lead_cycles:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [0.3482, 0.25, 0.25]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [0.3482, 0.25, 0.25, 0.25]
       RF:
         j1:
           centre_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [-21.2196, -12.1358, -12.1358]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [-21.2196, -12.1358, -12.1358, -12.1358]
           gain_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [27.3923, 28.2629, 28.2629]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [27.3923, 28.2629, 28.2629, 28.2629]
         j3:
           centre_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [55.1985, 57.4698, 57.4698]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [55.1985, 57.4698, 57.4698, 57.4698]
           gain_deg:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [25.1846, 33.5249, 33.5249]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [25.1846, 33.5249, 33.5249, 33.5249]
           lead_cycles:
-            frequency_hz: [1.5, 2.0, 2.5]
-            values: [0.3482, 0.25, 0.25]
+            frequency_hz: [1.5, 1.75, 2.0, 2.5]
+            values: [0.3482, 0.25, 0.25, 0.25]
     joints:
       j2:
         centre_deg:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [13.6438, 12.0754, 12.0754]
+          frequency_hz: [1.5, 1.75, 2.0, 2.5]
+          values: [13.6438, 12.0754, 12.0754, 12.0754]
         gain_deg:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [5.1476, 13.9287, 13.9287]
+          frequency_hz: [1.5, 1.75, 2.0, 2.5]
+          values: [5.1476, 13.9287, 13.9287, 13.9287]
   pace:
     legs:
       LF:
