@@ -49,6 +49,7 @@
 #     were off the walk's pattern (lag error 0.28-0.39; trial 17 at 2 Hz/A 1/mu 0.9: hind feet 0.2 cycle early)
 #     or went backwards: the lag constraint binds.
 #   walk 1.5 Hz: 16 trials (10 pruned, the base among them); best trial 12 lags <= 0.14 but v 0.02-0.09 m/s: kept base.
+#   pace 2.5 Hz: 15 trials (12 pruned) of config/tuning/pace.yaml; best trial 2 lags 0.04-0.21: kept the pace.
 # What binds: the footfall-lag constraint in every slice (no trial of any slice was feasible); for the trot's
 # 0.5 m/s the J1 servo speed: 4.87 rad/s x ~0.117 m hip-to-foot = at most ~0.57 m/s foot speed relative to the
 # trunk from J1, and at 2.5 Hz J1's commanded 28 deg swing needs 7.7 rad/s, so the realised swing is set by the
