@@ -54,12 +54,12 @@ def run_grid(cells: Sequence[tuple[str, float, float, float]], duration_s: float
     """Run the cells (in `workers` processes) and return their dicts in the cells' order."""
     args = [(g, f, a, mu, duration_s, mapping, seed) for g, f, a, mu in cells]
     if workers <= 1:
-        results = []
+        serial: list[dict[str, Any]] = []
         for a in args:
-            results.append(run_cell(*a))
+            serial.append(run_cell(*a))
             if progress:
-                progress(len(results), len(args), results[-1])
-        return results
+                progress(len(serial), len(args), serial[-1])
+        return serial
     results: list[dict[str, Any] | None] = [None] * len(args)
     with ProcessPoolExecutor(max_workers=workers) as pool:
         futures = {pool.submit(run_cell, *a): k for k, a in enumerate(args)}

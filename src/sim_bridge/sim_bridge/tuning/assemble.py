@@ -57,6 +57,7 @@ def slice_from_study(spec: TuningSpec, frequency_hz: float, reports: Path,
                      trial_number: int | None = None) -> SliceResult | None:
     """The slice's chosen trial from its journal under ``reports`` (None when the slice was never run)."""
     import optuna
+
     from .study import JOURNAL_NAME, best_trial, feasible, open_storage
     sliced = spec.at_frequency(frequency_hz)
     journal = reports / sliced.study / JOURNAL_NAME
@@ -105,7 +106,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             slices = []
             for f in sorted({c.frequency_hz for c in spec.conditions}):
                 s = slice_from_study(spec, f, Path(args.reports), picks.get(spec.at_frequency(f).study))
-                header.append(f"- {spec.gait} at {f:g} Hz: " + (s.origin if s else f"no study: the base mapping's values"))
+                origin = s.origin if s else "no study: the base mapping's values"
+                header.append(f"- {spec.gait} at {f:g} Hz: {origin}")
                 if s:
                     slices.append(s)
             parts.append((spec, slices))

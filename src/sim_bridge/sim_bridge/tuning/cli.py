@@ -14,14 +14,14 @@ import os
 import signal
 import sys
 import time
+from multiprocessing.process import BaseProcess
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 from cpg_core.errors import CpgConfigError
 
 from .space import find_tuning_file
-from .study import (FINISHED, create_or_load, fail_orphans, finished_count, load_spec, storage_location,
-                    worker_process)
+from .study import FINISHED, create_or_load, fail_orphans, finished_count, load_spec, storage_location, worker_process
 
 EXIT_INTERRUPTED = 130
 POLL_S = 0.5
@@ -50,7 +50,7 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def _trial_line(t: "optuna.trial.FrozenTrial") -> str:   # noqa: F821 (optuna is imported lazily)
+def _trial_line(t: Any) -> str:   # an optuna FrozenTrial (optuna is imported lazily)
     a = t.user_attrs
     if t.state.name == "COMPLETE":
         ok = all(c <= 0 for c in a.get("constraints", [1]))
@@ -62,7 +62,7 @@ def _trial_line(t: "optuna.trial.FrozenTrial") -> str:   # noqa: F821 (optuna is
     return f"trial {t.number}: {t.state.name.lower()}"
 
 
-def _watch(study, workers: list[mp.Process], total: int | None, show_bar: bool) -> None:
+def _watch(study: Any, workers: Sequence[BaseProcess], total: int | None, show_bar: bool) -> None:
     """Progress bar and one line per finished trial until every worker has exited."""
     from tqdm import tqdm
     seen: set[int] = set()
@@ -91,7 +91,7 @@ def _watch(study, workers: list[mp.Process], total: int | None, show_bar: bool) 
             time.sleep(POLL_S)
 
 
-def _stop(workers: list[mp.Process]) -> None:
+def _stop(workers: Sequence[BaseProcess]) -> None:
     for w in workers:
         if w.is_alive() and w.pid:
             os.kill(w.pid, signal.SIGINT)

@@ -167,7 +167,8 @@ def evaluate_mapping(spec: TuningSpec, mapping_data: dict[str, Any], pool: SimPo
     if spec.prune.screen_s > 0:
         m = run_condition(spec, mapping, first, pool, duration_s=spec.prune.screen_s, traces=traces)
         if m.fell:
-            raise Hopeless(f"fell at {m.fall_time_s:.1f} s in the {spec.prune.screen_s:g} s screening run ({first.label()})")
+            raise Hopeless(f"fell at {m.fall_time_s:.1f} s in the {spec.prune.screen_s:g} s screening run "
+                           f"({first.label()})")
         if lag_error(m) > spec.prune.max_lag_error_cycles:
             raise Hopeless(f"footfall lag error {lag_error(m):.2f} cycle > {spec.prune.max_lag_error_cycles:g} "
                            f"in the screening run ({first.label()})")

@@ -39,9 +39,10 @@ def provenance(spec: TuningSpec, study: optuna.Study, trial: FrozenTrial, locati
              f"{len(study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.PRUNED)))} finished; "
              f"tuning file {spec.source}; base mapping {spec.base_mapping}; gait {spec.gait}.",
              f"Feasible: {'yes' if feasible(trial) else 'NO (no trial met every constraint; this is the closest)'}.",
-             f"Objective: worst forward speed {trial.value:+.3f} m/s; worst lag error {a.get('lag_error_worst', math.nan):.3f}"
-             f" cycle (bound {spec.objective.max_lag_error_cycles:g}); worst roll/pitch RMS "
-             f"{a.get('roll_pitch_rms_worst_deg', math.nan):.2f} deg (bound {spec.objective.max_roll_pitch_rms_deg:g}); "
+             f"Objective: worst forward speed {trial.value:+.3f} m/s; worst lag error "
+             f"{a.get('lag_error_worst', math.nan):.3f} cycle (bound {spec.objective.max_lag_error_cycles:g}); "
+             f"worst roll/pitch RMS {a.get('roll_pitch_rms_worst_deg', math.nan):.2f} deg "
+             f"(bound {spec.objective.max_roll_pitch_rms_deg:g}); "
              f"falls {a.get('falls', '-')}; mean cost of transport {a.get('cost_of_transport_mean', math.nan):.2f}.",
              f"Conditions ({len(conds)} runs of {spec.duration_s:g} s, warm-up {spec.warmup_s:g} s): "
              + "; ".join(f"{k} {v}" for k, v in axes.items()) + "."]
@@ -87,12 +88,14 @@ def constraint_view(spec: TuningSpec, study: optuna.Study, path: Path) -> None:
     fig, ax = plt.subplots(figsize=(8, 4.5))
     done = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
     for ok, colour, label in ((True, "tab:green", "feasible"), (False, "tab:red", "infeasible")):
-        pts = [(t.user_attrs.get("lag_error_worst", math.nan), t.value) for t in done if feasible(t) == ok]
+        pts = [(float(t.user_attrs.get("lag_error_worst", math.nan)), float(t.value)) for t in done
+               if feasible(t) == ok and t.value is not None]
         if pts:
-            ax.scatter(*zip(*pts), c=colour, s=18, label=label)
+            xs, ys = zip(*pts)
+            ax.scatter(xs, ys, c=colour, s=18, label=label)
     best = best_trial(study)
-    if best is not None:
-        ax.scatter([best.user_attrs.get("lag_error_worst")], [best.value], marker="*", s=160, c="k",
+    if best is not None and best.value is not None:
+        ax.scatter([float(best.user_attrs.get("lag_error_worst", math.nan))], [best.value], marker="*", s=160, c="k",
                    label=f"best (trial {best.number})")
     ax.axvline(spec.objective.max_lag_error_cycles, color="0.4", ls="--", lw=1, label="lag bound")
     pruned = len(study.get_trials(deepcopy=False, states=(TrialState.PRUNED,)))
@@ -143,7 +146,7 @@ def write_report(spec: TuningSpec, study: optuna.Study, report_dir: str | Path, 
                 pool.close()
         lines += [f"Best trial: {best.number}{'' if feasible(best) else ' (infeasible: closest to the constraints)'}",
                   "", *[f"- {line}" for line in provenance(spec, study, best, location)],
-                  f"- Constraints (<= 0 met): " + ", ".join(
+                  "- Constraints (<= 0 met): " + ", ".join(
                       f"{n} {c:+.3f}" for n, c in zip(constraint_names(spec), constraints_of(best))),
                   f"- Mapping written to: {mapping_path}" if mapping_path else "", "",
                   "| f Hz | A | mu | mass | seed | v m/s | lag err | roll rms deg | pitch rms deg | yaw deg | CoT |",

@@ -161,7 +161,8 @@ class TuningSpec:
         for p in self.parameters:
             leg, role, field = _leaf(p.paths[0], self.profile)
             k = self.profile.index(self.profile.joint(leg or self.profile.legs[0], role).name)
-            knots = [(f, a) for a in (p.amplitude_knots or (1.0,)) for f in (p.frequency_knots or (resolved.frequency_hz,))]
+            frequencies = p.frequency_knots or (resolved.frequency_hz,)
+            knots = [(f, a) for a in (p.amplitude_knots or (1.0,)) for f in frequencies]
             for name, (f, a) in zip(p.optuna_names(), knots):
                 point = resolved.at(f, a)
                 value = {"centre_deg": math.degrees(point.centre[k]),

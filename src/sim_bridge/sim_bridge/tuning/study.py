@@ -20,7 +20,7 @@ from typing import Any
 
 import optuna
 from optuna.storages import RDBStorage
-from optuna.storages._heartbeat import get_heartbeat_thread   # what optimize() uses; pinned Optuna
+from optuna.storages._heartbeat import get_heartbeat_thread  # what optimize() uses; pinned Optuna
 from optuna.storages.journal import JournalFileBackend, JournalStorage
 from optuna.trial import FrozenTrial, TrialState
 
@@ -74,7 +74,8 @@ def create_or_load(spec: TuningSpec, location: str, study_name: str | None = Non
             study.enqueue_trial(spec.base_params(), user_attrs={"origin": f"base mapping {spec.base_mapping}"})
     elif fp != spec.fingerprint():
         raise CpgConfigError("study", name, f"a study made from this tuning file: '{name}' in {location} was "
-                             f"created from another search space or conditions ({study.user_attrs.get('tuning_file')}); "
+                             "created from another search space or conditions "
+                             f"({study.user_attrs.get('tuning_file')}); "
                              "use another --study name or report folder")
     return study
 
@@ -225,5 +226,5 @@ def best_trial(study: optuna.Study) -> FrozenTrial | None:
     done = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
     ok = [t for t in done if feasible(t)]
     if ok:
-        return max(ok, key=lambda t: t.value)
+        return max(ok, key=lambda t: t.value if t.value is not None else -math.inf)
     return min(done, key=lambda t: (violation(t), -(t.value if t.value is not None else -math.inf)), default=None)
