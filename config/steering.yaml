@@ -18,8 +18,9 @@ limits:
   backward_reason: "backwards walking is not supported: no time-reversed stride walks backwards in the simulator"
   angular_z_rad_s: [-1.5, 1.5]    # accepted cmd_vel.angular.z; beyond what the gait can turn it saturates
 stride:
-  max_differential: 0.8           # |turn differential| at most this
-  coefficient_range: [0.35, 1.6]  # a joint's swing between these multiples of its mapped swing. Not lower:
+  max_differential: 0.8           # |turn differential| at most this (default; a gait below may ask for less:
+                                  # beyond its peak a larger differential turns less, and the loop would wind up)
+  coefficient_range: [0.35, 1.6]  # (default; a gait below may override) a joint's swing between these multiples of its mapped swing. Not lower:
                                   # a stride cut to 0 (or reversed) does not turn the walk (measured: J1
                                   # L0/R1 -0.01 rad/s, L0.5/R1 +0.37 rad/s); the shorter side is raised instead
   coefficient_rate_per_s: 3.0     # stride/turn coefficients slew at this rate (no step in the joint targets)
@@ -42,8 +43,16 @@ gaits:
   walk:
     stride_weights: {j1: 1.0}     # walk: the J1 stroke sets the speed (2 Hz: stride 0.5 0.19 m/s, 1.0 0.31 m/s)
     turn_weights: {j1: 1.0}       # J1 differential: right legs 1 + d, left legs 1 - d
+    # The walk turns hardest with its shorter side at 0.5 (not 0.35) and d = 0.4; a larger d turns LESS, so the
+    # loop must not go there (sans-ROS, 2 Hz stride 0.6, mu 0.9, 8 s open loop; yaw rad/s at d 0.25/0.4/0.55/0.8:
+    # range [0.35, 1.6]: +0.245/+0.286/-/+0.256; range [0.5, 1.6]: +0.323/+0.406/+0.329/-; d -0.4: -0.397).
+    coefficient_range: [0.5, 1.6]
+    max_differential: 0.4
     path: [[1.2, 0.6], [2.0, 0.6], [2.0, 0.9], [2.0, 1.2], [2.5, 1.2]]
   trot:
     stride_weights: {j1: 1.0, j2: 1.0, j3: 1.0}   # trot: the knees push; J1 alone does not change its speed
     turn_weights: {j1: 1.0}
+    # The trot's peak turn at its slowest point is at d = 0.4 with the shorter side at 0.35 (1.5 Hz stride 0.6, yaw
+    # rad/s at d 0.25/0.4/0.6: +0.140/+0.262/+0.222; with the shorter side at 0.5: +0.208/+0.153/+0.158).
+    max_differential: 0.4
     path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25]]

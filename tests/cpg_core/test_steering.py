@@ -97,6 +97,30 @@ def test_heading_reference_integrates_the_yaw_rate_command_and_wraps():
     assert demand > 0.5
 
 
+def test_heading_reference_carries_over_from_command_to_command_within_a_drive():
+    ctrl = LocomotionController(mapping="sim_tuned", gait="walk")
+    sc = SteeredController(ctrl, Steering(CONFIG, {"walk": toy_map()}, PROFILE))
+    for k in range(100):   # 1 s at 0.5 rad/s; the robot only gets from 0 to 0.4 rad
+        sc.drive(0.01, 0.2, 0.5, YawFeedback(0.004 * k, 0.4))
+    for _ in range(50):   # straight on: hold the turn's end, not where the robot is
+        sc.drive(0.01, 0.2, 0.0, YawFeedback(0.4, 0.0))
+    assert sc.steering.heading.reference == pytest.approx(0.5, abs=0.011)
+    assert sc.last.differential > 0   # still turning left to make the corner good
+    sc.halt()
+    sc.drive(0.01, 0.2, 0.0, YawFeedback(0.4, 0.0))   # a new drive starts from the heading the robot has
+    assert sc.steering.heading.reference == pytest.approx(0.4)
+
+
+def test_a_gait_limits_its_turn_differential_to_its_own_peak():
+    walk = CONFIG.for_gait("walk")
+    assert walk.max_differential < CONFIG.max_differential   # beyond its peak the walk turns less (measured)
+    ctrl = LocomotionController(mapping="sim_tuned", gait="walk")
+    sc = SteeredController(ctrl, Steering(CONFIG, {"walk": toy_map()}, PROFILE))
+    out = sc.drive(0.01, 0.2, 1.5, None)
+    assert out.differential == pytest.approx(walk.max_differential) and out.turn_saturated
+    assert np.min(out.in_phase) >= walk.coefficient_range[0] - 1e-12
+
+
 def test_bad_twists_are_rejected_naming_the_component_and_the_allowed_range():
     st = Steering(CONFIG, {"walk": toy_map()}, PROFILE)
     assert st.check_command((0.2, 0.0, 0.0), (0.0, 0.0, -0.3)) == (0.2, -0.3)
@@ -140,8 +164,8 @@ def test_steered_controller_takes_over_and_gives_back_on_an_all_zero_command():
     assert out.stride == 1.0
     assert sc.drive(0.005, 0.0, 0.0, None) is None
     assert not sc.active and not ctrl.running and ctrl.frequency_hz == 1.8
-    sc.drive(0.005, 0.0, 0.3, None)   # turning in place starts it again
-    assert ctrl.running and sc.last.differential == pytest.approx(0.3 / toy_map().yaw_gain(0.0))
+    sc.drive(0.005, 0.0, 0.15, None)   # turning in place starts it again
+    assert ctrl.running and sc.last.differential == pytest.approx(0.15 / toy_map().yaw_gain(0.0))
     ctrl.set_gait("pace")
     with pytest.raises(CpgConfigError, match="pace"):
         sc.check((0.1, 0.0, 0.0), (0.0, 0.0, 0.0))

@@ -11,8 +11,9 @@ Three pieces, configured in config/steering.yaml (gains, limits, which joints ca
   the swing of the joints that carry it (walk: J1); the turn differential lengthens the right legs' strides and
   shortens the left legs' (positive = turn left, REP 103). The oscillators are untouched, so the footfall pattern
   stays the gait's.
-- `HeadingController`: heading hold / yaw-rate tracking. The heading reference integrates the commanded yaw rate
-  (zero: it holds the heading the robot had when the command started); a PI on the heading error plus damping on
+- `HeadingController`: heading hold / yaw-rate tracking. The heading reference starts at the robot's heading when
+  a drive starts (the first non-zero command after a stop or a timeout) and from then on integrates the commanded
+  yaw rate across every command of the drive (zero: it holds the integrated heading); a PI on the heading error plus damping on
   the yaw-rate error is added to the feed-forward yaw rate, and the sum is turned into a differential with the
   speed map's yaw gain. Anti-windup: the reference is dragged along when the error exceeds its limit, and the
   integral stops growing while the output is saturated in the error's direction.
@@ -76,6 +77,8 @@ class GaitSteering:
     stride_weights: Mapping[str, float]
     turn_weights: Mapping[str, float]
     path: tuple[tuple[float, float], ...]    # (frequency Hz, stride) points, slow to fast
+    max_differential: float                  # |turn differential| at most this (the gait's peak turn, measured)
+    coefficient_range: tuple[float, float]   # the gait's swing coefficient range (shorter side raised to its min)
 
 
 @dataclass(frozen=True)
@@ -93,7 +96,7 @@ class HeadingGains:
 class SteeringConfig:
     linear_x_mps: tuple[float, float]        # accepted cmd_vel.linear.x
     angular_z_rad_s: tuple[float, float]     # accepted cmd_vel.angular.z
-    max_differential: float                  # |turn differential| at most this
+    max_differential: float                  # |turn differential| at most this (a gait may ask for less)
     coefficient_range: tuple[float, float]   # swing coefficients clipped to this (x the mapping's gain): a
                                              # negative J1 coefficient reverses the stroke, which does not turn
     coefficient_rate_per_s: float            # swing coefficients slew at this rate
@@ -111,15 +114,20 @@ class SteeringConfig:
 def load_steering_config(name: str | os.PathLike = "steering.yaml") -> SteeringConfig:
     data = load_yaml(name)
     lim, stride, hd = data["limits"], data["stride"], data["heading"]
+    max_differential = _num("stride.max_differential", stride["max_differential"], 0.0, 2.0)
+    coefficient_range = _pair("stride.coefficient_range", stride["coefficient_range"])
     gaits = {str(g): GaitSteering(_weights(f"gaits.{g}.stride_weights", s["stride_weights"]),
                                   _weights(f"gaits.{g}.turn_weights", s["turn_weights"]),
-                                  _path_points(f"gaits.{g}.path", s["path"]))
+                                  _path_points(f"gaits.{g}.path", s["path"]),
+                                  _num(f"gaits.{g}.max_differential", s.get("max_differential", max_differential),
+                                       0.0, 2.0),
+                                  _pair(f"gaits.{g}.coefficient_range", s.get("coefficient_range", coefficient_range)))
              for g, s in data["gaits"].items()}
     return SteeringConfig(
         linear_x_mps=_pair("limits.linear_x_mps", lim["linear_x_mps"]),
         angular_z_rad_s=_pair("limits.angular_z_rad_s", lim["angular_z_rad_s"]),
-        max_differential=_num("stride.max_differential", stride["max_differential"], 0.0, 2.0),
-        coefficient_range=_pair("stride.coefficient_range", stride["coefficient_range"]),
+        max_differential=max_differential,
+        coefficient_range=coefficient_range,
         coefficient_rate_per_s=_num("stride.coefficient_rate_per_s", stride["coefficient_rate_per_s"], 1e-3),
         heading=HeadingGains(_num("heading.kp_per_s", hd["kp_per_s"], 0.0),
                              _num("heading.ki_per_s2", hd["ki_per_s2"], 0.0),
@@ -246,12 +254,11 @@ class HeadingController:
         self.gains = gains
         self.reference: float | None = None
         self.integral = 0.0          # rad s
-        self._last_command: float | None = None
         self._error_f = 0.0          # low-passed heading error, rad
         self._rate_f: float | None = None   # low-passed measured yaw rate, rad/s
 
     def reset(self) -> None:
-        self.reference, self.integral, self._last_command = None, 0.0, None
+        self.reference, self.integral = None, 0.0
         self._error_f, self._rate_f = 0.0, None
 
     def error(self, yaw: float) -> float:
@@ -262,9 +269,11 @@ class HeadingController:
                         saturated_sign: float = 0.0) -> float:
         """Yaw rate (rad/s) to ask of the gait; ``saturated_sign`` = sign of the last saturation (anti-windup)."""
         g = self.gains
-        if self.reference is None or yaw_rate_command != self._last_command:
-            self.reference = fb.yaw_rad       # a new command starts from the heading the robot has now
-        self._last_command = yaw_rate_command
+        if self.reference is None:
+            self.reference = fb.yaw_rad       # a new drive starts from the heading the robot has now
+        # Within a drive the reference carries over from command to command: it integrates every commanded yaw
+        # rate, so "90 deg left, then straight" holds the heading 90 deg from where the turn began, not wherever
+        # the robot got to (turn errors do not add up along a path).
         self.reference = wrap_angle(self.reference + yaw_rate_command * dt)
         e = self.error(fb.yaw_rad)
         if abs(e) > g.max_heading_error_rad:   # the robot cannot keep up: drag the reference along
@@ -352,11 +361,11 @@ class Steering:
         else:
             demand = self.heading.yaw_rate_demand(dt, yaw_rate_rad_s, feedback, self._saturated_sign)
         raw = demand / gain
-        limit = self.config.max_differential
+        limit = gs.max_differential
         differential = min(max(raw, -limit), limit)
         saturated = differential != raw
         self._saturated_sign = math.copysign(1.0, raw) if saturated else 0.0
-        a, b = swing_coefficients(self.profile, gs, plan.stride, differential, self.config.coefficient_range)
+        a, b = swing_coefficients(self.profile, gs, plan.stride, differential, gs.coefficient_range)
         return SteeringOutput(plan.frequency_hz, a, b, plan.stride, differential, plan.saturation, saturated,
                               feedback is not None)
 
