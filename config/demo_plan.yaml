@@ -25,9 +25,9 @@ steps:
   - at_s: 60
     command: 'ros2 topic pub -r 10 -t 80 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'
   - at_s: 68
-    command: 'ros2 topic pub -r 10 -t 60 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: 0.4}}"'
+    command: 'ros2 topic pub -r 10 -t 60 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: 0.3}}"'
   - at_s: 74
-    command: 'ros2 topic pub -r 10 -t 60 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: -0.4}}"'
+    command: 'ros2 topic pub -r 10 -t 60 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: -0.3}}"'
   # a square: 4 x (1 m forward, 90 deg left)
   - at_s: 80
     command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'

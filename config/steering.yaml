@@ -28,9 +28,13 @@ heading:
   # yaw-rate demand = command + kp e + ki int(e) + kd (command - measured rate), e = reference - heading;
   # demand / (the speed map's yaw gain) = differential.
   kp_per_s: 1.5
-  ki_per_s2: 0.4
+  ki_per_s2: 0.8
   kd: 0.3
-  max_heading_error_rad: 0.4      # the reference is dragged along beyond this error (anti-windup)
+  max_heading_error_rad: 0.4      # the PI's error is clipped to this; a turn command beyond what the gait can
+                                  # turn drags the reference along at this error (anti-windup)
+  max_reference_lead_rad: 0.8     # a turn the gait can do but lags behind is carried up to this much and
+                                  # finished by the next command of the drive (the corner of a square; through
+                                  # ROS the walk's 90 deg corners lagged past 0.4 rad and lost 20-30 deg)
   max_integral_rad_s: 0.3         # the integral term's yaw rate is limited to this
   filter_s: 0.5                   # low-pass of heading error and yaw rate: the trunk yaws +-5 deg (+-2 rad/s)
                                   # within every stride, which the loop must not chase
@@ -55,4 +59,4 @@ gaits:
     # The trot's peak turn at its slowest point is at d = 0.4 with the shorter side at 0.35 (1.5 Hz stride 0.6, yaw
     # rad/s at d 0.25/0.4/0.6: +0.140/+0.262/+0.222; with the shorter side at 0.5: +0.208/+0.153/+0.158).
     max_differential: 0.4
-    path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25]]
+    path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25], [3.0, 1.25]]

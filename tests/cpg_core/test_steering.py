@@ -73,8 +73,8 @@ def test_swing_coefficients_turn_left_with_longer_right_strides():
 
 
 def gains() -> HeadingGains:
-    return HeadingGains(kp_per_s=2.0, ki_per_s2=0.5, kd=0.0, max_heading_error_rad=0.3, max_integral_rad_s=0.2,
-                        filter_s=0.0)
+    return HeadingGains(kp_per_s=2.0, ki_per_s2=0.5, kd=0.0, max_heading_error_rad=0.3, max_reference_lead_rad=0.3,
+                        max_integral_rad_s=0.2, filter_s=0.0)
 
 
 def test_heading_hold_steers_back_towards_the_heading_at_the_start_of_the_command():
@@ -119,6 +119,17 @@ def test_a_gait_limits_its_turn_differential_to_its_own_peak():
     out = sc.drive(0.01, 0.2, 1.5, None)
     assert out.differential == pytest.approx(walk.max_differential) and out.turn_saturated
     assert np.min(out.in_phase) >= walk.coefficient_range[0] - 1e-12
+
+
+def test_a_feasible_turn_keeps_its_lag_up_to_the_lead_limit_an_infeasible_one_is_dragged_along():
+    g = HeadingGains(kp_per_s=2.0, ki_per_s2=0.0, kd=0.0, max_heading_error_rad=0.3, max_reference_lead_rad=0.8,
+                     max_integral_rad_s=0.2, filter_s=0.0)
+    for feasible, lag in ((True, 0.8), (False, 0.3)):
+        hc = HeadingController(g)
+        for _ in range(30):   # 3 s at 0.5 rad/s, the robot does not turn at all
+            demand = hc.yaw_rate_demand(0.1, 0.5, YawFeedback(0.0, 0.0), feasible=feasible)
+        assert hc.error(0.0) == pytest.approx(lag)
+        assert demand == pytest.approx(0.5 + 2.0 * 0.3)   # the PI acts on at most max_heading_error_rad
 
 
 def test_bad_twists_are_rejected_naming_the_component_and_the_allowed_range():

@@ -86,7 +86,10 @@ class HeadingGains:
     kp_per_s: float              # heading error (rad) -> yaw rate (rad/s)
     ki_per_s2: float             # integral of the heading error (rad s) -> yaw rate
     kd: float                    # yaw-rate error (rad/s) -> yaw rate (damping)
-    max_heading_error_rad: float   # anti-windup of the reference: it is dragged along beyond this
+    max_heading_error_rad: float   # the error the PI acts on is clipped to this; beyond it an infeasible turn
+                                   # command drags the reference along (anti-windup)
+    max_reference_lead_rad: float  # a feasible turn the robot lags behind is carried up to this (then dragged):
+                                   # the next command of the drive finishes the corner
     max_integral_rad_s: float    # |ki * integral| at most this yaw rate
     filter_s: float              # low-pass time constant of the heading error and yaw rate (the trunk yaws
                                  # back and forth within every stride; the loop must not chase that)
@@ -133,6 +136,8 @@ def load_steering_config(name: str | os.PathLike = "steering.yaml") -> SteeringC
                              _num("heading.ki_per_s2", hd["ki_per_s2"], 0.0),
                              _num("heading.kd", hd["kd"], 0.0),
                              _num("heading.max_heading_error_rad", hd["max_heading_error_rad"], 0.0, math.pi),
+                             _num("heading.max_reference_lead_rad",
+                                  hd.get("max_reference_lead_rad", hd["max_heading_error_rad"]), 0.0, math.pi),
                              _num("heading.max_integral_rad_s", hd["max_integral_rad_s"], 0.0),
                              _num("heading.filter_s", hd["filter_s"], 0.0)),
         gaits=gaits, speed_map=str(data["speed_map"]), backward_reason=str(lim.get("backward_reason", "")))
@@ -266,8 +271,11 @@ class HeadingController:
         return 0.0 if self.reference is None else wrap_angle(self.reference - yaw)
 
     def yaw_rate_demand(self, dt: float, yaw_rate_command: float, fb: YawFeedback,
-                        saturated_sign: float = 0.0) -> float:
-        """Yaw rate (rad/s) to ask of the gait; ``saturated_sign`` = sign of the last saturation (anti-windup)."""
+                        saturated_sign: float = 0.0, feasible: bool = True) -> float:
+        """Yaw rate (rad/s) to ask of the gait; ``saturated_sign`` = sign of the last saturation (anti-windup);
+        ``feasible`` = the gait can turn at the commanded rate (then a lag is carried up to max_reference_lead_rad,
+        else the reference is dragged along at max_heading_error_rad, so releasing a turn the robot could never
+        follow does not leave a long turn to catch up)."""
         g = self.gains
         if self.reference is None:
             self.reference = fb.yaw_rad       # a new drive starts from the heading the robot has now
@@ -276,9 +284,10 @@ class HeadingController:
         # the robot got to (turn errors do not add up along a path).
         self.reference = wrap_angle(self.reference + yaw_rate_command * dt)
         e = self.error(fb.yaw_rad)
-        if abs(e) > g.max_heading_error_rad:   # the robot cannot keep up: drag the reference along
-            e = math.copysign(g.max_heading_error_rad, e)
-            self.reference = wrap_angle(fb.yaw_rad + e)
+        lead = max(g.max_reference_lead_rad, g.max_heading_error_rad) if feasible else g.max_heading_error_rad
+        if abs(e) > lead:   # the robot cannot keep up: drag the reference along
+            self.reference = wrap_angle(fb.yaw_rad + math.copysign(lead, e))
+        e = min(max(e, -g.max_heading_error_rad), g.max_heading_error_rad)
         k = 1.0 if g.filter_s <= 0 else min(1.0, dt / g.filter_s)
         self._error_f += k * (e - self._error_f)
         e = self._error_f
@@ -356,12 +365,13 @@ class Steering:
         smap, gs = self.speed_maps[gait], self.config.for_gait(gait)
         plan = smap.plan(speed_mps)
         gain = smap.yaw_gain(speed_mps)
+        limit = gs.max_differential
         if feedback is None:
             demand = yaw_rate_rad_s
         else:
-            demand = self.heading.yaw_rate_demand(dt, yaw_rate_rad_s, feedback, self._saturated_sign)
+            demand = self.heading.yaw_rate_demand(dt, yaw_rate_rad_s, feedback, self._saturated_sign,
+                                                  feasible=abs(yaw_rate_rad_s) < limit * gain)
         raw = demand / gain
-        limit = gs.max_differential
         differential = min(max(raw, -limit), limit)
         saturated = differential != raw
         self._saturated_sign = math.copysign(1.0, raw) if saturated else 0.0
