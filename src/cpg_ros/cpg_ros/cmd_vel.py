@@ -118,8 +118,7 @@ class CmdVelInput:
         """Before each controller step: apply the command in force, or stop it when it timed out.
 
         The heading loop integrates the commanded yaw rate over the time that really passed on the node clock,
-        not over ``dt`` (the controller's step, clamped after a stall): on a loaded machine clamped ticks would
-        otherwise shorten every commanded turn (measured: a 90 deg corner of the square came out 60-80 deg).
+        not over ``dt`` (the controller's step, clamped after a stall): a stall must not shorten a commanded turn.
         """
         last, self._tick_ns = self._tick_ns, now_ns
         if last is not None and now_ns > last:
