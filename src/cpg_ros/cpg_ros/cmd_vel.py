@@ -47,7 +47,6 @@ class CmdVelInput:
         self.steered = SteeredController(ctrl, steering_for(mapping, cfg, ctrl.profile))
         self.command: Optional[tuple[float, float]] = None     # (linear.x, angular.z) in force
         self._last_command_ns = 0
-        self._tick_ns: Optional[int] = None                     # node clock of the previous tick
         self._feedback: Optional[YawFeedback] = None
         self._feedback_ns = 0
         self._feedback_note = f"no {self.feedback_source} message yet"
@@ -115,14 +114,7 @@ class CmdVelInput:
         return self.steered.active
 
     def tick(self, dt: float, now_ns: int) -> None:
-        """Before each controller step: apply the command in force, or stop it when it timed out.
-
-        The heading loop integrates the commanded yaw rate over the time that really passed on the node clock,
-        not over ``dt`` (the controller's step, clamped after a stall): a stall must not shorten a commanded turn.
-        """
-        last, self._tick_ns = self._tick_ns, now_ns
-        if last is not None and now_ns > last:
-            dt = min((now_ns - last) * 1e-9, self.timeout_s)
+        """Before each controller step: apply the command in force, or stop it when it timed out."""
         if self.command is None:
             return
         if (now_ns - self._last_command_ns) * 1e-9 > self.timeout_s:
