@@ -36,8 +36,11 @@ heading:
                                   # finished by the next command of the drive (the corner of a square; through
                                   # ROS the walk's 90 deg corners lagged past 0.4 rad and lost 20-30 deg)
   max_integral_rad_s: 0.3         # the integral term's yaw rate is limited to this
-  filter_s: 0.5                   # low-pass of heading error and yaw rate: the trunk yaws +-5 deg (+-2 rad/s)
-                                  # within every stride, which the loop must not chase
+  filter_s: 0.5                   # heading error and yaw rate averaged over this window (one cycle at 2 Hz): the
+                                  # trunk yaws +-5 deg (+-2 rad/s) within every stride, which the loop must not
+                                  # chase. A window mean (delay 0.25 s) instead of a first-order low-pass (0.5 s):
+                                  # sans-ROS trot mu 0.9 straight +5.3 -> -3.1 deg/10 s, through ROS the square
+                                  # closed 0.47 -> 0.07 m (one run each)
 gaits:
   # Which joint roles carry the stride (speed) and the turn differential, per gait (measured, see README).
   # path: the (frequency Hz, stride) points a rising speed command moves through, slow to fast; sim_speed_map

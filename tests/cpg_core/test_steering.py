@@ -8,7 +8,7 @@ import pytest
 
 from cpg_core import CpgConfigError, LocomotionController, load_robot_profile
 from cpg_core.steering import (GaitSpeedMap, HeadingGains, HeadingController, SteeredController, Steering,
-                               YawFeedback, load_speed_map, load_steering_config, swing_coefficients)
+                               WindowMean, YawFeedback, load_speed_map, load_steering_config, swing_coefficients)
 
 PROFILE = load_robot_profile("aibo_ers7")
 CONFIG = load_steering_config()
@@ -130,6 +130,16 @@ def test_a_feasible_turn_keeps_its_lag_up_to_the_lead_limit_an_infeasible_one_is
             demand = hc.yaw_rate_demand(0.1, 0.5, YawFeedback(0.0, 0.0), feasible=feasible)
         assert hc.error(0.0) == pytest.approx(lag)
         assert demand == pytest.approx(0.5 + 2.0 * 0.3)   # the PI acts on at most max_heading_error_rad
+
+
+def test_window_mean_removes_the_strides_own_yaw_swing_and_follows_a_step_within_the_window():
+    mean = WindowMean(0.5)
+    dt = 0.005
+    out = [mean(dt, 0.1 + 2.0 * math.sin(2 * math.pi * 2.0 * k * dt)) for k in range(400)]   # 2 Hz, +-2 rad/s
+    assert max(abs(v - 0.1) for v in out[100:]) < 0.03
+    step = WindowMean(0.5)
+    values = [step(dt, 0.0 if k < 100 else 1.0) for k in range(300)]
+    assert values[149] == pytest.approx(0.5, abs=0.02) and values[201] == pytest.approx(1.0)
 
 
 def test_bad_twists_are_rejected_naming_the_component_and_the_allowed_range():

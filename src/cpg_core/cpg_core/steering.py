@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections import deque
 from dataclasses import dataclass, field
 from typing import Any, Mapping, Sequence
 
@@ -91,7 +92,7 @@ class HeadingGains:
     max_reference_lead_rad: float  # a feasible turn the robot lags behind is carried up to this (then dragged):
                                    # the next command of the drive finishes the corner
     max_integral_rad_s: float    # |ki * integral| at most this yaw rate
-    filter_s: float              # low-pass time constant of the heading error and yaw rate (the trunk yaws
+    filter_s: float              # window of the mean of the heading error and yaw rate (the trunk yaws
                                  # back and forth within every stride; the loop must not chase that)
 
 
@@ -252,6 +253,29 @@ class YawFeedback:
     yaw_rate_rad_s: float | None     # body z rate; None if the source has none
 
 
+class WindowMean:
+    """Mean of a signal over the last ``window_s`` seconds (time-weighted). Over one gait cycle it removes the
+    stride's own yaw swing completely at half the cycle's delay (a first-order low-pass of the same time constant
+    delays by the whole constant and still passes a sixth of the swing at 2 Hz)."""
+
+    def __init__(self, window_s: float) -> None:
+        self.window_s = window_s
+        self._samples: deque[tuple[float, float]] = deque()   # (dt, value)
+        self._time = self._sum = 0.0
+
+    def __call__(self, dt: float, value: float) -> float:
+        if self.window_s <= 0 or dt <= 0:
+            return value if self.window_s <= 0 or not self._samples else self._sum / self._time
+        self._samples.append((dt, value))
+        self._time += dt
+        self._sum += dt * value
+        while self._time - self._samples[0][0] >= self.window_s:
+            old_dt, old = self._samples.popleft()
+            self._time -= old_dt
+            self._sum -= old_dt * old
+        return self._sum / self._time
+
+
 class HeadingController:
     """PI heading hold with yaw-rate damping; output = a yaw-rate demand, turned into a differential by the caller."""
 
@@ -259,12 +283,12 @@ class HeadingController:
         self.gains = gains
         self.reference: float | None = None
         self.integral = 0.0          # rad s
-        self._error_f = 0.0          # low-passed heading error, rad
-        self._rate_f: float | None = None   # low-passed measured yaw rate, rad/s
+        self._error_f = WindowMean(gains.filter_s)   # heading error over the last filter_s, rad
+        self._rate_f = WindowMean(gains.filter_s)    # measured yaw rate over the last filter_s, rad/s
 
     def reset(self) -> None:
         self.reference, self.integral = None, 0.0
-        self._error_f, self._rate_f = 0.0, None
+        self._error_f, self._rate_f = WindowMean(self.gains.filter_s), WindowMean(self.gains.filter_s)
 
     def error(self, yaw: float) -> float:
         """Heading reference - yaw (unfiltered), rad."""
@@ -288,12 +312,10 @@ class HeadingController:
         if abs(e) > lead:   # the robot cannot keep up: drag the reference along
             self.reference = wrap_angle(fb.yaw_rad + math.copysign(lead, e))
         e = min(max(e, -g.max_heading_error_rad), g.max_heading_error_rad)
-        k = 1.0 if g.filter_s <= 0 else min(1.0, dt / g.filter_s)
-        self._error_f += k * (e - self._error_f)
-        e = self._error_f
+        e = self._error_f(dt, e)
         rate = fb.yaw_rate_rad_s
         if rate is not None:
-            self._rate_f = rate if self._rate_f is None else self._rate_f + k * (rate - self._rate_f)
+            rate = self._rate_f(dt, rate)
         if saturated_sign == 0.0 or math.copysign(1.0, e) != saturated_sign:
             self.integral += e * dt
         if g.ki_per_s2 > 0:
@@ -301,7 +323,7 @@ class HeadingController:
             self.integral = min(max(self.integral, -bound), bound)
         demand = yaw_rate_command + g.kp_per_s * e + g.ki_per_s2 * self.integral
         if rate is not None:
-            demand += g.kd * (yaw_rate_command - self._rate_f)
+            demand += g.kd * (yaw_rate_command - rate)
         return demand
 
 
