@@ -142,6 +142,10 @@ class CmdVelRig:
         self.spin_until(lambda: abs(self.amplitude[-1][1]) < 0.05, 10, "the stance after a zero Twist")
         future = self.reset_client.call_async(Trigger.Request())
         self.spin_until(future.done, 10, "sim_node reset")
+        # odom published before the reset may still be arriving: a caller taking odom[-1] as its start must get a
+        # pose from after the reset (the square's start was once the previous run's end, 1.6 m away)
+        after = self.now() + 0.1
+        self.spin_until(lambda: self.now() > after, 10, "odom after the reset")
 
     # ------------------------------------------------------------------------------------------ data
     def now(self) -> float:
