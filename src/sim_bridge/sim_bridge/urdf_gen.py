@@ -9,15 +9,13 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-from typing import Any
+from typing import Any, Sequence
 from xml.sax.saxutils import quoteattr
 
 from cpg_core.config import load_yaml
 from cpg_core.profile import RobotProfile, load_robot_profile
 
 # Which way each leg points: front legs +x, left legs +y.
-_FORE = {"LF": 1.0, "RF": 1.0, "RH": -1.0, "LH": -1.0}
-_SIDE = {"LF": 1.0, "RF": -1.0, "RH": -1.0, "LH": 1.0}
 
 
 def _f(v: float) -> str:
@@ -46,8 +44,8 @@ def _rod_inertia(m: float, r: float, length: float) -> tuple[float, float, float
 class _Part:
     """A rigid piece of a link: mass at com with a diagonal inertia (about com, link axes) and an optional shape."""
 
-    def __init__(self, mass: float, com: tuple[float, float, float], inertia: tuple[float, float, float],
-                 geometry: str | None = None, xyz: tuple[float, float, float] = (0, 0, 0),
+    def __init__(self, mass: float, com: Sequence[float], inertia: Sequence[float],
+                 geometry: str | None = None, xyz: Sequence[float] = (0, 0, 0),
                  rpy: tuple[float, float, float] = (0, 0, 0), collide: bool = False) -> None:
         self.mass, self.com, self.inertia = float(mass), tuple(float(c) for c in com), inertia
         self.geometry, self.xyz, self.rpy, self.collide = geometry, xyz, rpy, collide
@@ -155,7 +153,7 @@ def generate_urdf(profile: RobotProfile | str = "aibo_ers7", geometry: str = "ai
     th, sh, ft, sd = geo["thigh"], geo["shank"], geo["foot"], geo["shoulder"]
     dynamics = {"damping": servo["joint_damping"]}
     for leg in prof.legs:
-        fore, side = _FORE[leg], _SIDE[leg]
+        fore, side = prof.fore_sign(leg), prof.side_sign(leg)
         prefix = leg.lower()
         # Positive J1 and knee: front legs forward (rotation about -y), hind legs backward (about +y).
         pitch_axis = (0.0, -fore, 0.0)
