@@ -18,8 +18,9 @@ limits:
   backward_reason: "backwards walking is not supported: no time-reversed stride walks backwards in the simulator"
   angular_z_rad_s: [-1.5, 1.5]    # accepted cmd_vel.angular.z; beyond what the gait can turn it saturates
 stride:
-  max_differential: 0.8           # |turn differential| at most this
-  coefficient_range: [0.35, 1.6]  # a joint's swing between these multiples of its mapped swing. Not lower:
+  max_differential: 0.8           # |turn differential| at most this (default; a gait below may ask for less:
+                                  # beyond its peak a larger differential turns less, and the loop would wind up)
+  coefficient_range: [0.35, 1.6]  # (default; a gait below may override) a joint's swing between these multiples of its mapped swing. Not lower:
                                   # a stride cut to 0 (or reversed) does not turn the walk (measured: J1
                                   # L0/R1 -0.01 rad/s, L0.5/R1 +0.37 rad/s); the shorter side is raised instead
   coefficient_rate_per_s: 3.0     # stride/turn coefficients slew at this rate (no step in the joint targets)
@@ -27,12 +28,19 @@ heading:
   # yaw-rate demand = command + kp e + ki int(e) + kd (command - measured rate), e = reference - heading;
   # demand / (the speed map's yaw gain) = differential.
   kp_per_s: 1.5
-  ki_per_s2: 0.4
+  ki_per_s2: 0.8
   kd: 0.3
-  max_heading_error_rad: 0.4      # the reference is dragged along beyond this error (anti-windup)
+  max_heading_error_rad: 0.4      # the PI's error is clipped to this; a turn command beyond what the gait can
+                                  # turn drags the reference along at this error (anti-windup)
+  max_reference_lead_rad: 0.8     # a turn the gait can do but lags behind is carried up to this much and
+                                  # finished by the next command of the drive (the corner of a square; through
+                                  # ROS the walk's 90 deg corners lagged past 0.4 rad and lost 20-30 deg)
   max_integral_rad_s: 0.3         # the integral term's yaw rate is limited to this
-  filter_s: 0.5                   # low-pass of heading error and yaw rate: the trunk yaws +-5 deg (+-2 rad/s)
-                                  # within every stride, which the loop must not chase
+  filter_s: 0.5                   # heading error and yaw rate averaged over this window (one cycle at 2 Hz): the
+                                  # trunk yaws +-5 deg (+-2 rad/s) within every stride, which the loop must not
+                                  # chase. A window mean (delay 0.25 s) instead of a first-order low-pass (0.5 s):
+                                  # sans-ROS trot mu 0.9 straight +5.3 -> -3.1 deg/10 s, through ROS the square
+                                  # closed 0.47 -> 0.07 m (one run each)
 gaits:
   # Which joint roles carry the stride (speed) and the turn differential, per gait (measured, see README).
   # path: the (frequency Hz, stride) points a rising speed command moves through, slow to fast; sim_speed_map
@@ -42,8 +50,16 @@ gaits:
   walk:
     stride_weights: {j1: 1.0}     # walk: the J1 stroke sets the speed (2 Hz: stride 0.5 0.19 m/s, 1.0 0.31 m/s)
     turn_weights: {j1: 1.0}       # J1 differential: right legs 1 + d, left legs 1 - d
+    # The walk turns hardest with its shorter side at 0.5 (not 0.35) and d = 0.4; a larger d turns LESS, so the
+    # loop must not go there (sans-ROS, 2 Hz stride 0.6, mu 0.9, 8 s open loop; yaw rad/s at d 0.25/0.4/0.55/0.8:
+    # range [0.35, 1.6]: +0.245/+0.286/-/+0.256; range [0.5, 1.6]: +0.323/+0.406/+0.329/-; d -0.4: -0.397).
+    coefficient_range: [0.5, 1.6]
+    max_differential: 0.4
     path: [[1.2, 0.6], [2.0, 0.6], [2.0, 0.9], [2.0, 1.2], [2.5, 1.2]]
   trot:
     stride_weights: {j1: 1.0, j2: 1.0, j3: 1.0}   # trot: the knees push; J1 alone does not change its speed
     turn_weights: {j1: 1.0}
-    path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25]]
+    # The trot's peak turn at its slowest point is at d = 0.4 with the shorter side at 0.35 (1.5 Hz stride 0.6, yaw
+    # rad/s at d 0.25/0.4/0.6: +0.140/+0.262/+0.222; with the shorter side at 0.5: +0.208/+0.153/+0.158).
+    max_differential: 0.4
+    path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25], [3.0, 1.25]]
