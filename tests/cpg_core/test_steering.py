@@ -8,7 +8,7 @@ import pytest
 
 from cpg_core import CpgConfigError, LocomotionController, load_robot_profile
 from cpg_core.steering import (GaitSpeedMap, HeadingGains, HeadingController, SteeredController, Steering,
-                               YawFeedback, load_speed_map, load_steering_config, swing_coefficients)
+                               WindowMean, YawFeedback, load_speed_map, load_steering_config, swing_coefficients)
 
 PROFILE = load_robot_profile("aibo_ers7")
 CONFIG = load_steering_config()
@@ -73,8 +73,8 @@ def test_swing_coefficients_turn_left_with_longer_right_strides():
 
 
 def gains() -> HeadingGains:
-    return HeadingGains(kp_per_s=2.0, ki_per_s2=0.5, kd=0.0, max_heading_error_rad=0.3, max_integral_rad_s=0.2,
-                        filter_s=0.0)
+    return HeadingGains(kp_per_s=2.0, ki_per_s2=0.5, kd=0.0, max_heading_error_rad=0.3, max_reference_lead_rad=0.3,
+                        max_integral_rad_s=0.2, filter_s=0.0)
 
 
 def test_heading_hold_steers_back_towards_the_heading_at_the_start_of_the_command():
@@ -95,6 +95,51 @@ def test_heading_reference_integrates_the_yaw_rate_command_and_wraps():
     demand = hc.yaw_rate_demand(0.1, 0.5, YawFeedback(math.pi - 0.01, 0.5))   # robot stuck: it lags by 0.05
     assert hc.error(math.pi - 0.01) == pytest.approx(0.1, abs=1e-9)   # across +-pi without a 2 pi jump
     assert demand > 0.5
+
+
+def test_heading_reference_carries_over_from_command_to_command_within_a_drive():
+    ctrl = LocomotionController(mapping="sim_tuned", gait="walk")
+    sc = SteeredController(ctrl, Steering(CONFIG, {"walk": toy_map()}, PROFILE))
+    for k in range(100):   # 1 s at 0.5 rad/s; the robot only gets from 0 to 0.4 rad
+        sc.drive(0.01, 0.2, 0.5, YawFeedback(0.004 * k, 0.4))
+    for _ in range(50):   # straight on: hold the turn's end, not where the robot is
+        sc.drive(0.01, 0.2, 0.0, YawFeedback(0.4, 0.0))
+    assert sc.steering.heading.reference == pytest.approx(0.5, abs=0.011)
+    assert sc.last.differential > 0   # still turning left to make the corner good
+    sc.halt()
+    sc.drive(0.01, 0.2, 0.0, YawFeedback(0.4, 0.0))   # a new drive starts from the heading the robot has
+    assert sc.steering.heading.reference == pytest.approx(0.4)
+
+
+def test_a_gait_limits_its_turn_differential_to_its_own_peak():
+    walk = CONFIG.for_gait("walk")
+    assert walk.max_differential < CONFIG.max_differential   # beyond its peak the walk turns less (measured)
+    ctrl = LocomotionController(mapping="sim_tuned", gait="walk")
+    sc = SteeredController(ctrl, Steering(CONFIG, {"walk": toy_map()}, PROFILE))
+    out = sc.drive(0.01, 0.2, 1.5, None)
+    assert out.differential == pytest.approx(walk.max_differential) and out.turn_saturated
+    assert np.min(out.in_phase) >= walk.coefficient_range[0] - 1e-12
+
+
+def test_a_feasible_turn_keeps_its_lag_up_to_the_lead_limit_an_infeasible_one_is_dragged_along():
+    g = HeadingGains(kp_per_s=2.0, ki_per_s2=0.0, kd=0.0, max_heading_error_rad=0.3, max_reference_lead_rad=0.8,
+                     max_integral_rad_s=0.2, filter_s=0.0)
+    for feasible, lag in ((True, 0.8), (False, 0.3)):
+        hc = HeadingController(g)
+        for _ in range(30):   # 3 s at 0.5 rad/s, the robot does not turn at all
+            demand = hc.yaw_rate_demand(0.1, 0.5, YawFeedback(0.0, 0.0), feasible=feasible)
+        assert hc.error(0.0) == pytest.approx(lag)
+        assert demand == pytest.approx(0.5 + 2.0 * 0.3)   # the PI acts on at most max_heading_error_rad
+
+
+def test_window_mean_removes_the_strides_own_yaw_swing_and_follows_a_step_within_the_window():
+    mean = WindowMean(0.5)
+    dt = 0.005
+    out = [mean(dt, 0.1 + 2.0 * math.sin(2 * math.pi * 2.0 * k * dt)) for k in range(400)]   # 2 Hz, +-2 rad/s
+    assert max(abs(v - 0.1) for v in out[100:]) < 0.03
+    step = WindowMean(0.5)
+    values = [step(dt, 0.0 if k < 100 else 1.0) for k in range(300)]
+    assert values[149] == pytest.approx(0.5, abs=0.02) and values[201] == pytest.approx(1.0)
 
 
 def test_bad_twists_are_rejected_naming_the_component_and_the_allowed_range():
@@ -140,8 +185,8 @@ def test_steered_controller_takes_over_and_gives_back_on_an_all_zero_command():
     assert out.stride == 1.0
     assert sc.drive(0.005, 0.0, 0.0, None) is None
     assert not sc.active and not ctrl.running and ctrl.frequency_hz == 1.8
-    sc.drive(0.005, 0.0, 0.3, None)   # turning in place starts it again
-    assert ctrl.running and sc.last.differential == pytest.approx(0.3 / toy_map().yaw_gain(0.0))
+    sc.drive(0.005, 0.0, 0.15, None)   # turning in place starts it again
+    assert ctrl.running and sc.last.differential == pytest.approx(0.15 / toy_map().yaw_gain(0.0))
     ctrl.set_gait("pace")
     with pytest.raises(CpgConfigError, match="pace"):
         sc.check((0.1, 0.0, 0.0), (0.0, 0.0, 0.0))

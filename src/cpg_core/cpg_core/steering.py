@@ -11,8 +11,9 @@ Three pieces, configured in config/steering.yaml (gains, limits, which joints ca
   the swing of the joints that carry it (walk: J1); the turn differential lengthens the right legs' strides and
   shortens the left legs' (positive = turn left, REP 103). The oscillators are untouched, so the footfall pattern
   stays the gait's.
-- `HeadingController`: heading hold / yaw-rate tracking. The heading reference integrates the commanded yaw rate
-  (zero: it holds the heading the robot had when the command started); a PI on the heading error plus damping on
+- `HeadingController`: heading hold / yaw-rate tracking. The heading reference starts at the robot's heading when
+  a drive starts (the first non-zero command after a stop or a timeout) and from then on integrates the commanded
+  yaw rate across every command of the drive (zero: it holds the integrated heading); a PI on the heading error plus damping on
   the yaw-rate error is added to the feed-forward yaw rate, and the sum is turned into a differential with the
   speed map's yaw gain. Anti-windup: the reference is dragged along when the error exceeds its limit, and the
   integral stops growing while the output is saturated in the error's direction.
@@ -23,6 +24,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections import deque
 from dataclasses import dataclass, field
 from typing import Any, Mapping, Sequence
 
@@ -76,6 +78,8 @@ class GaitSteering:
     stride_weights: Mapping[str, float]
     turn_weights: Mapping[str, float]
     path: tuple[tuple[float, float], ...]    # (frequency Hz, stride) points, slow to fast
+    max_differential: float                  # |turn differential| at most this (the gait's peak turn, measured)
+    coefficient_range: tuple[float, float]   # the gait's swing coefficient range (shorter side raised to its min)
 
 
 @dataclass(frozen=True)
@@ -83,9 +87,12 @@ class HeadingGains:
     kp_per_s: float              # heading error (rad) -> yaw rate (rad/s)
     ki_per_s2: float             # integral of the heading error (rad s) -> yaw rate
     kd: float                    # yaw-rate error (rad/s) -> yaw rate (damping)
-    max_heading_error_rad: float   # anti-windup of the reference: it is dragged along beyond this
+    max_heading_error_rad: float   # the error the PI acts on is clipped to this; beyond it an infeasible turn
+                                   # command drags the reference along (anti-windup)
+    max_reference_lead_rad: float  # a feasible turn the robot lags behind is carried up to this (then dragged):
+                                   # the next command of the drive finishes the corner
     max_integral_rad_s: float    # |ki * integral| at most this yaw rate
-    filter_s: float              # low-pass time constant of the heading error and yaw rate (the trunk yaws
+    filter_s: float              # window of the mean of the heading error and yaw rate (the trunk yaws
                                  # back and forth within every stride; the loop must not chase that)
 
 
@@ -93,7 +100,7 @@ class HeadingGains:
 class SteeringConfig:
     linear_x_mps: tuple[float, float]        # accepted cmd_vel.linear.x
     angular_z_rad_s: tuple[float, float]     # accepted cmd_vel.angular.z
-    max_differential: float                  # |turn differential| at most this
+    max_differential: float                  # |turn differential| at most this (a gait may ask for less)
     coefficient_range: tuple[float, float]   # swing coefficients clipped to this (x the mapping's gain): a
                                              # negative J1 coefficient reverses the stroke, which does not turn
     coefficient_rate_per_s: float            # swing coefficients slew at this rate
@@ -111,20 +118,27 @@ class SteeringConfig:
 def load_steering_config(name: str | os.PathLike = "steering.yaml") -> SteeringConfig:
     data = load_yaml(name)
     lim, stride, hd = data["limits"], data["stride"], data["heading"]
+    max_differential = _num("stride.max_differential", stride["max_differential"], 0.0, 2.0)
+    coefficient_range = _pair("stride.coefficient_range", stride["coefficient_range"])
     gaits = {str(g): GaitSteering(_weights(f"gaits.{g}.stride_weights", s["stride_weights"]),
                                   _weights(f"gaits.{g}.turn_weights", s["turn_weights"]),
-                                  _path_points(f"gaits.{g}.path", s["path"]))
+                                  _path_points(f"gaits.{g}.path", s["path"]),
+                                  _num(f"gaits.{g}.max_differential", s.get("max_differential", max_differential),
+                                       0.0, 2.0),
+                                  _pair(f"gaits.{g}.coefficient_range", s.get("coefficient_range", coefficient_range)))
              for g, s in data["gaits"].items()}
     return SteeringConfig(
         linear_x_mps=_pair("limits.linear_x_mps", lim["linear_x_mps"]),
         angular_z_rad_s=_pair("limits.angular_z_rad_s", lim["angular_z_rad_s"]),
-        max_differential=_num("stride.max_differential", stride["max_differential"], 0.0, 2.0),
-        coefficient_range=_pair("stride.coefficient_range", stride["coefficient_range"]),
+        max_differential=max_differential,
+        coefficient_range=coefficient_range,
         coefficient_rate_per_s=_num("stride.coefficient_rate_per_s", stride["coefficient_rate_per_s"], 1e-3),
         heading=HeadingGains(_num("heading.kp_per_s", hd["kp_per_s"], 0.0),
                              _num("heading.ki_per_s2", hd["ki_per_s2"], 0.0),
                              _num("heading.kd", hd["kd"], 0.0),
                              _num("heading.max_heading_error_rad", hd["max_heading_error_rad"], 0.0, math.pi),
+                             _num("heading.max_reference_lead_rad",
+                                  hd.get("max_reference_lead_rad", hd["max_heading_error_rad"]), 0.0, math.pi),
                              _num("heading.max_integral_rad_s", hd["max_integral_rad_s"], 0.0),
                              _num("heading.filter_s", hd["filter_s"], 0.0)),
         gaits=gaits, speed_map=str(data["speed_map"]), backward_reason=str(lim.get("backward_reason", "")))
@@ -239,6 +253,29 @@ class YawFeedback:
     yaw_rate_rad_s: float | None     # body z rate; None if the source has none
 
 
+class WindowMean:
+    """Mean of a signal over the last ``window_s`` seconds (time-weighted). Over one gait cycle it removes the
+    stride's own yaw swing completely at half the cycle's delay (a first-order low-pass of the same time constant
+    delays by the whole constant and still passes a sixth of the swing at 2 Hz)."""
+
+    def __init__(self, window_s: float) -> None:
+        self.window_s = window_s
+        self._samples: deque[tuple[float, float]] = deque()   # (dt, value)
+        self._time = self._sum = 0.0
+
+    def __call__(self, dt: float, value: float) -> float:
+        if self.window_s <= 0 or dt <= 0:
+            return value if self.window_s <= 0 or not self._samples else self._sum / self._time
+        self._samples.append((dt, value))
+        self._time += dt
+        self._sum += dt * value
+        while self._time - self._samples[0][0] >= self.window_s:
+            old_dt, old = self._samples.popleft()
+            self._time -= old_dt
+            self._sum -= old_dt * old
+        return self._sum / self._time
+
+
 class HeadingController:
     """PI heading hold with yaw-rate damping; output = a yaw-rate demand, turned into a differential by the caller."""
 
@@ -246,36 +283,39 @@ class HeadingController:
         self.gains = gains
         self.reference: float | None = None
         self.integral = 0.0          # rad s
-        self._last_command: float | None = None
-        self._error_f = 0.0          # low-passed heading error, rad
-        self._rate_f: float | None = None   # low-passed measured yaw rate, rad/s
+        self._error_f = WindowMean(gains.filter_s)   # heading error over the last filter_s, rad
+        self._rate_f = WindowMean(gains.filter_s)    # measured yaw rate over the last filter_s, rad/s
 
     def reset(self) -> None:
-        self.reference, self.integral, self._last_command = None, 0.0, None
-        self._error_f, self._rate_f = 0.0, None
+        self.reference, self.integral = None, 0.0
+        self._error_f, self._rate_f = WindowMean(self.gains.filter_s), WindowMean(self.gains.filter_s)
 
     def error(self, yaw: float) -> float:
         """Heading reference - yaw (unfiltered), rad."""
         return 0.0 if self.reference is None else wrap_angle(self.reference - yaw)
 
     def yaw_rate_demand(self, dt: float, yaw_rate_command: float, fb: YawFeedback,
-                        saturated_sign: float = 0.0) -> float:
-        """Yaw rate (rad/s) to ask of the gait; ``saturated_sign`` = sign of the last saturation (anti-windup)."""
+                        saturated_sign: float = 0.0, feasible: bool = True) -> float:
+        """Yaw rate (rad/s) to ask of the gait; ``saturated_sign`` = sign of the last saturation (anti-windup);
+        ``feasible`` = the gait can turn at the commanded rate (then a lag is carried up to max_reference_lead_rad,
+        else the reference is dragged along at max_heading_error_rad, so releasing a turn the robot could never
+        follow does not leave a long turn to catch up)."""
         g = self.gains
-        if self.reference is None or yaw_rate_command != self._last_command:
-            self.reference = fb.yaw_rad       # a new command starts from the heading the robot has now
-        self._last_command = yaw_rate_command
+        if self.reference is None:
+            self.reference = fb.yaw_rad       # a new drive starts from the heading the robot has now
+        # Within a drive the reference carries over from command to command: it integrates every commanded yaw
+        # rate, so "90 deg left, then straight" holds the heading 90 deg from where the turn began, not wherever
+        # the robot got to (turn errors do not add up along a path).
         self.reference = wrap_angle(self.reference + yaw_rate_command * dt)
         e = self.error(fb.yaw_rad)
-        if abs(e) > g.max_heading_error_rad:   # the robot cannot keep up: drag the reference along
-            e = math.copysign(g.max_heading_error_rad, e)
-            self.reference = wrap_angle(fb.yaw_rad + e)
-        k = 1.0 if g.filter_s <= 0 else min(1.0, dt / g.filter_s)
-        self._error_f += k * (e - self._error_f)
-        e = self._error_f
+        lead = max(g.max_reference_lead_rad, g.max_heading_error_rad) if feasible else g.max_heading_error_rad
+        if abs(e) > lead:   # the robot cannot keep up: drag the reference along
+            self.reference = wrap_angle(fb.yaw_rad + math.copysign(lead, e))
+        e = min(max(e, -g.max_heading_error_rad), g.max_heading_error_rad)
+        e = self._error_f(dt, e)
         rate = fb.yaw_rate_rad_s
         if rate is not None:
-            self._rate_f = rate if self._rate_f is None else self._rate_f + k * (rate - self._rate_f)
+            rate = self._rate_f(dt, rate)
         if saturated_sign == 0.0 or math.copysign(1.0, e) != saturated_sign:
             self.integral += e * dt
         if g.ki_per_s2 > 0:
@@ -283,7 +323,7 @@ class HeadingController:
             self.integral = min(max(self.integral, -bound), bound)
         demand = yaw_rate_command + g.kp_per_s * e + g.ki_per_s2 * self.integral
         if rate is not None:
-            demand += g.kd * (yaw_rate_command - self._rate_f)
+            demand += g.kd * (yaw_rate_command - rate)
         return demand
 
 
@@ -347,16 +387,17 @@ class Steering:
         smap, gs = self.speed_maps[gait], self.config.for_gait(gait)
         plan = smap.plan(speed_mps)
         gain = smap.yaw_gain(speed_mps)
+        limit = gs.max_differential
         if feedback is None:
             demand = yaw_rate_rad_s
         else:
-            demand = self.heading.yaw_rate_demand(dt, yaw_rate_rad_s, feedback, self._saturated_sign)
+            demand = self.heading.yaw_rate_demand(dt, yaw_rate_rad_s, feedback, self._saturated_sign,
+                                                  feasible=abs(yaw_rate_rad_s) < limit * gain)
         raw = demand / gain
-        limit = self.config.max_differential
         differential = min(max(raw, -limit), limit)
         saturated = differential != raw
         self._saturated_sign = math.copysign(1.0, raw) if saturated else 0.0
-        a, b = swing_coefficients(self.profile, gs, plan.stride, differential, self.config.coefficient_range)
+        a, b = swing_coefficients(self.profile, gs, plan.stride, differential, gs.coefficient_range)
         return SteeringOutput(plan.frequency_hz, a, b, plan.stride, differential, plan.saturation, saturated,
                               feedback is not None)
 

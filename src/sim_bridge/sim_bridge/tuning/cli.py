@@ -14,13 +14,14 @@ import os
 import signal
 import sys
 import time
+from multiprocessing.process import BaseProcess
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 from cpg_core.errors import CpgConfigError
 
-from .space import find_tuning_file, load_tuning_spec
-from .study import FINISHED, create_or_load, fail_orphans, finished_count, storage_location, worker_process
+from .space import find_tuning_file
+from .study import FINISHED, create_or_load, fail_orphans, finished_count, load_spec, storage_location, worker_process
 
 EXIT_INTERRUPTED = 130
 POLL_S = 0.5
@@ -36,6 +37,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=1, help="worker processes sharing the study (default 1)")
     p.add_argument("--storage", help="SQLAlchemy database URL (e.g. postgresql://user@host:5432/db); "
                                      "default: a journal file in the report folder")
+    p.add_argument("--frequency", type=float,
+                   help="tune only the slice at this commanded frequency (one of the conditions' frequencies): its "
+                        "conditions, and each frequency schedule's knot there; study name <study>_f<F>")
     p.add_argument("--study", help="study name (default: the tuning file's `study`)")
     p.add_argument("--report", help="report folder (default reports/tuning/<study>)")
     p.add_argument("--output", help="mapping YAML to write (default config/mapping_<output_mapping>.yaml)")
@@ -46,7 +50,7 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def _trial_line(t: "optuna.trial.FrozenTrial") -> str:   # noqa: F821 (optuna is imported lazily)
+def _trial_line(t: Any) -> str:   # an optuna FrozenTrial (optuna is imported lazily)
     a = t.user_attrs
     if t.state.name == "COMPLETE":
         ok = all(c <= 0 for c in a.get("constraints", [1]))
@@ -58,7 +62,7 @@ def _trial_line(t: "optuna.trial.FrozenTrial") -> str:   # noqa: F821 (optuna is
     return f"trial {t.number}: {t.state.name.lower()}"
 
 
-def _watch(study, workers: list[mp.Process], total: int | None, show_bar: bool) -> None:
+def _watch(study: Any, workers: Sequence[BaseProcess], total: int | None, show_bar: bool) -> None:
     """Progress bar and one line per finished trial until every worker has exited."""
     from tqdm import tqdm
     seen: set[int] = set()
@@ -87,7 +91,7 @@ def _watch(study, workers: list[mp.Process], total: int | None, show_bar: bool) 
             time.sleep(POLL_S)
 
 
-def _stop(workers: list[mp.Process]) -> None:
+def _stop(workers: Sequence[BaseProcess]) -> None:
     for w in workers:
         if w.is_alive() and w.pid:
             os.kill(w.pid, signal.SIGINT)
@@ -108,7 +112,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.timeout is not None and not args.timeout > 0:
             raise CpgConfigError("--timeout", args.timeout, "a positive number of seconds")
         tuning_file = str(find_tuning_file(args.tuning_file))
-        spec = load_tuning_spec(tuning_file)
+        spec = load_spec(tuning_file, args.frequency)
         study_name = args.study or spec.study
         report = Path(args.report or Path("reports") / "tuning" / study_name)
         location = storage_location(args.storage, report)
@@ -131,7 +135,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     ctx = mp.get_context("spawn")   # fresh interpreters: no PyBullet or database handle is inherited
     ask_lock = ctx.Lock()
     workers = [ctx.Process(target=worker_process, name=f"tune_gait-{k}",
-                           args=(tuning_file, location, study_name, args.trials, deadline, args.seed + k, ask_lock))
+                           args=(tuning_file, location, study_name, args.trials, deadline, args.seed + k, ask_lock,
+                                 args.frequency))
                for k in range(args.workers)]
     interrupted = False
     try:

@@ -20,11 +20,9 @@ from optuna.trial import FrozenTrial, TrialState
 from cpg_core.mapping import mapping_from_dict
 
 from ..report import plot_gait
-from .evaluate import SimPool, run_condition
+from .evaluate import SimPool, constraint_names, run_condition
 from .space import TuningSpec
 from .study import best_trial, constraints_of, feasible
-
-CONSTRAINT_NAMES = ("falls", "lag error - bound (cycle)", "roll/pitch RMS - bound (deg)", "speed drop over f (m/s)")
 
 
 def trial_params(spec: TuningSpec, trial: FrozenTrial) -> dict[str, float]:
@@ -41,9 +39,10 @@ def provenance(spec: TuningSpec, study: optuna.Study, trial: FrozenTrial, locati
              f"{len(study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.PRUNED)))} finished; "
              f"tuning file {spec.source}; base mapping {spec.base_mapping}; gait {spec.gait}.",
              f"Feasible: {'yes' if feasible(trial) else 'NO (no trial met every constraint; this is the closest)'}.",
-             f"Objective: worst forward speed {trial.value:+.3f} m/s; worst lag error {a.get('lag_error_worst', math.nan):.3f}"
-             f" cycle (bound {spec.objective.max_lag_error_cycles:g}); worst roll/pitch RMS "
-             f"{a.get('roll_pitch_rms_worst_deg', math.nan):.2f} deg (bound {spec.objective.max_roll_pitch_rms_deg:g}); "
+             f"Objective: worst forward speed {trial.value:+.3f} m/s; worst lag error "
+             f"{a.get('lag_error_worst', math.nan):.3f} cycle (bound {spec.objective.max_lag_error_cycles:g}); "
+             f"worst roll/pitch RMS {a.get('roll_pitch_rms_worst_deg', math.nan):.2f} deg "
+             f"(bound {spec.objective.max_roll_pitch_rms_deg:g}); "
              f"falls {a.get('falls', '-')}; mean cost of transport {a.get('cost_of_transport_mean', math.nan):.2f}.",
              f"Conditions ({len(conds)} runs of {spec.duration_s:g} s, warm-up {spec.warmup_s:g} s): "
              + "; ".join(f"{k} {v}" for k, v in axes.items()) + "."]
@@ -57,13 +56,18 @@ def write_mapping(spec: TuningSpec, study: optuna.Study, trial: FrozenTrial, pat
     data["name"] = spec.output_mapping
     data["description"] = (f"{spec.gait} tuned by tune_gait from {spec.base_mapping} "
                            f"(study {study.study_name}, trial {trial.number})")
-    mapping_from_dict(data, spec.profile, source=spec.output_mapping)   # what is written must load
+    return write_mapping_file(data, provenance(spec, study, trial, location), path, spec.profile)
+
+
+def write_mapping_file(data: dict[str, Any], header: list[str], path: str | Path, profile: Any) -> Path:
+    """A mapping YAML with ``header`` as its comment block; refuses (CpgConfigError) what would not load."""
+    mapping_from_dict(data, profile, source=str(data.get("name", path)))   # what is written must load
     ordered = {k: data[k] for k in ("name", "description", "frequency_hz", "joints", "legs", "gaits") if k in data}
-    header = "".join(f"# {line}\n" for line in provenance(spec, study, trial, location))
-    header += "# Schema: see mapping_paper.yaml (schedules: values at frequency knots, linear, clamped at the ends).\n"
+    text = "".join(f"# {line}\n" for line in header)
+    text += "# Schema: see mapping_paper.yaml (schedules: values at frequency knots, linear, clamped at the ends).\n"
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(header + yaml.safe_dump(ordered, sort_keys=False, default_flow_style=None, width=110),
+    out.write_text(text + yaml.safe_dump(ordered, sort_keys=False, default_flow_style=None, width=110),
                    encoding="utf-8")
     return out
 
@@ -84,12 +88,14 @@ def constraint_view(spec: TuningSpec, study: optuna.Study, path: Path) -> None:
     fig, ax = plt.subplots(figsize=(8, 4.5))
     done = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
     for ok, colour, label in ((True, "tab:green", "feasible"), (False, "tab:red", "infeasible")):
-        pts = [(t.user_attrs.get("lag_error_worst", math.nan), t.value) for t in done if feasible(t) == ok]
+        pts = [(float(t.user_attrs.get("lag_error_worst", math.nan)), float(t.value)) for t in done
+               if feasible(t) == ok and t.value is not None]
         if pts:
-            ax.scatter(*zip(*pts), c=colour, s=18, label=label)
+            xs, ys = zip(*pts)
+            ax.scatter(xs, ys, c=colour, s=18, label=label)
     best = best_trial(study)
-    if best is not None:
-        ax.scatter([best.user_attrs.get("lag_error_worst")], [best.value], marker="*", s=160, c="k",
+    if best is not None and best.value is not None:
+        ax.scatter([float(best.user_attrs.get("lag_error_worst", math.nan))], [best.value], marker="*", s=160, c="k",
                    label=f"best (trial {best.number})")
     ax.axvline(spec.objective.max_lag_error_cycles, color="0.4", ls="--", lw=1, label="lag bound")
     pruned = len(study.get_trials(deepcopy=False, states=(TrialState.PRUNED,)))
@@ -140,8 +146,8 @@ def write_report(spec: TuningSpec, study: optuna.Study, report_dir: str | Path, 
                 pool.close()
         lines += [f"Best trial: {best.number}{'' if feasible(best) else ' (infeasible: closest to the constraints)'}",
                   "", *[f"- {line}" for line in provenance(spec, study, best, location)],
-                  f"- Constraints (<= 0 met): " + ", ".join(
-                      f"{n} {c:+.3f}" for n, c in zip(CONSTRAINT_NAMES, constraints_of(best))),
+                  "- Constraints (<= 0 met): " + ", ".join(
+                      f"{n} {c:+.3f}" for n, c in zip(constraint_names(spec), constraints_of(best))),
                   f"- Mapping written to: {mapping_path}" if mapping_path else "", "",
                   "| f Hz | A | mu | mass | seed | v m/s | lag err | roll rms deg | pitch rms deg | yaw deg | CoT |",
                   "|---|---|---|---|---|---|---|---|---|---|---|"]

@@ -20,7 +20,7 @@ from typing import Any
 
 import optuna
 from optuna.storages import RDBStorage
-from optuna.storages._heartbeat import get_heartbeat_thread   # what optimize() uses; pinned Optuna
+from optuna.storages._heartbeat import get_heartbeat_thread  # what optimize() uses; pinned Optuna
 from optuna.storages.journal import JournalFileBackend, JournalStorage
 from optuna.trial import FrozenTrial, TrialState
 
@@ -31,6 +31,7 @@ from .space import TuningSpec, load_tuning_spec
 
 JOURNAL_NAME = "study.journal"
 FINISHED = (TrialState.COMPLETE, TrialState.PRUNED)
+PRUNED_VIOLATION = 10.0   # per constraint: a pruned trial ranks below every complete one (their sum is < ~20)
 HEARTBEAT_S = 60          # RDB storages: a worker silent this long (x2 grace) has its running trial failed
 
 
@@ -73,7 +74,8 @@ def create_or_load(spec: TuningSpec, location: str, study_name: str | None = Non
             study.enqueue_trial(spec.base_params(), user_attrs={"origin": f"base mapping {spec.base_mapping}"})
     elif fp != spec.fingerprint():
         raise CpgConfigError("study", name, f"a study made from this tuning file: '{name}' in {location} was "
-                             f"created from another search space or conditions ({study.user_attrs.get('tuning_file')}); "
+                             "created from another search space or conditions "
+                             f"({study.user_attrs.get('tuning_file')}); "
                              "use another --study name or report folder")
     return study
 
@@ -150,7 +152,8 @@ def run_one_trial(study: optuna.Study, spec: TuningSpec, pool: SimPool, trial: o
                     trial.report(v, k)
         except Hopeless as why:
             trial.set_user_attr("pruned", str(why))
-            trial.set_user_attr("constraints", [1.0] * (3 + spec.objective.speed_rising_with_frequency))
+            n = 3 + spec.objective.speed_rising_with_frequency + (spec.objective.min_mean_duty_factor is not None)
+            trial.set_user_attr("constraints", [PRUNED_VIOLATION] * n)
             study.tell(trial, state=TrialState.PRUNED)
             return TrialState.PRUNED
         for key, value in ev.attrs().items():
@@ -168,8 +171,14 @@ def finished_count(study: optuna.Study, with_running: bool = False) -> int:
     return len(study.get_trials(deepcopy=False, states=states))
 
 
+def load_spec(tuning_file: str, frequency_hz: float | None = None) -> TuningSpec:
+    """The tuning file's spec, or its slice at one frequency (``--frequency``)."""
+    spec = load_tuning_spec(tuning_file)
+    return spec if frequency_hz is None else spec.at_frequency(frequency_hz)
+
+
 def worker_main(tuning_file: str, location: str, study_name: str, n_trials: int | None, deadline: float | None,
-                seed: int | None, ask_lock: Any = None) -> int:
+                seed: int | None, ask_lock: Any = None, frequency_hz: float | None = None) -> int:
     """One worker process: trials until the study has n_trials finished ones, the deadline, or Ctrl-C.
 
     ``ask_lock`` (shared by the workers of one command) makes count-then-ask atomic among them, so they stop at
@@ -179,7 +188,7 @@ def worker_main(tuning_file: str, location: str, study_name: str, n_trials: int 
     guard = Interruptible()
     guard.install()
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    spec = load_tuning_spec(tuning_file)
+    spec = load_spec(tuning_file, frequency_hz)
     study = create_or_load(spec, location, study_name, seed)
     pool = SimPool(spec.profile)
     try:
@@ -217,5 +226,5 @@ def best_trial(study: optuna.Study) -> FrozenTrial | None:
     done = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
     ok = [t for t in done if feasible(t)]
     if ok:
-        return max(ok, key=lambda t: t.value)
+        return max(ok, key=lambda t: t.value if t.value is not None else -math.inf)
     return min(done, key=lambda t: (violation(t), -(t.value if t.value is not None else -math.inf)), default=None)
