@@ -1,48 +1,57 @@
 # Speed map of mapping 'sim_tuned', measured in the simulator by:
-#   sim_speed_map --mapping sim_tuned --out config/speed_map_sim_tuned.yaml
+#   sim_speed_map --mapping sim_tuned --gaits trot --update --out config/speed_map_sim_tuned.yaml
 # on 2026-12-15 (8 s runs, 3 s warm-up, friction 0.9). GENERATED: do not edit, rerun the command.
 # Per point of the gait's path (config/steering.yaml): speed_mps with the heading held (closed loop),
 # yaw_gain_rad_s = yaw rate per unit turn differential (open loop, +-d runs: yaw_rates_rad_s),
 # heading_held_deg = heading change over the judged window of the closed-loop run.
-# Points that fell or could not turn the commanded way are left out.
+# Points that fell or could not turn the commanded way are left out. Each gait says which
+# command measured it (measured_by; --update re-measures some gaits and keeps the others).
 mapping: sim_tuned
 gaits:
   trot:
+    measured_by: sim_speed_map --mapping sim_tuned --gaits trot --update --out config/speed_map_sim_tuned.yaml on 2026-12-15
     path:
     - frequency_hz: 1.5
       stride: 0.6
-      speed_mps: 0.0998
+      speed_mps: 0.1216
       yaw_gain_rad_s: 0.7685
-      heading_held_deg: -11.5
+      heading_held_deg: -12.7
       yaw_rates_rad_s: [0.1397, -0.2445]
       fell: false
     - frequency_hz: 2.0
       stride: 0.6
-      speed_mps: 0.1795
+      speed_mps: 0.1767
       yaw_gain_rad_s: 0.8182
-      heading_held_deg: -4.1
+      heading_held_deg: -0.5
       yaw_rates_rad_s: [0.2052, -0.2039]
       fell: false
     - frequency_hz: 2.0
       stride: 1.0
-      speed_mps: 0.1739
+      speed_mps: 0.2166
       yaw_gain_rad_s: 1.0324
-      heading_held_deg: 3.2
+      heading_held_deg: -2.1
       yaw_rates_rad_s: [0.2653, -0.2509]
       fell: false
     - frequency_hz: 2.5
       stride: 1.0
-      speed_mps: 0.3139
+      speed_mps: 0.2823
       yaw_gain_rad_s: 0.7949
-      heading_held_deg: -22.8
+      heading_held_deg: -21.5
       yaw_rates_rad_s: [0.1115, -0.286]
       fell: false
     - frequency_hz: 2.5
       stride: 1.25
-      speed_mps: 0.3828
+      speed_mps: 0.3667
       yaw_gain_rad_s: 0.6025
-      heading_held_deg: -29.8
+      heading_held_deg: -33.6
       yaw_rates_rad_s: [0.0624, -0.2388]
+      fell: false
+    - frequency_hz: 3.0
+      stride: 1.25
+      speed_mps: 0.4657
+      yaw_gain_rad_s: 0.1725
+      heading_held_deg: 5.0
+      yaw_rates_rad_s: [0.1071, 0.0208]
       fell: false
   walk:
     path:
