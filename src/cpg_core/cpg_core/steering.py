@@ -13,8 +13,8 @@ Three pieces, configured in config/steering.yaml (gains, limits, which joints ca
   stays the gait's.
 - `HeadingController`: heading hold / yaw-rate tracking. The heading reference starts at the robot's heading when
   a drive starts (the first non-zero command after a stop or a timeout) and from then on integrates the commanded
-  yaw rate across every command of the drive (zero: it holds the integrated heading); a PI on the heading error plus damping on
-  the yaw-rate error is added to the feed-forward yaw rate, and the sum is turned into a differential with the
+  yaw rate across every command of the drive (zero: it holds the integrated heading); a PI on the heading error
+  plus damping on the yaw-rate error is added to the feed-forward yaw rate, and the sum is turned into a differential with the
   speed map's yaw gain. Anti-windup: the reference is dragged along when the error exceeds its limit, and the
   integral stops growing while the output is saturated in the error's direction.
 

@@ -1,7 +1,7 @@
 """`run_node`: the one main() of every node (start, spin, stop on SIGINT/SIGTERM, clean destroy, exit code)."""
 from __future__ import annotations
 
-from typing import Callable, Optional, Sequence
+from typing import Callable, Optional, Sequence, TypeVar
 
 import rclpy
 from rclpy.clock import Clock, ClockType
@@ -13,14 +13,16 @@ from cpg_core.errors import CpgConfigError
 
 from .stop import STOP
 
+N = TypeVar("N", bound=Node)
+
 # Longest a stop request waits for the executor: a no-op steady timer wakes the wait this often, so the Python
 # signal handler runs (it cannot while rcl_wait blocks) and the loop sees the flag. spin_once() without a timeout
 # keeps the executor's wait generator (with a timeout it builds a new one, and a timeout timer, every wait).
 WAKE_PERIOD_S = 0.05
 
 
-def run_node(name: str, factory: Callable[[], Node], *, args: Optional[Sequence[str]] = None,
-             start: Optional[Callable[[Node], None]] = None,
+def run_node(name: str, factory: Callable[[], N], *, args: Optional[Sequence[str]] = None,
+             start: Optional[Callable[[N], None]] = None,
              startup_errors: tuple[type[BaseException], ...] = ()) -> int:
     """Build the node, spin it until a stop signal or a context shutdown, destroy it; return the exit code.
 
@@ -35,7 +37,7 @@ def run_node(name: str, factory: Callable[[], Node], *, args: Optional[Sequence[
     # No rclpy signal handler: the context stays valid while destroy_node runs and its last log lines go out.
     rclpy.init(args=list(args) if args is not None else None, signal_handler_options=SignalHandlerOptions.NO)
     logger = rclpy.logging.get_logger(name)
-    node: Optional[Node] = None
+    node: Optional[N] = None
     code = 0
     try:
         try:

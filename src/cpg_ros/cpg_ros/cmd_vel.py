@@ -92,7 +92,7 @@ class CmdVelInput:
         now = self._now_ns()
         if has_orientation:
             self._set_feedback(yaw_of(msg.orientation), rate)
-        elif has_rate:   # a gyro without orientation: integrate the rate for the heading
+        elif rate is not None:   # a gyro without orientation: integrate the rate for the heading
             dt = (now - self._imu_ns) * 1e-9 if self._imu_yaw is not None else 0.0
             self._imu_yaw = (self._imu_yaw or 0.0) + rate * min(max(dt, 0.0), self.feedback_timeout_s)
             self._imu_ns = now

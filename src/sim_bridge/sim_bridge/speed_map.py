@@ -40,8 +40,10 @@ def measure_point(gait: str, mapping: str, frequency_hz: float, stride: float, d
                   differential: float, friction: float | None, sim: AiboSim) -> dict:
     rates = []
     for d in (differential, -differential):   # unit gain: the yaw-rate command is the differential
+        def command(t: float, d: float = d) -> tuple[float, float]:
+            return 1e-3, d
         m = run_gait(gait, duration_s, mapping=mapping, friction=friction, sim=sim,
-                     drive=Drive(lambda t, d=d: (1e-3, d), closed_loop=False,
+                     drive=Drive(command, closed_loop=False,
                                  speed_map=_point(gait, frequency_hz, stride, 1.0)))
         rates.append(math.radians(m.heading_drift_deg) / m.window_s if m.window_s > 0 and not m.fell else 0.0)
     gain = (rates[0] - rates[1]) / (2 * differential)
@@ -72,8 +74,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     stamp = f"{command} on {_dt.date.today().isoformat()}"
     gaits = {}
     if args.update and args.out and os.path.exists(args.out):
-        with open(args.out, encoding="utf-8") as f:
-            gaits = dict((yaml.safe_load(f) or {}).get("gaits", {}))
+        with open(args.out, encoding="utf-8") as existing:
+            gaits = dict((yaml.safe_load(existing) or {}).get("gaits", {}))
     try:
         for gait in args.gaits:
             points = []
@@ -101,8 +103,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     text = header + yaml.safe_dump({"mapping": args.mapping, "gaits": gaits}, sort_keys=False,
                                    default_flow_style=None, width=120)
     if args.out:
-        with open(args.out, "w", encoding="utf-8") as f:
-            f.write(text)
+        with open(args.out, "w", encoding="utf-8") as out:
+            out.write(text)
         print(f"wrote {args.out}", file=sys.stderr)
     else:
         print(text)
