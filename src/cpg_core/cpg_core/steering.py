@@ -34,7 +34,6 @@ from .config import load_yaml
 from .errors import CpgConfigError
 from .profile import ROLES, RobotProfile
 
-LEFT_LEGS = ("LF", "LH")   # REP 103: y is left; a positive differential shortens these strides (turns left)
 
 
 def wrap_angle(a: float) -> float:
@@ -241,7 +240,8 @@ def swing_coefficients(profile: RobotProfile, gait: GaitSteering, stride: float,
     n = len(profile.joints)
     a = np.empty(n)
     for k, j in enumerate(profile.joints):
-        side = side_stride["left" if j.leg in LEFT_LEGS else "right"]
+        # REP 103: y is left; a positive differential shortens the left strides (turns left)
+        side = side_stride["left" if profile.is_left(j.leg) else "right"]
         a[k] = 1.0 + gait.stride_weights[j.role] * (stride - 1.0) + gait.turn_weights[j.role] * (side - stride)
     return np.clip(a, lo, hi), np.zeros(n)
 
