@@ -13,8 +13,8 @@ Three pieces, configured in config/steering.yaml (gains, limits, which joints ca
   stays the gait's.
 - `HeadingController`: heading hold / yaw-rate tracking. The heading reference starts at the robot's heading when
   a drive starts (the first non-zero command after a stop or a timeout) and from then on integrates the commanded
-  yaw rate across every command of the drive (zero: it holds the integrated heading); a PI on the heading error plus damping on
-  the yaw-rate error is added to the feed-forward yaw rate, and the sum is turned into a differential with the
+  yaw rate across every command of the drive (zero: it holds the integrated heading); a PI on the heading error
+  plus damping on the yaw-rate error is added to the feed-forward yaw rate, and the sum is turned into a differential with the
   speed map's yaw gain. Anti-windup: the reference is dragged along when the error exceeds its limit, and the
   integral stops growing while the output is saturated in the error's direction.
 
@@ -34,7 +34,6 @@ from .config import load_yaml
 from .errors import CpgConfigError
 from .profile import ROLES, RobotProfile
 
-LEFT_LEGS = ("LF", "LH")   # REP 103: y is left; a positive differential shortens these strides (turns left)
 
 
 def wrap_angle(a: float) -> float:
@@ -241,7 +240,8 @@ def swing_coefficients(profile: RobotProfile, gait: GaitSteering, stride: float,
     n = len(profile.joints)
     a = np.empty(n)
     for k, j in enumerate(profile.joints):
-        side = side_stride["left" if j.leg in LEFT_LEGS else "right"]
+        # REP 103: y is left; a positive differential shortens the left strides (turns left)
+        side = side_stride["left" if profile.is_left(j.leg) else "right"]
         a[k] = 1.0 + gait.stride_weights[j.role] * (stride - 1.0) + gait.turn_weights[j.role] * (side - stride)
     return np.clip(a, lo, hi), np.zeros(n)
 
