@@ -31,7 +31,7 @@ lint: venv
 	$(VENV)/bin/mypy --config-file pyproject.toml
 
 # The tuner's database test runs a real PostgreSQL 15 server: its binaries are installed when missing.
-test: build
+test: build lint
 	scripts/ensure_postgresql.sh
 	ROS_DOMAIN_ID=$(TEST_DOMAIN) $(WS) python -m pytest $(or $(PYTEST_ARGS),tests)
 

@@ -1,6 +1,6 @@
 # Mapping profile 'reference': derived automatically from the reference gait 'parabola_walk' (reference_gait.yaml).
 # GENERATED FILE, do not edit by hand. Regenerate with:
-#   scripts/in_workspace.sh python -m cpg_core.reference --out config/mapping_reference.yaml
+#   scripts/in_workspace.sh python -m cpg_tools.reference --out config/mapping_reference.yaml
 #
 # frequency 2.000 Hz; gains: first_harmonic; J1 oscillators on each leg's J1, reference leg LF
 # leg joint    centre     gain    lead  pol         range (deg)  fit err  h2/h1

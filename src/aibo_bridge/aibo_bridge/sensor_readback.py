@@ -13,7 +13,6 @@ from typing import Optional
 from .urbi import BinaryEvent, ListEvent, MalformedLine, NumberEvent, StringEvent
 from .urbi.sensors import SensorMap, SensorValueError
 
-
 _VALUE_LINES = (NumberEvent, MalformedLine, StringEvent, ListEvent, BinaryEvent)
 
 

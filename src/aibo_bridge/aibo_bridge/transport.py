@@ -25,14 +25,12 @@ import time
 from typing import Optional
 
 from cpg_core.errors import quote
-
 from cpg_node_kit.stats import summarise_ms
 
 from .link_config import LinkConfig
 from .link_session import LinkSession
-from .urbi import (MalformedLine, NumberEvent, ServerError, SystemEvent, UrbiEncoder, UrbiParser,
-                   LocalProtocolError)
 from .sensor_readback import SensorReadback
+from .urbi import LocalProtocolError, MalformedLine, NumberEvent, ServerError, SystemEvent, UrbiEncoder, UrbiParser
 
 __all__ = ["LinkConfig", "LinkLost", "UrbiLink"]
 

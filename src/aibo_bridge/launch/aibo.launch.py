@@ -8,13 +8,14 @@ override it.
 import os
 
 from ament_index_python.packages import get_package_share_directory
-from cpg_core.config import load_node_parameters
-from cpg_core.profile import load_robot_profile
-from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument, ExecuteProcess
 from launch.conditions import IfCondition
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
+
+from cpg_core.config import load_node_parameters
+from cpg_core.profile import load_robot_profile
+from launch import LaunchDescription
 
 
 def generate_launch_description():

@@ -14,9 +14,9 @@ Three pieces, configured in config/steering.yaml (gains, limits, which joints ca
 - `HeadingController`: heading hold / yaw-rate tracking. The heading reference starts at the robot's heading when
   a drive starts (the first non-zero command after a stop or a timeout) and from then on integrates the commanded
   yaw rate across every command of the drive (zero: it holds the integrated heading); a PI on the heading error
-  plus damping on the yaw-rate error is added to the feed-forward yaw rate, and the sum is turned into a differential with the
-  speed map's yaw gain. Anti-windup: the reference is dragged along when the error exceeds its limit, and the
-  integral stops growing while the output is saturated in the error's direction.
+  plus damping on the yaw-rate error is added to the feed-forward yaw rate, and the sum is turned into a
+  differential with the speed map's yaw gain. Anti-windup: the reference is dragged along when the error exceeds
+  its limit, and the integral stops growing while the output is saturated in the error's direction.
 
 `Steering` combines them; cpg_ros.cpg_node and sim_bridge.runner both drive it.
 """
@@ -31,9 +31,8 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from .config import load_yaml
-from .errors import CpgConfigError
+from .errors import CpgConfigError, finite
 from .profile import ROLES, RobotProfile
-
 
 
 def wrap_angle(a: float) -> float:
@@ -42,10 +41,7 @@ def wrap_angle(a: float) -> float:
 
 
 def _num(where: str, value: Any, lo: float = -math.inf, hi: float = math.inf) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
-            or not lo <= value <= hi:
-        raise CpgConfigError(where, value, f"a finite number in [{lo:g}, {hi:g}]")
-    return float(value)
+    return finite(where, value, lo, hi, f"a finite number in [{lo:g}, {hi:g}]")
 
 
 def _pair(where: str, value: Any) -> tuple[float, float]:

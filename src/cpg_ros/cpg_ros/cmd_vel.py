@@ -22,6 +22,7 @@ from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import Imu
 
 from cpg_core import CpgConfigError
+from cpg_core.errors import finite
 from cpg_core.steering import SteeredController, YawFeedback, load_steering_config, steering_for
 
 FEEDBACK_SOURCES = ("imu", "odom", "none")
@@ -179,6 +180,4 @@ class CmdVelInput:
 
 
 def _positive(name: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
-        raise CpgConfigError(name, value, "a finite number of seconds > 0")
-    return float(value)
+    return finite(name, value, 0.0, lo_open=True, allowed="a finite number of seconds > 0")

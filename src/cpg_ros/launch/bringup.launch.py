@@ -11,9 +11,6 @@ robot's address (aibo_node's `host`), cpg_node's mapping (a real robot gets the 
 `hardware_mapping`, not the simulator's tuned one) and simulated time (sim_node's `sim_time` drives cpg_node's
 `use_sim_time`). mock_urbi_server is a plain TCP server, not a ROS node, so it starts as a process.
 """
-from cpg_core.config import load_node_parameters
-from cpg_core.profile import load_robot_profile
-from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument, ExecuteProcess, IncludeLaunchDescription
 from launch.conditions import IfCondition
 from launch.launch_description_sources import PythonLaunchDescriptionSource
@@ -21,6 +18,10 @@ from launch.substitutions import LaunchConfiguration, PathJoinSubstitution, Pyth
 from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
 from launch_ros.substitutions import FindPackagePrefix, FindPackageShare
+
+from cpg_core.config import load_node_parameters
+from cpg_core.profile import load_robot_profile
+from launch import LaunchDescription
 
 
 def generate_launch_description() -> LaunchDescription:

@@ -9,13 +9,14 @@ Every default lives in config/cpg_node.yaml (installed as share/cpg_core/config/
 file); the `gait` and
 `mapping` arguments' defaults are read from that file, so this launch file adds no defaults of its own.
 """
-from cpg_core.config import load_node_parameters
-from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
 from launch_ros.substitutions import FindPackageShare
+
+from cpg_core.config import load_node_parameters
+from launch import LaunchDescription
 
 
 def generate_launch_description() -> LaunchDescription:

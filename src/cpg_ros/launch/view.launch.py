@@ -13,14 +13,15 @@ With bridge:=aibo there is no odom or foot_contacts: set RViz's fixed frame to t
 from pathlib import Path
 
 from ament_index_python.packages import get_package_share_directory
-from cpg_core.config import load_node_parameters
-from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument
 from launch.conditions import IfCondition
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
 from launch_ros.substitutions import FindPackageShare
+
+from cpg_core.config import load_node_parameters
+from launch import LaunchDescription
 
 
 def generate_launch_description() -> LaunchDescription:

@@ -23,7 +23,7 @@ import argparse
 import math
 import sys
 from pathlib import Path
-from typing import Callable, Sequence
+from typing import Any, Callable, Sequence
 
 import matplotlib
 
@@ -60,7 +60,7 @@ OUTSIDE = {"loc": "upper left", "bbox_to_anchor": (1.005, 1.0), "borderaxespad":
 JOINT_LABELS = {"j1": "J1 rotator (fore/aft)", "j2": "J2 abductor (sideways)", "j3": "J3 knee"}
 
 # Each figure's scenario. Times in seconds. Physical parameters are NOT here (they come from config/).
-SCENARIOS = {
+SCENARIOS: dict[str, dict[str, Any]] = {
     "fig01": {"dt": 0.002, "duration": 12.0, "omega_step": (4.0, 20.0), "amplitude_step": (8.0, 1.0),
               "phase0": 0.0},
     "fig04": {"dt": 0.002, "duration": 3.0, "seed": 4, "gaits": ("walk", "trot", "pace", "bound")},
@@ -267,7 +267,9 @@ def fig06(out: Path, cfg: NetworkConfig, gaits: GaitTable) -> Path:
     panels = sc["panels"]
     fig = plt.figure(figsize=(11, 5.0 * len(panels)), layout="constrained")
     subs = fig.subfigures(len(panels), 1, hspace=0.04)
-    for sub, (title, schedule, duration) in zip(np.atleast_1d(subs), panels):
+    grid: Any = subs
+    subfigures = [grid] if len(panels) == 1 else list(grid)   # one row: matplotlib returns a single SubFigure
+    for sub, (title, schedule, duration) in zip(subfigures, panels):
         rec = _transition_run(cfg, gaits, schedule, duration, sc["dt"])
         ax, axl, axg = sub.subplots(3, 1, sharex=True, height_ratios=[2, 1.5, 1.1])
         switches = [tt for _, tt in schedule[1:]]

@@ -9,14 +9,15 @@ Defaults come from the config files, not from here: sim_node's from config/sim_n
 config/cpg_node.yaml and the mapping from the simulator's walking default (config/sim_physics.yaml, runner.mapping).
 With sim_time:=true the simulator publishes /clock and cpg_node runs with use_sim_time.
 """
-from cpg_core.config import load_yaml
-from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument
 from launch.conditions import IfCondition
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
 from launch_ros.substitutions import FindPackageShare
+
+from cpg_core.config import load_yaml
+from launch import LaunchDescription
 
 
 def generate_launch_description() -> LaunchDescription:

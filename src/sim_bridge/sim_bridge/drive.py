@@ -17,8 +17,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from cpg_core.controller import LocomotionController
-from cpg_core.steering import (SteeredController, Steering, YawFeedback, load_speed_map,
-                               load_steering_config)
+from cpg_core.steering import SteeredController, Steering, YawFeedback, load_speed_map, load_steering_config
 
 from .physics import AiboSim
 

@@ -9,6 +9,7 @@ from cpg_node_kit.diagnostics import OK, WARN, diagnostic_status
 from cpg_node_kit.joint_targets import JointTargetContract
 from cpg_node_kit.rejections import RejectionLog
 
+
 @dataclass
 class SimCounters:
     """What the node counts besides the contract; written by the executor and physics threads (int stores)."""

@@ -57,8 +57,8 @@ from cpg_node_kit.rejections import RejectionLog  # noqa: E402
 from cpg_node_kit.stats import SampleWindow  # noqa: E402
 
 from . import ros_messages  # noqa: E402
-from .ros_diagnostics import SimCounters, sim_status  # noqa: E402
 from .imu import ImuModel, ImuNoise  # noqa: E402
+from .ros_diagnostics import SimCounters, sim_status  # noqa: E402
 from .ros_pacing import StepPacer  # noqa: E402
 
 NODE_NAME = "sim_node"

@@ -11,8 +11,20 @@ from __future__ import annotations
 import math
 from typing import Optional, TypeVar, Union
 
-from .language import (BinOp, Expr, ListExpr, Neg, Num, ParseError, Ref, Statement, Str, is_blank,
-                       parse_statement, split_statements)
+from .language import (
+    BinOp,
+    Expr,
+    ListExpr,
+    Neg,
+    Num,
+    ParseError,
+    Ref,
+    Statement,
+    Str,
+    is_blank,
+    parse_statement,
+    split_statements,
+)
 from .world import Device, World
 
 JOINT_FIELDS = ("val", "load", "PGain", "IGain", "DGain", "rangemin", "rangemax")

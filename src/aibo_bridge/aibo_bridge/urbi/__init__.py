@@ -2,11 +2,21 @@
 
 Nothing here opens a socket or imports ROS; the bridge node's transport and the mock server own the sockets.
 """
-from .encoder import UrbiEncoder, DeviceMap
+from .encoder import DeviceMap, UrbiEncoder
 from .errors import LocalProtocolError, RemoteProtocolError, UrbiError
-from .events import (NEED_DATA, END_OF_INPUT, BinaryEvent, Event, ListEvent, MalformedLine, NumberEvent,
-                     ServerError, StringEvent, SystemEvent)
-from .parser import MAX_LINE_BYTES, MAX_BINARY_BYTES, UrbiParser
+from .events import (
+                     END_OF_INPUT,
+                     NEED_DATA,
+                     BinaryEvent,
+                     Event,
+                     ListEvent,
+                     MalformedLine,
+                     NumberEvent,
+                     ServerError,
+                     StringEvent,
+                     SystemEvent,
+)
+from .parser import MAX_BINARY_BYTES, MAX_LINE_BYTES, UrbiParser
 
 __all__ = [
     "UrbiEncoder", "DeviceMap", "LocalProtocolError", "RemoteProtocolError", "UrbiError",

@@ -71,8 +71,9 @@ class UrbiEncoder:
             if not _IDENT.match(j.urbi.device):
                 raise LocalProtocolError(f"profile device {j.urbi.device!r} of {j.name!r}: expected an ASCII "
                                          f"URBI identifier [A-Za-z_][A-Za-z0-9_]*")
+            lo, hi = j.urbi.range_deg
             maps.append(DeviceMap(j.name, j.urbi.device, float(j.urbi.sign), float(j.urbi.offset_deg),
-                                  tuple(map(float, j.urbi.range_deg))))
+                                  (float(lo), float(hi))))
         if not maps:
             raise LocalProtocolError(f"profile {profile.name!r} has no joint with an urbi: device")
         self.devices: tuple[DeviceMap, ...] = tuple(maps)
@@ -138,7 +139,8 @@ class UrbiEncoder:
         """A tagged query of one joint's value, answered ``[time:tag] value`` (used as the latency ping)."""
         check_tag(tag)
         if joint not in self.by_joint:
-            raise LocalProtocolError(f"joint name {quote(joint)} is not allowed: expected one of {list(self.joint_names)}")
+            raise LocalProtocolError(f"joint name {quote(joint)} is not allowed: expected one of "
+                                     f"{list(self.joint_names)}")
         return f"{tag}: {self.by_joint[joint].device}.val;\n".encode("ascii")
 
     def start_streams(self, stream_tag: str = STREAM_TAG) -> bytes:

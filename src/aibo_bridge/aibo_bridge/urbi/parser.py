@@ -12,8 +12,18 @@ import re
 from typing import Union
 
 from .errors import LocalProtocolError
-from .events import (END_OF_INPUT, NEED_DATA, BinaryEvent, Event, ListEvent, MalformedLine, NumberEvent,
-                     ServerError, StringEvent, SystemEvent)
+from .events import (
+    END_OF_INPUT,
+    NEED_DATA,
+    BinaryEvent,
+    Event,
+    ListEvent,
+    MalformedLine,
+    NumberEvent,
+    ServerError,
+    StringEvent,
+    SystemEvent,
+)
 
 MAX_LINE_BYTES = 16 * 1024        # longest accepted line, newline excluded (a robot line is < 200 bytes)
 MAX_BINARY_BYTES = 16 * 1024 * 1024  # largest accepted BIN payload (an ERS-7 camera frame is ~ 100 KiB)

@@ -46,7 +46,7 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from cpg_core.config import config_dirs, load_yaml
-from cpg_core.errors import CpgConfigError
+from cpg_core.errors import CpgConfigError, finite
 from cpg_core.gaits import load_gait_table
 from cpg_core.mapping import FIELDS, mapping_from_dict
 from cpg_core.profile import RobotProfile, load_robot_profile
@@ -241,10 +241,7 @@ def _check_path(where: str, path: Any, gait: str, profile: RobotProfile) -> str:
 
 
 def _number(where: str, value: Any, lo: float = -math.inf, hi: float = math.inf, allowed: str = "") -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
-            or not lo <= value <= hi:
-        raise CpgConfigError(where, value, allowed or f"a finite number within [{lo}, {hi}]")
-    return float(value)
+    return finite(where, value, lo, hi, allowed or f"a finite number within [{lo}, {hi}]")
 
 
 def _numbers(where: str, value: Any, lo: float, hi: float, integer: bool = False) -> tuple[float, ...]:
