@@ -19,9 +19,6 @@
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>launch</exec_depend>
   <exec_depend>launch_ros</exec_depend>
-  <exec_depend>robot_state_publisher</exec_depend>  <!-- view.launch.py -->
-  <exec_depend>rviz2</exec_depend>  <!-- view.launch.py -->
-  <exec_depend>sim_bridge</exec_depend>  <!-- view.launch.py: the URDF and viz_node -->
   <exec_depend>python3-numpy</exec_depend>
 
   <test_depend>python3-pytest</test_depend>

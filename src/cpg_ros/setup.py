@@ -13,7 +13,6 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
         (os.path.join('share', package_name, 'launch'), sorted(glob.glob('launch/*.launch.py'))),
-        (os.path.join('share', package_name, 'rviz'), sorted(glob.glob('rviz/*.rviz'))),
     ],
     install_requires=['setuptools'],
     zip_safe=True,

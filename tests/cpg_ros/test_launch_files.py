@@ -16,8 +16,14 @@ from ament_index_python.packages import get_package_share_directory
 
 from support.processes import executable_path
 
-SRC = Path(__file__).resolve().parents[2] / "src" / "cpg_ros" / "launch"
-NAMES = ("cpg.launch.py", "bringup.launch.py", "view.launch.py")
+# each launch file and the package that installs it (system bring-up has its own package, as CHAMP's)
+PACKAGE_OF = {"cpg.launch.py": "cpg_ros", "bringup.launch.py": "cpg_bringup", "view.launch.py": "cpg_bringup"}
+NAMES = tuple(PACKAGE_OF)
+SRC_ROOT = Path(__file__).resolve().parents[2] / "src"
+
+
+def _source(name: str) -> Path:
+    return SRC_ROOT / PACKAGE_OF[name] / "launch" / name
 
 
 def _calls(tree: ast.AST, func: str) -> list[ast.Call]:
@@ -34,13 +40,13 @@ def _const(node) -> object:
 
 
 def _tree(name: str) -> ast.AST:
-    return ast.parse((SRC / name).read_text(), filename=name)
+    return ast.parse(_source(name).read_text(), filename=name)
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_launch_file_is_installed_and_compiles(name, tmp_path):
-    installed = Path(get_package_share_directory("cpg_ros")) / "launch" / name
-    assert installed.read_text() == (SRC / name).read_text()
+    installed = Path(get_package_share_directory(PACKAGE_OF[name])) / "launch" / name
+    assert installed.read_text() == _source(name).read_text()
     py_compile.compile(str(installed), cfile=str(tmp_path / "x.pyc"), doraise=True)
     tree = _tree(name)
     assert any(isinstance(n, ast.FunctionDef) and n.name == "generate_launch_description" for n in tree.body)
@@ -108,11 +114,11 @@ def test_view_launch_starts_robot_state_publisher_with_the_installed_urdf_and_rv
     rviz = nodes[("rviz2", "rviz2")]
     assert ast.unparse(_kw(rviz, "condition")) == "IfCondition(LaunchConfiguration('rviz'))"
     assert "'-d', rviz_config" in ast.unparse(_kw(rviz, "arguments"))
-    assert 'FindPackageShare("cpg_ros"), "rviz", "aibo_ers7.rviz"' in src.replace("'", '"')
+    assert 'FindPackageShare("cpg_bringup"), "rviz", "aibo_ers7.rviz"' in src.replace("'", '"')
 
 
 def test_rviz_config_is_installed_and_shows_model_tf_odometry_trail_and_foot_contacts():
-    path = Path(get_package_share_directory("cpg_ros")) / "rviz" / "aibo_ers7.rviz"
+    path = Path(get_package_share_directory("cpg_bringup")) / "rviz" / "aibo_ers7.rviz"
     config = yaml.safe_load(path.read_text())["Visualization Manager"]
     displays = {d["Class"]: d for d in config["Displays"]}
     assert config["Global Options"]["Fixed Frame"] == "odom"

@@ -1,4 +1,4 @@
-"""viz_node: what RViz needs from the simulator besides robot_state_publisher (started by cpg_ros view.launch.py).
+"""viz_node: what RViz needs from the simulator besides robot_state_publisher (started by cpg_bringup view.launch.py).
 
 - `foot_contact_markers` (visualization_msgs/MarkerArray): one sphere per foot, in the link that carries the foot
   ball (read from the URDF), green on the ground and grey in the air, from `foot_contacts`.

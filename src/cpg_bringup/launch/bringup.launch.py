@@ -1,9 +1,9 @@
 """The CPG and one bridge: the PyBullet simulator or a (real or mock) AIBO over URBI.
 
-    ros2 launch cpg_ros bringup.launch.py                                   # bridge:=sim
-    ros2 launch cpg_ros bringup.launch.py bridge:=sim sim_time:=true gait:=trot
-    ros2 launch cpg_ros bringup.launch.py bridge:=aibo robot_host:=192.168.0.7
-    ros2 launch cpg_ros bringup.launch.py bridge:=aibo mock:=true           # mock URBI server on 127.0.0.1
+    ros2 launch cpg_bringup bringup.launch.py                                   # bridge:=sim
+    ros2 launch cpg_bringup bringup.launch.py bridge:=sim sim_time:=true gait:=trot
+    ros2 launch cpg_bringup bringup.launch.py bridge:=aibo robot_host:=192.168.0.7
+    ros2 launch cpg_bringup bringup.launch.py bridge:=aibo mock:=true           # mock URBI server on 127.0.0.1
 
 cpg_node comes from cpg.launch.py (its params file); sim_node and aibo_node read their own config files
 (config/sim_node.yaml, config/aibo_node.yaml). Only what this file connects is set here: the bridge choice, the

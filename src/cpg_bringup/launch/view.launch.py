@@ -1,13 +1,13 @@
 """Look at the robot in RViz (a ROS 2 Jazzy install: robot_state_publisher and rviz2 come from apt, not PyPI).
 
-    ros2 launch cpg_ros bringup.launch.py bridge:=sim      # terminal 1: the CPG and the simulator
-    ros2 launch cpg_ros view.launch.py                     # terminal 2: RViz
-    ros2 launch cpg_ros view.launch.py rviz:=false         # only the TF and markers (e.g. for a remote RViz)
+    ros2 launch cpg_bringup bringup.launch.py bridge:=sim      # terminal 1: the CPG and the simulator
+    ros2 launch cpg_bringup view.launch.py                     # terminal 2: RViz
+    ros2 launch cpg_bringup view.launch.py rviz:=false         # only the TF and markers (e.g. for a remote RViz)
 
 robot_state_publisher publishes the legs' TF from joint_states with the installed URDF
 (share/sim_bridge/urdf/<profile>.urdf, generated from the profile by sim_bridge.urdf_gen); sim_bridge's viz_node
 publishes odom -> base_link -> trunk on /tf from odom and the foot contacts as markers; RViz opens
-share/cpg_ros/rviz/aibo_ers7.rviz (robot model, TF, odometry trail, foot contacts, fixed frame odom).
+share/cpg_bringup/rviz/aibo_ers7.rviz (robot model, TF, odometry trail, foot contacts, fixed frame odom).
 With bridge:=aibo there is no odom or foot_contacts: set RViz's fixed frame to trunk to see the legs move.
 """
 from pathlib import Path
@@ -28,7 +28,7 @@ def generate_launch_description() -> LaunchDescription:
     profile = load_node_parameters("viz_node.yaml", "viz_node")["profile"]
     urdf = Path(get_package_share_directory("sim_bridge")) / "urdf" / f"{profile}.urdf"
     use_sim_time = ParameterValue(LaunchConfiguration("use_sim_time"), value_type=bool)
-    rviz_config = PathJoinSubstitution([FindPackageShare("cpg_ros"), "rviz", "aibo_ers7.rviz"])
+    rviz_config = PathJoinSubstitution([FindPackageShare("cpg_bringup"), "rviz", "aibo_ers7.rviz"])
 
     return LaunchDescription([
         DeclareLaunchArgument("rviz", default_value="true", choices=["true", "false"], description="open RViz"),
