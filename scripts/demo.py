@@ -60,20 +60,15 @@ def mock_port(line: str) -> int:
     return int(line.rsplit(":", 1)[1])
 
 
-def hardware_mapping() -> str:
-    from cpg_core.config import load_node_parameters
-    from cpg_core.profile import load_robot_profile
-    return load_robot_profile(load_node_parameters("aibo_node.yaml", "aibo_node")["profile"]).hardware_mapping
-
-
 def start_graph(graph: Graph, bridge: str) -> None:
     print("Starting the node graph (each line is what you would type in its own terminal):", flush=True)
+    # the same cpg_node line whatever the bridge: the rehearsal against the mock robot swaps only the bridge
+    # (in front of a REAL robot, aibo.launch.py and bringup.launch.py bridge:=aibo pass the profile's
+    # hardware_mapping instead of the simulator's tuned one)
+    graph.start("cpg_ros", "cpg_node", [])
     if bridge == "sim":
-        graph.start("cpg_ros", "cpg_node", [])
         graph.start("sim_bridge", "sim_node", [])
     else:
-        # the real robot's own mapping (the profile's hardware_mapping), as aibo.launch.py starts it
-        graph.start("cpg_ros", "cpg_node", ["--ros-args", "-p", f"mapping:={hardware_mapping()}"])
         mock = graph.start("aibo_bridge", "mock_urbi_server", ["--port", "0"])
         port = mock_port(mock.wait_for_line(MOCK_PORT_LINE, 20))
         graph.start("aibo_bridge", "aibo_node", ["--ros-args", "-p", f"port:={port}"])
