@@ -3,6 +3,10 @@
 # that cover them. A mutant that survives every test is listed in reports/mutation/<target>.md: a behaviour
 # the suite does not pin down. timeout_s bounds one test run (a mutant that loops forever counts as killed).
 targets:
+  cpg_core_errors:
+    modules: [src/cpg_core/cpg_core/errors.py]
+    tests: [tests/cpg_core/test_validators.py]
+    timeout_s: 60
   urbi_parser:
     modules: [src/aibo_bridge/aibo_bridge/urbi/parser.py]
     tests: [tests/aibo_bridge/test_urbi_parser.py]
