@@ -23,7 +23,7 @@ def _slug(text: str) -> str:
 def render_films(rec: Recording, out: Path) -> list[dict[str, Any]]:
     """Write out/render/<k>_<command>.gif and .png per segment; one row per segment (paths, frames, sizes)."""
     from sim_bridge.render import RobotRenderer, film_times, render_settings, snapshots_at, write_gif, write_sheet
-    from sim_bridge.sim_node import parameter_defaults
+    from cpg_node_kit.parameters import load_defaults
     a = rec.arrays()
     if a["odom_t"].size < 2 or a["state_t"].size < 2:
         return []
@@ -33,7 +33,7 @@ def render_films(rec: Recording, out: Path) -> list[dict[str, Any]]:
     t0 = segs[0].start if segs else 0.0
     rows = []
     start = time.perf_counter()
-    sim_params = parameter_defaults()                   # the robot sim_node simulated
+    sim_params = load_defaults("sim_node.yaml", "sim_node")[0]   # the robot sim_node simulated (its own file)
     with RobotRenderer(settings, sim_params["profile"], sim_params["physics_config"]) as renderer:
         columns = [rec.joint_names.index(n) for n in renderer.sim.joint_names]
         state_q = a["state_q"][:, columns]
