@@ -49,3 +49,33 @@ def test_integer_and_range():
             finite_range("r", bad)
     with pytest.raises(CpgConfigError, match=r"and min > 0$"):
         finite_range("f", [0.0, 5.0], 0.0, strict=True)
+
+
+def test_quote_keeps_a_value_at_the_limit_and_cuts_one_longer():
+    from cpg_core.errors import QUOTE_MAX_CHARS, quote   # the mutation run found these limits unpinned
+    n = QUOTE_MAX_CHARS
+    at_limit = "x" * n                                         # not cut as a string: its repr (n + 2) is
+    assert quote(at_limit) == f"{repr(at_limit)[:n]}… ({n + 2} characters of repr)"
+    assert quote("x" * (n - 2)) == repr("x" * (n - 2))          # a repr of exactly n characters is kept whole
+    longer = "y" * (n + 1)
+    assert quote(longer) == f"{repr('y' * n)[:n]}… ({n + 1} characters)"
+    assert quote(b"z" * (n + 1)).endswith(f"… ({n + 1} bytes)")
+    assert quote(list(range(n + 1))).endswith(f"… ({n + 1} items)")
+    assert quote([0] * 3) == "[0, 0, 0]"                       # short: the whole repr
+    big = 10 ** 80                                             # not sized: cut after repr
+    assert quote(big) == f"{repr(big)[:n]}… ({len(repr(big))} characters of repr)"
+
+
+def test_bounds_text_for_open_and_infinite_ends():
+    from cpg_core.errors import finite
+    cases = [((0.0, math.inf, False, False), "a finite number >= 0"),
+             ((0.0, math.inf, True, False), "a finite number > 0"),
+             ((-math.inf, 5.0, False, False), "a finite number <= 5"),
+             ((-math.inf, 5.0, False, True), "a finite number < 5"),
+             ((-1.0, 2.0, True, True), "a finite number in (-1, 2)"),
+             ((-1.0, 2.0, False, False), "a finite number in [-1, 2]"),
+             ((-math.inf, math.inf, False, False), "a finite number")]
+    for (lo, hi, lo_open, hi_open), text in cases:
+        with pytest.raises(ValueError) as err:
+            finite("x", "bad", lo, hi, lo_open=lo_open, hi_open=hi_open)
+        assert str(err.value).endswith(f"expected {text}"), (str(err.value), text)
