@@ -69,7 +69,8 @@ class AiboNode(Node):
             reconnect_backoff_reset_after_s=p["reconnect_backoff_reset_after_s"],
             targets_timeout_s=p["targets_timeout_s"])
         self.targets: dict[str, float] = {}
-        self._vector = np.zeros(len(self.contract.joint_names))   # the contract's merge target (unused joints 0)
+        # the contract merges into a full vector; this bridge sends only the joints named so far (self.targets)
+        self._no_targets = np.zeros(len(self.contract.joint_names))
         self._published_seq = -1
         self.diagnostics_period_s = p["diagnostics_period_s"]
         self.stats_window_s = max(self.diagnostics_period_s, 1.0)   # frame statistics span at least 1 s
@@ -95,10 +96,9 @@ class AiboNode(Node):
             f"{self.link_config.frame_period_s * 1000:.1f} ms")
 
     def on_targets(self, msg: JointState) -> None:
-        update = receive_targets(self.contract, self._vector, msg, self.rejections, self.warnings)
+        update = receive_targets(self.contract, self._no_targets, msg, self.rejections, self.warnings)
         if update is None or not update.named:
             return
-        self._vector = update.positions
         self.targets.update(update.named)
         self.link.set_targets(self.targets)
 

@@ -23,13 +23,11 @@ class SampleWindow:
         self._lock = threading.Lock()
         self._samples: list[float] = []
         self._capacity = capacity
-        self.total = 0
 
     def add(self, seconds: float) -> None:
         with self._lock:
             if len(self._samples) < self._capacity:
                 self._samples.append(seconds)
-            self.total += 1
 
     def drain(self) -> dict[str, float]:
         """`summarise_ms` of the samples since the last drain."""
