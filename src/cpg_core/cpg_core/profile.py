@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -30,6 +31,7 @@ class Joint:
     upper: float         # rad
     max_velocity: float  # rad/s
     urbi: UrbiDevice | None
+    max_effort: float | None = None   # N m (None: the simulator's servo.torque_limit_nm)
 
 
 @dataclass(frozen=True)
@@ -41,6 +43,8 @@ class RobotProfile:
     leg_ends: dict[str, str] = field(default_factory=dict, hash=False)    # leg -> front | hind
     leg_sides: dict[str, str] = field(default_factory=dict, hash=False)   # leg -> left | right (REP 103)
     hardware_mapping: str = "paper"   # the mapping to drive the real robot with (the sim ones are tuned on PyBullet)
+    # The simulator's model of the robot (URDF, feet, physics overrides), validated by sim_bridge.robot_model.
+    simulation: dict[str, Any] = field(default_factory=dict, hash=False, compare=False)
 
     def is_front(self, leg: str) -> bool:
         return self.leg_ends[leg] == "front"
@@ -128,7 +132,11 @@ def load_robot_profile(name_or_path: str | os.PathLike = "aibo_ers7") -> RobotPr
             if not device.isidentifier():
                 raise CpgConfigError(f"{where}.urbi.device", device, "a URBI identifier such as legLF1")
             urbi = UrbiDevice(device, sign, finite(f"{where}.urbi.offset_deg", u.get("offset_deg", 0.0)), rng)
-        joints.append(Joint(str(raw["name"]), raw["leg"], raw["role"], lower, upper, vmax, urbi))
+        effort = None
+        if raw.get("max_effort") is not None:
+            effort = finite(f"{where}.max_effort", raw["max_effort"], 0.0, allowed="a positive torque in N m",
+                            lo_open=True)
+        joints.append(Joint(str(raw["name"]), raw["leg"], raw["role"], lower, upper, vmax, urbi, effort))
     names = [j.name for j in joints]
     if len(set(names)) != len(names):
         raise CpgConfigError("profile joint names", names, "distinct names")
@@ -149,4 +157,7 @@ def load_robot_profile(name_or_path: str | os.PathLike = "aibo_ers7") -> RobotPr
     hardware_mapping = data.get("hardware_mapping", "paper")
     if not isinstance(hardware_mapping, str) or not hardware_mapping:
         raise CpgConfigError("profile hardware_mapping", hardware_mapping, "a mapping name such as paper")
-    return RobotProfile(str(data.get("name", ref)), legs, tuple(joints), ends, sides, hardware_mapping)
+    simulation = data.get("simulation") or {}
+    if not isinstance(simulation, dict):
+        raise CpgConfigError("profile simulation", simulation, "a mapping (urdf, foot_links, physics)")
+    return RobotProfile(str(data.get("name", ref)), legs, tuple(joints), ends, sides, hardware_mapping, simulation)

@@ -24,6 +24,8 @@ from cpg_core.config import load_yaml
 from cpg_core.errors import CpgConfigError, finite
 from cpg_core.profile import RobotProfile, load_robot_profile
 
+from .robot_model import sim_model, with_overrides
+
 # physics.constraint_solver values: PyBullet's iterative sequential-impulse solver, or a direct (Dantzig) solve of
 # the mixed LCP, which for this small robot is exact and cheaper than 30 SI iterations.
 CONSTRAINT_SOLVERS = {"sequential_impulse": pb.CONSTRAINT_SOLVER_LCP_SI, "dantzig": pb.CONSTRAINT_SOLVER_LCP_DANTZIG}
@@ -88,7 +90,8 @@ class AiboSim:
                  gui: bool = False, urdf: str | None = None, friction: float | None = None,
                  torque_limit_nm: float | None = None, mass_scale: float = 1.0) -> None:
         self.profile = load_robot_profile(profile) if not isinstance(profile, RobotProfile) else profile
-        cfg = load_yaml(config)
+        self.model = sim_model(self.profile)   # URDF, feet and physics overrides from the profile
+        cfg = with_overrides(load_yaml(config), self.model.physics, config)
         phys, servo, reset, fall = cfg["physics"], cfg["servo"], cfg["reset"], cfg["fall"]
         self.dt = _positive(phys, "timestep_s", "physics")
         self.friction = finite("friction", phys["foot_friction"] if friction is None else friction, 0.0,
@@ -112,7 +115,10 @@ class AiboSim:
         self.client_id: int = pb.connect(pb.GUI if gui else pb.DIRECT)  # PyBullet client of this simulation
         if self.client_id < 0:
             raise RuntimeError("PyBullet could not connect (GUI needs a display)")
-        self._urdf_path = find_urdf(urdf or f"{self.profile.name}.urdf")
+        self._urdf_path = find_urdf(urdf or self.model.urdf)
+        # Per joint: the profile's max_effort, unless a torque limit is given (then every joint has it).
+        self._joint_torque = [self.torque_limit_nm if torque_limit_nm is not None or j.max_effort is None
+                              else j.max_effort for j in self.profile.joints]
         self._build_world()
         self.sim_time = 0.0
         self.nominal_height = float("nan")
@@ -146,7 +152,7 @@ class AiboSim:
         self._jidx = [by_name[n] for n in self.joint_names]
         n = len(self._jidx)
         self._zeros, self._ones = [0.0] * n, [1.0] * n
-        self._gains, self._forces = [self._bandwidth * self.dt] * n, [self.torque_limit_nm] * n
+        self._gains, self._forces = [self._bandwidth * self.dt] * n, list(self._joint_torque)
         for j, vmax in zip(self._jidx, self.max_velocity):  # the servo speed limits, once (see set_targets)
             pb.setJointMotorControl2(self.robot, j, pb.POSITION_CONTROL, targetPosition=0.0, force=0.0,
                                      maxVelocity=float(vmax), physicsClientId=c)
@@ -176,9 +182,17 @@ class AiboSim:
             pb.changeDynamics(self.robot, j, jointDamping=self._joint_damping, physicsClientId=c)
 
     def _foot_link(self, by_name: dict[str, int], leg: str) -> int:
-        """The link holding a leg's foot ball: a separate ``<leg>_foot`` link, or (generated URDF) the shank."""
+        """The link holding a leg's foot ball: the profile's foot link, a separate ``<leg>_foot`` link, or
+        (generated URDF) the shank. A link's index is that of the joint whose child it is."""
         c = self.client_id
-        link = by_name.get(f"{leg.lower()}_foot_fixed", by_name[self.profile.joint(leg, "j3").name])
+        if self.model.foot_links is not None:
+            by_child = {pb.getJointInfo(self.robot, j, physicsClientId=c)[12].decode(): j for j in by_name.values()}
+            if self.model.foot_links[leg] not in by_child:
+                raise CpgConfigError(f"profile simulation.foot_links.{leg}", self.model.foot_links[leg],
+                                     f"a link of {self._urdf_path}: {sorted(by_child)}")
+            link = by_child[self.model.foot_links[leg]]
+        else:
+            link = by_name.get(f"{leg.lower()}_foot_fixed", by_name[self.profile.joint(leg, "j3").name])
         shapes = pb.getCollisionShapeData(self.robot, link, physicsClientId=c)
         if len(shapes) != 1 or shapes[0][2] != pb.GEOM_SPHERE:
             raise CpgConfigError(f"urdf foot of {leg}", [s[2] for s in shapes],

@@ -22,10 +22,12 @@ from cpg_core.errors import CpgConfigError, finite
 from cpg_core.gaits import load_gait_table
 from cpg_core.mapping import MappingProfile, load_mapping
 from cpg_core.network_config import load_network_config
+from cpg_core.profile import RobotProfile
 
 from .drive import Drive, DriveSession
 from .metrics import GaitMetrics, compute_metrics
 from .physics import AiboSim
+from .robot_model import runner_overrides
 
 _PARSED: dict[tuple[str, str], tuple[float, Any]] = {}
 
@@ -40,9 +42,13 @@ def _parsed(kind: str, name: str, load: Callable[[str], Any]) -> Any:
     return hit[1]
 
 
-def runner_defaults(config: str = "sim_physics.yaml") -> dict[str, Any]:
-    """The runner section of the physics config (controller rate, duration, warm-up, default mapping...)."""
-    return dict(_parsed("yaml", config, load_yaml)["runner"])
+def runner_defaults(config: str = "sim_physics.yaml", profile: RobotProfile | str | None = None) -> dict[str, Any]:
+    """The runner section of the physics config (controller rate, duration, warm-up, default mapping...), with a
+    robot profile's overrides (its ``simulation.physics.runner``, e.g. its own default mapping) if one is given."""
+    defaults = dict(_parsed("yaml", config, load_yaml)["runner"])
+    if profile is not None:
+        defaults.update(runner_overrides(profile))
+    return defaults
 
 
 @dataclass(frozen=True)
@@ -118,7 +124,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     ``drive`` (sim_bridge.drive.Drive) steers with velocity commands, closed loop on the simulated yaw if it
     says so; its log is ``series["drive"]``. A drive reads the robot, so it runs the controller live (no trace).
     """
-    defaults = runner_defaults(config)
+    defaults = runner_defaults(config, profile if sim is None else sim.profile)
     duration_s = float(defaults["duration_s"] if duration_s is None else duration_s)
     mapping = defaults["mapping"] if mapping is None else mapping
     rate = float(defaults["controller_rate_hz"] if controller_rate_hz is None else controller_rate_hz)
