@@ -45,7 +45,7 @@ simulation:
     servo:
       # A softer velocity loop than the ERS-7's 60/s: with 17-34 N m behind it a 60/s loop makes the stiff legs
       # bounce the 9-12 kg trunk off the floor at every touchdown (duty factors 0.2-0.3 in a 2 Hz trot, falls).
-      bandwidth_per_s: 10.0
+      bandwidth_per_s: 15.0
     reset:
       # Thigh 45 deg back, knee bent 90 deg: toes under the hips, trunk at about 0.28 m.
       stand_pose_deg:

@@ -1,4 +1,5 @@
 name: mini_cheetah
+profile: mini_cheetah
 description: MIT Mini Cheetah (PyBullet, pybullet_data mini_cheetah.urdf), joint-space CPG mapping in the URDF's angles
 frequency_hz: 2.0
 joints:

@@ -60,14 +60,26 @@ def mock_port(line: str) -> int:
     return int(line.rsplit(":", 1)[1])
 
 
-def start_graph(graph: Graph, bridge: str) -> None:
+def robot_args(profile: str | None) -> tuple[list[str], list[str]]:
+    """The `--ros-args` of cpg_node and sim_node for another robot profile: its profile and its own mapping
+    (the profile's simulation.physics.runner.mapping); none for the nodes' defaults."""
+    if profile is None:
+        return [], []
+    from sim_bridge.runner import runner_defaults
+    mapping = runner_defaults(profile=profile)["mapping"]
+    return (["--ros-args", "-p", f"profile:={profile}", "-p", f"mapping:={mapping}"],
+            ["--ros-args", "-p", f"profile:={profile}"])
+
+
+def start_graph(graph: Graph, bridge: str, profile: str | None = None) -> None:
     print("Starting the node graph (each line is what you would type in its own terminal):", flush=True)
     # the same cpg_node line whatever the bridge: the rehearsal against the mock robot swaps only the bridge
     # (in front of a REAL robot, aibo.launch.py and bringup.launch.py bridge:=aibo pass the profile's
     # hardware_mapping instead of the simulator's tuned one)
-    graph.start("cpg_ros", "cpg_node", [])
+    cpg_args, sim_args = robot_args(profile)
+    graph.start("cpg_ros", "cpg_node", cpg_args)
     if bridge == "sim":
-        graph.start("sim_bridge", "sim_node", [])
+        graph.start("sim_bridge", "sim_node", sim_args)
     else:
         mock = graph.start("aibo_bridge", "mock_urbi_server", ["--port", "0"])
         port = mock_port(mock.wait_for_line(MOCK_PORT_LINE, 20))
@@ -93,15 +105,21 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--bridge", choices=("sim", "aibo"), default="sim")
     parser.add_argument("--out", type=Path, default=None, help="report folder (default reports/demo_<bridge>)")
-    parser.add_argument("--plan", default="demo_plan.yaml", help="command script (config/demo_plan.yaml)")
+    parser.add_argument("--profile", default=None,
+                        help="sim bridge: another robot profile (e.g. a1, mini_cheetah) with its own mapping; "
+                             "its default plan is demo_plan_gaits.yaml (no cmd_vel: no speed map is measured)")
+    parser.add_argument("--plan", default=None, help="command script (default config/demo_plan.yaml)")
     parser.add_argument("--time-scale", type=float, default=1.0, help="shrink the plan's durations (e.g. 0.3)")
     parser.add_argument("--render", action=argparse.BooleanOptionalAction, default=False,
                         help="sim bridge: films of the robot per segment in <out>/render/ (make demo turns it on)")
     parser.add_argument("--from-recording", action="store_true",
                         help="redraw the report from the folder's recording.npz instead of running the graph")
     args = parser.parse_args(argv)
+    if args.profile is not None and args.bridge != "sim":
+        parser.error(f"--profile {args.profile}: only with --bridge sim (aibo_node drives an ERS-7)")
+    args.plan = args.plan or ("demo_plan.yaml" if args.profile is None else "demo_plan_gaits.yaml")
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    out = args.out or ROOT / "reports" / f"demo_{args.bridge}"
+    out = args.out or ROOT / "reports" / f"demo_{args.bridge}{'' if args.profile is None else '_' + args.profile}"
     plan = load_plan(args.plan, args.time_scale)
     if args.from_recording:
         return report(Recording.load(out / "recording.npz"), plan, out, args, exit_codes={})
@@ -114,7 +132,7 @@ def main(argv: list[str] | None = None) -> int:
     recorder = Recorder(node, bridge=args.bridge)
     exit_codes: dict[str, int] = {}
     try:
-        start_graph(graph, args.bridge)
+        start_graph(graph, args.bridge, args.profile)
         recorder.wait_for_data(executor, timeout=30.0)
         print(f"Driving the robot ({plan[-1].at_s + plan[-1].hold_s:.0f} s):", flush=True)
         run_plan(recorder, executor, plan)
@@ -131,12 +149,12 @@ def main(argv: list[str] | None = None) -> int:
 def report(rec: Recording, plan: list[Step], out: Path, args: argparse.Namespace, exit_codes: dict[str, int]) -> int:
     from demo_report import write_report  # matplotlib is imported only once the run is over
     summary = write_report(rec, plan, out, bridge=args.bridge, exit_codes=exit_codes,
-                           settle_s=settle_seconds(args.plan, args.time_scale))
+                           settle_s=settle_seconds(args.plan, args.time_scale), profile=args.profile)
     print(summary["table"])
     print(f"\nReport: {out}/summary.md  (plots: {', '.join(summary['plots'])})")
     if args.render and args.bridge == "sim":
         from demo_render import render_films
-        summary["json"]["films"] = render_films(rec, out)
+        summary["json"]["films"] = render_films(rec, out, args.profile)
     (out / "summary.json").write_text(json.dumps(summary["json"], indent=2))
     bad = {k: v for k, v in exit_codes.items() if v != 0}
     if bad:

@@ -20,7 +20,7 @@ def _slug(text: str) -> str:
     return "".join(c if c.isalnum() else "_" for c in text).strip("_")
 
 
-def render_films(rec: Recording, out: Path) -> list[dict[str, Any]]:
+def render_films(rec: Recording, out: Path, profile: str | None = None) -> list[dict[str, Any]]:
     """Write out/render/<k>_<command>.gif and .png per segment; one row per segment (paths, frames, sizes)."""
     from sim_bridge.render import RobotRenderer, film_times, render_settings, snapshots_at, write_gif, write_sheet
     from cpg_node_kit.parameters import load_defaults
@@ -34,7 +34,7 @@ def render_films(rec: Recording, out: Path) -> list[dict[str, Any]]:
     rows = []
     start = time.perf_counter()
     sim_params = load_defaults("sim_node.yaml", "sim_node")[0]   # the robot sim_node simulated (its own file)
-    with RobotRenderer(settings, sim_params["profile"], sim_params["physics_config"]) as renderer:
+    with RobotRenderer(settings, profile or sim_params["profile"], sim_params["physics_config"]) as renderer:
         columns = [rec.joint_names.index(n) for n in renderer.sim.joint_names]
         state_q = a["state_q"][:, columns]
 

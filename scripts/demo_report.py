@@ -43,20 +43,22 @@ def segments(rec: Recording, end_t: float) -> list[Segment]:
     return out
 
 
-def robot_mass_kg() -> float:
+def robot_mass_kg(profile: str | None = None) -> float:
+    from cpg_core.profile import load_robot_profile
     from sim_bridge.physics import find_urdf
-    root = ET.parse(find_urdf()).getroot()
+    from sim_bridge.robot_model import sim_model
+    root = ET.parse(find_urdf(sim_model(load_robot_profile(profile or "aibo_ers7")).urdf)).getroot()
     return sum(float(m.get("value")) for m in root.iter("mass"))
 
 
-def sim_metrics(rec: Recording, segs, settle_s: float) -> list[dict[str, Any]]:
+def sim_metrics(rec: Recording, segs, settle_s: float, profile: str | None = None) -> list[dict[str, Any]]:
     from sim_bridge.metrics import compute_metrics
     a = rec.arrays()
     gaits = load_yaml("gaits.yaml")["gaits"]
     if a["odom_t"].size < 10 or a["contact_t"].size < 10:
         return []
     nominal_height = float(a["odom_xyz"][0, 2])
-    mass = robot_mass_kg()
+    mass = robot_mass_kg(profile)
     power = np.interp(a["odom_t"], a["state_t"], np.nan_to_num(a["state_power"])) if a["state_t"].size else \
         np.zeros_like(a["odom_t"])
     rows = []
@@ -242,7 +244,7 @@ def plot_path_and_speed(rec: Recording, segs, out: Path, t0: float) -> list[str]
 
 
 def write_report(rec: Recording, plan: list[Step], out: Path, bridge: str,
-                 exit_codes: dict[str, int], settle_s: float) -> dict[str, Any]:
+                 exit_codes: dict[str, int], settle_s: float, profile: str | None = None) -> dict[str, Any]:
     out.mkdir(parents=True, exist_ok=True)
     end_t = rec.target_t[-1] if rec.target_t else 0.0
     segs = segments(rec, end_t)
@@ -253,7 +255,7 @@ def write_report(rec: Recording, plan: list[Step], out: Path, bridge: str,
         plots.append(plot_gait_diagram(rec, segs, out, t0))
         plots += plot_path_and_speed(rec, segs, out, t0)
         plots += plot_cmd_vel(rec, out, t0)
-        rows = sim_metrics(rec, segs, settle_s)
+        rows = sim_metrics(rec, segs, settle_s, profile)
         table = sim_table(rows, t0)
     else:
         rows = tracking_rows(rec, segs)

@@ -62,11 +62,12 @@ def every(period_s: float, condition):
     return throttled
 
 
-def run_trot(probe, sim_args=(), cpg_args=()) -> tuple[Samples, Samples, list[tuple[float, float]]]:
+def run_trot(probe, sim_args=(), cpg_args=(), mapping: str = WALKING_MAPPING
+             ) -> tuple[Samples, Samples, list[tuple[float, float]]]:
     odom: list[tuple[float, float]] = []
     with NodeProcess("sim_bridge", "sim_node", ["--ros-args", *sim_args]) as sim, \
             NodeProcess("cpg_ros", "cpg_node", ["--ros-args", "-p", "gait:=trot", "-p",
-                                                f"mapping:={WALKING_MAPPING}", *cpg_args]) as cpg:
+                                                f"mapping:={mapping}", *cpg_args]) as cpg:
         sim.wait_for_line("sim_node ready", timeout=30)
         cpg.wait_for_line("publishing", timeout=30)
         targets = JointStream(probe, "joint_targets", depth=2000)
@@ -92,14 +93,14 @@ def run_trot(probe, sim_args=(), cpg_args=()) -> tuple[Samples, Samples, list[tu
     return cut(t, keep_t), cut(m, keep_m), [o for o in odom if o[0] >= start]
 
 
-def check_trot(targets: Samples, measured: Samples, odom) -> None:
+def check_trot(targets: Samples, measured: Samples, odom, mapping: str = WALKING_MAPPING) -> None:
     assert set(targets.names) == set(measured.names) and len(targets.names) == 12
     fit = tracking(targets, measured)
     poor = {n: c for n, c in fit.items() if c[0] < MIN_CORRELATION}
     assert not poor, f"joints not following their targets (correlation, lag s): {poor}; all: {fit}"
     progress = odom[-1][1] - odom[0][1]
     assert progress > MIN_FORWARD_M, (f"trunk moved {progress:+.3f} m in x in {odom[-1][0] - odom[0][0]:.1f} s of "
-                                      f"trot with mapping {WALKING_MAPPING!r}: expected forward > {MIN_FORWARD_M} m")
+                                      f"trot with mapping {mapping!r}: expected forward > {MIN_FORWARD_M} m")
 
 
 def test_trot_in_real_time_follows_targets_and_moves_forward(probe):
@@ -118,3 +119,12 @@ def test_trot_on_the_simulated_clock_at_2x(probe):
     assert odom[-1][0] < 1000, "stamps should be simulated time from 0, not the epoch"
     assert targets.stamp[-1] < 1000, "cpg_node should stamp its targets with the simulated clock"
     check_trot(targets, measured, odom)
+
+
+def test_the_a1_trots_forward_with_profile_a1(probe):
+    """The same two nodes with `profile:=a1` (issue 14): sim_node loads pybullet_data's A1 and cpg_node drives its
+    joints, by the URDF's names, with the A1's mapping; on the simulated clock (the A1's step costs more)."""
+    targets, measured, odom = run_trot(probe, ["-p", "profile:=a1", "-p", "sim_time:=true"],
+                                       ["-p", "profile:=a1", "-p", "use_sim_time:=true"], mapping="a1")
+    assert "FL_upper_joint" in targets.names and "FL_upper_joint" in measured.names
+    check_trot(targets, measured, odom, mapping="a1")

@@ -226,10 +226,12 @@ def _frequency(where: str, value: Any) -> float:
 
 def mapping_from_dict(data: Mapping[str, Any], profile: RobotProfile, source: str = "mapping") -> MappingProfile:
     """Validate a mapping dict (schema in the module docstring) against a robot profile."""
-    unknown = set(data) - {"name", "description", "frequency_hz", "joints", "legs", "gaits"}
+    unknown = set(data) - {"name", "description", "profile", "frequency_hz", "joints", "legs", "gaits"}
     if unknown:
         raise CpgConfigError(f"{source} keys", sorted(unknown),
-                             "only name, description, frequency_hz, joints, legs, gaits")
+                             "only name, description, profile, frequency_hz, joints, legs, gaits")
+    if data.get("profile", profile.name) != profile.name:   # angles written for another robot's joints
+        raise CpgConfigError(f"{source}.profile", data["profile"], f"{profile.name!r} (the robot profile in use)")
     joints = data.get("joints")
     if not isinstance(joints, Mapping) or set(joints) != set(ROLES):
         raise CpgConfigError(f"{source}.joints", joints, f"one entry per joint role {list(ROLES)}")

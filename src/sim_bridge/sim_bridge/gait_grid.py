@@ -38,10 +38,10 @@ def grid_cells(grid: dict[str, Any], gaits: Sequence[str]) -> list[tuple[str, fl
 
 
 def run_cell(gait: str, frequency_hz: float, amplitude: float, friction: float, duration_s: float,
-             mapping: str, seed: int) -> dict[str, Any]:
+             mapping: str, seed: int, profile: str = "aibo_ers7") -> dict[str, Any]:
     """One cell: the runner's metrics as a dict, plus the amplitude and the heading drift per 10 s."""
     m = run_gait(gait, duration_s, mapping=mapping, seed=seed, friction=friction, frequency_hz=frequency_hz,
-                 amplitude=amplitude)
+                 amplitude=amplitude, profile=profile)
     d = m.to_dict()
     d["amplitude"] = amplitude
     d["heading_drift_deg_per_10s"] = (10.0 * m.heading_drift_deg / m.window_s
@@ -50,9 +50,9 @@ def run_cell(gait: str, frequency_hz: float, amplitude: float, friction: float, 
 
 
 def run_grid(cells: Sequence[tuple[str, float, float, float]], duration_s: float, mapping: str, seed: int = 0,
-             workers: int = 1, progress=None) -> list[dict[str, Any]]:
+             workers: int = 1, progress=None, profile: str = "aibo_ers7") -> list[dict[str, Any]]:
     """Run the cells (in `workers` processes) and return their dicts in the cells' order."""
-    args = [(g, f, a, mu, duration_s, mapping, seed) for g, f, a, mu in cells]
+    args = [(g, f, a, mu, duration_s, mapping, seed, profile) for g, f, a, mu in cells]
     if workers <= 1:
         serial: list[dict[str, Any]] = []
         for a in args:
@@ -181,7 +181,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                                                  "print the floor table (config/gait_grid.yaml).")
     parser.add_argument("--grid", default="main", help=f"grid name in {GRID_FILE}: {', '.join(spec['grids'])}")
     parser.add_argument("--gaits", nargs="+", default=list(GAITS))
-    parser.add_argument("--mapping", default=runner_defaults()["mapping"], help="config/mapping_<name>.yaml")
+    parser.add_argument("--profile", default="aibo_ers7", help="robot profile (config/<name>.yaml)")
+    parser.add_argument("--mapping", help="config/mapping_<name>.yaml (default: the profile's runner mapping)")
     parser.add_argument("--duration", type=float, help="simulated s per cell (default: the grid's duration_s)")
     for axis, key in (("frequencies", "frequencies_hz"), ("amplitudes", "amplitudes"), ("frictions", "frictions")):
         parser.add_argument(f"--{axis}", type=float, nargs="+", dest=key, help=f"instead of the grid's {key}")
@@ -190,6 +191,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--switches", action="store_true", help="also run the 12-switch circuit")
     parser.add_argument("--quiet", action="store_true", help="no per-cell progress lines on stderr")
     args = parser.parse_args(argv)
+    try:
+        args.mapping = args.mapping or runner_defaults(profile=args.profile)["mapping"]
+    except CpgConfigError as exc:
+        print(f"sim_gait_grid: {exc}", file=sys.stderr)
+        return 2
     if args.grid not in spec["grids"]:
         print(f"sim_gait_grid: grid {args.grid!r} is not in {GRID_FILE}; allowed: {sorted(spec['grids'])}",
               file=sys.stderr)
@@ -213,16 +219,16 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     try:
         cells = run_grid(grid_cells(grid, args.gaits), duration, args.mapping, int(spec.get("seed", 0)),
-                         args.workers, progress)
+                         args.workers, progress, args.profile)
     except CpgConfigError as exc:
         print(f"sim_gait_grid: {exc}", file=sys.stderr)
         return 2
     rows = [summarise(g, [c for c in cells if c["gait"] == g], spec["floors"]) for g in args.gaits]
     print(f"grid {args.grid}: f {grid['frequencies_hz']} Hz x amplitude {grid['amplitudes']} x friction "
-          f"{grid['frictions']}, {duration:g} s per cell, mapping {args.mapping}")
+          f"{grid['frictions']}, {duration:g} s per cell, mapping {args.mapping}, profile {args.profile}")
     print(floor_table(rows))
     result: dict[str, Any] = {"grid": args.grid, "spec": dict(grid, duration_s=duration), "mapping": args.mapping,
-                              "floors": spec["floors"], "summary": rows, "cells": cells}
+                              "profile": args.profile, "floors": spec["floors"], "summary": rows, "cells": cells}
     if args.switches:
         from .gait_switches import run_switch_sequence
         segments = run_switch_sequence(mapping=args.mapping)

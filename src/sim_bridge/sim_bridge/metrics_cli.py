@@ -17,27 +17,36 @@ from .runner import run_gait, runner_defaults
 
 def main(argv: Sequence[str] | None = None) -> int:
     defaults = runner_defaults()
-    parser = argparse.ArgumentParser(description="Simulate CPG gaits on the PyBullet AIBO ERS-7 and print metrics.")
+    parser = argparse.ArgumentParser(description="Simulate CPG gaits on the PyBullet robot and print metrics.")
     parser.add_argument("--gaits", nargs="+", default=["walk", "trot", "pace", "bound"])
-    parser.add_argument("--mappings", nargs="+", default=[defaults["mapping"]],
-                        help="mapping profiles (config/mapping_<name>.yaml), e.g. paper sim_tuned")
+    parser.add_argument("--profile", default="aibo_ers7", help="robot profile (config/<name>.yaml)")
+    parser.add_argument("--frequency", type=float, help="gait frequency, Hz (default: the mapping's)")
+    parser.add_argument("--mappings", nargs="+",
+                        help="mapping profiles (config/mapping_<name>.yaml), e.g. paper sim_tuned (default: the "
+                             "profile's runner mapping)")
     parser.add_argument("--duration", type=float, default=float(defaults["duration_s"]), help="simulated s per run")
     parser.add_argument("--friction", type=float, nargs="+", default=[None], help="foot friction value(s)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", metavar="PATH", help="also write the metrics as JSON ('-' for stdout only)")
     parser.add_argument("--report", metavar="DIR", help="write table.md and PNG figures for the README to DIR")
     args = parser.parse_args(argv)
+    try:
+        args.mappings = args.mappings or [runner_defaults(profile=args.profile)["mapping"]]
+    except CpgConfigError as exc:
+        print(f"sim_gait_metrics: {exc}", file=sys.stderr)
+        return 2
     if args.report:
         from .report import write_report
         write_report(args.report, gaits=args.gaits, mappings=args.mappings, duration_s=args.duration,
-                     seed=args.seed)
+                     seed=args.seed, profile=args.profile, frequency_hz=args.frequency)
         return 0
     rows = []
     try:
         for mapping in args.mappings:
             for gait in args.gaits:
                 for mu in args.friction:
-                    m = run_gait(gait, args.duration, mapping=mapping, seed=args.seed, friction=mu)
+                    m = run_gait(gait, args.duration, mapping=mapping, seed=args.seed, friction=mu,
+                                 profile=args.profile, frequency_hz=args.frequency)
                     rows.append(m)
                     if args.json != "-":
                         print(f"# {gait} / {mapping}: {m.duration_s:.1f} s simulated in {m.wall_time_s:.1f} s",

@@ -58,21 +58,22 @@ def plot_gait(m: GaitMetrics, path: str | Path, cycles: float = 4.0) -> None:
 
 def write_report(out_dir: str | Path, gaits: Sequence[str] = ("walk", "trot", "pace", "bound"),
                  mappings: Sequence[str] = ("paper", "sim_tuned"), duration_s: float | None = None,
-                 seed: int = 0) -> list[GaitMetrics]:
+                 seed: int = 0, profile: str = "aibo_ers7", frequency_hz: float | None = None) -> list[GaitMetrics]:
     """Run every gait with every mapping, write table.md, metrics.json, the PNGs and straightness.md."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    defaults = runner_defaults()
+    defaults = runner_defaults(profile=profile)
     mappings = list(mappings) if list(mappings) != [defaults["mapping"]] else ["paper", defaults["mapping"]]
     rows = []
     for mapping in mappings:
         for gait in gaits:
-            m = run_gait(gait, duration_s, mapping=mapping, seed=seed, record_series=True)
+            m = run_gait(gait, duration_s, mapping=mapping, seed=seed, record_series=True, profile=profile,
+                         frequency_hz=frequency_hz)
             print(f"# {gait} / {mapping}: {m.duration_s:.1f} s simulated in {m.wall_time_s:.1f} s",
                   file=sys.stderr, flush=True)
             plot_gait(m, out / f"gait_{mapping}_{gait}.png")
             rows.append(m)
-    text = ["# Simulated gaits (PyBullet AIBO ERS-7, open loop, CPG at 200 Hz, physics 1 kHz)", "",
+    text = [f"# Simulated gaits (PyBullet {profile}, open loop, CPG at 200 Hz, physics 1 kHz)", "",
             f"{rows[0].duration_s:.0f} s per run, metrics after a {defaults['warmup_s']} s warm-up; lags are "
             "touchdown phases behind LF (cycles), duty factors per leg; fell = |roll| or |pitch| > 0.5 rad or "
             "trunk below half its standing height; CoT = sum|tau qdot| / (m g v).", "",
@@ -83,7 +84,8 @@ def write_report(out_dir: str | Path, gaits: Sequence[str] = ("walk", "trot", "p
         if gait not in gaits:
             continue
         for mu in defaults["frictions"]:
-            straight.append(run_gait(gait, duration_s, mapping=defaults["mapping"], seed=seed, friction=mu))
+            straight.append(run_gait(gait, duration_s, mapping=defaults["mapping"], seed=seed, friction=mu,
+                                     profile=profile, frequency_hz=frequency_hz))
     if straight:
         (out / "straightness.md").write_text(
             "# Straightness over foot friction (tuned mapping)\n\n" + metrics_table(straight, markdown=True) + "\n",
