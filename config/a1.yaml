@@ -41,6 +41,7 @@ joints:
 simulation:
   urdf: {pybullet_data: a1/a1.urdf}
   foot_links: {LF: FL_toe, RF: FR_toe, RH: RR_toe, LH: RL_toe}
+  leg_length_m: 0.4       # hip to toe (thigh 0.2 + calf 0.2 m): Froude number v^2 / (g * leg_length_m)
   physics:
     servo:
       # A softer velocity loop than the ERS-7's 60/s: with 17-34 N m behind it a 60/s loop makes the stiff legs

@@ -1,8 +1,22 @@
+# Output mapping of the simulated Unitree A1 (profile a1, pybullet_data's a1.urdf), in the URDF's own angles:
+# thigh (j1) positive = backward, so polarity -1 makes the CPG's positive output swing a leg forward; knee (j3)
+# bent at negative angles, polarity -1 bends it further as the oscillator rises; abduction (j2) held at 0.
+# The same values for all four legs: the A1's legs are alike (all knees point backward).
+#
+# Found by hand scans (sim_bridge.runner, 8 s runs, friction 0.9, servo bandwidth 15/s; the tuner's study is in
+# config/tuning/a1_trot.yaml and README "More robots"):
+# - knee lead 0.4 cycle: 0.3 and 0.45 put the hind feet 0.2-0.3 cycle off the trot; 0.35 is on it at 3 Hz
+#   (lag error 0.024) but not at 2 Hz (0.11).
+# - knee swing 6 deg: 8-12 deg make the trunk bounce (duty factors 0.25-0.35) and the feet leave the pattern.
+# - thigh swing 10 deg at 2 Hz, 15 deg at 3 Hz (a schedule over frequency): 15 deg at 2 Hz put the hind feet
+#   0.47 cycle off; 10 deg at 3 Hz is on the pattern but slower (0.24 vs 0.43 m/s); 18-24 deg at 4 Hz fell or
+#   left the pattern (the servo's 15/s bandwidth realises about 60 % of a 4 Hz swing).
 name: a1
 profile: a1
 description: Unitree A1 (PyBullet, pybullet_data a1.urdf), joint-space CPG mapping in the URDF's angles
 frequency_hz: 2.0
 joints:
-  j1: {centre_deg: 45.0, gain_deg: 10.0, lead_cycles: 0.0, polarity: -1}
+  j1: {centre_deg: 45.0, gain_deg: {frequency_hz: [2.0, 3.0], values: [10.0, 15.0]}, lead_cycles: 0.0,
+       polarity: -1}
   j2: {centre_deg: 0.0, gain_deg: 0.0, lead_cycles: 0.0, polarity: 1}
   j3: {centre_deg: -90.0, gain_deg: 6.0, lead_cycles: 0.4, polarity: -1}

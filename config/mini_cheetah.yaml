@@ -42,6 +42,7 @@ joints:
 simulation:
   urdf: {pybullet_data: mini_cheetah/mini_cheetah.urdf}
   foot_links: {LF: toe_fl, RF: toe_fr, RH: toe_hr, LH: toe_hl}
+  leg_length_m: 0.389       # hip to toe (thigh 0.209 + shank 0.18 m): Froude number v^2 / (g * leg_length_m)
   physics:
     servo:
       # A softer velocity loop than the ERS-7's 60/s: with 17-34 N m behind it a 60/s loop makes the stiff legs

@@ -6,6 +6,7 @@ generated-URDF case (``<name>.urdf`` from share/sim_bridge/urdf, foot ball on th
     simulation:
       urdf: {pybullet_data: a1/a1.urdf}     # or {file: aibo_ers7.urdf} (share/sim_bridge/urdf, or a path)
       foot_links: {LF: FL_toe, RF: FR_toe, RH: RR_toe, LH: RL_toe}
+      leg_length_m: 0.4                     # hip to foot, for Froude numbers v^2 / (g * leg length)
       physics:                              # replaces keys of config/sim_physics.yaml, section by section
         servo: {bandwidth_per_s: 40.0}
         reset: {stand_pose_deg: {front: {j1: 45, j2: 0, j3: -90}, hind: {j1: 45, j2: 0, j3: -90}}}
@@ -18,7 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from cpg_core.errors import CpgConfigError
+from cpg_core.errors import CpgConfigError, finite
 from cpg_core.profile import RobotProfile, load_robot_profile
 
 URDF_SOURCES = ("file", "pybullet_data")
@@ -29,6 +30,7 @@ class SimModel:
     urdf: str                           # file name (share/sim_bridge/urdf) or absolute path
     foot_links: dict[str, str] | None   # leg -> URDF link holding the foot ball; None: found by convention
     physics: dict[str, Any]             # overrides of the physics config's sections
+    leg_length_m: float | None = None   # hip to foot, m (dimensionless speeds); None: not given
 
 
 def pybullet_data_path(relative: str) -> Path:
@@ -45,9 +47,10 @@ def pybullet_data_path(relative: str) -> Path:
 def sim_model(profile: RobotProfile) -> SimModel:
     """The profile's ``simulation`` section, validated."""
     sim = profile.simulation
-    unknown = set(sim) - {"urdf", "foot_links", "physics"}
+    unknown = set(sim) - {"urdf", "foot_links", "physics", "leg_length_m"}
     if unknown:
-        raise CpgConfigError("profile simulation keys", sorted(unknown), "only urdf, foot_links, physics")
+        raise CpgConfigError("profile simulation keys", sorted(unknown),
+                             "only urdf, foot_links, physics, leg_length_m")
     spec = sim.get("urdf", {"file": f"{profile.name}.urdf"})
     if not isinstance(spec, dict) or len(spec) != 1 or next(iter(spec)) not in URDF_SOURCES:
         raise CpgConfigError("profile simulation.urdf", spec, f"one of {{source: path}} with source in "
@@ -63,7 +66,10 @@ def sim_model(profile: RobotProfile) -> SimModel:
     if not isinstance(physics, dict) or not all(isinstance(v, dict) for v in physics.values()):
         raise CpgConfigError("profile simulation.physics", physics, "a mapping of physics config sections "
                                                                     "(physics, servo, reset, fall, runner) -> keys")
-    return SimModel(urdf, None if feet is None else {str(k): str(v) for k, v in feet.items()}, physics)
+    leg = sim.get("leg_length_m")
+    leg_length = None if leg is None else finite("profile simulation.leg_length_m", leg, 0.0,
+                                                 allowed="a positive length in m", lo_open=True)
+    return SimModel(urdf, None if feet is None else {str(k): str(v) for k, v in feet.items()}, physics, leg_length)
 
 
 def with_overrides(config: dict[str, Any], overrides: dict[str, Any], source: str = "sim_physics.yaml") -> dict:
