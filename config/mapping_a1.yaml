@@ -16,7 +16,13 @@ profile: a1
 description: Unitree A1 (PyBullet, pybullet_data a1.urdf), joint-space CPG mapping in the URDF's angles
 frequency_hz: 2.0
 joints:
-  j1: {centre_deg: 45.0, gain_deg: {frequency_hz: [2.0, 3.0], values: [10.0, 15.0]}, lead_cycles: 0.0,
+  j1: {centre_deg: 45.0, gain_deg: {frequency_hz: [2.0, 2.5, 3.0], values: [10.0, 12.0, 15.0]}, lead_cycles: 0.0,
        polarity: -1}
   j2: {centre_deg: 0.0, gain_deg: 0.0, lead_cycles: 0.0, polarity: 1}
-  j3: {centre_deg: -90.0, gain_deg: 6.0, lead_cycles: 0.4, polarity: -1}
+  j3: {centre_deg: -90.0, gain_deg: 6.0, lead_cycles: {frequency_hz: [2.0, 2.5], values: [0.4, 0.35]}, polarity: -1}
+gaits:
+  # walk (lateral sequence, lags 0.5/0.25/0.75): a larger knee swing leading less; hand scan at 2 Hz, 8 s:
+  # knee 10 deg / lead 0.2 on the pattern (lag error 0.007, 0.46 m/s); leads 0.15 and 0.25 fell, 14 deg fell.
+  walk:
+    joints:
+      j3: {gain_deg: 10.0, lead_cycles: 0.2}

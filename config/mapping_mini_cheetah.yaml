@@ -1,8 +1,18 @@
+# Output mapping of the simulated MIT Mini Cheetah (profile mini_cheetah, pybullet_data's mini_cheetah.urdf), in
+# the URDF's own angles: hip (j1) positive = forward, knee (j3) bent at positive angles (both polarity +1),
+# abduction (j2) held, at +6 deg (every foot 6 deg to the left of the hip's vertical).
+#
+# Why the abduction centre: the URDF is not mirror-symmetric (the abduction and thigh links' centres of mass sit
+# at +y on both sides), so the centre of mass is about 13 mm left of the middle and, with the abduction at 0, the
+# right feet land 0.1-0.14 cycle late in the trot (8 s at 2 Hz: lags RF/RH/LH 0.61/0.13/0.55). Shifting the feet
+# left (the trunk right over them) puts them back: +3 deg lag error 0.079, +6 deg 0.032, +7 deg 0.013 (roll RMS
+# 2.9 / 4.0 / 4.3 deg). Changing the right knees' lead instead (0.22-0.4) left RF 0.14-0.08 late.
+# Hand scans at 2 Hz, 8 s, friction 0.9, servo bandwidth 15/s; the tuner's study: config/tuning/mini_cheetah_trot.yaml.
 name: mini_cheetah
 profile: mini_cheetah
 description: MIT Mini Cheetah (PyBullet, pybullet_data mini_cheetah.urdf), joint-space CPG mapping in the URDF's angles
 frequency_hz: 2.0
 joints:
-  j1: {centre_deg: -45.0, gain_deg: 15.0, lead_cycles: 0.0, polarity: 1}
-  j2: {centre_deg: 0.0, gain_deg: 0.0, lead_cycles: 0.0, polarity: 1}
-  j3: {centre_deg: 90.0, gain_deg: 15.0, lead_cycles: 0.25, polarity: 1}
+  j1: {centre_deg: -45.0, gain_deg: 10.0, lead_cycles: 0.0, polarity: 1}
+  j2: {centre_deg: 6.0, gain_deg: 0.0, lead_cycles: 0.0, polarity: 1}
+  j3: {centre_deg: 90.0, gain_deg: 6.0, lead_cycles: 0.35, polarity: 1}

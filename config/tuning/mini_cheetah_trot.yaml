@@ -2,7 +2,9 @@
 # src/sim_bridge/sim_bridge/tuning/space.py): the MIT Mini Cheetah's trot (profile mini_cheetah, angles in its
 # URDF's convention: hip positive = forward, knee bent at positive angles; config/mini_cheetah.yaml).
 # Starts from mapping_mini_cheetah.yaml (trial 0). Its URDF is not mirror-symmetric left/right (the abduction
-# and thigh links' centres of mass sit at +y on both sides), so the knee leads are searched per side.
+# and thigh links' centres of mass sit at +y on both sides: the centre of mass is about 13 mm left of the middle),
+# so the knee leads are searched per side, and the abduction centre (positive = every foot to the left, the
+# trunk to the right over its feet).
 study: mini_cheetah_trot
 gait: trot
 profile: mini_cheetah
@@ -19,6 +21,7 @@ parameters:
   - {name: hind_knee_centre, paths: [gaits.trot.legs.RH.j3.centre_deg, gaits.trot.legs.LH.j3.centre_deg],
      low: 70.0, high: 110.0}
   - {name: knee_gain, path: gaits.trot.joints.j3.gain_deg, low: 3.0, high: 12.0}
+  - {name: j2_centre, path: gaits.trot.joints.j2.centre_deg, low: -2.0, high: 8.0}
   - {name: left_knee_lead, paths: [gaits.trot.legs.LF.j3.lead_cycles, gaits.trot.legs.LH.j3.lead_cycles],
      low: 0.2, high: 0.5}
   - {name: right_knee_lead, paths: [gaits.trot.legs.RF.j3.lead_cycles, gaits.trot.legs.RH.j3.lead_cycles],

@@ -60,7 +60,8 @@ def test_bad_simulation_sections_are_refused_with_the_key():
     with pytest.raises(CpgConfigError, match="FL_nose"):
         AiboSim(dataclasses.replace(profile, simulation=dict(profile.simulation, foot_links=wrong_link)))
     with pytest.raises(CpgConfigError, match="pybullet_data"):
-        sim_model(dataclasses.replace(profile, simulation=dict(profile.simulation, urdf={"pybullet_data": "a1/none.urdf"})))
+        missing = {"pybullet_data": "a1/none.urdf"}
+        sim_model(dataclasses.replace(profile, simulation=dict(profile.simulation, urdf=missing)))
     physics = load_yaml("sim_physics.yaml")
     with pytest.raises(CpgConfigError, match="bandwith"):
         with_overrides(physics, {"servo": {"bandwith_per_s": 10.0}})
