@@ -7,6 +7,7 @@
 # right feet land 0.1-0.14 cycle late in the trot (8 s at 2 Hz: lags RF/RH/LH 0.61/0.13/0.55). Shifting the feet
 # left (the trunk right over them) puts them back: +3 deg lag error 0.079, +6 deg 0.032, +7 deg 0.013 (roll RMS
 # 2.9 / 4.0 / 4.3 deg). Changing the right knees' lead instead (0.22-0.4) left RF 0.14-0.08 late.
+# Trot knee lead 0.35 cycle up to 2.5 Hz, 0.3 at 3 Hz (at 3 Hz 0.35 put the hind feet 0.095 cycle off, 0.3: 0.029).
 # Hand scans at 2 Hz, 8 s, friction 0.9, servo bandwidth 15/s; the tuner's study: config/tuning/mini_cheetah_trot.yaml.
 name: mini_cheetah
 profile: mini_cheetah
@@ -15,4 +16,8 @@ frequency_hz: 2.0
 joints:
   j1: {centre_deg: -45.0, gain_deg: 10.0, lead_cycles: 0.0, polarity: 1}
   j2: {centre_deg: 6.0, gain_deg: 0.0, lead_cycles: 0.0, polarity: 1}
-  j3: {centre_deg: 90.0, gain_deg: 6.0, lead_cycles: 0.35, polarity: 1}
+  j3: {centre_deg: 90.0, gain_deg: 6.0, lead_cycles: {frequency_hz: [2.5, 3.0], values: [0.35, 0.3]}, polarity: 1}
+gaits:
+  walk:
+    joints:
+      j3: {gain_deg: 12.0, lead_cycles: 0.25}

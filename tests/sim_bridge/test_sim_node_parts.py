@@ -80,7 +80,7 @@ def test_launch_file_declares_its_arguments_and_reads_defaults_from_config(repo_
     tree = ast.parse(path.read_text())
     declared = {node.args[0].value for node in ast.walk(tree)
                 if isinstance(node, ast.Call) and getattr(node.func, "id", "") == "DeclareLaunchArgument"}
-    assert declared == {"gui", "sim_time", "real_time_factor", "with_cpg", "gait", "mapping"}
+    assert declared == {"gui", "sim_time", "real_time_factor", "with_cpg", "gait", "mapping", "profile"}
     assert any(isinstance(n, ast.FunctionDef) and n.name == "generate_launch_description" for n in tree.body)
     # The keys the launch file reads exist.
     assert "gait" in load_yaml("cpg_node.yaml")["/**"]["ros__parameters"]

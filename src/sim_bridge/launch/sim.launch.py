@@ -4,6 +4,7 @@
     ros2 launch sim_bridge sim.launch.py gui:=true gait:=trot
     ros2 launch sim_bridge sim.launch.py sim_time:=true real_time_factor:=3.0   # faster than real time
     ros2 launch sim_bridge sim.launch.py with_cpg:=false          # only the simulator (drive joint_targets)
+    ros2 launch sim_bridge sim.launch.py profile:=a1 mapping:=a1  # another robot, with its own mapping
 
 Defaults come from the config files, not from here: sim_node's from config/sim_node.yaml, the gait from
 config/cpg_node.yaml and the mapping from the simulator's walking default (config/sim_physics.yaml, runner.mapping).
@@ -30,6 +31,7 @@ def generate_launch_description() -> LaunchDescription:
     real_time_factor = LaunchConfiguration("real_time_factor")
     gait = LaunchConfiguration("gait")
     mapping = LaunchConfiguration("mapping")
+    profile = LaunchConfiguration("profile")
     sim_params = PathJoinSubstitution([FindPackageShare("cpg_core"), "config", "sim_node.yaml"])
 
     return LaunchDescription([
@@ -40,6 +42,9 @@ def generate_launch_description() -> LaunchDescription:
         DeclareLaunchArgument("real_time_factor", default_value=str(sim_defaults["real_time_factor"]),
                               description="sim seconds per wall second with sim_time (0 = as fast as possible)"),
         DeclareLaunchArgument("with_cpg", default_value="true", description="also start cpg_node"),
+        DeclareLaunchArgument("profile", default_value=str(sim_defaults["profile"]),
+                              description="robot profile of both nodes (config/<name>.yaml: aibo_ers7, a1, "
+                                          "mini_cheetah); give its mapping too (mapping:=a1)"),
         DeclareLaunchArgument("gait", default_value=str(cpg_defaults["gait"]), description="cpg_node's gait"),
         DeclareLaunchArgument("mapping", default_value=str(walking_mapping),
                               description="cpg_node's output mapping (config/mapping_<name>.yaml)"),
@@ -47,9 +52,9 @@ def generate_launch_description() -> LaunchDescription:
              parameters=[sim_params, {
                  "gui": ParameterValue(gui, value_type=bool),
                  "sim_time": ParameterValue(sim_time, value_type=bool),
-                 "real_time_factor": ParameterValue(real_time_factor, value_type=float)}]),
+                 "real_time_factor": ParameterValue(real_time_factor, value_type=float), "profile": profile}]),
         Node(package="cpg_ros", executable="cpg_node", name="cpg_node", output="screen",
              condition=IfCondition(LaunchConfiguration("with_cpg")),
              parameters=[{"use_sim_time": ParameterValue(sim_time, value_type=bool),
-                          "gait": gait, "mapping": mapping}]),
+                          "gait": gait, "mapping": mapping, "profile": profile}]),
     ])
