@@ -19,7 +19,7 @@ joints:
   j1: {centre_deg: 45.0, gain_deg: {frequency_hz: [2.0, 2.5, 3.0], values: [10.0, 12.0, 15.0]}, lead_cycles: 0.0,
        polarity: -1}
   j2: {centre_deg: 0.0, gain_deg: 0.0, lead_cycles: 0.0, polarity: 1}
-  j3: {centre_deg: -90.0, gain_deg: 6.0, lead_cycles: {frequency_hz: [2.0, 2.5], values: [0.4, 0.35]}, polarity: -1}
+  j3: {centre_deg: -90.0, gain_deg: 6.0, lead_cycles: {frequency_hz: [2.0, 2.5, 3.0], values: [0.4, 0.35, 0.4]}, polarity: -1}
 gaits:
   # walk (lateral sequence, lags 0.5/0.25/0.75): a larger knee swing leading less; hand scan at 2 Hz, 8 s:
   # knee 10 deg / lead 0.2 on the pattern (lag error 0.007, 0.46 m/s); leads 0.15 and 0.25 fell, 14 deg fell.

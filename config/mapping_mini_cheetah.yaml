@@ -18,6 +18,20 @@ joints:
   j2: {centre_deg: 6.0, gain_deg: 0.0, lead_cycles: 0.0, polarity: 1}
   j3: {centre_deg: 90.0, gain_deg: 6.0, lead_cycles: {frequency_hz: [2.5, 3.0], values: [0.35, 0.3]}, polarity: 1}
 gaits:
+  # walk: tune_gait mini_cheetah_walk (config/tuning/mini_cheetah_walk.yaml) by frequency slice, joined with
+  # assemble_mapping (2026-12-15, --workers 1, --timeout 300-420 s, 10 s runs at friction 0.9; the base, knee
+  # 12 deg / lead 0.25 from a hand scan, was feasible at 2.5 and 3 Hz but not at 2 Hz):
+  #   2 Hz: trial 14 of 31 (feasible): worst v +0.323 m/s, lag err 0.035, roll/pitch RMS 6.8 deg
+  #   2.5 Hz: trial 9 of 18 (feasible): worst v +0.377 m/s, lag err 0.029, roll/pitch RMS 4.2 deg
+  #   3 Hz: trial 9 of 19 (feasible, the same values as 2.5 Hz's): worst v +0.437 m/s, lag err 0.029, 4.0 deg
   walk:
     joints:
-      j3: {gain_deg: 12.0, lead_cycles: 0.25}
+      j1:
+        centre_deg: {frequency_hz: [2.0, 2.5], values: [-47.9473, -48.6914]}
+        gain_deg: {frequency_hz: [2.0, 2.5], values: [10.8774, 9.6371]}
+      j2:
+        centre_deg: {frequency_hz: [2.0, 2.5], values: [8.7229, 5.702]}
+      j3:
+        centre_deg: {frequency_hz: [2.0, 2.5], values: [102.3849, 88.158]}
+        gain_deg: {frequency_hz: [2.0, 2.5], values: [12.0007, 13.907]}
+        lead_cycles: {frequency_hz: [2.0, 2.5], values: [0.1791, 0.1704]}
