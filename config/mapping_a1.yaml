@@ -21,6 +21,19 @@ joints:
   j2: {centre_deg: 0.0, gain_deg: 0.0, lead_cycles: 0.0, polarity: 1}
   j3: {centre_deg: -90.0, gain_deg: 6.0, lead_cycles: {frequency_hz: [2.0, 2.5, 3.0], values: [0.4, 0.35, 0.4]}, polarity: -1}
 gaits:
+  # trot at 3 Hz: the knee swings 10 deg and the hind knees lead less than the front ones (0.13 vs 0.2 cycle):
+  # hand scan, 8 s at 3 Hz: front = hind lead 0.2 ran at 0.88 m/s with the hind feet 0.16 cycle early, hind lead
+  # 0.05 / 0.1 put them 0.12-0.16 late, 0.13: on the pattern (lag error 0.013) at 0.98 m/s (Froude 0.25).
+  # Below 2.5 Hz the knee keeps 6 deg and both pairs the joints' leads (2.5 Hz: tune_gait a1_trot --frequency 2.5
+  # found nothing better than these base values within noise, see the header).
+  trot:
+    joints:
+      j3: {gain_deg: {frequency_hz: [2.5, 3.0], values: [6.0, 10.0]}}
+    legs:
+      LF: {j3: {lead_cycles: {frequency_hz: [2.0, 2.5, 3.0], values: [0.4, 0.35, 0.2]}}}
+      RF: {j3: {lead_cycles: {frequency_hz: [2.0, 2.5, 3.0], values: [0.4, 0.35, 0.2]}}}
+      RH: {j3: {lead_cycles: {frequency_hz: [2.0, 2.5, 3.0], values: [0.4, 0.35, 0.13]}}}
+      LH: {j3: {lead_cycles: {frequency_hz: [2.0, 2.5, 3.0], values: [0.4, 0.35, 0.13]}}}
   # walk (lateral sequence, lags 0.5/0.25/0.75): a larger knee swing leading less; hand scan at 2 Hz, 8 s:
   # knee 10 deg / lead 0.2 on the pattern (lag error 0.007, 0.46 m/s); leads 0.15 and 0.25 fell, 14 deg fell.
   walk:
