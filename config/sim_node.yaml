@@ -15,6 +15,10 @@
     diagnostics_period_s: 1.0       # /diagnostics period, s of wall clock
     watchdog_timeout_s: 0.5         # no valid joint_targets for this long (sim time) -> stale: hold the last targets
     max_lag_s: 0.05                 # further behind the wall clock than this -> drop the backlog (counted)
+    # On the wall clock (sim_time false): /diagnostics WARNs while the measured real-time factor is below this
+    # (the controller then sees a faster gait than it commands; use simulated time). 0 = never warn.
+    warn_real_time_factor_below: 0.9
+    real_time_window_s: 5.0         # the real-time factor of that warning is measured over this much wall time, s
     odom_frame_id: odom             # header.frame_id of odom (REP 105)
     base_frame_id: base_link        # the trunk: odom's child frame, imu's header.frame_id
     reject_log_period_s: 2.0        # the same rejection within this time is logged once, s (cpg_node_kit.rejections)

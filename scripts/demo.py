@@ -60,14 +60,17 @@ def mock_port(line: str) -> int:
     return int(line.rsplit(":", 1)[1])
 
 
-def start_graph(graph: Graph, bridge: str) -> None:
+def start_graph(graph: Graph, bridge: str, sim_time: bool = False) -> None:
     print("Starting the node graph (each line is what you would type in its own terminal):", flush=True)
-    # the same cpg_node line whatever the bridge: the rehearsal against the mock robot swaps only the bridge
+    # the same cpg_node whatever the bridge: the rehearsal against the mock robot swaps only the bridge
     # (in front of a REAL robot, aibo.launch.py and bringup.launch.py bridge:=aibo pass the profile's
-    # hardware_mapping instead of the simulator's tuned one)
-    graph.start("cpg_ros", "cpg_node", [])
+    # hardware_mapping instead of the simulator's tuned one). Only its clock differs: with the simulator it
+    # follows /clock, because a simulator that falls behind the wall clock (a busy machine) would otherwise
+    # see a faster gait than commanded and a heading loop fed late (the demo's turns came out at a third).
+    clock = sim_time and bridge == "sim"
+    graph.start("cpg_ros", "cpg_node", ["--ros-args", "-p", "use_sim_time:=true"] if clock else [])
     if bridge == "sim":
-        graph.start("sim_bridge", "sim_node", [])
+        graph.start("sim_bridge", "sim_node", ["--ros-args", "-p", "sim_time:=true"] if clock else [])
     else:
         mock = graph.start("aibo_bridge", "mock_urbi_server", ["--port", "0"])
         port = mock_port(mock.wait_for_line(MOCK_PORT_LINE, 20))
@@ -97,6 +100,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--time-scale", type=float, default=1.0, help="shrink the plan's durations (e.g. 0.3)")
     parser.add_argument("--render", action=argparse.BooleanOptionalAction, default=False,
                         help="sim bridge: films of the robot per segment in <out>/render/ (make demo turns it on)")
+    parser.add_argument("--sim-time", action=argparse.BooleanOptionalAction, default=True,
+                        help="sim bridge: sim_node publishes /clock (sim_time:=true) and cpg_node follows it "
+                             "(use_sim_time:=true), so the gait and the heading loop run on the robot's time "
+                             "even when the machine cannot simulate in real time (--no-sim-time: wall clock)")
     parser.add_argument("--from-recording", action="store_true",
                         help="redraw the report from the folder's recording.npz instead of running the graph")
     args = parser.parse_args(argv)
@@ -114,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
     recorder = Recorder(node, bridge=args.bridge)
     exit_codes: dict[str, int] = {}
     try:
-        start_graph(graph, args.bridge)
+        start_graph(graph, args.bridge, args.sim_time)
         recorder.wait_for_data(executor, timeout=30.0)
         print(f"Driving the robot ({plan[-1].at_s + plan[-1].hold_s:.0f} s):", flush=True)
         run_plan(recorder, executor, plan)

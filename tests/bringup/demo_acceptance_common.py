@@ -28,9 +28,13 @@ def plan_commands() -> list[str]:
     return [s["command"] for s in load_yaml("demo_plan.yaml")["steps"]]
 
 
-def check_drives_like_a_user(stdout: str) -> list[str]:
+CPG_NODE_LINE = "  ros2 run cpg_ros cpg_node"   # the same CPG node whatever the bridge...
+SIM_CLOCK = " --ros-args -p use_sim_time:=true"   # ...on the simulator's clock with the simulator
+
+
+def check_drives_like_a_user(stdout: str, clock: str = "") -> list[str]:
     """The CPG node started as `ros2 run` does, every plan command printed as progress, in order."""
-    assert "  ros2 run cpg_ros cpg_node\n" in stdout          # the same CPG node whatever the bridge
+    assert f"{CPG_NODE_LINE}{clock}\n" in stdout, stdout[:600]
     progress = re.findall(r"^\[\s*[\d.]+ s\] (.*?)(?:    .*)?$", stdout, flags=re.M)
     sent = [p for p in progress if p != "done"]
     assert sent == plan_commands(), sent

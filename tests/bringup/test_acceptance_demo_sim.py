@@ -6,15 +6,15 @@ drift, duty factors, footfall lags, falls) and a report folder with the four plo
 """
 import pytest
 
-from demo_acceptance_common import check_drives_like_a_user, check_report, run_demo, table_rows
+from demo_acceptance_common import SIM_CLOCK, check_drives_like_a_user, check_report, run_demo, table_rows
 
 pytestmark = [pytest.mark.ros, pytest.mark.sim, pytest.mark.timeout(150)]
 
 
 def test_demo_with_sim_node_drives_every_gait_and_writes_the_report(tmp_path):
     stdout = run_demo("sim", tmp_path)
-    check_drives_like_a_user(stdout)
-    assert "  ros2 run sim_bridge sim_node\n" in stdout
+    check_drives_like_a_user(stdout, clock=SIM_CLOCK)
+    assert "  ros2 run sim_bridge sim_node --ros-args -p sim_time:=true\n" in stdout
     header = next(l for l in stdout.splitlines() if l.startswith("| segment"))
     for column in ("speed m/s", "lateral drift m", "heading drift deg", "duty LF/RF/RH/LH", "lags", "fell"):
         assert column in header, header

@@ -86,3 +86,29 @@ def test_launch_file_declares_its_arguments_and_reads_defaults_from_config(repo_
     assert "gait" in load_yaml("cpg_node.yaml")["/**"]["ros__parameters"]
     assert load_yaml("sim_physics.yaml")["runner"]["mapping"]
     assert "sim_time" in load_yaml("sim_node.yaml")["/**"]["ros__parameters"]
+
+
+def _status(rtf: float | None, behind_below: float | None):
+    from cpg_node_kit.joint_targets import JointTargetContract
+    from cpg_node_kit.rejections import RejectionLog
+    from cpg_core.profile import load_robot_profile
+    from sim_bridge.ros_diagnostics import SimCounters, sim_status
+
+    class _Log:
+        def warning(self, *_a, **_k): ...
+        info = error = warning
+    profile = load_robot_profile()
+    contract = JointTargetContract(profile.joint_names, profile.lower, profile.upper)
+    return sim_status("sim", "pybullet", SimCounters(targets_received=5), contract, RejectionLog(_Log(), 1.0),
+                      stale=False, since_target_s=0.01, sim_time_s=10.0, dt=0.001, rtf_target=1.0,
+                      rtf_measured=1.0, lag_resets=3, receive_to_apply={}, stamp_to_apply={},
+                      behind_below=behind_below, rtf_sustained=rtf)
+
+
+def test_a_simulation_behind_the_wall_clock_warns_and_says_what_to_do():
+    slow = _status(0.6, 0.9)
+    assert slow.level == slow.WARN
+    assert "real_time_factor 0.60" in slow.message and "sim_time:=true" in slow.message, slow.message
+    assert _status(0.95, 0.9).level == slow.OK
+    assert _status(0.6, None).level == slow.OK          # on simulated time a slow simulation is only slower
+    assert _status(None, 0.9).level == slow.OK          # not yet a whole window measured

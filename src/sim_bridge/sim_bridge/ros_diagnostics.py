@@ -21,12 +21,20 @@ class SimCounters:
 def sim_status(name: str, hardware_id: str, counters: SimCounters, contract: JointTargetContract,
                rejections: RejectionLog, *, stale: bool, since_target_s: float | None,
                sim_time_s: float, dt: float, rtf_target: float, rtf_measured: float | None, lag_resets: int,
-               receive_to_apply: dict[str, float], stamp_to_apply: dict[str, float]) -> DiagnosticStatus:
-    """One DiagnosticStatus: WARN while the targets are stale (none yet, or none within the watchdog timeout)."""
+               receive_to_apply: dict[str, float], stamp_to_apply: dict[str, float],
+               behind_below: float | None = None, rtf_sustained: float | None = None) -> DiagnosticStatus:
+    """One DiagnosticStatus: WARN while the targets are stale (none yet, or none within the watchdog timeout), and
+    on the wall clock (``behind_below`` set) while the real-time factor over the last window, ``rtf_sustained``,
+    is below that."""
     if counters.targets_received == 0:
         level, message = WARN, "no joint_targets received yet: holding the start pose"
     elif stale:
         level, message = WARN, f"joint_targets stale ({since_target_s:.2f} s): holding the last targets"
+    elif behind_below is not None and rtf_sustained is not None and rtf_sustained < behind_below:
+        # the controller runs on the wall clock, so the robot sees a faster gait than commanded
+        level, message = WARN, (f"simulation behind the wall clock: real_time_factor {rtf_sustained:.2f} "
+                                f"(below {behind_below:g}); run sim_node with sim_time:=true and cpg_node with "
+                                "use_sim_time:=true")
     else:
         level, message = OK, "following joint_targets"
     values = {
@@ -41,6 +49,7 @@ def sim_status(name: str, hardware_id: str, counters: SimCounters, contract: Joi
         "physics_dt_s": dt,
         "real_time_factor_target": rtf_target,
         "real_time_factor": float("nan") if rtf_measured is None else rtf_measured,
+        "real_time_factor_window": float("nan") if rtf_sustained is None else rtf_sustained,
         "lag_resets": lag_resets,
     }
     for prefix, stats in (("receive_to_apply", receive_to_apply), ("stamp_to_apply", stamp_to_apply)):

@@ -31,6 +31,7 @@ STOP.install()   # before the slow imports: a Ctrl-C from here on is a clean sto
 import sys  # noqa: E402
 import threading  # noqa: E402
 import time  # noqa: E402
+from collections import deque  # noqa: E402
 from dataclasses import dataclass  # noqa: E402
 from typing import Any, Optional  # noqa: E402
 
@@ -99,6 +100,10 @@ class SimNode(Node):
         self.joint_names = tuple(self.sim.joint_names)
         self.foot_names = tuple(f"{leg.lower()}_foot" for leg in self.profile.legs)
         self.sim_time_mode = bool(p["sim_time"])
+        self.rtf_window_s = finite("real_time_window_s", p["real_time_window_s"], 0.0,
+                                   allowed="a window > 0 s of wall time", lo_open=True)
+        self.behind_below = finite("warn_real_time_factor_below", p["warn_real_time_factor_below"], 0.0, 1.0,
+                                   allowed="a real-time factor within [0, 1] (0: never warn)")
         rtf = float(p["real_time_factor"]) if self.sim_time_mode else 1.0
         self.pacer = StepPacer(self.dt, rtf, p["max_lag_s"], batch_steps=self.publish_every)
 
@@ -144,6 +149,7 @@ class SimNode(Node):
         self.create_service(Trigger, "reset", self._on_reset)
         # Diagnostics on the steady clock: 1 Hz of wall time whatever the simulation's pace.
         self._diag_wall = (time.monotonic(), 0)
+        self._rtf_history: deque[tuple[float, int]] = deque()   # (wall, steps) at each diagnostics tick
         self.create_timer(p["diagnostics_period_s"], self._publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
 
@@ -211,13 +217,27 @@ class SimNode(Node):
         then, steps_then = self._diag_wall
         self._diag_wall = (now, steps)
         rtf = (steps - steps_then) * self.dt / (now - then) if now > then and steps_then > 0 else None
+        sustained = self._sustained_rtf(now, steps)
         since = self._since_target_s(steps)
         status = sim_status(
             "sim_bridge: simulation", f"pybullet:{self.profile.name}", self.counters, self.contract, self.rejections,
             stale=self._is_stale(steps), since_target_s=since, sim_time_s=steps * self.dt, dt=self.dt,
             rtf_target=self.pacer.real_time_factor, rtf_measured=rtf, lag_resets=self.pacer.lag_resets,
-            receive_to_apply=self.receive_to_apply.drain(), stamp_to_apply=self.stamp_to_apply.drain())
+            receive_to_apply=self.receive_to_apply.drain(), stamp_to_apply=self.stamp_to_apply.drain(),
+            behind_below=None if self.sim_time_mode else self.behind_below, rtf_sustained=sustained)
         self.pub_diag.publish(diagnostic_array(self._stamp(steps), status))
+
+    def _sustained_rtf(self, now: float, steps: int) -> Optional[float]:
+        """Real-time factor over the last ``real_time_window_s`` of wall time (None until that much has passed):
+        a VM stall of tens of milliseconds must not read as a simulation that cannot keep up."""
+        history = self._rtf_history
+        history.append((now, steps))
+        while len(history) > 2 and now - history[1][0] >= self.rtf_window_s:
+            history.popleft()
+        then, steps_then = history[0]
+        if now - then < self.rtf_window_s or steps_then == 0:
+            return None
+        return (steps - steps_then) * self.dt / (now - then)
 
     # ------------------------------------------------------------------------------------------ physics thread
     def _since_target_s(self, steps: int) -> Optional[float]:
