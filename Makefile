@@ -8,6 +8,12 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE := LOCALHOST
 TEST_DOMAIN ?= 42
 DEMO_DOMAIN ?= 43
 BENCH_DOMAIN ?= 44
+# `make test`: the suite in TEST_WORKERS pytest-xdist workers (0: one process), worker N on ROS domain
+# TEST_DOMAIN + 10 N (tests/conftest.py) so the workers' nodes never see each other, a file's tests on one
+# worker; then the `realtime` tests (wall-clock rates, latencies, schedules) alone, on a machine nothing else
+# loads. PYTEST_ARGS runs just what it names, in one process.
+TEST_WORKERS ?= 2
+PYTEST = ROS_DOMAIN_ID=$(TEST_DOMAIN) $(WS) python -m pytest
 WS := scripts/in_workspace.sh
 
 .PHONY: all venv build lint test demo demo-aibo bench figures mutation clean
@@ -33,7 +39,13 @@ lint: venv
 # The tuner's database test runs a real PostgreSQL 15 server: its binaries are installed when missing.
 test: build lint
 	scripts/ensure_postgresql.sh
-	ROS_DOMAIN_ID=$(TEST_DOMAIN) $(WS) python -m pytest $(or $(PYTEST_ARGS),tests)
+ifeq ($(PYTEST_ARGS),)
+	$(PYTEST) -n $(TEST_WORKERS) --dist loadfile -m "not realtime" tests; rest=$$?; \
+	$(PYTEST) -m realtime tests; realtime=$$?; \
+	exit $$(( rest != 0 ? rest : realtime ))
+else
+	$(PYTEST) $(PYTEST_ARGS)
+endif
 
 demo: build
 	ROS_DOMAIN_ID=$(DEMO_DOMAIN) $(WS) python scripts/demo.py --render $(DEMO_ARGS)

@@ -13,14 +13,17 @@ Usage: python benchmarks/bench_sim.py [--json PATH] [--quick]
 from __future__ import annotations
 
 import argparse
-import json
 import platform
 import sys
 import time
+from pathlib import Path
 
 from cpg_core.controller import LocomotionController
 from sim_bridge.physics import AiboSim
 from sim_bridge.runner import run_gait, runner_defaults
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))   # run as a file or imported: the benchmarks' helpers
+from results import write_json  # noqa: E402
 
 RTF_GOAL = 20.0
 
@@ -79,9 +82,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{name:{width}}  {rate_s:>22}  {rtf:>16}  {rtf_cpu:>24}")
     print(f"runner / bare physics = {result['runner_vs_bare']:.2f}; goal runner >= {RTF_GOAL:.0f}x: "
           f"{'met' if result['goal_met'] else 'NOT met'}")
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
-            json.dump(result, f, indent=2)
+    write_json(args.json, result)
     return 0
 
 

@@ -28,13 +28,15 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
 
+from cmd_vel_rig import heading_change  # noqa: E402
+
+from cpg_core.config import find_config, load_node_parameters  # noqa: E402
 from cpg_core.steering import load_speed_map, load_steering_config  # noqa: E402
 from sim_bridge.drive import Drive  # noqa: E402
 from sim_bridge.physics import AiboSim  # noqa: E402
 from sim_bridge.runner import run_gait  # noqa: E402
-from cmd_vel_rig import heading_change  # noqa: E402
 
-MAPPING = "sim_tuned"
+MAPPING = str(load_node_parameters(find_config("cpg_node.yaml"), "cpg_node")["mapping"])   # the shipped default
 GOALS = {"straight_heading_deg": 5.0, "straight_lateral_m": 0.3, "tracking_rel": 0.15, "yaw_rel": 0.25,
          "square_close_m": 0.3, "gait_switch_heading_deg": 10.0}
 CYCLE_S = 0.5   # one gait cycle at the base 2 Hz
@@ -94,8 +96,8 @@ def ros_rows(quick: bool) -> dict:
                     out["turning"].append({"gait": gait, "loop": loop, "command_rad_s": w, **p,
                                            "error_rel": (p["yaw_rate_rad_s"] - w) / abs(w)})
                     rig.reset()
-                if gait == "walk" and not quick:
-                    out["square"].append({"loop": loop, **square(rig)})
+                if not quick:   # the walk open and closed loop, the trot closed loop
+                    out["square"].append({"loop": loop, "gait": gait, **square(rig)})
                     rig.reset()
                 if gait == "walk":
                     out["gait_switch"].append({"loop": loop, **gait_switches(rig, quick)})
@@ -166,9 +168,11 @@ def table(result: dict) -> str:
             rows.setdefault((r["gait"], cmd), {})[r["loop"]] = fmt(r)
         for (gait, cmd), d in rows.items():
             lines.append(f"| {key} | {gait} | {cmd:+g} | {d.get('open', '-')} | {d.get('closed', '-')} | {goal} |")
-    sq = {r["loop"]: f"{r['close_error_m']:.2f} m ({r['sides']} sides)" for r in ros.get("square", [])}
-    if sq:
-        lines.append(f"| square 1.5 m | walk | 0.2 m/s, 0.3 rad/s | {sq.get('open', '-')} | {sq.get('closed', '-')} "
+    squares: dict = {}
+    for r in ros.get("square", []):
+        squares.setdefault(r.get("gait", "walk"), {})[r["loop"]] = f"{r['close_error_m']:.2f} m ({r['sides']} sides)"
+    for gait, sq in squares.items():
+        lines.append(f"| square 1.5 m | {gait} | 0.2 m/s, 0.3 rad/s | {sq.get('open', '-')} | {sq.get('closed', '-')} "
                      f"| < 0.3 m |")
     gs = {r["loop"]: f"{r['heading_change_deg']:+.1f} deg" for r in ros.get("gait_switch", [])}
     if gs:

@@ -16,7 +16,7 @@ from cpg_core.profile import load_robot_profile
 from aibo_bridge.mock_server import ServerThread
 from support.processes import NodeProcess
 
-pytestmark = pytest.mark.ros
+pytestmark = [pytest.mark.ros, pytest.mark.realtime]
 
 DEVICES = [j.urbi.device for j in load_robot_profile("aibo_ers7").joints]
 

@@ -14,6 +14,8 @@ from cpg_core.profile import load_robot_profile
 from aibo_bridge.mock_server import ServerThread
 from support.processes import NodeProcess
 
+pytestmark = pytest.mark.realtime   # wall-clock rates and schedules: run alone (Makefile)
+
 PROFILE = load_robot_profile("aibo_ers7")
 NAMES = list(PROFILE.joint_names)
 DEVICES = [j.urbi.device for j in PROFILE.joints]

@@ -21,7 +21,7 @@ CFG = load_yaml("mock_urbi_server.yaml")
 G = CFG["body"]["gravity_mps2"]
 NOISE = load_yaml("aibo_ers7.yaml")["sensors"]["accelerometer"]["noise_mps2"]
 
-pytestmark = pytest.mark.timeout(90)
+pytestmark = [pytest.mark.timeout(90), pytest.mark.realtime]
 
 
 def stance_pose() -> list[float]:

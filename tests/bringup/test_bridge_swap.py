@@ -13,7 +13,7 @@ from cpg_core import load_robot_profile
 from support.processes import NodeProcess
 from ros2_commands import Ros2Cli
 
-pytestmark = pytest.mark.ros
+pytestmark = [pytest.mark.ros, pytest.mark.realtime]
 
 BRIDGE_TOPICS = {"/joint_targets": "sensor_msgs/msg/JointState", "/joint_states": "sensor_msgs/msg/JointState",
                  "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray"}

@@ -9,7 +9,7 @@ import pytest
 from support.cpg_rig import start_cpg_node
 from support.cpg_streams import JointStream
 
-pytestmark = pytest.mark.ros
+pytestmark = [pytest.mark.ros, pytest.mark.realtime]
 
 
 def test_rate_hz_1000_publishes_at_1khz(probe):

@@ -11,6 +11,8 @@ from support.cpg_rig import CpgRig, start_cpg_node
 from support.cpg_streams import JointStream
 from support.rosgraph import Probe
 
+pytestmark = pytest.mark.realtime   # wall-clock rates and schedules: run alone (Makefile)
+
 
 @pytest.fixture
 def probe_node():

@@ -12,6 +12,8 @@ from cpg_node_kit.joint_targets import UNKNOWN_NAMES_KEPT
 from support.faults import assert_clean_stop, signal_group, start_aibo_node
 from support.recording_urbi import RecordingUrbiServer
 
+pytestmark = pytest.mark.realtime   # wall-clock rates and schedules: run alone (Makefile)
+
 
 def wait_for(condition, timeout, what):
     deadline = time.monotonic() + timeout

@@ -30,9 +30,11 @@ pytestmark = pytest.mark.timeout(60)
 
 @pytest.fixture(scope="module")
 def sim():
-    """One real-time sim_node: short watchdog, 10 Hz diagnostics, so the tests need not wait long."""
+    """One real-time sim_node: short watchdog, 10 Hz diagnostics, so the tests need not wait long. Its
+    behind-the-wall-clock warning is off: these tests judge the watchdog's level on a machine that may be busy."""
     with NodeProcess("sim_bridge", "sim_node", ["--ros-args", "-p", f"watchdog_timeout_s:={WATCHDOG_S}",
-                                                 "-p", "diagnostics_period_s:=0.1"]) as proc:
+                                                 "-p", "diagnostics_period_s:=0.1",
+                                                 "-p", "warn_real_time_factor_below:=0.0"]) as proc:
         proc.wait_for_line("sim_node ready", timeout=30)
         yield proc
 

@@ -17,7 +17,7 @@ from cpg_core.config import load_yaml
 from support.cpg_streams import JointStream, Samples
 from support.processes import NodeProcess
 
-pytestmark = pytest.mark.timeout(90)
+pytestmark = [pytest.mark.timeout(90), pytest.mark.realtime]
 
 # SIM_TEST_MAPPING overrides the mapping (e.g. to compare mapping profiles); the default is the declared one.
 WALKING_MAPPING = os.environ.get("SIM_TEST_MAPPING") or load_yaml("sim_physics.yaml")["runner"]["mapping"]
