@@ -123,7 +123,7 @@ def test_trot_on_the_simulated_clock_at_2x(probe):
 
 def test_the_a1_trots_forward_with_profile_a1(probe):
     """The same two nodes with `profile:=a1` (issue 14): sim_node loads pybullet_data's A1 and cpg_node drives its
-    joints, by the URDF's names, with the A1's mapping; on the simulated clock (the A1's step costs more)."""
+    joints, by the URDF's names, with the A1's mapping; on the simulated clock (a loaded machine slows it only)."""
     targets, measured, odom = run_trot(probe, ["-p", "profile:=a1", "-p", "sim_time:=true"],
                                        ["-p", "profile:=a1", "-p", "use_sim_time:=true"], mapping="a1")
     assert "FL_upper_joint" in targets.names and "FL_upper_joint" in measured.names
