@@ -26,6 +26,7 @@ WINDOW_S = 5.0          # judged (simulated seconds)
 MAX_LAG_S = 0.15        # servo lag allowed between a target and the measured joint
 MIN_CORRELATION = 0.5   # a bridge that does not drive the joints gives ~0; how well they track: benchmarks (sim_ros)
                         # the saturated servo traces a triangle that correlates ~0.8 with the sine; not following ~0
+HELD_TOLERANCE_RAD = 0.1  # a held joint (constant target) stays this close to it while the legs swing
 MIN_FORWARD_M = 0.25    # trunk progress in the window (0.05 m/s; measured 0.9-1.5 m with sim_tuned)
 
 
@@ -96,7 +97,12 @@ def run_trot(probe, sim_args=(), cpg_args=(), mapping: str = WALKING_MAPPING
 def check_trot(targets: Samples, measured: Samples, odom, mapping: str = WALKING_MAPPING) -> None:
     assert set(targets.names) == set(measured.names) and len(targets.names) == 12
     fit = tracking(targets, measured)
-    poor = {n: c for n, c in fit.items() if c[0] < MIN_CORRELATION}
+    # A joint the mapping holds (the A1's abduction: gain 0) has no swing to correlate: it must stay at its target.
+    held = {n: j for j, n in enumerate(targets.names) if np.ptp(targets.position[:, j]) < 1e-9}
+    for name, j in held.items():
+        off = np.abs(measured.position[:, measured.names.index(name)] - targets.position[0, j]).max()
+        assert off < HELD_TOLERANCE_RAD, f"{name} held at {targets.position[0, j]:.3f} rad but {off:.3f} rad off"
+    poor = {n: c for n, c in fit.items() if c[0] < MIN_CORRELATION and n not in held}
     assert not poor, f"joints not following their targets (correlation, lag s): {poor}; all: {fit}"
     progress = odom[-1][1] - odom[0][1]
     assert progress > MIN_FORWARD_M, (f"trunk moved {progress:+.3f} m in x in {odom[-1][0] - odom[0][0]:.1f} s of "
