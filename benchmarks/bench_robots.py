@@ -12,17 +12,19 @@ Usage: python benchmarks/bench_robots.py [--json PATH] [--quick]
 """
 from __future__ import annotations
 
-import argparse
-import json
 import platform
 import sys
 import time
+from pathlib import Path
 
 import pybullet as pb
 
 from cpg_core.config import load_yaml
 from sim_bridge.physics import AiboSim
 from sim_bridge.runner import run_gait
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))   # run as a file or imported: the benchmarks' helpers
+from results import bench_arguments, write_json  # noqa: E402
 
 ROBOTS = ("aibo_ers7", "a1", "mini_cheetah")
 
@@ -63,11 +65,8 @@ def gait_runner(robot: str, duration_s: float) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", metavar="PATH")
-    parser.add_argument("--quick", action="store_true", help="shorter runs (a smoke check)")
-    args = parser.parse_args(argv)
-    sim_s = 1.0 if args.quick else 20.0
+    args = bench_arguments(__doc__ or "", argv)
+    sim_s = 1.0 if args.quick else 10.0
     dt = float(load_yaml("sim_physics.yaml")["physics"]["timestep_s"])
     results = {}
     for robot in ROBOTS:
@@ -86,9 +85,7 @@ def main(argv: list[str] | None = None) -> int:
         cells = [f"{r[k]['rtf']:.1f}x ({r[k]['rtf_cpu']:.1f}x)" for k in ("bare_pybullet", "sim_model", "gait_runner")]
         fell = " FELL" if r["gait_runner"]["fell"] else ""
         print(f"{robot:<14}{cells[0]:>20}{cells[1]:>20}{cells[2] + fell:>24}{r['runner_vs_bare']:>15.2f}")
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
-            json.dump(result, f, indent=2)
+    write_json(args.json, result)
     return 0
 
 

@@ -18,18 +18,11 @@ joints:
   j2: {centre_deg: 6.0, gain_deg: 0.0, lead_cycles: 0.0, polarity: 1}
   j3: {centre_deg: 90.0, gain_deg: 6.0, lead_cycles: {frequency_hz: [2.5, 3.0], values: [0.35, 0.3]}, polarity: 1}
 gaits:
-  # trot at 3 Hz: a larger thigh and knee swing with the hind knees leading less than the front ones, as on the
-  # A1 (hand scan, 8 s at 3 Hz: thigh 15 deg, knee 10 deg, front lead 0.2, hind 0.13: 0.63 m/s, lag error 0.053;
-  # hind 0.05 / 0.2: 0.16 late / 0.09 early), then tune_gait mini_cheetah_trot --frequency 3.0 (below).
-  trot:
-    joints:
-      j1: {gain_deg: {frequency_hz: [2.5, 3.0], values: [10.0, 15.0]}}
-      j3: {gain_deg: {frequency_hz: [2.5, 3.0], values: [6.0, 10.0]}}
-    legs:
-      LF: {j3: {lead_cycles: {frequency_hz: [2.5, 3.0], values: [0.35, 0.2]}}}
-      RF: {j3: {lead_cycles: {frequency_hz: [2.5, 3.0], values: [0.35, 0.2]}}}
-      RH: {j3: {lead_cycles: {frequency_hz: [2.5, 3.0], values: [0.35, 0.13]}}}
-      LH: {j3: {lead_cycles: {frequency_hz: [2.5, 3.0], values: [0.35, 0.13]}}}
+  # trot at 3 Hz: the A1's fast trot (thigh 15 deg, knee 10 deg, hind knees leading 0.13 cycle, front 0.2) ran
+  # at 0.63 m/s with lag error 0.053 in an 8 s hand scan but 0.225 in the tuner's 10 s run; tune_gait
+  # mini_cheetah_trot --frequency 3.0 (14 trials, 400 s, none feasible; best trial 1: 0.38 m/s, lag error 0.022,
+  # roll RMS 4.2 deg > 4) found no trot faster than these joints' values that stays on the floors, so the trot
+  # keeps them (0.26 m/s at 3 Hz, lag error 0.029, roll RMS 3.9 deg).
   # walk: tune_gait mini_cheetah_walk (config/tuning/mini_cheetah_walk.yaml) by frequency slice, joined with
   # assemble_mapping (2026-12-15, --workers 1, --timeout 300-420 s, 10 s runs at friction 0.9; the base, knee
   # 12 deg / lead 0.25 from a hand scan, was feasible at 2.5 and 3 Hz but not at 2 Hz):
