@@ -75,16 +75,18 @@ def main(argv: list[str] | None = None) -> int:
         steps = int(round(sim_s / dt))
         results[robot] = {"urdf": urdf, "bare_pybullet": bare_pybullet(urdf, steps, dt),
                           "sim_model": sim_model(robot, steps), "gait_runner": gait_runner(robot, sim_s)}
-        results[robot]["runner_vs_bare"] = results[robot]["gait_runner"]["rtf"] / results[robot]["bare_pybullet"]["rtf"]
+        for key, rtf in (("runner_vs_bare", "rtf"), ("runner_vs_bare_cpu", "rtf_cpu")):
+            results[robot][key] = results[robot]["gait_runner"][rtf] / results[robot]["bare_pybullet"][rtf]
     result = {"benchmark": "robots", "quick": args.quick, "python": platform.python_version(),
               "timestep_s": dt, "results": results}
-    head = ("robot", "bare PyBullet", "sim model", "gait runner (trot)", "runner / bare")
+    head = ("robot", "bare PyBullet", "sim model", "gait runner (trot)", "runner / bare (CPU)")
     print(f"real-time factor at {1 / dt:.0f} Hz physics, wall (CPU), {sim_s:g} simulated s each")
-    print(f"{head[0]:<14}{head[1]:>20}{head[2]:>20}{head[3]:>24}{head[4]:>15}")
+    print(f"{head[0]:<14}{head[1]:>20}{head[2]:>20}{head[3]:>24}{head[4]:>22}")
     for robot, r in results.items():
         cells = [f"{r[k]['rtf']:.1f}x ({r[k]['rtf_cpu']:.1f}x)" for k in ("bare_pybullet", "sim_model", "gait_runner")]
         fell = " FELL" if r["gait_runner"]["fell"] else ""
-        print(f"{robot:<14}{cells[0]:>20}{cells[1]:>20}{cells[2] + fell:>24}{r['runner_vs_bare']:>15.2f}")
+        ratio = f"{r['runner_vs_bare']:.2f} ({r['runner_vs_bare_cpu']:.2f})"
+        print(f"{robot:<14}{cells[0]:>20}{cells[1]:>20}{cells[2] + fell:>24}{ratio:>22}")
     write_json(args.json, result)
     return 0
 

@@ -3,9 +3,15 @@
 # bent at negative angles, polarity -1 bends it further as the oscillator rises; abduction (j2) held at 0.
 # The same values for all four legs: the A1's legs are alike (all knees point backward).
 #
-# Found by hand scans (sim_bridge.runner, 8 s runs, friction 0.9, servo bandwidth 15/s; the tuner's study is in
-# config/tuning/a1_trot.yaml and README "More robots"):
-# - knee lead 0.4 cycle: 0.3 and 0.45 put the hind feet 0.2-0.3 cycle off the trot; 0.35 is on it at 3 Hz
+# Found by hand scans (sim_bridge.runner, 8 s runs, friction 0.9, servo bandwidth 15/s) and checked with the
+# tuner (config/tuning/a1_trot.yaml, 2026-12-15, --workers 1, 420 s per slice, 10 s runs at friction 0.9):
+#   tune_gait a1_trot --frequency 2.5: 64 trials (32 pruned); trial 0 (these values) feasible at 0.301 m/s, lag
+#     error 0.020; the best, trial 28, 0.313 m/s with 8 values changed: within noise, these kept.
+#   tune_gait a1_trot --frequency 3.0: 29 trials; best feasible trial 10 at 0.261 m/s, slower than the hand-found
+#     fast trot below (0.94 m/s over 30 s), which the study's box (knee leads 0.25-0.5) did not contain.
+# Over 30 s at 2.0 / 2.5 / 3.0 Hz every walk and trot cell is on its pattern (README "More robots").
+# Why the joints' values (the trot's below 3 Hz; pace and bound use them untuned):
+# - knee lead 0.4 cycle (0.35 at 2.5 Hz, where 0.4 put the hind feet 0.06 off): 0.3 and 0.45 put the hind feet 0.2-0.3 cycle off the trot; 0.35 is on it at 3 Hz
 #   (lag error 0.024) but not at 2 Hz (0.11).
 # - knee swing 6 deg: 8-12 deg make the trunk bounce (duty factors 0.25-0.35) and the feet leave the pattern.
 # - thigh swing 10 deg at 2 Hz, 15 deg at 3 Hz (a schedule over frequency): 15 deg at 2 Hz put the hind feet
