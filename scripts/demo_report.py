@@ -43,11 +43,16 @@ def segments(rec: Recording, end_t: float) -> list[Segment]:
     return out
 
 
-def robot_mass_kg(profile: str | None = None) -> float:
+def robot_profile(profile: str | None = None):  # noqa: ANN201 - cpg_core's RobotProfile, imported late
+    """The robot the demo drove: its profile (default: sim_node's default, the ERS-7)."""
     from cpg_core.profile import load_robot_profile
+    return load_robot_profile(profile or "aibo_ers7")
+
+
+def robot_mass_kg(profile: str | None = None) -> float:
     from sim_bridge.physics import find_urdf
     from sim_bridge.robot_model import sim_model
-    root = ET.parse(find_urdf(sim_model(load_robot_profile(profile or "aibo_ers7")).urdf)).getroot()
+    root = ET.parse(find_urdf(sim_model(robot_profile(profile)).urdf)).getroot()
     return sum(float(m.get("value")) for m in root.iter("mass"))
 
 
@@ -130,10 +135,11 @@ def _mark_segments(ax, segs: list[Segment], t0: float) -> None:
         ax.axvline(seg.start - t0, color="k", lw=0.6, ls=":")
 
 
-def plot_joints(rec: Recording, segs, out: Path, t0: float) -> str:
+def plot_joints(rec: Recording, segs, out: Path, t0: float, profile: str | None = None) -> str:
     a = rec.arrays()
     names = rec.joint_names
-    picks = [n for n in names if n.startswith("lf_")] + [n for n in names if n.startswith("lh_j1")]
+    prof = robot_profile(profile)   # the first leg's three joints and the last leg's j1 (ERS-7: LF and LH)
+    picks = [j.name for j in prof.joints if j.leg == prof.legs[0]] + [prof.joint(prof.legs[-1], "j1").name]
     fig, axes = plt.subplots(len(picks), 2, figsize=(13, 2.2 * len(picks)), sharex="col",
                              gridspec_kw={"width_ratios": [3, 1]})
     mid = segs[1].start + 4 if len(segs) > 1 else t0 + 4
@@ -249,7 +255,7 @@ def write_report(rec: Recording, plan: list[Step], out: Path, bridge: str,
     end_t = rec.target_t[-1] if rec.target_t else 0.0
     segs = segments(rec, end_t)
     t0 = segs[0].start if segs else 0.0
-    plots = [plot_joints(rec, segs, out, t0)] if rec.target_t else []
+    plots = [plot_joints(rec, segs, out, t0, profile)] if rec.target_t else []
     ok = bool(rec.target_t) and bool(rec.state_t)
     if bridge == "sim":
         plots.append(plot_gait_diagram(rec, segs, out, t0))
