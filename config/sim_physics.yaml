@@ -43,3 +43,16 @@ runner:
   contact_debounce_cycles: 0.1  # contact/flight runs shorter than this fraction of a cycle are chatter, not steps
   mapping: sim_gaits            # default mapping profile of the runner and the tests (config/mapping_<name>.yaml)
   frictions: [0.6, 0.9, 1.2]    # foot friction values of the straightness check in the report
+terrain:
+  # The ground (sim_bridge.disturbances): flat | rough | slope. sim_node's terrain* parameters and the runner's
+  # `terrain=` override these. rough: a PyBullet heightfield, heights uniform in [-height_m, +height_m] per
+  # cell_m square, drawn from seed (the same seed, the same ground), spanning x in [-2, length_m - 2] and
+  # y in [-width_m / 2, width_m / 2] (beyond it there is no ground). slope: a plane through the start point
+  # inclined slope_deg about y (+ = uphill along +x, the start heading).
+  kind: flat
+  height_m: 0.01
+  cell_m: 0.04
+  length_m: 26.0
+  width_m: 14.0
+  seed: 0
+  slope_deg: 0.0

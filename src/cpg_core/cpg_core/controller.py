@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from .errors import CpgConfigError, finite, finite_range, integer
+from .feedback import FeedbackConfig, SensoryFeedback
 from .gaits import GaitTable, load_gait_table
 from .limits import VelocityLimiter
 from .mapping import MappingPoint, MappingProfile, ResolvedMapping, load_mapping
@@ -192,6 +193,7 @@ class LocomotionController:
         self._inv_rref = 1.0 / self._rref
         self._state_views = tuple(self.network.y[:, 0])   # theta, r, dr/dt of the (only) network
         self._steer = _SwingModulation(self.network.n)   # steering hook (cpg_core.steering); identity by default
+        self.feedback: SensoryFeedback | None = None     # sensory feedback (cpg_core.feedback), see enable_feedback
         self._last = self._targets()
         self.clamp_count = 0   # count clamps of steps only
         # limit_velocity: targets never move faster than the profile's max_velocity (cpg_core.limits); off, the
@@ -268,6 +270,8 @@ class LocomotionController:
         weight = 1.0 - self.scheduler.blend if self.scheduler.transition is not None else 0.0
         self._blend.retarget(self._maps[name], self._omega / TWO_PI, self._schedule_amplitude, weight)
         self.scheduler.switch(self._pattern(name))
+        if self.feedback is not None:
+            self.feedback.set_gait(name)
         self._lead_key = (self._omega, self._schedule_amplitude)
 
     def set_frequency(self, frequency_hz: float) -> None:
@@ -286,6 +290,13 @@ class LocomotionController:
         computes them (stride per side, time-reversed strides); (1, 0) everywhere is the plain mapping.
         """
         self._steer.set(in_phase, quadrature, rate_per_s)
+
+    def enable_feedback(self, config: FeedbackConfig | str | os.PathLike = "feedback.yaml") -> SensoryFeedback:
+        """Attach sensory feedback (cpg_core.feedback); feed it through the returned object's set_loads /
+        set_attitude. With every gain 0 the controller stays exactly the open-loop one."""
+        self.feedback = SensoryFeedback(self.profile, config)
+        self.feedback.set_gait(self._gait)
+        return self.feedback
 
     @property
     def swing_modulation(self) -> np.ndarray:
@@ -321,6 +332,7 @@ class LocomotionController:
         net, sched = self.network, self.scheduler
         omega_target = TWO_PI * self.frequency_hz
         lead_scheduled = self._maps[self._gait].lead_scheduled
+        fb, theta = self.feedback, self._state_views[0]
         for _ in range(steps):
             if sched.transition is not None:
                 sched.advance(h)
@@ -337,6 +349,8 @@ class LocomotionController:
             if lead_scheduled:
                 self._follow_lead_schedule()
             net.step(h)
+            if fb is not None and fb.advance(h, theta, self._omega, net.held if self._hold_remaining > 0.0 else None):
+                net.invalidate()
             if self._hold_remaining > 0.0:
                 self._hold_remaining -= h
                 if self._hold_remaining <= 1e-12:
@@ -367,6 +381,9 @@ class LocomotionController:
         net, sc = self.network, self._scratch
         theta, r, rdot = self._state_views
         thdot = net.state_derivative()[0, 0]       # reused as the next step's first RK stage
+        fb = self.feedback
+        if fb is not None and fb.phase_engaged:
+            thdot = thdot + fb.phase_rate          # the phase rate the feedback adds (cpg_core.feedback)
         sin, cos, rs, rsdot = sc
         np.sin(theta, out=sin)
         np.cos(theta, out=cos)
@@ -383,6 +400,8 @@ class LocomotionController:
             rs, rsdot = self._steered_swing(rs, rsdot, sin, cos, r, rdot, thdot)
         raw = gain * rs
         raw += centre
+        if fb is not None and fb.correction.any():   # posture reflex: shifted centres (its rate not in vel)
+            raw += fb.correction
         vel = gain * rsdot
         if weight != 0.0 or sched.blend_rate != 0.0:   # d/dt of the fading switch offset
             vel -= sched.blend_rate * (b.offset_centre + b.offset_gain * (rs * self._inv_rref))

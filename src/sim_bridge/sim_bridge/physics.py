@@ -24,6 +24,8 @@ from cpg_core.config import load_yaml
 from cpg_core.errors import CpgConfigError, finite
 from cpg_core.profile import RobotProfile, load_robot_profile
 
+from .disturbances import Terrain, TrunkPush, build_ground, terrain_from_dict
+
 # physics.constraint_solver values: PyBullet's iterative sequential-impulse solver, or a direct (Dantzig) solve of
 # the mixed LCP, which for this small robot is exact and cheaper than 30 SI iterations.
 CONSTRAINT_SOLVERS = {"sequential_impulse": pb.CONSTRAINT_SOLVER_LCP_SI, "dantzig": pb.CONSTRAINT_SOLVER_LCP_DANTZIG}
@@ -82,11 +84,13 @@ class AiboSim:
     friction: override of the feet's lateral friction coefficient (physics.foot_friction).
     torque_limit_nm: override of the servo torque limit (servo.torque_limit_nm).
     mass_scale: every link's mass and inertia times this (1.0 = the URDF), e.g. 0.9 / 1.1 for a +-10 % robot.
+    terrain: the ground (sim_bridge.disturbances.Terrain); default the config's ``terrain`` section.
     """
 
     def __init__(self, profile: RobotProfile | str = "aibo_ers7", config: str = "sim_physics.yaml",
                  gui: bool = False, urdf: str | None = None, friction: float | None = None,
-                 torque_limit_nm: float | None = None, mass_scale: float = 1.0) -> None:
+                 torque_limit_nm: float | None = None, mass_scale: float = 1.0,
+                 terrain: Terrain | None = None) -> None:
         self.profile = load_robot_profile(profile) if not isinstance(profile, RobotProfile) else profile
         cfg = load_yaml(config)
         phys, servo, reset, fall = cfg["physics"], cfg["servo"], cfg["reset"], cfg["fall"]
@@ -103,6 +107,9 @@ class AiboSim:
         self._contact_threshold = float(phys.get("contact_threshold_n", 0.0))
         self._phys = phys
         self._reset_cfg = reset
+        # the ground (sim_bridge.disturbances): the argument, else the config's `terrain` section (flat without)
+        self.terrain = terrain if terrain is not None else terrain_from_dict(cfg.get("terrain"))
+        self._push: TrunkPush | None = None
         self.max_tilt_rad = _positive(fall, "max_tilt_rad", "fall")
         self.min_height_fraction = _positive(fall, "min_height_fraction", "fall")
 
@@ -130,8 +137,7 @@ class AiboSim:
             pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=int(phys["solver_iterations"]),
                                          numSubSteps=0, constraintSolverType=CONSTRAINT_SOLVERS[solver],
                                          physicsClientId=c)
-        plane_shape = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
-        self.plane = pb.createMultiBody(0, plane_shape, physicsClientId=c)
+        self.plane = build_ground(self.terrain, c)
         pb.changeDynamics(self.plane, -1, lateralFriction=float(phys["ground_friction"]),
                           restitution=float(phys.get("restitution", 0.0)), physicsClientId=c)
         self.robot = pb.loadURDF(str(self._urdf_path), [0, 0, 0.3],
@@ -210,7 +216,8 @@ class AiboSim:
         for j, q in zip(self._jidx, q0):
             pb.resetJointState(self.robot, j, float(q), 0.0, physicsClientId=c)
         # Lower the robot until the lowest foot ball is drop_clearance_m above the floor.
-        lowest = float(np.min(self.foot_positions()[:, 2])) - self._foot_radius
+        feet = self.foot_positions()
+        lowest = min(f[2] - self.terrain.height_at(f[0], f[1]) for f in feet) - self._foot_radius
         pos, orn = pb.getBasePositionAndOrientation(self.robot, physicsClientId=c)
         drop = float(self._reset_cfg.get("drop_clearance_m", 0.0))
         pb.resetBasePositionAndOrientation(self.robot, [pos[0], pos[1], pos[2] - lowest + drop], orn,
@@ -259,8 +266,15 @@ class AiboSim:
     def step(self, n: int = 1) -> None:
         """Advance the physics by n steps of `dt`."""
         for _ in range(int(n)):
+            if self._push is not None and not self._push.apply(self.robot, self.client_id, self.dt):
+                self._push = None
             pb.stepSimulation(physicsClientId=self.client_id)
         self.sim_time += int(n) * self.dt
+
+    def push(self, force: Sequence[float], duration_s: float, torque: Sequence[float] = (0.0, 0.0, 0.0)) -> None:
+        """Push the trunk with ``force`` (N) and ``torque`` (N m), trunk frame, for ``duration_s`` of simulated
+        time from the next step on (replaces a push in progress; sim_bridge.disturbances.TrunkPush)."""
+        self._push = TrunkPush.checked(force, torque, duration_s)
 
     # ------------------------------------------------------------- sensors
     def joint_states(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -320,7 +334,8 @@ class AiboSim:
         x, y, z, w = (float(v) for v in orn)   # roll and pitch as pb.getEulerFromQuaternion (ZYX), in plain floats
         roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
         pitch = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
-        low = math.isfinite(self.nominal_height) and pos[2] < self.min_height_fraction * self.nominal_height
+        height = pos[2] - self.terrain.height_at(pos[0], pos[1])   # above the ground under the trunk
+        low = math.isfinite(self.nominal_height) and height < self.min_height_fraction * self.nominal_height
         return bool(abs(roll) > self.max_tilt_rad or abs(pitch) > self.max_tilt_rad or low)
 
     def close(self) -> None:

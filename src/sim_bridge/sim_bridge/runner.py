@@ -23,7 +23,9 @@ from cpg_core.gaits import load_gait_table
 from cpg_core.mapping import MappingProfile, load_mapping
 from cpg_core.network_config import load_network_config
 
+from .disturbances import Terrain
 from .drive import Drive, DriveSession
+from .feedback_loop import FeedbackSession, Push, PushSchedule
 from .metrics import GaitMetrics, compute_metrics
 from .physics import AiboSim
 
@@ -102,7 +104,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
              warmup_s: float | None = None, record_series: bool = False, stop_on_fall: bool = True,
              profile: str = "aibo_ers7", config: str = "sim_physics.yaml", gaits: str = "gaits.yaml",
              sim: AiboSim | None = None, mass_scale: float = 1.0, trace: TargetTrace | None = None,
-             drive: Drive | None = None) -> GaitMetrics:
+             drive: Drive | None = None, feedback: Any = None, terrain: Terrain | None = None,
+             pushes: tuple[Push, ...] | list[Push] = ()) -> GaitMetrics:
     """Simulate one gait for duration_s (simulated seconds) as fast as possible and measure it.
 
     The controller runs at controller_rate_hz; between two controller ticks the physics runs
@@ -117,6 +120,10 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     instead of running the controller; gait, mapping and command are then the trace's.
     ``drive`` (sim_bridge.drive.Drive) steers with velocity commands, closed loop on the simulated yaw if it
     says so; its log is ``series["drive"]``. A drive reads the robot, so it runs the controller live (no trace).
+    ``feedback`` (a cpg_core.feedback config or file name, e.g. "feedback.yaml") closes the sensory feedback
+    loop on the simulated foot forces and trunk attitude (sim_bridge.feedback_loop); live too.
+    ``terrain`` (sim_bridge.disturbances.Terrain) is the ground of a simulator built here; ``pushes``
+    (sim_bridge.feedback_loop.Push) push the trunk at given times. Heights in the metrics are above the ground.
     """
     defaults = runner_defaults(config)
     duration_s = float(defaults["duration_s"] if duration_s is None else duration_s)
@@ -129,18 +136,19 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     own_sim = sim is None
     if sim is None:
         sim = AiboSim(profile=profile, config=config, friction=friction, torque_limit_nm=torque_limit_nm,
-                      mass_scale=mass_scale)
+                      mass_scale=mass_scale, terrain=terrain)
     try:
         substeps = physics_steps_per_tick(rate, sim.dt)
         control_dt = substeps * sim.dt
         n_ticks = int(round(duration_s / control_dt))
-        session = ctrl = None
-        if drive is not None:
+        session = ctrl = sensing = None
+        if drive is not None or feedback is not None:
             if trace is not None:
-                raise CpgConfigError("trace", "a trace", "none with a drive (a closed loop reads the robot)")
+                raise CpgConfigError("trace", "a trace", "none with a drive or feedback (a closed loop reads the robot)")
             map_profile = mapping if isinstance(mapping, MappingProfile) else load_mapping(mapping, sim.profile)
             ctrl = make_controller(gait, map_profile, sim.profile, gaits, frequency_hz, amplitude)
-            session = DriveSession(drive, ctrl, map_profile.name)
+            session = DriveSession(drive, ctrl, map_profile.name) if drive is not None else None
+            sensing = FeedbackSession(ctrl, feedback) if feedback is not None else None
             live = ctrl.step(control_dt)
             mapping_name, clamped_live = map_profile.name, live.clamped
             sim.reset(positions=live.positions, seed=seed)
@@ -163,30 +171,35 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
         xyz, quat, power = np.empty((n_ticks, 3)), np.empty((n_ticks, 4)), np.empty(n_ticks)
         contacts = np.empty((n_ticks, 4), dtype=bool)
         done = 0
+        push_schedule = PushSchedule(pushes)
         for k in range(n_ticks):
-            sim.apply_targets(positions[k] if session is None else live.positions)
+            sim.apply_targets(positions[k] if ctrl is None else live.positions)
+            push_schedule.tick(sim)
             sim.step(substeps)
-            contacts[k] = sim.foot_contacts()[0]
+            contacts[k], forces = sim.foot_contacts()
             pos, orn = sim.base_pose()
             t[k], xyz[k], quat[k], power[k] = sim.sim_time, pos, orn, sim.joint_power()
+            xyz[k, 2] -= sim.terrain.height_at(pos[0], pos[1])
             done = k + 1
             if stop_on_fall and sim.fallen((pos, orn)):
                 break
-            if session is not None:
-                session.tick(sim.sim_time, control_dt, sim)
-                live = cast(LocomotionController, ctrl).step(control_dt)
+            if ctrl is not None:
+                if session is not None:
+                    session.tick(sim.sim_time, control_dt, sim)
+                if sensing is not None:
+                    sensing.tick(sim, forces)
+                live = ctrl.step(control_dt)
                 clamped_live += live.clamped
         wall = time.perf_counter() - started
         metrics = compute_metrics(
             gait=gait, mapping=mapping_name,
-            frequency_hz=cast(TargetTrace, trace).frequency_hz if session is None
-            else cast(LocomotionController, ctrl).frequency_hz,
+            frequency_hz=cast(TargetTrace, trace).frequency_hz if ctrl is None else ctrl.frequency_hz,
             expected_lags={leg: table[gait].lag(leg) for leg in sim.profile.legs},
             t=t[:done], xyz=xyz[:done], quat=quat[:done], power_w=power[:done],
             contact_t=t[:done], contacts=contacts[:done],
             nominal_height=sim.nominal_height, mass_kg=sim.total_mass, warmup_s=warmup_s,
             friction=sim.friction,
-            clamped_targets=(int(cast(TargetTrace, trace).clamped[:done].sum()) if session is None
+            clamped_targets=(int(cast(TargetTrace, trace).clamped[:done].sum()) if ctrl is None
                              else int(clamped_live)),
             debounce_cycles=float(defaults["contact_debounce_cycles"]),
             max_tilt_rad=sim.max_tilt_rad, min_height_fraction=sim.min_height_fraction,

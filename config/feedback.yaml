@@ -1,0 +1,44 @@
+# Sensory feedback of the CPG controller (cpg_core.feedback): foot load -> oscillator phase, body tilt -> joint
+# centres. Every gain 0 (or `enabled: false`) is exactly the open-loop controller. cpg_node reads this file
+# (`sensory_feedback_file`) and can switch the feedback and scale its gains at run time; the sans-ROS runner takes
+# it with `feedback=`.
+#
+# Sensor inputs are stamped with the controller's clock when they arrive. An input older than `timeout_s` is
+# stale: its term fades out linearly over `fade_s` (and back in over `fade_s` when the input returns), so a lost
+# sensor never jumps the targets and never stops the rhythm (the oscillators keep their own frequency).
+enabled: true
+timeout_s: 0.25                 # s without a new input -> that term is stale and fades out
+fade_s: 0.5                     # s for a term to fade fully out (stale, switched off) or back in
+
+phase:
+  # Tegotae-style load feedback per leg (Owaki et al. 2013), on the leg's three oscillators (J1, J2, J3 move
+  # together, so the leg keeps its own intra-leg shape):
+  #     dtheta_leg/dt = (network) - sigma * L_leg * cos(theta_J1 - psi_leg)
+  # L_leg = the leg's share of the weight (its normal force / the sum over the feet; with paw switches 1/k for
+  # each of the k pressed feet), psi_leg = the J1 phase at which the open-loop gait lifts that foot
+  # (liftoff_phase_cycles). A leg still loaded around its lift-off (|phase - psi| < 1/4 cycle) is slowed, so it
+  # keeps supporting; a foot loaded in the second half of its swing (touched down early) is advanced into stance.
+  sigma_rad_s: 6.0              # gain sigma, rad/s (the oscillators run at 2 pi f, 12.6 rad/s at 2 Hz)
+  max_rate_fraction: 0.5        # |feedback phase rate| <= this x the oscillator frequency: no phase ever stops
+  # J1 oscillator phase at lift-off per gait and leg end, cycles in [0, 1): measured open loop with the shipped
+  # mapping (sim_gaits) at 2 Hz on flat ground, 20 s, by `python -m sim_bridge.feedback_calibration`
+  # (circular mean over all lift-offs after a 3 s warm-up). Gaits not listed use `default`.
+  liftoff_phase_cycles:
+    walk: {front: 0.71, hind: 0.79}      # resultant length 0.83 / 0.94
+    trot: {front: 0.85, hind: 0.86}      # 0.86 / 0.75
+    default: {front: 0.78, hind: 0.82}   # pace and bound not measured: between walk and trot
+
+posture:
+  # Vestibular reflex (Kimura's Tekken): trunk roll and pitch (rad, from the imu orientation or, without one,
+  # from the accelerometer's gravity direction) and their rates (rad/s, from angular_velocity when provided) shift
+  # the joint centres. Per joint role, rad of centre per rad of tilt (per rad/s of rate):
+  #     dcentre = side_sign * (roll_gain * roll + roll_rate_gain * roll_rate)
+  #             + fore_sign * (pitch_gain * pitch + pitch_rate_gain * pitch_rate)
+  # side_sign +1 on left legs, -1 on right; fore_sign +1 on front legs, -1 on hind (cpg_core.profile).
+  # Positive roll = left side up (REP 103): positive j3 gains bend the left knees and straighten the right ones.
+  roll_gain: {j1: 0.0, j2: 0.0, j3: 0.0}
+  roll_rate_gain: {j1: 0.0, j2: 0.0, j3: 0.0}
+  pitch_gain: {j1: 0.0, j2: 0.0, j3: 0.0}
+  pitch_rate_gain: {j1: 0.0, j2: 0.0, j3: 0.0}
+  max_correction_rad: 0.25      # |dcentre| of any joint at most this
+  rate_limit_rad_s: 5.0         # the correction moves at most this fast (servo-friendly)
