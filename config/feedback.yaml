@@ -18,7 +18,8 @@ phase:
   # each of the k pressed feet), psi_leg = the J1 phase at which the open-loop gait lifts that foot
   # (liftoff_phase_cycles). A leg still loaded around its lift-off (|phase - psi| < 1/4 cycle) is slowed, so it
   # keeps supporting; a foot loaded in the second half of its swing (touched down early) is advanced into stance.
-  sigma_rad_s: 6.0              # gain sigma, rad/s (the oscillators run at 2 pi f, 12.6 rad/s at 2 Hz)
+  sigma_rad_s: 3.0              # gain sigma, rad/s (the oscillators run at 2 pi f, 12.6 rad/s at 2 Hz); 12
+                                # breaks the trot's pattern (diagonal lags 0.39/0.65 instead of 0/0.5)
   max_rate_fraction: 0.5        # |feedback phase rate| <= this x the oscillator frequency: no phase ever stops
   # J1 oscillator phase at lift-off per gait and leg end, cycles in [0, 1): measured open loop with the shipped
   # mapping (sim_gaits) at 2 Hz on flat ground, 20 s, by `python -m sim_bridge.feedback_calibration`
@@ -36,8 +37,11 @@ posture:
   #             + fore_sign * (pitch_gain * pitch + pitch_rate_gain * pitch_rate)
   # side_sign +1 on left legs, -1 on right; fore_sign +1 on front legs, -1 on hind (cpg_core.profile).
   # Positive roll = left side up (REP 103): positive j3 gains bend the left knees and straighten the right ones.
-  roll_gain: {j1: 0.0, j2: 0.0, j3: 0.0}
-  roll_rate_gain: {j1: 0.0, j2: 0.0, j3: 0.0}
+  # The shipped gains: knees only (pushed over to the left, roll < 0: the left knees straighten, the right ones
+  # bend). Chosen in a short study of lateral pushes (trot and walk, 2 Hz, sim_gaits): j3 2 / 0.2 and 3 / 0.3
+  # raised the largest survived push, j2 (abduction) alone did not, j3 -1 (the other sign) made it worse.
+  roll_gain: {j1: 0.0, j2: 0.0, j3: 3.0}
+  roll_rate_gain: {j1: 0.0, j2: 0.0, j3: 0.3}
   pitch_gain: {j1: 0.0, j2: 0.0, j3: 0.0}
   pitch_rate_gain: {j1: 0.0, j2: 0.0, j3: 0.0}
   max_correction_rad: 0.25      # |dcentre| of any joint at most this

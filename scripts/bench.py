@@ -47,6 +47,7 @@ BENCHMARKS: tuple[Benchmark, ...] = (
     Benchmark("tuner", ("runner_overhead", "tuner_1_worker", "tuner_2_workers"), "runner_overhead.cpu_per_sim_s.bare"),
     Benchmark("soak", ("processes", "goals", "messages", "cpg_gaps_not_in_bare"), "messages.bare"),
     Benchmark("steering", ("straight", "ros", "goals", "open_loop"), "open_loop.runs"),
+    Benchmark("feedback", ("pushes", "rough", "slopes", "flat", "fig5", "open_loop"), "open_loop.runs"),
 )
 
 

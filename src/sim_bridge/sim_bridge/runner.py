@@ -105,7 +105,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
              profile: str = "aibo_ers7", config: str = "sim_physics.yaml", gaits: str = "gaits.yaml",
              sim: AiboSim | None = None, mass_scale: float = 1.0, trace: TargetTrace | None = None,
              drive: Drive | None = None, feedback: Any = None, terrain: Terrain | None = None,
-             pushes: tuple[Push, ...] | list[Push] = ()) -> GaitMetrics:
+             pushes: tuple[Push, ...] | list[Push] = (),
+             on_tick: Callable[[float, LocomotionController], None] | None = None) -> GaitMetrics:
     """Simulate one gait for duration_s (simulated seconds) as fast as possible and measure it.
 
     The controller runs at controller_rate_hz; between two controller ticks the physics runs
@@ -124,6 +125,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
     loop on the simulated foot forces and trunk attitude (sim_bridge.feedback_loop); live too.
     ``terrain`` (sim_bridge.disturbances.Terrain) is the ground of a simulator built here; ``pushes``
     (sim_bridge.feedback_loop.Push) push the trunk at given times. Heights in the metrics are above the ground.
+    ``on_tick(sim time, controller)`` is called every tick with the live controller (to perturb or record it).
     """
     defaults = runner_defaults(config)
     duration_s = float(defaults["duration_s"] if duration_s is None else duration_s)
@@ -142,7 +144,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
         control_dt = substeps * sim.dt
         n_ticks = int(round(duration_s / control_dt))
         session = ctrl = sensing = None
-        if drive is not None or feedback is not None:
+        if drive is not None or feedback is not None or on_tick is not None:
             if trace is not None:
                 raise CpgConfigError("trace", "a trace", "none with a drive or feedback (a closed loop reads the robot)")
             map_profile = mapping if isinstance(mapping, MappingProfile) else load_mapping(mapping, sim.profile)
@@ -188,6 +190,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
                     session.tick(sim.sim_time, control_dt, sim)
                 if sensing is not None:
                     sensing.tick(sim, forces)
+                if on_tick is not None:
+                    on_tick(sim.sim_time, ctrl)
                 live = ctrl.step(control_dt)
                 clamped_live += live.clamped
         wall = time.perf_counter() - started

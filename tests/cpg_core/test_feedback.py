@@ -1,0 +1,151 @@
+"""cpg_core.feedback in the LocomotionController: exact open loop at zero gain, the phase rule's direction,
+stale inputs fading out without stopping the rhythm, and rejected inputs."""
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from cpg_core import CpgConfigError, LocomotionController
+from cpg_core.feedback import feedback_config_from_dict, load_feedback_config, tilt_from_gravity
+
+DT = 0.005
+SHIPPED = load_feedback_config("feedback.yaml")
+ZERO = SHIPPED.scaled(phase=0.0, posture=0.0)
+
+
+def controller(gait: str = "trot") -> LocomotionController:
+    return LocomotionController(gait=gait, mapping="sim_gaits")
+
+
+def feed(ctrl: LocomotionController, loads=(5.0, 0.0, 0.0, 5.0), tilt=(0.1, -0.05, 0.3, 0.2)) -> None:
+    ctrl.feedback.set_loads(loads)
+    ctrl.feedback.set_attitude(*tilt)
+
+
+def test_zero_gains_are_exactly_the_open_loop_controller():
+    plain, closed, off = controller(), controller(), controller()
+    closed.enable_feedback(ZERO)
+    off.enable_feedback(replace(SHIPPED, enabled=False))   # gains set, feedback switched off in the file
+    for k in range(400):   # 2 s, with a gait switch in the middle
+        if k == 200:
+            for c in (plain, closed, off):
+                c.set_gait("walk")
+        expected = plain.step(DT)
+        for c in (closed, off):
+            feed(c)
+            got = c.step(DT)
+            assert np.max(np.abs(got.positions - expected.positions)) <= 1e-12
+            assert np.max(np.abs(got.velocities - expected.velocities)) <= 1e-12
+            assert np.max(np.abs(c.network.theta - plain.network.theta)) <= 1e-12
+    assert closed.feedback.status()["phase"].state == "off"
+
+
+@pytest.mark.parametrize("quarter", [0, 2])
+def test_a_loaded_leg_is_held_near_lift_off_and_advanced_late_in_swing(quarter):
+    # Rule: dtheta/dt += -sigma L cos(theta_J1 - psi). Load only LF where cos > 0 (around its lift-off phase psi)
+    # -> LF falls behind the open-loop controller; half a cycle later (cos < 0) -> LF runs ahead.
+    cfg = replace(SHIPPED.scaled(posture=0.0), sigma_rad_s=8.0, fade_s=0.05)
+    plain, closed = controller(), controller()
+    fb = closed.enable_feedback(cfg)
+    lf = closed.topology.j1["LF"]
+    psi = 2 * math.pi * cfg.liftoff_phase_cycles["trot"]["front"]
+    # start where theta_LF - psi = quarter * pi/2 (0: just at lift-off, cos = 1; 2: half a cycle away, cos = -1)
+    while abs(math.remainder(plain.network.theta[lf] - psi - quarter * math.pi / 2, 2 * math.pi)) > 0.05:
+        plain.step(DT)
+        closed.step(DT)
+    for _ in range(20):   # 0.1 s with the LF foot carrying all the weight
+        fb.set_loads([3.0, 0.0, 0.0, 0.0])
+        plain.step(DT)
+        closed.step(DT)
+    lead = math.remainder(closed.network.theta[lf] - plain.network.theta[lf], 2 * math.pi)
+    assert (lead < -0.05) if quarter == 0 else (lead > 0.05)
+    # the whole leg moves (the term acts on J1, J2 and J3 alike; the body coupling pulls J1 back the most),
+    # the unloaded RF leg much less
+    knee = closed.profile.index(closed.profile.joint("LF", "j3").name)
+    knee_lead = math.remainder(closed.network.theta[knee] - plain.network.theta[knee], 2 * math.pi)
+    assert knee_lead * lead > 0 and abs(knee_lead) >= abs(lead)
+    rf = closed.topology.j1["RF"]
+    assert abs(math.remainder(closed.network.theta[rf] - plain.network.theta[rf], 2 * math.pi)) < abs(lead) / 2
+
+
+def test_a_stale_sensor_fades_its_term_out_and_the_rhythm_goes_on():
+    cfg = replace(SHIPPED, sigma_rad_s=6.0, timeout_s=0.1, fade_s=0.2)
+    ctrl = controller()
+    fb = ctrl.enable_feedback(cfg)
+    for _ in range(60):   # 0.3 s of fresh inputs: both terms fade fully in
+        feed(ctrl)
+        ctrl.step(DT)
+    status = fb.status()
+    assert status["phase"].state == status["posture"].state == "active" and status["phase"].weight == 1.0
+    assert np.any(fb.correction != 0.0)
+    weights = []
+    for _ in range(80):   # 0.4 s without any input
+        ctrl.step(DT)
+        weights.append(fb.status()["phase"].weight)
+    status = fb.status()
+    assert status["phase"].state == status["posture"].state == "stale"
+    assert status["phase"].age_s == pytest.approx(0.4 + DT, abs=1e-9)   # the last input came before a step
+    w = np.array(weights)
+    assert np.all(np.diff(w) <= 0) and w[0] == 1.0 and w[-1] == 0.0   # faded, not dropped: 20 steps at 1.0 ...
+    assert np.max(-np.diff(w)) <= DT / cfg.fade_s + 1e-12             # ... then at most 1/fade_s per second
+    assert not fb.phase_engaged and not np.any(fb.correction)
+    # the rhythm goes on at the oscillators' own frequency
+    lf = ctrl.topology.j1["LF"]
+    before = ctrl.network.theta[lf]
+    ctrl.step(0.05)
+    assert math.remainder(ctrl.network.theta[lf] - before, 2 * math.pi) == pytest.approx(
+        2 * math.pi * 2.0 * 0.05, rel=0.05)
+    # an input back: active again and fading back in
+    feed(ctrl)
+    ctrl.step(DT)
+    assert fb.status()["phase"].state == "active" and 0.0 < fb.status()["phase"].weight < 1.0
+
+
+@pytest.mark.parametrize("loads, match", [
+    ([1.0, float("nan"), 0.0, 0.0], r"foot loads of \['RF'\] = \[nan\] is not allowed: expected finite loads"),
+    ([1.0, 0.0, 0.0], r"foot loads = \[1.0, 0.0, 0.0\] is not allowed: expected 4 numbers in leg order"),
+    ([1.0, -2.0, 0.0, 0.0], r"foot loads of \['RF'\] = \[-2.0\] is not allowed"),
+    (["1", 0, 0, 0], r"foot loads = \['1', 0, 0, 0\] is not allowed"),
+])
+def test_invalid_loads_are_rejected_with_the_reason_and_change_nothing(loads, match):
+    ctrl = controller()
+    fb = ctrl.enable_feedback(SHIPPED)
+    fb.set_loads([1.0, 1.0, 0.0, 0.0])
+    ctrl.step(DT)
+    stamp = fb.terms["phase"].stamp
+    with pytest.raises(CpgConfigError, match=match):
+        fb.set_loads(loads)
+    assert fb.terms["phase"].stamp == stamp and np.array_equal(fb._loads, [0.5, 0.5, 0.0, 0.0])
+
+
+@pytest.mark.parametrize("args, match", [
+    ((float("nan"), 0.0), r"trunk roll = nan is not allowed: expected a finite number in \[-1.5708, 1.5708\] rad"),
+    ((0.0, 4.0), r"trunk pitch = 4.0 is not allowed"),
+    ((0.0, 0.0, 1.0, None), r"trunk rates = \(1.0, None\) is not allowed: expected both"),
+    ((0.0, 0.0, float("inf"), 0.0), r"trunk roll rate = inf is not allowed"),
+])
+def test_invalid_attitudes_are_rejected_with_the_reason(args, match):
+    fb = controller().enable_feedback(SHIPPED)
+    with pytest.raises(CpgConfigError, match=match):
+        fb.set_attitude(*args)
+    assert fb.status()["posture"].state == "waiting"
+
+
+@pytest.mark.parametrize("data, match", [
+    ({"phase": {"sigma_rad_s": -1.0}}, r"phase.sigma_rad_s = -1.0 is not allowed"),
+    ({"posture": {"roll_gain": {"j4": 1.0}}}, r"posture.roll_gain = \{'j4': 1.0\} is not allowed: expected a mapping of"),
+    ({"timeout_s": 0.0}, r"timeout_s = 0.0 is not allowed"),
+    ({"enabled": "yes"}, r"enabled = 'yes' is not allowed: expected true or false"),
+    ({"phase": {"liftoff_phase_cycles": {"trot": {"front": 0.5, "hind": 0.5}}}}, r"liftoff_phase_cycles = .* `default`"),
+])
+def test_invalid_config_is_rejected_with_the_reason(data, match):
+    with pytest.raises(CpgConfigError, match=match):
+        feedback_config_from_dict(data)
+
+
+def test_tilt_from_the_accelerometer():
+    roll, pitch = tilt_from_gravity([0.0, 9.81 * math.sin(0.2), 9.81 * math.cos(0.2)])
+    assert roll == pytest.approx(0.2) and pitch == pytest.approx(0.0)
+    with pytest.raises(CpgConfigError, match="at least 1 m/s"):
+        tilt_from_gravity([0.0, 0.0, 0.0])
