@@ -52,3 +52,9 @@
     feedback: imu                 # heading feedback: imu (sensor_msgs/Imu), odom (nav_msgs/Odometry) or none
     feedback_timeout_s: 0.5       # feedback older than this -> open loop (said on /diagnostics)
     steering_file: steering.yaml  # gains, limits and stride/turn joints; speed map config/speed_map_<mapping>.yaml
+
+    # --- sensory feedback (cpg_ros.sensory_feedback, cpg_core.feedback; README "Sensory feedback") ---
+    sensory_feedback: false       # foot_contacts -> oscillator phases, imu tilt -> joint centres (settable at run time)
+    phase_feedback_gain_scale: 1.0  # factor [0, 3] on the file's phase gain sigma (settable at run time)
+    posture_reflex_gain_scale: 1.0  # factor [0, 3] on the file's posture reflex gains (settable at run time)
+    sensory_feedback_file: feedback.yaml  # (read-only) gains, lift-off phases, timeout and fade (config/)

@@ -27,3 +27,11 @@
     imu_accel_noise_mps2: 0.05      # imu linear acceleration noise, std dev, m/s^2
     imu_accel_bias_mps2: 0.0        # imu linear acceleration bias on every axis, m/s^2
     imu_seed: 0                     # seed of the imu noise
+    # Test conditions (sim_bridge.disturbances; README "Sensory feedback"). The ground: flat, rough (a
+    # heightfield, heights uniform in +-terrain_height_m, from terrain_seed: the same seed, the same ground) or
+    # slope (terrain_slope_deg about y, + = uphill along +x); its grid and extent: physics_config's `terrain`.
+    terrain: flat                   # flat | rough | slope
+    terrain_height_m: 0.01          # rough: heights within +- this, m
+    terrain_seed: 0                 # rough: seed of the heights
+    terrain_slope_deg: 0.0          # slope: incline, deg
+    push_duration_s: 0.1            # a geometry_msgs/Wrench on `push` acts on the trunk this long (sim time), s

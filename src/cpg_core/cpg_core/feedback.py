@@ -224,7 +224,8 @@ class SensoryFeedback:
                      pitch_rate: float | None = None) -> None:
         """Trunk roll and pitch (rad, REP 103) and, if the sensor has them, their rates (rad/s)."""
         lim = MAX_TILT_RAD
-        values = [finite("trunk roll", roll, -lim, lim, unit="rad"), finite("trunk pitch", pitch, -lim, lim, unit="rad")]
+        values = [finite("trunk roll", roll, -lim, lim, unit="rad"),
+                  finite("trunk pitch", pitch, -lim, lim, unit="rad")]
         rates = (roll_rate, pitch_rate)
         if (roll_rate is None) != (pitch_rate is None):
             raise CpgConfigError("trunk rates", rates, "both roll_rate and pitch_rate, or neither")

@@ -70,13 +70,15 @@ from cpg_node_kit.parameters import Derived, declare_parameters  # noqa: E402
 from cpg_node_kit.rejections import RejectionLog  # noqa: E402
 
 from .cmd_vel import CmdVelInput  # noqa: E402
+from .sensory_feedback import PARAMETERS as FEEDBACK_PARAMETERS  # noqa: E402
+from .sensory_feedback import SensoryFeedbackInput  # noqa: E402
 from .timing import RateMonitor, StepClock  # noqa: E402
 from .validation import cdr_string, check_gait, check_number  # noqa: E402
 
 NODE_NAME = "cpg_node"
 PARAMS_FILE = "cpg_node.yaml"
 # Parameters that can change while the node runs; every other parameter is read-only.
-RUNTIME_PARAMETERS = ("gait", "frequency_hz", "amplitude", "rate_hz")
+RUNTIME_PARAMETERS = ("gait", "frequency_hz", "amplitude", "rate_hz") + FEEDBACK_PARAMETERS
 # Parameters whose default is the network file's `commands:` section, the one source of the command ranges.
 COMMAND_RANGES = {
     "frequency_range_hz": Derived(
@@ -128,6 +130,7 @@ class CpgNode(Node):
             raise CpgConfigError("max_tick_advance_s", max_tick_advance_s,
                                  f"at most the network's max_dt_s ({max_dt_s:g} s)")
         self.profile_name = str(p["profile"])
+        self.sensory = SensoryFeedbackInput(self, self.ctrl, p, self._reject)   # foot_contacts, imu -> reflexes
         self._sync_parameters()   # parameters hold the values in force, as doubles where a double is meant
         self._describe_runtime_parameters()
 
@@ -225,6 +228,8 @@ class CpgNode(Node):
             return check_number(name, value, self.amplitude_range)
         if name == "rate_hz":
             return check_number(name, value, self.rate_range_hz, "Hz")
+        if name in FEEDBACK_PARAMETERS:
+            return self.sensory.check(name, value)
         raise CpgConfigError("parameter", name, f"one of {list(RUNTIME_PARAMETERS)} (the others are read-only)")
 
     def _apply(self, name: str, value: Any) -> None:
@@ -238,6 +243,8 @@ class CpgNode(Node):
             self.ctrl.set_amplitude(value)
         elif name == "rate_hz":
             self._set_rate(value)
+        elif name in FEEDBACK_PARAMETERS:
+            self.sensory.apply(name, value)
 
     def _command(self, source: str, name: str, value: Any) -> None:
         try:
@@ -292,6 +299,7 @@ class CpgNode(Node):
                              f"a finite number in [{flo:g}, {fhi:g}]"),
             "amplitude": ("swing scale, 1.0 = nominal (topic cpg/amplitude)", f"a finite number in [{alo:g}, {ahi:g}]"),
             "rate_hz": ("joint_targets publish rate, Hz", f"a finite number in [{rlo:g}, {rhi:g}]"),
+            **self.sensory.descriptions(),
         }
         for name, (description, constraints) in texts.items():
             self.set_descriptor(name, ParameterDescriptor(
@@ -348,6 +356,10 @@ class CpgNode(Node):
         if drive_problems:
             level = WARN
             problems.extend(drive_problems)
+        feedback_problems, feedback_values = self.sensory.diagnostics()
+        if feedback_problems:
+            level = WARN
+            problems.extend(feedback_problems)
         ctrl = self.ctrl
         limiter = ctrl.velocity_limiter
         limits = limiter.stats()
@@ -386,6 +398,7 @@ class CpgNode(Node):
             "use_sim_time": str(bool(self.get_parameter("use_sim_time").value)).lower(),
             **self.rejections.diagnostic_values(),
             **drive_values,
+            **feedback_values,
         }
         status = diagnostic_status(f"{self.get_fully_qualified_name()}: CPG", self.profile_name, level, summary,
                                    values)

@@ -81,6 +81,14 @@ def terrain_from_dict(data: Mapping[str, Any] | None, where: str = "terrain") ->
         slope_deg=finite(f"{where}.slope_deg", data.get("slope_deg", 0.0), -30.0, 30.0, unit="deg"))
 
 
+def terrain_from_parameters(params: Mapping[str, Any], config: Mapping[str, Any] | None) -> Terrain:
+    """sim_node's terrain parameters over the physics config's ``terrain`` section."""
+    data = dict((config or {}).get("terrain") or {})
+    data.update(kind=params["terrain"], height_m=params["terrain_height_m"], seed=params["terrain_seed"],
+                slope_deg=params["terrain_slope_deg"])
+    return terrain_from_dict(data, "terrain parameters")
+
+
 def build_ground(terrain: Terrain, client: int) -> int:
     """Create the ground body of ``terrain`` in a PyBullet client; returns its body id."""
     if terrain.kind == "rough":

@@ -51,8 +51,8 @@ def liftoff_phases(gait: str, duration_s: float = 20.0, mapping: Optional[str] =
         ph = phases[start:, i][lifts] % 1.0
         out[leg] = circular_mean_cycles(ph)
         ends["front" if ctrl.profile.is_front(leg) else "hind"].extend(ph.tolist())
-    for end, ph in ends.items():
-        out[end] = circular_mean_cycles(np.array(ph))
+    for end, values in ends.items():
+        out[end] = circular_mean_cycles(np.array(values))
     return out
 
 

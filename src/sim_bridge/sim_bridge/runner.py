@@ -146,7 +146,8 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
         session = ctrl = sensing = None
         if drive is not None or feedback is not None or on_tick is not None:
             if trace is not None:
-                raise CpgConfigError("trace", "a trace", "none with a drive or feedback (a closed loop reads the robot)")
+                raise CpgConfigError("trace", "a trace",
+                                     "none with a drive or feedback (a closed loop reads the robot)")
             map_profile = mapping if isinstance(mapping, MappingProfile) else load_mapping(mapping, sim.profile)
             ctrl = make_controller(gait, map_profile, sim.profile, gaits, frequency_hz, amplitude)
             session = DriveSession(drive, ctrl, map_profile.name) if drive is not None else None

@@ -37,6 +37,7 @@ from typing import Any, Optional  # noqa: E402
 import numpy as np  # noqa: E402
 from builtin_interfaces.msg import Time as TimeMsg  # noqa: E402
 from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
+from geometry_msgs.msg import Wrench  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
 from rclpy.clock import Clock, ClockType  # noqa: E402
 from rclpy.node import Node  # noqa: E402
@@ -79,10 +80,12 @@ class SimNode(Node):
         self._validate(p)
         self.params = p
         # Imported here so a bad parameter is reported before PyBullet starts.
+        from .disturbances import terrain_from_parameters
         from .physics import AiboSim
 
         self.profile = load_robot_profile(p["profile"])
-        self.sim = AiboSim(profile=p["profile"], config=p["physics_config"], gui=p["gui"])
+        terrain = terrain_from_parameters(p, load_yaml(p["physics_config"]))
+        self.sim = AiboSim(profile=p["profile"], config=p["physics_config"], gui=p["gui"], terrain=terrain)
         self._sim_closed = False
         try:
             self._start(p)
@@ -131,6 +134,7 @@ class SimNode(Node):
         self.pub_odom = self.create_publisher(Odometry, "odom", 10)
         self.pub_contacts = self.create_publisher(JointState, "foot_contacts", 10)
         self.pub_imu = self.create_publisher(Imu, "imu", 10)
+        self.create_subscription(Wrench, "push", self._on_push, 10)
         self.imu_model = ImuModel(ImuNoise(p["imu_orientation_noise_rad"], p["imu_gyro_noise_rad_s"],
                                            p["imu_gyro_bias_z_rad_s"], p["imu_accel_noise_mps2"],
                                            p["imu_accel_bias_mps2"], p["imu_seed"]),
@@ -160,11 +164,24 @@ class SimNode(Node):
             f"{'GUI' if p['gui'] else 'headless'}")
 
     # ----------------------------------------------------------------------------------------------- parameters
+    def _on_push(self, msg: Wrench) -> None:
+        """A push on the trunk (trunk frame, N and N m) for push_duration_s of simulated time."""
+        f, t = msg.force, msg.torque
+        try:
+            with self._sim_lock:
+                self.sim.push((f.x, f.y, f.z), self.params["push_duration_s"], (t.x, t.y, t.z))
+        except CpgConfigError as exc:
+            self.rejections.reject(exc.parameter, str(exc), what="push message", consequence="no push")
+            return
+        self.get_logger().info(f"push: force {[f.x, f.y, f.z]} N, torque {[t.x, t.y, t.z]} N m for "
+                               f"{self.params['push_duration_s']:g} s")
+
     @staticmethod
     def _validate(p: dict[str, Any]) -> None:
         for name in ("state_rate_hz", "clock_rate_hz", "diagnostics_period_s", "watchdog_timeout_s", "max_lag_s",
                      "reject_log_period_s"):
             finite(name, p[name], 0.0, lo_open=True)
+        finite("push_duration_s", p["push_duration_s"], 0.0, 10.0, lo_open=True, unit="s")
         rtf = finite("real_time_factor", p["real_time_factor"], 0.0,
                      allowed="a finite number >= 0 (0 = as fast as possible)")
         if not p["sim_time"] and rtf != 1.0:
