@@ -151,19 +151,22 @@ def fig5(pool: ProcessPoolExecutor, args: argparse.Namespace) -> dict:
     return dict(zip(MODES, pool.map(relock, jobs)))
 
 
+PARTS = {"flat": flat, "fig5": fig5, "pushes": push_sweep, "slopes": slopes, "rough": rough}
+
+
 def _fmt(v: Optional[float], spec: str = ".2f") -> str:
     return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, spec)
 
 
 def table(res: dict) -> str:
     rows = ["| part | gait | condition | open loop | feedback | goal |", "|---|---|---|---|---|---|"]
-    for gait in GAITS:
+    for gait in GAITS if "pushes" in res else ():
         o, f = res["pushes"][f"{gait}/open"], res["pushes"][f"{gait}/feedback"]
         lo, lf = o["largest_survived_ns"], f["largest_survived_ns"]
         ratio = f" ({lf / lo:.2f}x)" if lo and lf else ""
         rows.append(f"| push, {res['sizes']['phases']} phases | {gait} | lateral, 0.1 s | {_fmt(lo)} N s | "
                     f"{_fmt(lf)} N s{ratio} | >= 1.5x open |")
-    for key, r in res["rough"].items():
+    for key, r in res.get("rough", {}).items():
         height, gait, mode = key.split("/")
         if mode != "open":
             continue
@@ -171,7 +174,7 @@ def table(res: dict) -> str:
         rows.append(f"| rough +-{height}, {res['sizes']['seeds']} seeds x {res['sizes']['rough_duration_s']:g} s | "
                     f"{gait} | falls, worst lag error | {r['falls']}/{r['runs']}, {_fmt(r['worst_lag_error'], '.3f')} | "
                     f"{f['falls']}/{f['runs']}, {_fmt(f['worst_lag_error'], '.3f')} | no new falls, lags <= 0.1 |")
-    for key, r in res["slopes"].items():
+    for key, r in res.get("slopes", {}).items():
         deg, gait, mode = key.split("/")
         if mode != "open":
             continue
@@ -182,11 +185,13 @@ def table(res: dict) -> str:
                     f"{math.degrees(x['pitch_rms_about_mean_rad']):.2f} deg")
         rows.append(f"| slope {deg}, {res['sizes']['slope_duration_s']:g} s | {gait} | v, pitch RMS | {cell(r)} | "
                     f"{cell(f)} | no fall, v > 0, pitch below open |")
-    for gait in GAITS:
+    for gait in GAITS if "flat" in res else ():
         o, f = res["flat"][f"{gait}/open"], res["flat"][f"{gait}/feedback"]
         rel = (f["v_mps"] / o["v_mps"] - 1.0) * 100 if o["v_mps"] else math.nan
         rows.append(f"| flat, {res['sizes']['flat_duration_s']:g} s | {gait} | v | {o['v_mps']:+.3f} m/s | "
                     f"{f['v_mps']:+.3f} m/s ({rel:+.0f} %) | within 10 % |")
+    if "fig5" not in res:
+        return "\n".join(rows)
     o, f = res["fig5"]["open"], res["fig5"]["feedback"]
     rows.append(f"| Fig. 5, LF held 0.1 s | walk | re-lock < {RELOCK_TOLERANCE_RAD} rad | {o['relock_s']:.2f} s | "
                 f"{f['relock_s']:.2f} s | reported |")
@@ -198,10 +203,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", metavar="PATH")
     ap.add_argument("--quick", action="store_true", help="one of everything, about a second each")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--parts", nargs="+", default=list(PARTS), choices=list(PARTS))
     ap.add_argument("--phases", type=int, default=10)
     ap.add_argument("--push-start", type=float, default=0.3)
     ap.add_argument("--push-step", type=float, default=0.1)
-    ap.add_argument("--push-max", type=float, default=1.5)
+    ap.add_argument("--push-max", type=float, default=3.0, help="N s (the open-loop trot survives 1.4)")
     ap.add_argument("--push-at", type=float, default=3.0, help="s of walking before the push window")
     ap.add_argument("--push-after", type=float, default=2.0, help="s after the push that must pass without a fall")
     ap.add_argument("--heights", type=float, nargs="+", default=[0.01, 0.02])
@@ -221,12 +227,11 @@ def main(argv: list[str] | None = None) -> int:
                                      "slope_duration_s": a.slope_duration, "flat_duration_s": a.flat_duration,
                                      "push_step_ns": a.push_step, "push_after_s": a.push_after}}
     with ProcessPoolExecutor(max_workers=max(1, a.workers)) as pool:
-        for part, fn in (("flat", flat), ("fig5", fig5), ("pushes", push_sweep), ("slopes", slopes),
-                         ("rough", rough)):
+        for part in a.parts:
             print(f"{part} ...", flush=True)
-            res[part] = fn(pool, a)
-    res["open_loop"] = {"runs": sum(1 for k in res["flat"] if k.endswith("/open")),
-                        "flat_v_mps": {g: res["flat"][f"{g}/open"]["v_mps"] for g in GAITS}}
+            res[part] = PARTS[part](pool, a)
+    # the same-run baseline: how many open-loop conditions ran
+    res["open_loop"] = {"runs": sum(1 for p in a.parts for k in res[p] if k.endswith("open"))}
     res["wall_s"] = time.time() - started
     print(table(res))
     write_json(a.json, res)

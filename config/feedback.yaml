@@ -38,11 +38,15 @@ posture:
   # side_sign +1 on left legs, -1 on right; fore_sign +1 on front legs, -1 on hind (cpg_core.profile).
   # Positive roll = left side up (REP 103): positive j3 gains bend the left knees and straighten the right ones.
   # The shipped gains: knees only (pushed over to the left, roll < 0: the left knees straighten, the right ones
-  # bend). Chosen in a short study of lateral pushes (trot and walk, 2 Hz, sim_gaits): j3 2 / 0.2 and 3 / 0.3
-  # raised the largest survived push, j2 (abduction) alone did not, j3 -1 (the other sign) made it worse.
+  # bend), beyond a dead band that leaves the gait's own sway alone (the walk rolls +-0.2 rad every stride).
+  # Chosen in a short study of lateral pushes (2 Hz, sim_gaits, 4-5 push phases per value): j3 2 / 0.2 and
+  # 3 / 0.3 raised the largest push the walk survived, j2 (abduction) alone did not, j3 -1 (the other sign)
+  # made it worse; without the dead band the reflex fought every stride (flat trot 0.04 m/s instead of 0.19).
   roll_gain: {j1: 0.0, j2: 0.0, j3: 3.0}
   roll_rate_gain: {j1: 0.0, j2: 0.0, j3: 0.3}
   pitch_gain: {j1: 0.0, j2: 0.0, j3: 0.0}
   pitch_rate_gain: {j1: 0.0, j2: 0.0, j3: 0.0}
+  tilt_deadband_rad: 0.2        # |roll|, |pitch| up to this are no error (each input less this, sign kept)
+  rate_deadband_rad_s: 1.5      # the same for the rates, rad/s
   max_correction_rad: 0.25      # |dcentre| of any joint at most this
   rate_limit_rad_s: 5.0         # the correction moves at most this fast (servo-friendly)

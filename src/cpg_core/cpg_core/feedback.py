@@ -49,6 +49,8 @@ class FeedbackConfig:
     pitch_rate_gain: Mapping[str, float] = field(default_factory=lambda: dict.fromkeys(ROLES, 0.0))
     max_correction_rad: float = 0.25
     rate_limit_rad_s: float = 5.0
+    tilt_deadband_rad: float = 0.0
+    rate_deadband_rad_s: float = 0.0
 
     def scaled(self, phase: float = 1.0, posture: float = 1.0) -> "FeedbackConfig":
         """The same config with the phase gain times ``phase`` and every posture gain times ``posture``."""
@@ -107,7 +109,11 @@ def feedback_config_from_dict(data: Mapping[str, Any], where: str = "feedback") 
         max_correction_rad=finite(f"{where}.posture.max_correction_rad", posture.get("max_correction_rad", 0.25),
                                   0.0, 1.0, unit="rad"),
         rate_limit_rad_s=finite(f"{where}.posture.rate_limit_rad_s", posture.get("rate_limit_rad_s", 5.0), 0.0,
-                                1000.0, lo_open=True, unit="rad/s"))
+                                1000.0, lo_open=True, unit="rad/s"),
+        tilt_deadband_rad=finite(f"{where}.posture.tilt_deadband_rad", posture.get("tilt_deadband_rad", 0.0),
+                                 0.0, 1.0, unit="rad"),
+        rate_deadband_rad_s=finite(f"{where}.posture.rate_deadband_rad_s", posture.get("rate_deadband_rad_s", 0.0),
+                                   0.0, 100.0, unit="rad/s"))
 
 
 def load_feedback_config(name_or_path: "str | os.PathLike | FeedbackConfig" = "feedback.yaml") -> FeedbackConfig:
@@ -183,6 +189,8 @@ class SensoryFeedback:
         gains[2:] *= self._fore
         self._posture_gains = gains              # (4, n): per joint, applied to (roll, roll rate, pitch, pitch rate)
         self._has_posture_gain = bool(np.any(gains != 0.0)) and config.max_correction_rad > 0
+        tilt_band, rate_band = config.tilt_deadband_rad, config.rate_deadband_rad_s
+        self._deadband = np.array([tilt_band, rate_band, tilt_band, rate_band])   # the gains' row order
         self.set_gait(self._gait)
 
     def set_gait(self, gait: str) -> None:
@@ -269,7 +277,9 @@ class SensoryFeedback:
         if w == 0.0 and not self.correction.any():
             return
         lim = self.config.max_correction_rad
-        target = np.clip(w * (self._tilt @ self._posture_gains), -lim, lim)
+        band = self._deadband
+        tilt = np.sign(self._tilt) * np.maximum(np.abs(self._tilt) - band, 0.0)   # the gait's own sway is no error
+        target = np.clip(w * (tilt @ self._posture_gains), -lim, lim)
         step = self.config.rate_limit_rad_s * h
         self.correction = self.correction + np.clip(target - self.correction, -step, step)
 
