@@ -158,6 +158,16 @@ def _fmt(v: Optional[float], spec: str = ".2f") -> str:
     return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, spec)
 
 
+def _pairs(section: dict) -> list[tuple[str, str, dict, dict]]:
+    """(condition, gait, open-loop result, feedback result) of a section keyed "condition/gait/mode"."""
+    out = []
+    for key, r in section.items():
+        condition, gait, mode = key.split("/")
+        if mode == "open":
+            out.append((condition, gait, r, section[f"{condition}/{gait}/feedback"]))
+    return out
+
+
 def table(res: dict) -> str:
     rows = ["| part | gait | condition | open loop | feedback | goal |", "|---|---|---|---|---|---|"]
     for gait in GAITS if "pushes" in res else ():
@@ -166,20 +176,11 @@ def table(res: dict) -> str:
         ratio = f" ({lf / lo:.2f}x)" if lo and lf else ""
         rows.append(f"| push, {res['sizes']['phases']} phases | {gait} | lateral, 0.1 s | {_fmt(lo)} N s | "
                     f"{_fmt(lf)} N s{ratio} | >= 1.5x open |")
-    for key, r in res.get("rough", {}).items():
-        height, gait, mode = key.split("/")
-        if mode != "open":
-            continue
-        f = res["rough"][f"{height}/{gait}/feedback"]
+    for height, gait, r, f in _pairs(res.get("rough", {})):
         rows.append(f"| rough +-{height}, {res['sizes']['seeds']} seeds x {res['sizes']['rough_duration_s']:g} s | "
                     f"{gait} | falls, worst lag error | {r['falls']}/{r['runs']}, {_fmt(r['worst_lag_error'], '.3f')} | "
                     f"{f['falls']}/{f['runs']}, {_fmt(f['worst_lag_error'], '.3f')} | no new falls, lags <= 0.1 |")
-    for key, r in res.get("slopes", {}).items():
-        deg, gait, mode = key.split("/")
-        if mode != "open":
-            continue
-        f = res["slopes"][f"{deg}/{gait}/feedback"]
-
+    for deg, gait, r, f in _pairs(res.get("slopes", {})):
         def cell(x: dict) -> str:
             return (f"{'FELL ' if x['fell'] else ''}{x['v_mps']:+.3f} m/s, pitch "
                     f"{math.degrees(x['pitch_rms_about_mean_rad']):.2f} deg")

@@ -18,7 +18,7 @@ def controller(gait: str = "trot") -> LocomotionController:
     return LocomotionController(gait=gait, mapping="sim_gaits")
 
 
-def feed(ctrl: LocomotionController, loads=(5.0, 0.0, 0.0, 5.0), tilt=(0.1, -0.05, 0.3, 0.2)) -> None:
+def feed(ctrl: LocomotionController, loads=(5.0, 0.0, 0.0, 5.0), tilt=(0.3, -0.25, 2.0, 1.8)) -> None:
     ctrl.feedback.set_loads(loads)
     ctrl.feedback.set_attitude(*tilt)
 
