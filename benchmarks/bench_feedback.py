@@ -101,8 +101,8 @@ def rough(pool: ProcessPoolExecutor, args: argparse.Namespace) -> dict:
                     "falls": sum(r["fell"] for r in runs), "runs": len(runs),
                     "fell_seeds": [s for s, r in enumerate(runs) if r["fell"]],
                     "worst_lag_error": max(lag) if lag else None, "runs_detail": runs}
-                print(f"  rough +-{height * 100:g} cm {gait:5s} {mode:8s}: falls {out[f'{height * 100:g}cm/{gait}/{mode}']['falls']}"
-                      f"/{len(runs)}", flush=True)
+                falls = out[f"{height * 100:g}cm/{gait}/{mode}"]["falls"]
+                print(f"  rough +-{height * 100:g} cm {gait:5s} {mode:8s}: falls {falls}/{len(runs)}", flush=True)
     return out
 
 
@@ -178,7 +178,8 @@ def table(res: dict) -> str:
                     f"{_fmt(lf)} N s{ratio} | >= 1.5x open |")
     for height, gait, r, f in _pairs(res.get("rough", {})):
         rows.append(f"| rough +-{height}, {res['sizes']['seeds']} seeds x {res['sizes']['rough_duration_s']:g} s | "
-                    f"{gait} | falls, worst lag error | {r['falls']}/{r['runs']}, {_fmt(r['worst_lag_error'], '.3f')} | "
+                    f"{gait} | falls, worst lag error | {r['falls']}/{r['runs']}, "
+                    f"{_fmt(r['worst_lag_error'], '.3f')} | "
                     f"{f['falls']}/{f['runs']}, {_fmt(f['worst_lag_error'], '.3f')} | no new falls, lags <= 0.1 |")
     for deg, gait, r, f in _pairs(res.get("slopes", {})):
         def cell(x: dict) -> str:
@@ -220,7 +221,8 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     if a.quick:
         a.phases, a.push_start, a.push_max, a.push_at, a.push_after = 1, 0.2, 0.2, 0.5, 0.5
-        a.heights, a.seeds, a.rough_duration, a.slopes, a.slope_duration, a.flat_duration = [0.01], 1, 1.0, [5.0], 1.0, 1.0
+        a.heights, a.seeds, a.rough_duration, a.slopes = [0.01], 1, 1.0, [5.0]
+        a.slope_duration = a.flat_duration = 1.0
     started = time.time()
     res: dict[str, Any] = {"benchmark": "feedback", "quick": a.quick, "frequency_hz": FREQUENCY_HZ,
                            "feedback_file": FEEDBACK_FILE,
@@ -231,6 +233,7 @@ def main(argv: list[str] | None = None) -> int:
         for part in a.parts:
             print(f"{part} ...", flush=True)
             res[part] = PARTS[part](pool, a)
+            write_json(a.json, res)   # partial results survive a stopped run
     # the same-run baseline: how many open-loop conditions ran
     res["open_loop"] = {"runs": sum(1 for p in a.parts for k in res[p] if k.endswith("open"))}
     res["wall_s"] = time.time() - started

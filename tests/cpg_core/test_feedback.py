@@ -134,10 +134,12 @@ def test_invalid_attitudes_are_rejected_with_the_reason(args, match):
 
 @pytest.mark.parametrize("data, match", [
     ({"phase": {"sigma_rad_s": -1.0}}, r"phase.sigma_rad_s = -1.0 is not allowed"),
-    ({"posture": {"roll_gain": {"j4": 1.0}}}, r"posture.roll_gain = \{'j4': 1.0\} is not allowed: expected a mapping of"),
+    ({"posture": {"roll_gain": {"j4": 1.0}}},
+     r"posture.roll_gain = \{'j4': 1.0\} is not allowed: expected a mapping of"),
     ({"timeout_s": 0.0}, r"timeout_s = 0.0 is not allowed"),
     ({"enabled": "yes"}, r"enabled = 'yes' is not allowed: expected true or false"),
-    ({"phase": {"liftoff_phase_cycles": {"trot": {"front": 0.5, "hind": 0.5}}}}, r"liftoff_phase_cycles = .* `default`"),
+    ({"phase": {"liftoff_phase_cycles": {"trot": {"front": 0.5, "hind": 0.5}}}},
+     r"liftoff_phase_cycles = .* `default`"),
 ])
 def test_invalid_config_is_rejected_with_the_reason(data, match):
     with pytest.raises(CpgConfigError, match=match):

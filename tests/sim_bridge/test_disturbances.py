@@ -24,7 +24,8 @@ def test_rough_ground_is_the_seeded_heightfield_and_the_robot_stands_on_it():
     with AiboSim(terrain=terrain) as sim:
         sim.reset()
         # grid vertices: the surface passes exactly through each cell's height
-        for x, y in [(-2.0 + 37 * 0.04, -7.0 + 101 * 0.04), (-2.0 + 63 * 0.04, 0.0), (-2.0 + 400 * 0.04, -7.0 + 250 * 0.04)]:
+        vertices = [(37, 101), (63, 175), (400, 250)]   # (column along x, row along y), away from the robot
+        for x, y in [(-2.0 + j * 0.04, -7.0 + i * 0.04) for j, i in vertices]:
             assert ground_z(sim, x, y) == pytest.approx(terrain.height_at(x, y), abs=1e-4)
         heights = [terrain.height_at(x, 0.3) for x in np.linspace(0, 5, 50)]
         assert 0.015 < max(heights) <= 0.02 and -0.02 <= min(heights) < -0.015
