@@ -27,6 +27,8 @@ Commands
   ``cpg/gait`` std_msgs/String, ``cpg/frequency`` std_msgs/Float64 (gait cycle frequency, Hz),
   ``cpg/amplitude`` std_msgs/Float64 (1.0 = nominal swing), services ``cpg/stop`` and ``cpg/start``
   (std_srvs/Trigger: ramp the swing to zero and hold the stance pose / ramp it back).
+Sensed (sensory feedback, cpg_ros.sensory_feedback, off unless ``sensory_feedback``): ``foot_contacts``
+  sensor_msgs/JointState (foot loads -> oscillator phases) and ``imu`` sensor_msgs/Imu (trunk tilt -> joint centres).
   Parameters ``gait``, ``frequency_hz``, ``amplitude`` and ``rate_hz`` can also be set with ``ros2 param set``
   (an integer is accepted for the floating-point ones); a topic command updates the parameter too, so
   ``ros2 param get`` always shows the value in force.

@@ -211,6 +211,7 @@ class AiboSim:
             noise = float(self._reset_cfg.get("noise_rad", 0.0))
             q0 = q0 + np.random.default_rng(seed).uniform(-noise, noise, q0.shape)
         q0 = np.clip(q0, self.lower, self.upper)
+        self._push = None   # a push in progress ends with the reset
         self.set_base_pose([0, 0, 0.3], [0, 0, 0, 1])
         pb.resetBaseVelocity(self.robot, [0, 0, 0], [0, 0, 0], physicsClientId=c)
         for j, q in zip(self._jidx, q0):
