@@ -7,7 +7,9 @@ It starts the executables exactly as `ros2 run` finds them, then plays a script 
 String/Float64 topic messages and Trigger service calls as `ros2 topic pub` / `ros2 service call`):
 walk -> trot -> pace -> bound -> walk, with a frequency and an amplitude change, then a stop. It prints progress,
 a per-gait table at the end, and writes a report folder (PNG plots + summary.md).
-The CPG node and its commands are identical for both bridges: only the bridge processes differ.
+The CPG node and its commands are identical for both bridges: only the bridge processes differ. With the
+simulator the graph runs on simulated time (sim_node publishes /clock; cpg_node and this driver follow it), so the
+plan's times and the 10 Hz cmd_vel streams are robot seconds however fast this machine simulates.
 """
 from __future__ import annotations
 
@@ -18,12 +20,14 @@ import os
 import sys
 import time
 from dataclasses import dataclass, field
+from typing import Callable
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
 
 import rclpy  # noqa: E402
+import rclpy.parameter  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 
 from demo_plan import Step, load_plan, settle_seconds  # noqa: E402
@@ -77,19 +81,22 @@ def start_graph(graph: Graph, bridge: str, sim_time: bool = False) -> None:
         graph.start("aibo_bridge", "aibo_node", ["--ros-args", "-p", f"port:={port}"])
 
 
-def run_plan(recorder: Recorder, executor: SingleThreadedExecutor, plan: list[Step]) -> None:
-    t0 = time.monotonic()
+def run_plan(recorder: Recorder, executor: SingleThreadedExecutor, plan: list[Step],
+             now: Callable[[], float] = time.monotonic) -> None:
+    """Send each step at its time on `now` (the driver node's clock: the simulator's on simulated time, so the
+    plan's durations, and the 10 Hz streams' timers, are robot seconds however fast the machine simulates)."""
+    t0 = now()
     for step in plan:
-        while time.monotonic() - t0 < step.at_s:
+        while now() - t0 < step.at_s:
             executor.spin_once(timeout_sec=0.02)
-        print(f"[{time.monotonic() - t0:5.1f} s] {step.command}    {recorder.progress_line()}", flush=True)
+        print(f"[{now() - t0:5.1f} s] {step.command}    {recorder.progress_line()}", flush=True)
         recorder.send(step)
         recorder.mark(step)
     # Let the last segment run to the plan's end.
     end = t0 + plan[-1].at_s + plan[-1].hold_s
-    while time.monotonic() < end:
+    while now() < end:
         executor.spin_once(timeout_sec=0.02)
-    print(f"[{time.monotonic() - t0:5.1f} s] done    {recorder.progress_line()}", flush=True)
+    print(f"[{now() - t0:5.1f} s] done    {recorder.progress_line()}", flush=True)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -115,7 +122,9 @@ def main(argv: list[str] | None = None) -> int:
 
     graph = Graph()
     rclpy.init()
-    node = rclpy.create_node("demo_driver")
+    on_sim_clock = args.sim_time and args.bridge == "sim"
+    node = rclpy.create_node("demo_driver", parameter_overrides=[
+        rclpy.parameter.Parameter("use_sim_time", value=on_sim_clock)])
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     recorder = Recorder(node, bridge=args.bridge)
@@ -124,7 +133,8 @@ def main(argv: list[str] | None = None) -> int:
         start_graph(graph, args.bridge, args.sim_time)
         recorder.wait_for_data(executor, timeout=30.0)
         print(f"Driving the robot ({plan[-1].at_s + plan[-1].hold_s:.0f} s):", flush=True)
-        run_plan(recorder, executor, plan)
+        run_plan(recorder, executor, plan,
+                 (lambda: node.get_clock().now().nanoseconds * 1e-9) if on_sim_clock else time.monotonic)
     finally:
         exit_codes = graph.stop()
         executor.remove_node(node)

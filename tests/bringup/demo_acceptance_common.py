@@ -18,7 +18,7 @@ def run_demo(bridge: str, out: Path) -> str:
     env = dict(os.environ, MPLBACKEND="Agg", ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     proc = subprocess.run([sys.executable, str(REPO / "scripts" / "demo.py"), "--bridge", bridge,
                            "--time-scale", TIME_SCALE, "--out", str(out)],
-                          capture_output=True, text=True, timeout=120, env=env)
+                          capture_output=True, text=True, timeout=240, env=env)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert "Traceback" not in proc.stderr, proc.stderr[-3000:]
     return proc.stdout

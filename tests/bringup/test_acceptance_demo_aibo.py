@@ -7,7 +7,7 @@ import pytest
 
 from demo_acceptance_common import check_drives_like_a_user, check_report, run_demo, table_rows
 
-pytestmark = [pytest.mark.ros, pytest.mark.timeout(150)]
+pytestmark = [pytest.mark.ros, pytest.mark.timeout(300)]
 
 
 def test_demo_with_aibo_node_and_the_mock_robot_uses_the_same_cpg_commands(tmp_path):

@@ -8,7 +8,7 @@ import pytest
 
 from demo_acceptance_common import SIM_CLOCK, check_drives_like_a_user, check_report, run_demo, table_rows
 
-pytestmark = [pytest.mark.ros, pytest.mark.sim, pytest.mark.timeout(150)]
+pytestmark = [pytest.mark.ros, pytest.mark.sim, pytest.mark.timeout(300)]
 
 
 def test_demo_with_sim_node_drives_every_gait_and_writes_the_report(tmp_path):
