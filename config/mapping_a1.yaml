@@ -7,8 +7,8 @@
 # tuner (config/tuning/a1_trot.yaml, 2026-12-15, --workers 1, 420 s per slice, 10 s runs at friction 0.9):
 #   tune_gait a1_trot --frequency 2.5: 64 trials (32 pruned); trial 0 (these values) feasible at 0.301 m/s, lag
 #     error 0.020; the best, trial 28, 0.313 m/s with 8 values changed: within noise, these kept.
-#   tune_gait a1_trot --frequency 3.0: 29 trials; best feasible trial 10 at 0.261 m/s, slower than the hand-found
-#     fast trot below (0.94 m/s over 30 s), which the study's box (knee leads 0.25-0.5) did not contain.
+#   tune_gait a1_trot --frequency 3.0: 29 trials; best feasible trial 10 at 0.261 m/s, slower than these values
+#     (0.39 m/s over 30 s); the faster variant under `gaits.trot` (not shipped) lies outside its box.
 # Over 30 s at 2.0 / 2.5 / 3.0 Hz every walk and trot cell is on its pattern (README "More robots").
 # Why the joints' values (the trot's below 3 Hz; pace and bound use them untuned):
 # - knee lead 0.4 cycle (0.35 at 2.5 Hz, where 0.4 put the hind feet 0.06 off): 0.3 and 0.45 put the hind feet 0.2-0.3 cycle off the trot; 0.35 is on it at 3 Hz
@@ -27,19 +27,9 @@ joints:
   j2: {centre_deg: 0.0, gain_deg: 0.0, lead_cycles: 0.0, polarity: 1}
   j3: {centre_deg: -90.0, gain_deg: 6.0, lead_cycles: {frequency_hz: [2.0, 2.5, 3.0], values: [0.4, 0.35, 0.4]}, polarity: -1}
 gaits:
-  # trot at 3 Hz: the knee swings 10 deg and the hind knees lead less than the front ones (0.13 vs 0.2 cycle):
-  # hand scan, 8 s at 3 Hz: front = hind lead 0.2 ran at 0.88 m/s with the hind feet 0.16 cycle early, hind lead
-  # 0.05 / 0.1 put them 0.12-0.16 late, 0.13: on the pattern (lag error 0.013) at 0.98 m/s (Froude 0.25).
-  # Below 2.5 Hz the knee keeps 6 deg and both pairs the joints' leads (2.5 Hz: tune_gait a1_trot --frequency 2.5
-  # found nothing better than these base values within noise, see the header).
-  trot:
-    joints:
-      j3: {gain_deg: {frequency_hz: [2.5, 3.0], values: [6.0, 10.0]}}
-    legs:
-      LF: {j3: {lead_cycles: {frequency_hz: [2.0, 2.5, 3.0], values: [0.4, 0.35, 0.2]}}}
-      RF: {j3: {lead_cycles: {frequency_hz: [2.0, 2.5, 3.0], values: [0.4, 0.35, 0.2]}}}
-      RH: {j3: {lead_cycles: {frequency_hz: [2.0, 2.5, 3.0], values: [0.4, 0.35, 0.13]}}}
-      LH: {j3: {lead_cycles: {frequency_hz: [2.0, 2.5, 3.0], values: [0.4, 0.35, 0.13]}}}
+  # trot: the joints' values. NOT shipped: a faster 3 Hz variant found by hand (knee 10 deg, hind knees leading
+  # 0.13 cycle, front 0.2; 30 s: 0.94 m/s, Froude 0.23, lags within 0.013) is not a trot: its front toes touch
+  # the floor 1 % of the time (5 touchdowns in 27 s), the hind pair carries the trunk (README "More robots").
   # walk (lateral sequence, lags 0.5/0.25/0.75): a larger knee swing leading less; hand scan at 2 Hz, 8 s:
   # knee 10 deg / lead 0.2 on the pattern (lag error 0.007, 0.46 m/s); leads 0.15 and 0.25 fell, 14 deg fell.
   walk:

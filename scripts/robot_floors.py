@@ -3,8 +3,9 @@
     python scripts/robot_floors.py reports/robots/a1.json reports/robots/mini_cheetah.json
 
 Froude number = v^2 / (g * leg length), the leg length from the profile (simulation.leg_length_m). Floors:
-no fall, every footfall lag within 0.05 cycle of the gait table, and for the trot Froude >= 0.2 and roll/pitch
-RMS <= 4 deg (pace and bound: reported, not judged).
+no fall, every footfall lag within 0.05 cycle of the gait table, every foot on the ground at least 10 % of the
+time (a gait on four feet: "feet" otherwise), and for the trot Froude >= 0.2 and roll/pitch RMS <= 4 deg (pace
+and bound: reported, not judged).
 """
 from __future__ import annotations
 
@@ -20,12 +21,15 @@ from sim_bridge.robot_model import sim_model
 LAG_TOLERANCE = 0.05
 TROT_MIN_FROUDE = 0.2
 TROT_MAX_TILT_DEG = 4.0
+MIN_FOOT_DUTY = 0.1          # every foot on the ground at least this fraction of the time: a gait of four feet
 
 
 def misses(c: dict, froude: float) -> list[str]:
     out = []
     if c["fell"]:
         out.append("fell")
+    if min((d for d in c["duty_factor"].values() if d is not None), default=0.0) < MIN_FOOT_DUTY:
+        out.append("feet")
     err = c["max_lag_error"]
     if err is None or err > LAG_TOLERANCE:
         out.append("lags")
@@ -44,8 +48,8 @@ def rows(grid: dict) -> list[str]:
     for c in grid["cells"]:
         v = c["forward_speed_mps"] if c["forward_speed_mps"] is not None else float("nan")
         froude = v * abs(v) / (GRAVITY * leg)
+        duty_legs = "/".join("-" if d is None else f"{d:.2f}" for d in c["duty_factor"].values())
         lags = "/".join("-" if x is None else f"{x:.2f}" for k, x in c["footfall_lag"].items() if k != "LF")
-        duty = [d for d in c["duty_factor"].values() if d is not None]
         judged = c["gait"] in ("walk", "trot")
         miss = misses(c, froude)
         verdict = ("met" if not miss else "missed: " + ", ".join(miss)) if judged else "reported"
@@ -53,7 +57,7 @@ def rows(grid: dict) -> list[str]:
         fell = f"at {c['fall_time_s']:.1f} s" if c["fell"] else "no"
         out.append(f"| {profile} | {c['gait']} | {c['frequency_hz']:g} | {v:+.3f} | {froude:.3f} | {fell} | {lags} | "
                    f"{err} | {math.degrees(c['roll_rms_rad'] or 0):.1f} / {math.degrees(c['pitch_rms_rad'] or 0):.1f} "
-                   f"| {sum(duty) / len(duty) if duty else float('nan'):.2f} | {verdict} |")
+                   f"| {duty_legs} | {verdict} |")
     return out
 
 
@@ -62,7 +66,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("grids", nargs="+", help="sim_gait_grid --json files")
     args = parser.parse_args(argv)
     print("| robot | gait | f Hz | v m/s | Froude | fell | lags RF/RH/LH | max lag err | roll / pitch RMS deg "
-          "| mean duty | floors |")
+          "| duty LF/RF/RH/LH | floors |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for path in args.grids:
         with open(path, encoding="utf-8") as f:
