@@ -15,6 +15,7 @@
 #   centre_deg: {frequency_hz: [1.5, 2.5], amplitude: [0.8, 1.2], values: [[60, 62], [64, 66]]}  (row per amplitude)
 # Degrees here (paper comparison units); cpg_core works in radians.
 name: paper
+profile: aibo_ers7                # angles for this robot profile: loading it for another robot is refused
 description: Paper eq. (4) mapping, as published; 2.0 Hz (w = 12.6 rad/s); hind J1 mirrored (paper Fig. 11).
 frequency_hz: 2.0
 joints:

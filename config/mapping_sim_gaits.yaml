@@ -61,6 +61,7 @@
 #   trot at 2.5 Hz: trot_f2.5: trial 0 of 26 (INFEASIBLE), worst v +0.209 m/s, lag err 0.057, roll/pitch RMS 3.2 deg
 # Schema: see mapping_paper.yaml (schedules: values at frequency knots, linear, clamped at the ends).
 name: sim_gaits
+profile: aibo_ers7                # angles for this robot profile: loading it for another robot is refused
 description: 'Tuned on the PyBullet ERS-7: walk as sim_tuned, trot scheduled over frequency (re-tuned at 1.5 Hz), pace
   re-tuned at 2 Hz, bound best found (not on its pattern)'
 frequency_hz: 2.0

@@ -23,6 +23,7 @@
 # mu 0.6 / 0.9 / 1.2, all walking forward; lead 0.11 was as good at 15 s but turned round (yaw +219 deg) in 60 s
 # at mu 0.9. The walk's lag margin is thin either way. The trot is unchanged.
 name: sim_tuned
+profile: aibo_ers7                # angles for this robot profile: loading it for another robot is refused
 description: Paper eq. (4) mapping with the hind knees re-phased for walk and trot (PyBullet ERS-7).
 frequency_hz: 2.0
 joints:

@@ -153,3 +153,12 @@ def test_mapping_override_for_unknown_gait_is_rejected(tmp_path):
     path = _write(tmp_path, "mapping_x.yaml", BASE + "    gaits: {gallop: {frequency_hz: 3.0}}\n")
     with pytest.raises(CpgConfigError, match="gallop"):
         LocomotionController(mapping=path)
+
+
+@pytest.mark.parametrize("name", ["paper", "sim_tuned", "sim_gaits", "reference"])
+def test_the_ers7_mappings_are_refused_for_another_robot(name):
+    """A1 with the ERS-7's angles would be a silent wrong motion: every ERS-7 mapping names its profile."""
+    with pytest.raises(CpgConfigError) as exc:
+        load_mapping(name, load_robot_profile("a1"))
+    assert exc.value.parameter.endswith(".profile") and "'a1'" in exc.value.allowed
+    assert load_mapping(name, PROFILE).name

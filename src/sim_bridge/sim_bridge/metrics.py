@@ -174,7 +174,7 @@ def compute_metrics(*, gait: str, mapping: str, frequency_hz: float, expected_la
                     contact_t: np.ndarray, contacts: np.ndarray, nominal_height: float, mass_kg: float,
                     warmup_s: float, friction: float, clamped_targets: int = 0, debounce_cycles: float = 0.1,
                     max_tilt_rad: float = 0.5, min_height_fraction: float = 0.5,
-                    keep_series: bool = False) -> GaitMetrics:
+                    keep_series: bool = False, leg_length_m: float | None = None) -> GaitMetrics:
     """All gait metrics from a run's recording.
 
     t, xyz (T, 3), quat (T, 4) xyzw, power_w (T,) = sum|tau*qdot| sampled at t (uniform spacing);
@@ -221,5 +221,6 @@ def compute_metrics(*, gait: str, mapping: str, frequency_hz: float, expected_la
         footfall_lag=dict(zip(legs, lags.tolist())), expected_lag=dict(zip(legs, expected.tolist())),
         lag_error=dict(zip(legs, np.asarray(err).tolist())), lag_coherence=dict(zip(legs, coherence.tolist())),
         strides=strides, cost_of_transport=cot,
-        froude=speed**2 / (GRAVITY * nominal_height) if speed == speed else float("nan"),
+        # Froude number v^2 / (g l) with the leg length from the profile, else the trunk's standing height
+        froude=speed**2 / (GRAVITY * (leg_length_m or nominal_height)) if speed == speed else float("nan"),
         clamped_targets=int(clamped_targets), series=series)

@@ -214,7 +214,7 @@ def run_gait(gait: str, duration_s: float | None = None, mapping: str | MappingP
                              else int(clamped_live)),
             debounce_cycles=float(defaults["contact_debounce_cycles"]),
             max_tilt_rad=sim.max_tilt_rad, min_height_fraction=sim.min_height_fraction,
-            keep_series=record_series)
+            keep_series=record_series, leg_length_m=sim.model.leg_length_m)
         metrics.wall_time_s = wall
         if session is not None and record_series:
             metrics.series["drive"] = session.series()
