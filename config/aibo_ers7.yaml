@@ -84,3 +84,7 @@ sensors:
     devices: {LF: pawLF, RF: pawRF, RH: pawRH, LH: pawLH}
     range: [0.0, 1.0]
     pressed_at: 0.5
+# The simulator's model beyond the joints (sim_bridge.robot_model): the generated URDF (<name>.urdf, from
+# aibo_ers7_geometry.yaml) with its foot balls on the shank links, so only the leg length is given here.
+simulation:
+  leg_length_m: 0.135   # J1/J2 axes to foot-ball centre, straight (thigh 0.0695 + shank 0.0654-0.0676 m): Froude numbers
