@@ -1,7 +1,8 @@
 """Baseline for bench_ros: a bare rclpy timer publishing the same 12-joint JointState as cpg_node, nothing else.
 
 Same QoS (reliable, depth 10), same names, positions and velocities filled with cheap values, header stamp from
-the node clock, single-threaded executor: the difference to cpg_node is exactly the CPG's work.
+the node clock, and the same main as every node (cpg_node_kit.run_node: single-threaded executor, Ctrl-C sets a
+flag and exits 0): the difference to cpg_node is exactly the CPG's work.
 Usage: python benchmarks/ros_bare_publisher.py --rate 500 [--topic bare/joint_targets]
 (benchmarks start it with `start`, in its own process group, and end it with `stop`).
 """
@@ -15,14 +16,19 @@ import subprocess
 import sys
 from pathlib import Path
 
-import rclpy
-from rclpy.executors import ExternalShutdownException
-from rclpy.qos import QoSProfile, ReliabilityPolicy
-from rclpy.utilities import remove_ros_args
-from sensor_msgs.msg import JointState
+from cpg_node_kit.stop import STOP
 
-from cpg_core import load_robot_profile
-from node_parameters import node_defaults
+STOP.install()   # before rclpy, as every node does: a Ctrl-C from here on is a clean stop
+
+import rclpy  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
+from rclpy.utilities import remove_ros_args  # noqa: E402
+from sensor_msgs.msg import JointState  # noqa: E402
+
+from cpg_core import load_robot_profile  # noqa: E402
+from cpg_node_kit.main import run_node  # noqa: E402
+from node_parameters import node_defaults  # noqa: E402
 
 
 def start(rate_hz: float, topic: str = "bare/joint_targets") -> subprocess.Popen:
@@ -51,29 +57,26 @@ def main(argv: list[str] | None = None) -> int:
                         help="publish rate, Hz (default: cpg_node's rate_hz)")
     parser.add_argument("--topic", default="bare/joint_targets")
     args = parser.parse_args(remove_ros_args(argv)[1:])
-    rclpy.init(args=argv)
-    node = rclpy.create_node("ros_bare_publisher")
-    pub = node.create_publisher(JointState, args.topic, QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
-    msg = JointState(name=list(load_robot_profile(node_defaults("cpg_node")["profile"]).joint_names))
 
-    def tick() -> None:
-        now = node.get_clock().now()
-        x = math.sin(now.nanoseconds * 1e-9)
-        msg.header.stamp = now.to_msg()
-        msg.position = [x] * len(msg.name)
-        msg.velocity = [x] * len(msg.name)
-        pub.publish(msg)
+    def make() -> Node:
+        node = rclpy.create_node("ros_bare_publisher")
+        pub = node.create_publisher(JointState, args.topic,
+                                    QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        msg = JointState(name=list(load_robot_profile(node_defaults("cpg_node")["profile"]).joint_names))
 
-    node.create_timer(1.0 / args.rate, tick)
-    node.get_logger().info(f"publishing on {pub.topic_name} at {args.rate:g} Hz")
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+        def tick() -> None:
+            now = node.get_clock().now()
+            x = math.sin(now.nanoseconds * 1e-9)
+            msg.header.stamp = now.to_msg()
+            msg.position = [x] * len(msg.name)
+            msg.velocity = [x] * len(msg.name)
+            pub.publish(msg)
+
+        node.create_timer(1.0 / args.rate, tick)
+        node.get_logger().info(f"publishing on {pub.topic_name} at {args.rate:g} Hz")
+        return node
+
+    return run_node("ros_bare_publisher", make, args=argv)
 
 
 if __name__ == "__main__":
