@@ -145,8 +145,10 @@ def test_bad_sensor_lines_are_counted_and_rejected_never_published(server, node,
                        f"{len(BAD_LINES)} rejected sensor values on /diagnostics")
     line = node.wait_for_line("sensor value rejected", 5)
     assert "not published" in line
-    topics.drive_until(STANCE, lambda: len(topics.imu) > imu_before + 20, 10, "imu flowing on")
-    assert node.alive() and len(topics.contacts) > contacts_before + 20
+    # both streams flow on (polled together: the two topics' messages arrive in no fixed order)
+    topics.drive_until(STANCE, lambda: len(topics.imu) > imu_before + 20 and len(topics.contacts) > contacts_before
+                       + 20, 10, "imu and foot_contacts flowing on")
+    assert node.alive()
     # every imu message stayed the level trunk's, every contact message four pressed paws
     assert all(accel(m) == pytest.approx((0.0, 0.0, G), abs=1e-5) for m in topics.imu)
     assert all(pressed(m) == [1.0] * 4 for m in topics.contacts[contacts_before - 1:])
