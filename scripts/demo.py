@@ -74,17 +74,16 @@ def robot_args(profile: str | None) -> tuple[list[str], list[str]]:
     return ["-p", f"profile:={profile}", "-p", f"mapping:={mapping}"], ["-p", f"profile:={profile}"]
 
 
-def start_graph(graph: Graph, bridge: str, sim_time: bool = False, profile: str | None = None) -> None:
+def start_graph(graph: Graph, bridge: str, sim_clock: bool = False, profile: str | None = None) -> None:
     print("Starting the node graph (each line is what you would type in its own terminal):", flush=True)
     # the same cpg_node whatever the bridge: the rehearsal against the mock robot swaps only the bridge
     # (in front of a REAL robot, aibo.launch.py and bringup.launch.py bridge:=aibo pass the profile's
     # hardware_mapping instead of the simulator's tuned one). Only its clock differs: with the simulator it
     # follows /clock, because a simulator that falls behind the wall clock (a busy machine) would otherwise
     # see a faster gait than commanded and a heading loop fed late (the demo's turns came out at a third).
-    clock = sim_time and bridge == "sim"
     cpg_args, sim_args = robot_args(profile)
-    cpg_args += ["-p", "use_sim_time:=true"] if clock else []
-    sim_args += ["-p", "sim_time:=true"] if clock else []
+    cpg_args += ["-p", "use_sim_time:=true"] if sim_clock else []
+    sim_args += ["-p", "sim_time:=true"] if sim_clock else []
     graph.start("cpg_ros", "cpg_node", ["--ros-args", *cpg_args] if cpg_args else [])
     if bridge == "sim":
         graph.start("sim_bridge", "sim_node", ["--ros-args", *sim_args] if sim_args else [])
@@ -149,7 +148,7 @@ def main(argv: list[str] | None = None) -> int:
     recorder = Recorder(node, bridge=args.bridge)
     exit_codes: dict[str, int] = {}
     try:
-        start_graph(graph, args.bridge, args.sim_time, args.profile)
+        start_graph(graph, args.bridge, on_sim_clock, args.profile)
         recorder.wait_for_data(executor, timeout=30.0)
         print(f"Driving the robot ({plan[-1].at_s + plan[-1].hold_s:.0f} s):", flush=True)
         run_plan(recorder, executor, plan,

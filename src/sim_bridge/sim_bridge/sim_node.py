@@ -152,8 +152,8 @@ class SimNode(Node):
         self.create_subscription(JointState, "joint_targets", self._on_targets, 10)
         self.create_service(Trigger, "reset", self._on_reset)
         # Diagnostics on the steady clock: 1 Hz of wall time whatever the simulation's pace.
-        self._diag_wall = (time.monotonic(), 0)
-        self._rtf_history: deque[tuple[float, int]] = deque()   # (wall, steps) at each diagnostics tick
+        # (wall, steps) at each diagnostics tick: the last period's real-time factor and the window's
+        self._rtf_history: deque[tuple[float, int]] = deque([(time.monotonic(), 0)])
         self.create_timer(p["diagnostics_period_s"], self._publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
 
@@ -231,8 +231,7 @@ class SimNode(Node):
 
     def _publish_diagnostics(self) -> None:
         now, steps = time.monotonic(), self._steps
-        then, steps_then = self._diag_wall
-        self._diag_wall = (now, steps)
+        then, steps_then = self._rtf_history[-1]
         rtf = (steps - steps_then) * self.dt / (now - then) if now > then and steps_then > 0 else None
         sustained = self._sustained_rtf(now, steps)
         since = self._since_target_s(steps)
