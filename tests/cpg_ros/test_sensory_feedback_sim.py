@@ -47,7 +47,8 @@ def test_cpg_node_uses_foot_contacts_and_imu_and_survives_their_loss(probe):
         assert int(last("foot_contacts_messages")) > 0 and int(last("imu_messages")) > 0
         assert last("sensory_feedback") == "true"
 
-        X
+        # discovery of one more endpoint can take seconds on a busy 2-core machine (the other test worker)
+        probe.spin_until(lambda: push.get_subscription_count() > 0, 30, "sim_node's push subscription")
         wrench = Wrench()
         wrench.force.y = 3.0
         push.publish(wrench)
