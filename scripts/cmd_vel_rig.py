@@ -183,4 +183,5 @@ def planar(path: np.ndarray) -> dict[str, float]:
     along = np.sum(np.diff(x) * np.cos(yaw_u[:-1]) + np.diff(y) * np.sin(yaw_u[:-1]))
     return {"duration_s": float(dt), "speed_mps": float(along / dt), "forward_m": float(c * dx + s * dy),
             "lateral_m": float(-s * dx + c * dy), "heading_change_rad": turned,
-            "yaw_rate_rad_s": turned / (dt - CYCLE_AVERAGE_S)}
+            # the heading change compares cycle means: a window of one cycle or less has no rate
+            "yaw_rate_rad_s": turned / (dt - CYCLE_AVERAGE_S) if dt > CYCLE_AVERAGE_S else math.nan}

@@ -46,12 +46,25 @@ def best_lag_correlation(t_meas, q_meas, t_tgt, q_tgt, max_lag_s: float = 0.25) 
     return best
 
 
+WINDOW_S = 1.0   # one cycle of the 1 Hz trot below
+
+
 def tracking(targets: Recorder, states: Recorder, names: tuple[str, ...]) -> dict[str, float]:
+    """Per joint, the median over 1 s windows of the best-lag correlation with the target.
+
+    Windowed because this VM stalls a process for tens of milliseconds: the wall-clock simulator then drops its
+    backlog, which warps one window's timing (a knee once scored 0.33 over the whole record), while a joint the
+    bridge does not drive scores ~0 in every window.
+    """
     t_tgt, q_tgt = np.asarray(targets.t), np.vstack(targets.q)
     order = [states.names.index(n) for n in names]
     t_meas, q_meas = np.asarray(states.t), np.vstack(states.q)[:, order]
-    keep = (t_meas > t_tgt[0] + 0.3) & (t_meas < t_tgt[-1])
-    return {n: best_lag_correlation(t_meas[keep], q_meas[keep, j], t_tgt, q_tgt[:, j]) for j, n in enumerate(names)}
+    start, end = t_tgt[0] + 0.3, min(t_tgt[-1], t_meas[-1])
+    edges = np.arange(start, end - 0.5 * WINDOW_S, WINDOW_S)
+    windows = [(t_meas >= a) & (t_meas < min(a + WINDOW_S, end)) for a in edges]
+    windows = [w for w in windows if w.sum() >= 10] or [(t_meas > start) & (t_meas < end)]
+    return {n: float(np.median([best_lag_correlation(t_meas[w], q_meas[w, j], t_tgt, q_tgt[:, j])
+                                for w in windows])) for j, n in enumerate(names)}
 
 
 def topic_types(probe) -> dict[str, str]:
@@ -86,7 +99,7 @@ def test_one_cpg_node_drives_sim_then_aibo(probe):
         # 1) The simulated robot.
         with NodeProcess("sim_bridge", "sim_node", []) as sim:
             probe.spin_until(lambda: "sim_node" in publishers_of(probe, "/joint_states"), 30, "sim_node publishing")
-            collect(probe, states, targets, 500, "500 joint states from sim_node")
+            collect(probe, states, targets, 1000, "1000 joint states (5 s) from sim_node")
             sim_types = {k: v for k, v in topic_types(probe).items() if k in BRIDGE_TOPICS}
             sim_tracking = tracking(targets, states, names)
             assert sim.interrupt() == 0, sim.output[-2000:]
@@ -98,7 +111,7 @@ def test_one_cpg_node_drives_sim_then_aibo(probe):
             with NodeProcess("aibo_bridge", "aibo_node", ["--ros-args", "-p", f"port:={port}"]) as aibo:
                 probe.spin_until(lambda: "aibo_node" in publishers_of(probe, "/joint_states"), 30,
                                  "aibo_node publishing")
-                collect(probe, states, targets, 80, "80 joint states from aibo_node")
+                collect(probe, states, targets, 130, "130 joint states (4 s) from aibo_node")
                 aibo_types = {k: v for k, v in topic_types(probe).items() if k in BRIDGE_TOPICS}
                 aibo_tracking = tracking(targets, states, names)
                 assert aibo.interrupt() == 0, aibo.output[-2000:]

@@ -44,9 +44,12 @@ def test_forward_command_walks_at_the_commanded_speed_and_holds_the_heading(rig)
     assert any(d["feedback_state"] == "closed loop" for d in rig.diagnostics[-3:])
 
 
-@pytest.mark.parametrize("w", [0.3, -0.3])
+# At 0.25 m/s (the walk's slowest speed is 0.22 m/s) and 0.2 rad/s: inside what the walk can turn (about
+# 0.4 rad/s at its largest differential), so the loop has authority to spare. At 0.3 rad/s it runs near that
+# limit and one CI run with the other test worker busy turned at 0.15; the limits are bench_steering's.
+@pytest.mark.parametrize("w", [0.2, -0.2])
 def test_yaw_rate_command_turns_the_right_way_at_about_the_rate(rig, w):
-    m = judged_drive(rig, 0.1, w, 5.0)
+    m = judged_drive(rig, 0.25, w, 5.0)
     assert math.copysign(1.0, m["yaw_rate_rad_s"]) == math.copysign(1.0, w), m
     assert abs(m["yaw_rate_rad_s"] - w) < 0.5 * abs(w), m
 
