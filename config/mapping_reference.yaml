@@ -22,7 +22,7 @@
 #   j2: centre 7.89 / 12.08 / -4.19; gain 11.84 / 13.93 / -2.09; lead_cycles 0.31 / 0.25 / +0.06; range_min 0.35 / -1.85 / +2.20; range_max 24.83 / 26.00 / -1.17
 #   j3: centre 69.41 / 57.47 / +11.95; gain 20.56 / 33.52 / -12.97; lead_cycles 0.43 / 0.25 / +0.18; range_min 23.30 / 23.94 / -0.64; range_max 91.66 / 90.99 / +0.67
 name: reference
-profile: aibo_ers7                # angles for this robot profile: loading it for another robot is refused
+profile: aibo_ers7
 description: Derived from the reference gait (mean and first Fourier term; leg LF)
 frequency_hz: 2.0
 joints:

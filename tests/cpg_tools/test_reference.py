@@ -136,6 +136,7 @@ def test_reference_mapping_is_committed_and_matches_a_fresh_derivation(ref, geom
     committed = load_yaml("mapping_reference.yaml")
     fresh = derived.mapping_dict("reference")
     assert committed["joints"] == fresh["joints"]
+    assert committed["profile"] == fresh["profile"] == "aibo_ers7"   # regenerating keeps the robot it is for
     assert committed.get("legs") == fresh.get("legs")
     assert committed["frequency_hz"] == pytest.approx(ref.frequency_hz)
     # The walk's knee and abductor lead the rotator (foot lifts during the forward swing).

@@ -282,6 +282,7 @@ class DerivedMapping:
     fits: dict[str, dict[str, JointFit]]    # leg -> role -> fit
     j1_timing_error_cycles: dict[str, float]  # per leg: how far its J1 phase is off the gait timing (see below)
     gain_method: str = "first_harmonic"       # one of GAIN_METHODS
+    profile: str = "aibo_ers7"                # the robot profile whose joints the angles are for
 
     def mapping_dict(self, name: str = "reference", description: str = "", tolerance_deg: float = 1e-6) -> dict:
         """The mapping in the schema of ``config/mapping_<name>.yaml`` (joints from the reference leg, per-leg
@@ -293,7 +294,8 @@ class DerivedMapping:
         base = self.fits[self.reference_leg]
         how = ("mean and first Fourier term" if self.gain_method == "first_harmonic"
                else "mid-range and half-range, phases from the first Fourier term")
-        out: dict[str, Any] = {"name": name, "description": description or
+        # the profile is written so that loading the mapping for another robot is refused
+        out: dict[str, Any] = {"name": name, "profile": self.profile, "description": description or
                                f"Derived from the reference gait ({how}; leg {self.reference_leg})",
                                "frequency_hz": round(self.frequency_hz, 6),
                                "joints": {role: entry(base[role]) for role in ROLES}}
@@ -339,7 +341,7 @@ def _fit(signal_rad: np.ndarray, method: str) -> tuple[float, float, float, floa
 
 
 def derive_cpg_mapping(trajectories: JointTrajectories, reference_leg: str = "LF",
-                       gain_method: str = "first_harmonic") -> DerivedMapping:
+                       gain_method: str = "first_harmonic", profile: str = "aibo_ers7") -> DerivedMapping:
     """Derive the CPG mapping (paper eq. 4 and the intra-leg offsets) from joint trajectories.
 
     Per leg and joint: centre = mean, gain = first-harmonic amplitude (``gain_method="half_range"``: the paper's
@@ -380,7 +382,7 @@ def derive_cpg_mapping(trajectories: JointTrajectories, reference_leg: str = "LF
             fits[leg][role] = JointFit(
                 centre_deg=centre, gain_deg=gain, lead_cycles=lead, polarity=polarity if k == 0 else 1,
                 phase_rad=psi, fit_error=error, second_harmonic=second, range_deg=(float(q.min()), float(q.max())))
-    return DerivedMapping(trajectories.frequency_hz, reference_leg, fits, timing, gain_method)
+    return DerivedMapping(trajectories.frequency_hz, reference_leg, fits, timing, gain_method, profile)
 
 
 def paper_comparison(derived: DerivedMapping, paper: str | os.PathLike | dict = PAPER_MAPPING_FILE) -> dict:
