@@ -12,6 +12,12 @@ Goals: RSS and fd growth < 1 % from the end of the warm-up to the end (median of
 samples); no gap in joint_targets longer than 5 control periods (5 ms) that the bare publisher does not also
 show at the same time (an overlapping bare gap > 5 ms: the machine, not the node, stalled).
 
+What the recorder missed is told apart from what the publishers did not publish by the writer's DDS publication
+sequence number: a gap counts only between two messages with consecutive numbers (nothing was published in
+between); a stretch after which the number jumps was not observed (the recorder, one process on a loaded
+machine, lost messages there) and is reported as such, with each stream's published and received counts.
+The subscriptions take the serialized message (raw): the recorder needs only the message info.
+
 Usage: python benchmarks/bench_soak.py [--quick] [--duration S] [--json PATH]   (in scripts/in_workspace.sh)
 """
 from __future__ import annotations
@@ -60,18 +66,51 @@ def growth(samples: list[int], warmup: int) -> dict:
             "max": max(after)}
 
 
-def gaps(received_ns: array, limit_s: float) -> list[tuple[float, float]]:
-    """(start, end) in seconds of every interval between consecutive publish times longer than limit_s."""
-    t = np.frombuffer(received_ns, dtype=np.int64).astype(float) * 1e-9 if len(received_ns) else np.zeros(0)
+def _times_and_steps(stamps_ns: array, seqs: array) -> tuple[np.ndarray, np.ndarray]:
+    """Publish times (s) in arrival order and the sequence-number step to each from the one before."""
+    t = np.frombuffer(stamps_ns, dtype=np.int64).astype(float) * 1e-9 if len(stamps_ns) else np.zeros(0)
+    n = np.frombuffer(seqs, dtype=np.int64) if len(seqs) else np.zeros(0, dtype=np.int64)
+    return t, np.diff(n)
+
+
+def gaps(stamps_ns: array, seqs: array, limit_s: float) -> list[tuple[float, float]]:
+    """(start, end) in s of every interval longer than limit_s between two messages published one after the
+    other (consecutive sequence numbers): the publisher published nothing in it."""
+    t, step = _times_and_steps(stamps_ns, seqs)
     if t.size < 2:
         return []
-    d = np.diff(t)
-    return [(float(t[i]), float(t[i + 1])) for i in np.nonzero(d > limit_s)[0]]
+    return [(float(t[i]), float(t[i + 1])) for i in np.nonzero((np.diff(t) > limit_s) & (step == 1))[0]]
+
+
+def unobserved(stamps_ns: array, seqs: array) -> list[tuple[float, float]]:
+    """(start, end) in s of every interval after which messages are missing (the sequence number jumps)."""
+    t, step = _times_and_steps(stamps_ns, seqs)
+    if t.size < 2:
+        return []
+    return [(float(t[i]), float(t[i + 1])) for i in np.nonzero(step > 1)[0]]
+
+
+def stream_counts(stamps_ns: array, seqs: array) -> dict:
+    """Published (by sequence number) and received messages, the publish rate and the unobserved time share."""
+    t, step = _times_and_steps(stamps_ns, seqs)
+    if t.size < 2:
+        return {"received": int(t.size), "published": int(t.size), "received_share": None,
+                "publish_rate_hz": None, "unobserved_time_share": None}
+    n = np.frombuffer(seqs, dtype=np.int64)
+    published, span = int(n[-1] - n[0] + 1), float(t[-1] - t[0])
+    hidden = float(np.sum(np.diff(t)[step > 1]))
+    return {"received": int(t.size), "published": published, "received_share": t.size / published,
+            "publish_rate_hz": (published - 1) / span if span > 0 else None,
+            "unobserved_time_share": hidden / span if span > 0 else None}
 
 
 def unexplained(cpg_gaps: list, bare_gaps: list) -> list:
     """cpg gaps that no bare gap overlaps."""
     return [g for g in cpg_gaps if not any(b0 < g[1] and g[0] < b1 for b0, b1 in bare_gaps)]
+
+
+def _overlaps(g: tuple[float, float], spans: list) -> bool:
+    return any(b0 < g[1] and g[0] < b1 for b0, b1 in spans)
 
 
 class Graph:
@@ -131,10 +170,19 @@ def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     received = {"cpg": array("q"), "bare": array("q")}
+    sequence = {"cpg": array("q"), "bare": array("q")}
+
+    def record(key: str):
+        stamps, seqs = received[key], sequence[key]
+
+        def on_message(_serialized: bytes, info: dict) -> None:
+            stamps.append(info["source_timestamp"])
+            seqs.append(info["publication_sequence_number"])
+        return on_message
+
     qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
     for key, topic in (("cpg", "joint_targets"), ("bare", "bare/joint_targets")):
-        node.create_subscription(JointState, topic, lambda msg, info, k=key:
-                                 received[k].append(info["source_timestamp"]), qos)
+        node.create_subscription(JointState, topic, record(key), qos, raw=True)
     pubs = {"gait": node.create_publisher(String, "cpg/gait", 10),
             "frequency": node.create_publisher(Float64, "cpg/frequency", 10),
             "amplitude": node.create_publisher(Float64, "cpg/amplitude", 10)}
@@ -164,8 +212,12 @@ def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
         rclpy.try_shutdown()
     warmup = int(warmup_s)
     limit = GAP_PERIODS / RATE_HZ
-    cpg_gaps, bare_gaps = gaps(received["cpg"], limit), gaps(received["bare"], limit)
-    bad = unexplained(cpg_gaps, bare_gaps)
+    cpg_gaps, bare_gaps = (gaps(received[k], sequence[k], limit) for k in ("cpg", "bare"))
+    bare_unseen = unobserved(received["bare"], sequence["bare"])
+    not_in_bare = unexplained(cpg_gaps, bare_gaps)
+    # a cpg gap beside a stretch of the bare stream the recorder did not see can be told neither way
+    bad = [g for g in not_in_bare if not _overlaps(g, bare_unseen)]
+    undecided = [g for g in not_in_bare if _overlaps(g, bare_unseen)]
     procs = {name: {"rss": growth(s["rss_kb"], warmup), "fds": growth(s["fds"], warmup)}
              for name, s in samples.items()}
     worst_rss = max((p["rss"]["growth"] or 0.0) for p in procs.values())
@@ -174,6 +226,8 @@ def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
         "benchmark": "soak", "duration_s": duration_s, "warmup_s": warmup_s, "rate_hz": RATE_HZ, "commands_sent": commands_sent,
         "processes": procs, "exit_codes": codes, "alive_at_end": alive,
         "messages": {k: len(v) for k, v in received.items()},
+        "streams": {k: stream_counts(received[k], sequence[k]) for k in received},
+        "cpg_gaps_undecided": len(undecided),
         "messages_expected": int(duration_s * RATE_HZ),
         "gap_limit_ms": limit * 1e3,
         "cpg_gaps": len(cpg_gaps), "bare_gaps": len(bare_gaps), "cpg_gaps_not_in_bare": len(bad),
@@ -181,7 +235,7 @@ def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
         "cpg_gap_max_ms": max(((b - a) * 1e3 for a, b in cpg_gaps), default=0.0),
         "bare_gap_max_ms": max(((b - a) * 1e3 for a, b in bare_gaps), default=0.0),
         "goals": {"rss_growth_below_1pct": worst_rss < GOAL_GROWTH, "fd_growth_below_1pct": worst_fds < GOAL_GROWTH,
-                  "no_gap_the_bare_publisher_does_not_show": not bad,
+                  "no_gap_the_bare_publisher_does_not_show": not bad and not undecided,
                   "every_process_alive_and_exit_0": all(alive.values()) and all(c == 0 for c in codes.values())},
     }
 
@@ -196,11 +250,20 @@ def table(r: dict) -> str:
                     f"{fds['start']:.0f} → {fds['end']:.0f} | {fmt(fds['growth'])} | {r['exit_codes'].get(name)} |"
                     if rss["start"] else f"| {name} | - | - | - | - | {r['exit_codes'].get(name)} |")
     rows.append("")
-    rows.append(f"expected ~{r['messages_expected']} messages a stream. "
-                f"joint_targets: {r['messages']['cpg']} messages, {r['cpg_gaps']} gaps > {r['gap_limit_ms']:.0f} ms "
-                f"(max {r['cpg_gap_max_ms']:.1f} ms); bare publisher: {r['messages']['bare']} messages, "
-                f"{r['bare_gaps']} gaps (max {r['bare_gap_max_ms']:.1f} ms); cpg gaps the bare publisher does not "
-                f"show: {r['cpg_gaps_not_in_bare']} {r['cpg_gaps_not_in_bare_ms'][:10]}")
+    rows.append("| stream | published | received | publish rate Hz | time not observed | gaps > limit (max ms) |")
+    rows.append("|---|---|---|---|---|---|")
+    pct = lambda x: "-" if x is None else f"{x * 100:.1f} %"   # noqa: E731
+    for key, label, n_gaps, worst in (("cpg", "joint_targets (cpg_node)", r["cpg_gaps"], r["cpg_gap_max_ms"]),
+                                      ("bare", "bare/joint_targets", r["bare_gaps"], r["bare_gap_max_ms"])):
+        st = r["streams"][key]
+        rate = "-" if st["publish_rate_hz"] is None else f"{st['publish_rate_hz']:.1f}"
+        rows.append(f"| {label} | {st['published']} | {st['received']} ({pct(st['received_share'])}) | {rate} | "
+                    f"{pct(st['unobserved_time_share'])} | {n_gaps} ({worst:.1f}) |")
+    rows.append("")
+    rows.append(f"expected ~{r['messages_expected']} messages a stream; gap limit {r['gap_limit_ms']:.0f} ms "
+                f"(between messages with consecutive sequence numbers). cpg gaps the bare publisher does not show: "
+                f"{r['cpg_gaps_not_in_bare']} {r['cpg_gaps_not_in_bare_ms'][:10]}; beside a stretch of the bare "
+                f"stream the recorder missed (undecided): {r['cpg_gaps_undecided']}")
     rows.append(f"{r['commands_sent']} commands in {r['duration_s']:.0f} s; goals: " +
                 ", ".join(f"{k} {'met' if v else 'NOT met'}" for k, v in r["goals"].items()))
     return "\n".join(rows)

@@ -45,7 +45,7 @@ BENCHMARKS: tuple[Benchmark, ...] = (
     Benchmark("sim_ros", ("results", "goal"), "results.bare_publisher.stamp_to_receive.n"),
     Benchmark("render", ("unrendered", "rendered_inline", "files"), "unrendered.rtf"),
     Benchmark("tuner", ("runner_overhead", "tuner_1_worker", "tuner_2_workers"), "runner_overhead.cpu_per_sim_s.bare"),
-    Benchmark("soak", ("processes", "goals", "messages", "cpg_gaps_not_in_bare"), "messages.bare"),
+    Benchmark("soak", ("processes", "goals", "messages", "streams", "cpg_gaps_not_in_bare"), "messages.bare"),
     Benchmark("steering", ("straight", "ros", "goals", "open_loop"), "open_loop.runs"),
     Benchmark("feedback", ("pushes", "rough", "slopes", "flat", "fig5", "open_loop"), "open_loop.runs"),
     Benchmark("robots", ("results", "timestep_s"), "results.*.bare_pybullet.steps"),
