@@ -223,7 +223,8 @@ def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
     worst_rss = max((p["rss"]["growth"] or 0.0) for p in procs.values())
     worst_fds = max((p["fds"]["growth"] or 0.0) for p in procs.values())
     return {
-        "benchmark": "soak", "duration_s": duration_s, "warmup_s": warmup_s, "rate_hz": RATE_HZ, "commands_sent": commands_sent,
+        "benchmark": "soak", "duration_s": duration_s, "warmup_s": warmup_s, "rate_hz": RATE_HZ,
+        "commands_sent": commands_sent,
         "processes": procs, "exit_codes": codes, "alive_at_end": alive,
         "messages": {k: len(v) for k, v in received.items()},
         "streams": {k: stream_counts(received[k], sequence[k]) for k in received},
