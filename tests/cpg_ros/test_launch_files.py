@@ -98,7 +98,7 @@ def test_bringup_launch_wires_the_bridges():
     assert "cpg.launch.py" in include
 
 
-def test_view_launch_starts_robot_state_publisher_with_the_installed_urdf_and_rviz_with_its_config():
+def test_view_launch_starts_robot_state_publisher_with_the_profiles_urdf_and_rviz_with_its_config():
     tree = _tree("view.launch.py")
     assert {"rviz", "use_sim_time", "namespace"} <= _arguments(tree)
     nodes = _nodes(tree)
@@ -106,11 +106,13 @@ def test_view_launch_starts_robot_state_publisher_with_the_installed_urdf_and_rv
                           ("rviz2", "rviz2")}
     executable_path("sim_bridge", "viz_node")   # robot_state_publisher and rviz2 come with a ROS install
     rsp = ast.unparse(_kw(nodes[("robot_state_publisher", "robot_state_publisher")], "parameters"))
-    assert "'robot_description': urdf.read_text()" in rsp
+    assert "'robot_description': description" in rsp
     src = ast.unparse(tree)
-    assert "get_package_share_directory('sim_bridge')) / 'urdf' / f'{profile}.urdf'" in src
+    # the URDF the simulator loads for viz_node.yaml's profile (sim_bridge.robot_model), for every robot
+    assert "description = robot_description(profile)" in src
+    from sim_bridge.robot_model import robot_description
     urdf = Path(get_package_share_directory("sim_bridge")) / "urdf" / "aibo_ers7.urdf"
-    assert urdf.is_file() and "<robot" in urdf.read_text()
+    assert urdf.is_file() and "<robot" in robot_description("aibo_ers7")
     rviz = nodes[("rviz2", "rviz2")]
     assert ast.unparse(_kw(rviz, "condition")) == "IfCondition(LaunchConfiguration('rviz'))"
     assert "'-d', rviz_config" in ast.unparse(_kw(rviz, "arguments"))

@@ -5,6 +5,8 @@ messages (odom_transforms), the markers end to end between real processes.
 """
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
@@ -28,6 +30,24 @@ def test_foot_balls_are_the_knee_links_spheres_from_the_urdf(balls):
     assert [b.frame_id for b in balls] == ["lf_shank", "rf_shank", "rh_shank", "lh_shank"]
     assert all(b.centre[2] < -0.05 and 0.005 < b.radius < 0.02 for b in balls)   # at the shank's lower end
     assert root_link(find_urdf("aibo_ers7.urdf")) == "trunk"
+
+
+@pytest.mark.parametrize("robot, feet", [("a1", ["FL_toe", "FR_toe", "RR_toe", "RL_toe"]),
+                                         ("mini_cheetah", ["toe_fl", "toe_fr", "toe_hr", "toe_hl"])])
+def test_other_robots_markers_sit_on_their_profiles_foot_links_and_rviz_gets_their_meshes(robot, feet):
+    from urllib.parse import urlparse
+    import xml.etree.ElementTree as ET
+
+    from sim_bridge.robot_model import robot_description, robot_urdf, sim_model
+    profile = load_robot_profile(robot)
+    urdf = robot_urdf(profile)
+    assert urdf.is_file() and urdf.name == f"{robot}.urdf"
+    balls = foot_balls(profile, urdf, sim_model(profile).foot_links)
+    assert [b.frame_id for b in balls] == feet and all(0.005 < b.radius < 0.05 for b in balls)
+    # robot_state_publisher's description: every mesh an absolute file:// URI of a file that exists
+    meshes = [m.get("filename") for m in ET.fromstring(robot_description(profile)).iter("mesh")]
+    assert meshes and all(m.startswith("file:///") for m in meshes), meshes[:3]
+    assert all(Path(urlparse(m).path).is_file() for m in meshes)
 
 
 def test_markers_are_green_on_the_ground_grey_in_the_air_and_skip_unknown_names(balls):

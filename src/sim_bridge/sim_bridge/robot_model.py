@@ -72,6 +72,28 @@ def sim_model(profile: RobotProfile) -> SimModel:
     return SimModel(urdf, None if feet is None else {str(k): str(v) for k, v in feet.items()}, physics, leg_length)
 
 
+def robot_urdf(profile: RobotProfile | str) -> Path:
+    """The URDF file the simulator loads for a profile (share/sim_bridge/urdf, a path or pybullet_data)."""
+    from .physics import find_urdf  # physics imports this module
+
+    prof = profile if isinstance(profile, RobotProfile) else load_robot_profile(profile)
+    return find_urdf(sim_model(prof).urdf)
+
+
+def robot_description(profile: RobotProfile | str) -> str:
+    """The profile's URDF as robot_state_publisher's ``robot_description``: relative mesh file names (as in
+    pybullet_data's robots) made absolute ``file://`` URIs, which RViz resolves from anywhere."""
+    import xml.etree.ElementTree as ET
+
+    urdf = robot_urdf(profile)
+    tree = ET.parse(urdf)
+    for mesh in tree.getroot().iter("mesh"):
+        name = mesh.get("filename", "")
+        if name and "://" not in name and not Path(name).is_absolute():
+            mesh.set("filename", (urdf.parent / name).resolve().as_uri())
+    return ET.tostring(tree.getroot(), encoding="unicode")
+
+
 def with_overrides(config: dict[str, Any], overrides: dict[str, Any], source: str = "sim_physics.yaml") -> dict:
     """A copy of a physics config with the profile's overrides: each given key replaces the config's (a nested
     mapping as a whole), and only keys the config has may be given (a typo is an error, not a silent default)."""

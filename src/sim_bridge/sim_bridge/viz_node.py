@@ -31,7 +31,7 @@ from cpg_core.profile import RobotProfile, load_robot_profile  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.parameters import declare_parameters  # noqa: E402
 
-from .physics import find_urdf  # noqa: E402
+from .robot_model import robot_urdf, sim_model  # noqa: E402
 
 NODE_NAME = "viz_node"
 PARAMS_FILE = "viz_node.yaml"
@@ -54,17 +54,23 @@ def _attr(element: ET.Element | None, name: str, where: str) -> str:
     return value
 
 
-def foot_balls(profile: RobotProfile, urdf: Path) -> list[FootBall]:
-    """Each leg's foot ball from the URDF: the sphere collision of the knee (j3) joint's child link."""
+def foot_balls(profile: RobotProfile, urdf: Path, foot_links: dict[str, str] | None = None) -> list[FootBall]:
+    """Each leg's foot ball from the URDF: the sphere collision of the leg's foot link (the profile's
+    ``simulation.foot_links``, as the simulator uses them) or else of the knee (j3) joint's child link."""
     root = ET.parse(urdf).getroot()
     joints = {j.get("name"): j for j in root.iter("joint")}
     links = {link.get("name"): link for link in root.iter("link")}
     balls = []
     for leg in profile.legs:
-        knee = profile.joint(leg, "j3").name
-        if knee not in joints:
-            raise CpgConfigError("urdf joint", knee, f"a joint of {urdf}")
-        link_name = _attr(joints[knee].find("child"), "link", f"joint {knee} child")
+        if foot_links is not None:
+            link_name = foot_links[leg]
+            if link_name not in links:
+                raise CpgConfigError(f"profile simulation.foot_links.{leg}", link_name, f"a link of {urdf}")
+        else:
+            knee = profile.joint(leg, "j3").name
+            if knee not in joints:
+                raise CpgConfigError("urdf joint", knee, f"a joint of {urdf}")
+            link_name = _attr(joints[knee].find("child"), "link", f"joint {knee} child")
         sphere = next((c for c in links[link_name].iter("collision") if c.find("geometry/sphere") is not None), None)
         if sphere is None:
             raise CpgConfigError(f"urdf link {link_name}", "no sphere collision", "the foot ball of the leg")
@@ -128,8 +134,8 @@ class VizNode(Node):
         super().__init__(NODE_NAME)
         p = declare_parameters(self, PARAMS_FILE)
         profile = load_robot_profile(p["profile"])
-        urdf = find_urdf(f"{profile.name}.urdf")
-        self.balls = foot_balls(profile, urdf)
+        urdf = robot_urdf(profile)
+        self.balls = foot_balls(profile, urdf, sim_model(profile).foot_links)
         self.root = root_link(urdf)
         self.scale = float(p["marker_scale"])
         self.colours = (list(p["contact_rgba"]), list(p["swing_rgba"]))
