@@ -8,10 +8,13 @@ Every closed-loop row has its open-loop run beside it (same command, no heading 
 2. Through ROS (cpg_node + sim_node as separate processes on simulated time at 0.5x real time, Twist at 10 Hz
    from this process, imu feedback; the open-loop rows, feedback:=none, for the walk):
    - speed tracking: 0.10 / 0.20 / 0.30 m/s walk, trot up to 0.45 m/s, 20 s judged after 3 s. Goal +-15 %;
-   - turning: angular.z +-0.3 rad/s (at 0.1 m/s) in walk and trot, 8 s judged. Goal within +-25 %, sign right;
+   - turning: angular.z +-0.3 rad/s at 0.2 m/s (the square's and the straight rows' speed; the walk's slowest
+     is 0.22 m/s, and at 0.1 m/s the trot turns at most about 0.26 rad/s) in walk and trot, 8 s judged. Goal
+     within +-25 %, sign right;
    - square: 4 x (1.5 m at 0.2 m/s, 90 deg left at 0.3 rad/s), closed within 0.3 m of the start;
    - teleop loss: the stream stops; time to the stance (J1 amplitude < 10 %). Goal <= cmd_vel_timeout_s + 1 cycle;
-   - gait switches walk -> trot -> walk while driving 0.2 m/s straight: heading change. Goal < 10 deg.
+   - gait switches walk -> trot -> walk while driving 0.2 m/s straight: heading change (cycle means, as the
+     straight rows; the end-to-end sample difference and the largest deviation are in the JSON). Goal < 10 deg.
 Usage: python benchmarks/bench_steering.py [--json PATH] [--quick]   (--quick: shorter runs, fewer rows)
 """
 from __future__ import annotations
@@ -40,6 +43,7 @@ MAPPING = str(load_node_parameters(find_config("cpg_node.yaml"), "cpg_node")["ma
 GOALS = {"straight_heading_deg": 5.0, "straight_lateral_m": 0.3, "tracking_rel": 0.15, "yaw_rel": 0.25,
          "square_close_m": 0.3, "gait_switch_heading_deg": 10.0}
 CYCLE_S = 0.5   # one gait cycle at the base 2 Hz
+TURN_SPEED_MPS = 0.2   # forward speed of the turning rows
 
 
 def straight_sweep(duration_s: float, frictions: list[float], gaits: list[str], speed: float) -> list[dict]:
@@ -89,11 +93,12 @@ def ros_rows(quick: bool) -> dict:
                                             "error_rel": (p["speed_mps"] - v) / v})
                     rig.reset()
                 for w in (0.3,) if quick else (0.3, -0.3):
-                    rig.drive(0.1, w, 2.0)
+                    rig.drive(TURN_SPEED_MPS, w, 2.0)
                     t0 = rig.now()
-                    rig.drive(0.1, w, 3.0 if quick else 8.0)
+                    rig.drive(TURN_SPEED_MPS, w, 3.0 if quick else 8.0)
                     p = planar(rig.odom_since(t0))
-                    out["turning"].append({"gait": gait, "loop": loop, "command_rad_s": w, **p,
+                    out["turning"].append({"gait": gait, "loop": loop, "command_rad_s": w,
+                                           "command_mps": TURN_SPEED_MPS, **p,
                                            "error_rel": (p["yaw_rate_rad_s"] - w) / abs(w)})
                     rig.reset()
                 if not quick:   # the walk open and closed loop, the trot closed loop
@@ -137,8 +142,10 @@ def gait_switches(rig, quick: bool) -> dict:
         rig.drive(0.2, 0.0, 2.0 if quick else 5.0)
     path = rig.odom_since(t0)
     rig.node.destroy_publisher(pub)
-    return {"heading_change_deg": math.degrees(float(np.unwrap(path[:, 3])[-1] - path[0, 3])),
-            "max_heading_dev_deg": math.degrees(float(np.max(np.abs(np.unwrap(path[:, 3]) - path[0, 3]))))}
+    yaw = np.unwrap(path[:, 3])
+    return {"heading_change_deg": math.degrees(heading_change(path[:, 0], yaw)),
+            "heading_change_samples_deg": math.degrees(float(yaw[-1] - yaw[0])),
+            "max_heading_dev_deg": math.degrees(float(np.max(np.abs(yaw - yaw[0]))))}
 
 
 def teleop_loss(rig) -> dict:
@@ -164,10 +171,11 @@ def table(result: dict) -> str:
                             "+-25 %")):
         rows: dict = {}
         for r in ros.get(key, []):
-            cmd = r.get("command_mps", r.get("command_rad_s"))
+            cmd = (f"{r['command_rad_s']:+g} rad/s at {r.get('command_mps', 0.1):g} m/s" if key == "turning"
+                   else f"{r['command_mps']:+g}")
             rows.setdefault((r["gait"], cmd), {})[r["loop"]] = fmt(r)
         for (gait, cmd), d in rows.items():
-            lines.append(f"| {key} | {gait} | {cmd:+g} | {d.get('open', '-')} | {d.get('closed', '-')} | {goal} |")
+            lines.append(f"| {key} | {gait} | {cmd} | {d.get('open', '-')} | {d.get('closed', '-')} | {goal} |")
     squares: dict = {}
     for r in ros.get("square", []):
         squares.setdefault(r.get("gait", "walk"), {})[r["loop"]] = f"{r['close_error_m']:.2f} m ({r['sides']} sides)"
