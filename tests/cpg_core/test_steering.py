@@ -190,3 +190,29 @@ def test_steered_controller_takes_over_and_gives_back_on_an_all_zero_command():
     ctrl.set_gait("pace")
     with pytest.raises(CpgConfigError, match="pace"):
         sc.check((0.1, 0.0, 0.0), (0.0, 0.0, 0.0))
+
+
+def test_a_gait_may_set_its_own_heading_loop_gains_and_the_loop_uses_the_gait_in_force(tmp_path):
+    import yaml
+    from cpg_core.config import find_config, load_yaml
+    data = load_yaml(find_config("steering.yaml"))
+    data["gaits"]["walk"].pop("heading", None)
+    data["gaits"]["trot"]["heading"] = {"kp_per_s": 0.5, "kd": 2.0}
+    data["speed_map"] = str(find_config("steering.yaml").parent / data["speed_map"])
+    path = tmp_path / "steering.yaml"
+    path.write_text(yaml.safe_dump(data))
+    cfg = load_steering_config(path)
+    assert cfg.for_gait("walk").heading is None
+    trot = cfg.for_gait("trot").heading
+    assert (trot.kp_per_s, trot.kd, trot.ki_per_s2, trot.filter_s) == (0.5, 2.0, cfg.heading.ki_per_s2,
+                                                                        cfg.heading.filter_s)
+    maps = {"walk": toy_map("walk"), "trot": toy_map("trot")}
+    steering = Steering(cfg, maps, PROFILE)
+    for gait, gains in (("walk", cfg.heading), ("trot", trot)):
+        steering.reset()
+        steering.update(0.005, gait, 0.25, 0.0, YawFeedback(0.0, 0.0))
+        assert steering.heading.gains == gains
+    data["gaits"]["trot"]["heading"] = {"filter_s": 0.2}
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(CpgConfigError, match=r"gaits\.trot\.heading.*kp_per_s"):
+        load_steering_config(path)

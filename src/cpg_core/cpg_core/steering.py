@@ -25,7 +25,7 @@ from __future__ import annotations
 import math
 import os
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Mapping, Sequence
 
 import numpy as np
@@ -75,6 +75,7 @@ class GaitSteering:
     path: tuple[tuple[float, float], ...]    # (frequency Hz, stride) points, slow to fast
     max_differential: float                  # |turn differential| at most this (the gait's peak turn, measured)
     coefficient_range: tuple[float, float]   # the gait's swing coefficient range (shorter side raised to its min)
+    heading: HeadingGains | None = None      # the heading loop's gains in this gait (None: the global ones)
 
 
 @dataclass(frozen=True)
@@ -110,17 +111,38 @@ class SteeringConfig:
         return self.gaits[gait]
 
 
+GAIT_HEADING_KEYS = ("kp_per_s", "ki_per_s2", "kd", "max_integral_rad_s")   # a gait may set these of the loop
+
+
+def _gait_heading(where: str, spec: Any, base: HeadingGains) -> HeadingGains | None:
+    """A gait's heading gains: the global ones with the gait's loop gains (the filter window stays global)."""
+    if spec is None:
+        return None
+    if not isinstance(spec, Mapping) or not spec or set(spec) - set(GAIT_HEADING_KEYS):
+        raise CpgConfigError(where, spec, f"a mapping with keys among {list(GAIT_HEADING_KEYS)}")
+    return replace(base, **{k: _num(f"{where}.{k}", v, 0.0) for k, v in spec.items()})
+
+
 def load_steering_config(name: str | os.PathLike = "steering.yaml") -> SteeringConfig:
     data = load_yaml(name)
     lim, stride, hd = data["limits"], data["stride"], data["heading"]
     max_differential = _num("stride.max_differential", stride["max_differential"], 0.0, 2.0)
     coefficient_range = _pair("stride.coefficient_range", stride["coefficient_range"])
+    heading = HeadingGains(_num("heading.kp_per_s", hd["kp_per_s"], 0.0),
+                           _num("heading.ki_per_s2", hd["ki_per_s2"], 0.0),
+                           _num("heading.kd", hd["kd"], 0.0),
+                           _num("heading.max_heading_error_rad", hd["max_heading_error_rad"], 0.0, math.pi),
+                           _num("heading.max_reference_lead_rad",
+                                hd.get("max_reference_lead_rad", hd["max_heading_error_rad"]), 0.0, math.pi),
+                           _num("heading.max_integral_rad_s", hd["max_integral_rad_s"], 0.0),
+                           _num("heading.filter_s", hd["filter_s"], 0.0))
     gaits = {str(g): GaitSteering(_weights(f"gaits.{g}.stride_weights", s["stride_weights"]),
                                   _weights(f"gaits.{g}.turn_weights", s["turn_weights"]),
                                   _path_points(f"gaits.{g}.path", s["path"]),
                                   _num(f"gaits.{g}.max_differential", s.get("max_differential", max_differential),
                                        0.0, 2.0),
-                                  _pair(f"gaits.{g}.coefficient_range", s.get("coefficient_range", coefficient_range)))
+                                  _pair(f"gaits.{g}.coefficient_range", s.get("coefficient_range", coefficient_range)),
+                                  _gait_heading(f"gaits.{g}.heading", s.get("heading"), heading))
              for g, s in data["gaits"].items()}
     return SteeringConfig(
         linear_x_mps=_pair("limits.linear_x_mps", lim["linear_x_mps"]),
@@ -128,14 +150,7 @@ def load_steering_config(name: str | os.PathLike = "steering.yaml") -> SteeringC
         max_differential=max_differential,
         coefficient_range=coefficient_range,
         coefficient_rate_per_s=_num("stride.coefficient_rate_per_s", stride["coefficient_rate_per_s"], 1e-3),
-        heading=HeadingGains(_num("heading.kp_per_s", hd["kp_per_s"], 0.0),
-                             _num("heading.ki_per_s2", hd["ki_per_s2"], 0.0),
-                             _num("heading.kd", hd["kd"], 0.0),
-                             _num("heading.max_heading_error_rad", hd["max_heading_error_rad"], 0.0, math.pi),
-                             _num("heading.max_reference_lead_rad",
-                                  hd.get("max_reference_lead_rad", hd["max_heading_error_rad"]), 0.0, math.pi),
-                             _num("heading.max_integral_rad_s", hd["max_integral_rad_s"], 0.0),
-                             _num("heading.filter_s", hd["filter_s"], 0.0)),
+        heading=heading,
         gaits=gaits, speed_map=str(data["speed_map"]), backward_reason=str(lim.get("backward_reason", "")))
 
 
@@ -387,6 +402,7 @@ class Steering:
         if feedback is None:
             demand = yaw_rate_rad_s
         else:
+            self.heading.gains = gs.heading or self.config.heading   # the gait in force (a switch changes them)
             demand = self.heading.yaw_rate_demand(dt, yaw_rate_rad_s, feedback, self._saturated_sign,
                                                   feasible=abs(yaw_rate_rad_s) < limit * gain)
         raw = demand / gain
