@@ -8,8 +8,8 @@ Every closed-loop row has its open-loop run beside it (same command, no heading 
 2. Through ROS (cpg_node + sim_node as separate processes on simulated time at 0.5x real time, Twist at 10 Hz
    from this process, imu feedback; the open-loop rows, feedback:=none, for the walk):
    - speed tracking: 0.10 / 0.20 / 0.30 m/s walk, trot up to 0.45 m/s, 20 s judged after 3 s. Goal +-15 %;
-   - turning: angular.z +-0.3 rad/s at 0.2 m/s (the square's and the straight rows' speed; the walk's slowest
-     is 0.22 m/s, and at 0.1 m/s the trot turns at most about 0.26 rad/s) in walk and trot, 8 s judged. Goal
+   - turning: angular.z +-0.3 rad/s at 0.1 and at 0.2 m/s (the square's and the straight rows' speed; the
+     walk's slowest is 0.22 m/s, so its 0.1 m/s command saturates there) in walk and trot, 8 s judged. Goal
      within +-25 %, sign right;
    - square: 4 x (1.5 m at 0.2 m/s, 90 deg left at 0.3 rad/s), closed within 0.3 m of the start;
    - teleop loss: the stream stops; time to the stance (J1 amplitude < 10 %). Goal <= cmd_vel_timeout_s + 1 cycle;
@@ -43,7 +43,7 @@ MAPPING = str(load_node_parameters(find_config("cpg_node.yaml"), "cpg_node")["ma
 GOALS = {"straight_heading_deg": 5.0, "straight_lateral_m": 0.3, "tracking_rel": 0.15, "yaw_rel": 0.25,
          "square_close_m": 0.3, "gait_switch_heading_deg": 10.0}
 CYCLE_S = 0.5   # one gait cycle at the base 2 Hz
-TURN_SPEED_MPS = 0.2   # forward speed of the turning rows
+TURN_SPEEDS_MPS = (0.1, 0.2)   # forward speeds of the turning rows
 
 
 def straight_sweep(duration_s: float, frictions: list[float], gaits: list[str], speed: float) -> list[dict]:
@@ -67,7 +67,7 @@ def straight_sweep(duration_s: float, frictions: list[float], gaits: list[str], 
     return rows
 
 
-def ros_rows(quick: bool) -> dict:
+def ros_rows(quick: bool, gaits: list[str] | tuple[str, ...] = ("walk", "trot")) -> dict:
     """The ROS part. --quick: walk only, closed loop only, short runs, no square, at real-time factor 1."""
     from cmd_vel_rig import CmdVelRig, planar
     out: dict = {"tracking": [], "turning": [], "square": [], "teleop_loss": [], "gait_switch": [],
@@ -79,7 +79,7 @@ def ros_rows(quick: bool) -> dict:
     for loop in loops:
         feedback = "imu" if loop == "closed" else "none"
         # open loop through ROS: the walk only (the friction sweep has both gaits open and closed loop)
-        for gait in ("walk",) if quick or loop == "open" else ("walk", "trot"):
+        for gait in [g for g in (("walk",) if quick or loop == "open" else ("walk", "trot")) if g in gaits]:
             args = ["-p", f"gait:={gait}", "-p", f"mapping:={MAPPING}", "-p", f"feedback:={feedback}"]
             with CmdVelRig(cpg_args=args, name="bench_steering", real_time_factor=1.0 if quick else 0.5) as rig:
                 rig.reset()
@@ -92,13 +92,12 @@ def ros_rows(quick: bool) -> dict:
                                             "map_max_mps": maps[gait].speed_range_mps[1],
                                             "error_rel": (p["speed_mps"] - v) / v})
                     rig.reset()
-                for w in (0.3,) if quick else (0.3, -0.3):
-                    rig.drive(TURN_SPEED_MPS, w, 2.0)
+                for tv, w in ((0.2, 0.3),) if quick else [(tv, w) for tv in TURN_SPEEDS_MPS for w in (0.3, -0.3)]:
+                    rig.drive(tv, w, 2.0)
                     t0 = rig.now()
-                    rig.drive(TURN_SPEED_MPS, w, 3.0 if quick else 8.0)
+                    rig.drive(tv, w, 3.0 if quick else 8.0)
                     p = planar(rig.odom_since(t0))
-                    out["turning"].append({"gait": gait, "loop": loop, "command_rad_s": w,
-                                           "command_mps": TURN_SPEED_MPS, **p,
+                    out["turning"].append({"gait": gait, "loop": loop, "command_rad_s": w, "command_mps": tv, **p,
                                            "error_rel": (p["yaw_rate_rad_s"] - w) / abs(w)})
                     rig.reset()
                 if not quick:   # the walk open and closed loop, the trot closed loop
@@ -200,15 +199,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", metavar="PATH")
     parser.add_argument("--quick", action="store_true", help="shorter runs, fewer rows (a smoke check)")
     parser.add_argument("--no-ros", action="store_true", help="only the sans-ROS friction sweep")
+    parser.add_argument("--gaits", nargs="+", choices=("walk", "trot"), default=["walk", "trot"],
+                        help="measure only these gaits (e.g. after changing one gait's steering)")
     args = parser.parse_args(argv)
     started = time.time()
     result = {"benchmark": "steering", "quick": args.quick, "mapping": MAPPING, "goals": GOALS,
               "straight": straight_sweep(4.0 if args.quick else 10.0, [0.9] if args.quick else [0.6, 0.9, 1.2],
-                                         ["walk"] if args.quick else ["walk", "trot"], 0.2)}
+                                         ["walk"] if args.quick else args.gaits, 0.2)}
     opened = [r for r in result["straight"] if r["loop"] == "open"]
     result["open_loop"] = {"runs": len(opened),   # the same-run baseline: open loop beside closed loop
                            "worst_heading_deg_per_10s": max(abs(r["heading_deg_per_10s"]) for r in opened)}
-    result["ros"] = {} if args.no_ros else ros_rows(args.quick)
+    result["ros"] = {} if args.no_ros else ros_rows(args.quick, args.gaits)
     result["wall_s"] = time.time() - started
     print(table(result))
     if args.json:

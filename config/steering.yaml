@@ -63,3 +63,10 @@ gaits:
     # rad/s at d 0.25/0.4/0.6: +0.140/+0.262/+0.222; with the shorter side at 0.5: +0.208/+0.153/+0.158).
     max_differential: 0.4
     path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25], [3.0, 1.25]]
+    # With the global gains the trot's heading swung +-4 deg with a period of about 3 s (a limit cycle: the loop's
+    # phase margin, not drift), which read as -5.5 deg per 10 s at mu 0.9. More damping on the yaw-rate error and
+    # a softer PI hold it (sans-ROS, 0.2 m/s, 10 s after 3 s, heading change / largest swing of the cycle means,
+    # mu 0.6 / 0.9 / 1.2: global +0.8/-5.5/-1.3 deg, swing 0.9/6.7/4.1 deg; these +0.8/-1.3/-0.9 deg, swing
+    # 0.6/1.8/1.5 deg). The walk keeps the global gains: every set with more damping let its mu 0.6 yaw bursts
+    # run to 16-58 deg.
+    heading: {kp_per_s: 1.0, ki_per_s2: 0.3, kd: 1.0}
