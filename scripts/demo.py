@@ -31,7 +31,7 @@ import rclpy.parameter  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 
 from demo_plan import Step, load_plan, settle_seconds  # noqa: E402
-from demo_recorder import Recorder, Recording  # noqa: E402
+from demo_recorder import PICK_UP_COMMAND, Recorder, Recording  # noqa: E402
 from graph_processes import NodeProcess  # noqa: E402
 
 
@@ -101,6 +101,10 @@ def run_plan(recorder: Recorder, executor: SingleThreadedExecutor, plan: list[St
     for step in plan:
         while now() - t0 < step.at_s:
             executor.spin_once(timeout_sec=0.02)
+        down = recorder.robot_down()
+        if down is not None:   # the rest of the plan would drive a robot lying on its side: pick it up first
+            print(f"[{now() - t0:5.1f} s] the robot is down ({down}): {PICK_UP_COMMAND}", flush=True)
+            recorder.pick_up()
         print(f"[{now() - t0:5.1f} s] {step.command}    {recorder.progress_line()}", flush=True)
         recorder.send(step)
         recorder.mark(step)

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -12,12 +13,15 @@ from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import JointState
 
+from cpg_core.config import load_yaml
 from demo_plan import Step
 from ros2_commands import Ros2Cli
 
 
 # The cpg/* command topics and the cpg_node parameter each one updates.
 COMMAND_PARAMETERS = {"/cpg/gait": "gait", "/cpg/frequency": "frequency_hz", "/cpg/amplitude": "amplitude"}
+# What a user types to put a fallen simulated robot back on its feet (sim_node's reset service).
+PICK_UP_COMMAND = "ros2 service call /reset std_srvs/srv/Trigger"
 
 
 def _stamp(msg) -> float:
@@ -39,6 +43,7 @@ class Recording:
     contact_t: list[float] = field(default_factory=list)
     contacts: list[list[bool]] = field(default_factory=list)
     marks: list[tuple[float, Step, float]] = field(default_factory=list)  # (graph time, step, frequency_hz after)
+    resets: list[float] = field(default_factory=list)   # graph times the fallen robot was put back (sim reset)
 
     def arrays(self) -> dict[str, np.ndarray]:
         return {k: np.asarray(v) for k, v in self.__dict__.items() if k not in ("joint_names", "marks")}
@@ -53,7 +58,8 @@ class Recording:
         data = np.load(path)
         rec = cls(joint_names=[str(n) for n in data["joint_names"]])
         for key in rec.arrays():
-            setattr(rec, key, data[key].tolist())
+            if key in data:   # (recordings from before a field existed lack it)
+                setattr(rec, key, data[key].tolist())
         rec.marks = [(t, Step(**step), f) for t, step, f in json.loads(str(data["marks"]))]
         return rec
 
@@ -124,6 +130,28 @@ class Recorder:
             parameter = COMMAND_PARAMETERS[topic_value[0]]
             self.cli.spin_until(lambda: self._param(parameter) == topic_value[1], 10.0,
                                 f"cpg_node's {parameter} to become {topic_value[1]!r}")
+
+    def robot_down(self) -> str | None:
+        """Why the simulated robot counts as fallen now (the runner's fall rule, config/sim_physics.yaml), or None."""
+        if self.bridge != "sim" or not self.rec.odom_t:
+            return None
+        fall = load_yaml("sim_physics.yaml")["fall"]
+        x, y, z, w = self.rec.odom_quat[-1]
+        roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+        pitch = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
+        height, standing = self.rec.odom_xyz[-1][2], self.rec.odom_xyz[0][2]
+        if max(abs(roll), abs(pitch)) > fall["max_tilt_rad"] or height < fall["min_height_fraction"] * standing:
+            return (f"roll {math.degrees(roll):+.0f} deg, pitch {math.degrees(pitch):+.0f} deg, trunk at "
+                    f"{height:.3f} m (standing {standing:.3f} m)")
+        return None
+
+    def pick_up(self) -> None:
+        """Put the fallen simulated robot back at its start pose, as a user would with the reset service."""
+        assert self.cli is not None
+        result = self.cli.run(PICK_UP_COMMAND)
+        if not getattr(result, "ok", True):
+            raise RuntimeError(f"command failed: {PICK_UP_COMMAND}: {result.text}")
+        self.rec.resets.append(self.rec.target_t[-1] if self.rec.target_t else 0.0)
 
     def _param(self, name: str):
         assert self.cli is not None

@@ -16,7 +16,7 @@ import numpy as np  # noqa: E402
 from cpg_core.config import load_yaml  # noqa: E402
 from demo_plan import Step  # noqa: E402
 from demo_steering_plots import plot_cmd_vel  # noqa: E402
-from demo_recorder import Recording  # noqa: E402
+from demo_recorder import PICK_UP_COMMAND, Recording  # noqa: E402
 
 LEGS = ("LF", "RF", "RH", "LH")
 GAIT_COLOURS = {"walk": "tab:blue", "trot": "tab:orange", "pace": "tab:green", "bound": "tab:red"}
@@ -270,7 +270,10 @@ def write_report(rec: Recording, plan: list[Step], out: Path, bridge: str,
     md = [f"# Demo report: {title}", "",
           f"{len(rec.target_t)} joint target messages, {len(rec.state_t)} joint state messages recorded.", "",
           "## Commands sent", ""] + [f"- `{s.command}` at {s.at_s:.0f} s" for s in plan] + [
-          "", "## Per-segment results", "", table, "",
+          "", "## Per-segment results", "", table, ""] + ([
+          f"The robot fell and was put back at its start pose (`{PICK_UP_COMMAND}`) before the command at "
+          + ", ".join(f"{t - t0:.1f} s" for t in rec.resets) + "; the body path jumps back there.", ""]
+          if rec.resets else []) + [
           "## Plots", ""] + [f"![{p}]({p})" for p in plots] + [
           "", f"Node exit codes: {exit_codes}", ""]
     (out / "summary.md").write_text("\n".join(md))
