@@ -13,45 +13,45 @@ gaits:
     path:
     - frequency_hz: 1.5
       stride: 0.6
-      speed_mps: 0.0031
+      speed_mps: 0.0216
       yaw_gain_rad_s: 0.795
-      heading_held_deg: -3.4
+      heading_held_deg: 1.0
       yaw_rates_rad_s: [0.1973, -0.2002]
       fell: false
     - frequency_hz: 2.0
       stride: 0.6
-      speed_mps: 0.1767
-      yaw_gain_rad_s: 0.8182
-      heading_held_deg: -0.5
-      yaw_rates_rad_s: [0.2052, -0.2039]
+      speed_mps: 0.1911
+      yaw_gain_rad_s: 0.7676
+      heading_held_deg: 2.3
+      yaw_rates_rad_s: [0.1933, -0.1905]
       fell: false
     - frequency_hz: 2.0
       stride: 1.0
-      speed_mps: 0.2166
-      yaw_gain_rad_s: 1.0324
-      heading_held_deg: -2.1
-      yaw_rates_rad_s: [0.2653, -0.2509]
+      speed_mps: 0.2125
+      yaw_gain_rad_s: 1.0871
+      heading_held_deg: 1.2
+      yaw_rates_rad_s: [0.2691, -0.2744]
       fell: false
     - frequency_hz: 2.5
       stride: 1.0
-      speed_mps: 0.2823
-      yaw_gain_rad_s: 0.7949
-      heading_held_deg: -21.5
-      yaw_rates_rad_s: [0.1115, -0.286]
+      speed_mps: 0.236
+      yaw_gain_rad_s: 2.1388
+      heading_held_deg: -21.6
+      yaw_rates_rad_s: [0.4333, -0.6361]
       fell: false
     - frequency_hz: 2.5
       stride: 1.25
-      speed_mps: 0.3667
-      yaw_gain_rad_s: 0.6025
-      heading_held_deg: -33.6
-      yaw_rates_rad_s: [0.0624, -0.2388]
+      speed_mps: 0.3561
+      yaw_gain_rad_s: 1.6612
+      heading_held_deg: -22.9
+      yaw_rates_rad_s: [0.2778, -0.5528]
       fell: false
     - frequency_hz: 3.0
       stride: 1.25
-      speed_mps: 0.4657
-      yaw_gain_rad_s: 0.1725
-      heading_held_deg: 5.0
-      yaw_rates_rad_s: [0.1071, 0.0208]
+      speed_mps: 0.4523
+      yaw_gain_rad_s: 0.9083
+      heading_held_deg: -1.3
+      yaw_rates_rad_s: [0.243, -0.2111]
       fell: false
   walk:
     measured_by: sim_speed_map --mapping sim_gaits --out config/speed_map_sim_gaits.yaml on 2026-12-15

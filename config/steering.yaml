@@ -58,10 +58,19 @@ gaits:
     path: [[1.2, 0.6], [2.0, 0.6], [2.0, 0.9], [2.0, 1.2], [2.5, 1.2]]
   trot:
     stride_weights: {j1: 1.0, j2: 1.0, j3: 1.0}   # trot: the knees push; J1 alone does not change its speed
-    turn_weights: {j1: 1.0}
-    # The trot's peak turn at its slowest point is at d = 0.4 with the shorter side at 0.35 (1.5 Hz stride 0.6, yaw
-    # rad/s at d 0.25/0.4/0.6: +0.140/+0.262/+0.222; with the shorter side at 0.5: +0.208/+0.153/+0.158).
-    max_differential: 0.4
+    # The knees join the turn above 1.9 Hz: with J1 alone the trot turned hard only at its slowest point
+    # (sans-ROS, mu 0.9, closed loop, +-0.3 rad/s commanded, 8 s after 3 s; yaw rad/s left/right at 0 / 0.1 /
+    # 0.2 / 0.3 m/s: J1 alone, d 0.4: 0.21/0.23, 0.24/0.25, 0.05/0.07, 0.26/0.23; J1 and knee everywhere: the
+    # on-the-spot turn weak or the wrong way (0.09/0.10 at d 0.4, -0.05/+0.06 at d 0.6)). Where J1 and a part of
+    # the knee weight mix, the trot turns weakly (ramp 1.5 -> 2.0 Hz: 0.18/0.17 at 0.1 m/s), so the knees step in
+    # over 1.9-1.95 Hz; with d 0.5, at 0.1 / 0.15 / 0.17 / 0.2 / 0.3 m/s: 0.30/0.28, 0.25/0.23, 0.18/0.19 (the step
+    # is near 0.17 m/s), 0.24/0.23, 0.29/0.28. The speed map's points are at 1.5 and 2.0 Hz, outside the step.
+    # Turning with the knees costs speed: at 0.2 m/s and 0.3 rad/s the trot slows to 0.07-0.13 m/s.
+    turn_weights: {j1: 1.0, j3: {frequency_hz: [1.9, 1.95], values: [0.0, 1.0]}}
+    # The trot's peak turn at its slowest point (J1 alone) is at d = 0.4 with the shorter side at 0.35 (1.5 Hz
+    # stride 0.6, yaw rad/s at d 0.25/0.4/0.6: +0.140/+0.262/+0.222; with the shorter side at 0.5:
+    # +0.208/+0.153/+0.158); 0.5 is the compromise with the faster points, where the knees turn it too.
+    max_differential: 0.5
     path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25], [3.0, 1.25]]
     # With the global gains the trot's heading swung +-4 deg with a period of about 3 s (a limit cycle: the loop's
     # phase margin, not drift), which read as -5.5 deg per 10 s at mu 0.9. More damping on the yaw-rate error and

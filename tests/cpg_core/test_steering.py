@@ -216,3 +216,21 @@ def test_a_gait_may_set_its_own_heading_loop_gains_and_the_loop_uses_the_gait_in
     path.write_text(yaml.safe_dump(data))
     with pytest.raises(CpgConfigError, match=r"gaits\.trot\.heading.*kp_per_s"):
         load_steering_config(path)
+
+
+def test_a_turn_weight_may_be_a_schedule_over_the_gait_frequency(tmp_path):
+    import yaml
+    from cpg_core.config import find_config, load_yaml
+    trot = CONFIG.for_gait("trot")   # shipped: the knees join the turn from 2 Hz on
+    assert trot.turn_weights_at(1.5)["j3"] == 0.0 and trot.turn_weights_at(2.5)["j3"] == 1.0
+    assert trot.turn_weights_at(1.925)["j3"] == pytest.approx(0.5) and trot.turn_weights_at(1.0)["j1"] == 1.0
+    slow, fast = (swing_coefficients(PROFILE, trot, 1.0, 0.2, (0.1, 1.9), f)[0] for f in (1.5, 2.5))
+    knees = [k for k, j in enumerate(PROFILE.joints) if j.role == "j3"]
+    assert np.all(slow[knees] == 1.0) and not np.any(fast[knees] == 1.0)   # the knees turn only when fast
+    data = load_yaml(find_config("steering.yaml"))
+    data["speed_map"] = str(find_config("steering.yaml").parent / data["speed_map"])
+    data["gaits"]["trot"]["turn_weights"] = {"j1": 1.0, "j3": {"frequency_hz": [2.0, 1.5], "values": [0, 1]}}
+    path = tmp_path / "steering.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(CpgConfigError, match=r"gaits\.trot\.turn_weights\.j3\.frequency_hz"):
+        load_steering_config(path)

@@ -66,6 +66,33 @@ def _weights(where: str, spec: Any) -> dict[str, float]:
     return {r: _num(f"{where}.{r}", spec.get(r, 0.0), -2.0, 2.0) for r in ROLES}
 
 
+TurnSchedule = tuple[tuple[float, ...], tuple[float, ...]]   # (knots Hz, weights)
+
+
+def _turn_weights(where: str, spec: Any) -> tuple[dict[str, float], dict[str, TurnSchedule]]:
+    """Turn weights: a number per role, or a schedule {frequency_hz: [knots], values: [weights]} over the gait
+    frequency (the speed path moves the frequency, so a gait can turn with other joints when it runs faster)."""
+    if not isinstance(spec, Mapping) or set(spec) - set(ROLES):
+        raise CpgConfigError(where, spec, f"a mapping of joint roles {list(ROLES)} -> weight or schedule")
+    schedules: dict[str, TurnSchedule] = {}
+    plain = {}
+    for role, value in spec.items():
+        if isinstance(value, Mapping):
+            knots, values = value.get("frequency_hz"), value.get("values")
+            allowed = ("a schedule {frequency_hz: [knots, increasing], values: [one weight in [-2, 2] per knot]}")
+            if (set(value) != {"frequency_hz", "values"} or not isinstance(knots, (list, tuple)) or not knots
+                    or not isinstance(values, (list, tuple)) or len(values) != len(knots)):
+                raise CpgConfigError(f"{where}.{role}", dict(value), allowed)
+            k = tuple(_num(f"{where}.{role}.frequency_hz", x, 0.0) for x in knots)
+            if any(b <= a for a, b in zip(k, k[1:])):
+                raise CpgConfigError(f"{where}.{role}.frequency_hz", list(knots), allowed)
+            schedules[str(role)] = (k, tuple(_num(f"{where}.{role}.values", x, -2.0, 2.0) for x in values))
+            plain[role] = schedules[str(role)][1][0]
+        else:
+            plain[role] = value
+    return _weights(where, plain), schedules
+
+
 # ------------------------------------------------------------------------------------------- configuration
 @dataclass(frozen=True)
 class GaitSteering:
@@ -76,6 +103,18 @@ class GaitSteering:
     max_differential: float                  # |turn differential| at most this (the gait's peak turn, measured)
     coefficient_range: tuple[float, float]   # the gait's swing coefficient range (shorter side raised to its min)
     heading: HeadingGains | None = None      # the heading loop's gains in this gait (None: the global ones)
+    # roles whose turn weight is a schedule over the gait frequency: role -> (knots Hz, weights), linear in
+    # between and clamped beyond (their entry in turn_weights is the weight at the first knot)
+    turn_weight_schedules: Mapping[str, tuple[tuple[float, ...], tuple[float, ...]]] = field(default_factory=dict)
+
+    def turn_weights_at(self, frequency_hz: float | None) -> Mapping[str, float]:
+        """The turn weights where the gait runs at frequency_hz (None: the constant ones)."""
+        if frequency_hz is None or not self.turn_weight_schedules:
+            return self.turn_weights
+        out = dict(self.turn_weights)
+        for role, (knots, values) in self.turn_weight_schedules.items():
+            out[role] = float(np.interp(frequency_hz, knots, values))
+        return out
 
 
 @dataclass(frozen=True)
@@ -136,14 +175,15 @@ def load_steering_config(name: str | os.PathLike = "steering.yaml") -> SteeringC
                                 hd.get("max_reference_lead_rad", hd["max_heading_error_rad"]), 0.0, math.pi),
                            _num("heading.max_integral_rad_s", hd["max_integral_rad_s"], 0.0),
                            _num("heading.filter_s", hd["filter_s"], 0.0))
-    gaits = {str(g): GaitSteering(_weights(f"gaits.{g}.stride_weights", s["stride_weights"]),
-                                  _weights(f"gaits.{g}.turn_weights", s["turn_weights"]),
-                                  _path_points(f"gaits.{g}.path", s["path"]),
-                                  _num(f"gaits.{g}.max_differential", s.get("max_differential", max_differential),
-                                       0.0, 2.0),
-                                  _pair(f"gaits.{g}.coefficient_range", s.get("coefficient_range", coefficient_range)),
-                                  _gait_heading(f"gaits.{g}.heading", s.get("heading"), heading))
-             for g, s in data["gaits"].items()}
+    gaits = {}
+    for g, s in data["gaits"].items():
+        turn, turn_schedules = _turn_weights(f"gaits.{g}.turn_weights", s["turn_weights"])
+        gaits[str(g)] = GaitSteering(
+            _weights(f"gaits.{g}.stride_weights", s["stride_weights"]), turn,
+            _path_points(f"gaits.{g}.path", s["path"]),
+            _num(f"gaits.{g}.max_differential", s.get("max_differential", max_differential), 0.0, 2.0),
+            _pair(f"gaits.{g}.coefficient_range", s.get("coefficient_range", coefficient_range)),
+            _gait_heading(f"gaits.{g}.heading", s.get("heading"), heading), turn_schedules)
     return SteeringConfig(
         linear_x_mps=_pair("limits.linear_x_mps", lim["linear_x_mps"]),
         angular_z_rad_s=_pair("limits.angular_z_rad_s", lim["angular_z_rad_s"]),
@@ -235,16 +275,19 @@ def load_speed_map(mapping: str, config: SteeringConfig) -> dict[str, GaitSpeedM
 
 # ------------------------------------------------------------------------------------- stride modulation
 def swing_coefficients(profile: RobotProfile, gait: GaitSteering, stride: float, differential: float,
-                       coefficient_range: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+                       coefficient_range: tuple[float, float],
+                       frequency_hz: float | None = None) -> tuple[np.ndarray, np.ndarray]:
     """In-phase and quadrature coefficients (profile order) for LocomotionController.set_swing_modulation.
 
     Side strides: right = stride + differential, left = stride - differential; if the shorter one is below
     coefficient_range's low end, both are raised by the shortfall (the difference, which turns the robot, is kept:
     a stride cut to almost nothing does not turn the walk, measured). Per joint:
     coefficient = 1 + w_stride (stride - 1) + w_turn (side stride - stride), clipped to coefficient_range.
-    stride 1 and differential 0 give the plain mapping (ones, zeros).
+    stride 1 and differential 0 give the plain mapping (ones, zeros). ``frequency_hz``: where the gait runs, for
+    turn weights scheduled over frequency.
     """
     lo, hi = coefficient_range
+    turn_weights = gait.turn_weights_at(frequency_hz)
     right, left = stride + differential, stride - differential
     shortfall = max(0.0, lo - min(right, left))
     side_stride = {"right": right + shortfall, "left": left + shortfall}
@@ -253,7 +296,7 @@ def swing_coefficients(profile: RobotProfile, gait: GaitSteering, stride: float,
     for k, j in enumerate(profile.joints):
         # REP 103: y is left; a positive differential shortens the left strides (turns left)
         side = side_stride["left" if profile.is_left(j.leg) else "right"]
-        a[k] = 1.0 + gait.stride_weights[j.role] * (stride - 1.0) + gait.turn_weights[j.role] * (side - stride)
+        a[k] = 1.0 + gait.stride_weights[j.role] * (stride - 1.0) + turn_weights[j.role] * (side - stride)
     return np.clip(a, lo, hi), np.zeros(n)
 
 
@@ -409,7 +452,8 @@ class Steering:
         differential = min(max(raw, -limit), limit)
         saturated = differential != raw
         self._saturated_sign = math.copysign(1.0, raw) if saturated else 0.0
-        a, b = swing_coefficients(self.profile, gs, plan.stride, differential, gs.coefficient_range)
+        a, b = swing_coefficients(self.profile, gs, plan.stride, differential, gs.coefficient_range,
+                                  plan.frequency_hz)
         return SteeringOutput(plan.frequency_hz, a, b, plan.stride, differential, plan.saturation, saturated,
                               feedback is not None)
 
