@@ -104,13 +104,13 @@ def stream_counts(stamps_ns: array, seqs: array) -> dict:
             "unobserved_time_share": hidden / span if span > 0 else None}
 
 
-def unexplained(cpg_gaps: list, bare_gaps: list) -> list:
-    """cpg gaps that no bare gap overlaps."""
-    return [g for g in cpg_gaps if not any(b0 < g[1] and g[0] < b1 for b0, b1 in bare_gaps)]
-
-
 def _overlaps(g: tuple[float, float], spans: list) -> bool:
     return any(b0 < g[1] and g[0] < b1 for b0, b1 in spans)
+
+
+def unexplained(cpg_gaps: list, bare_gaps: list) -> list:
+    """cpg gaps that no bare gap overlaps."""
+    return [g for g in cpg_gaps if not _overlaps(g, bare_gaps)]
 
 
 class Graph:

@@ -135,15 +135,16 @@ class Recorder:
         """Why the simulated robot counts as fallen now (the runner's fall rule, config/sim_physics.yaml), or None."""
         if self.bridge != "sim" or not self.rec.odom_t:
             return None
+        from sim_bridge.metrics import fall_index, tilt_from_quaternions
+
         fall = load_yaml("sim_physics.yaml")["fall"]
-        x, y, z, w = self.rec.odom_quat[-1]
-        roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
-        pitch = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
+        roll, pitch, _ = tilt_from_quaternions(np.asarray(self.rec.odom_quat[-1:]))
         height, standing = self.rec.odom_xyz[-1][2], self.rec.odom_xyz[0][2]
-        if max(abs(roll), abs(pitch)) > fall["max_tilt_rad"] or height < fall["min_height_fraction"] * standing:
-            return (f"roll {math.degrees(roll):+.0f} deg, pitch {math.degrees(pitch):+.0f} deg, trunk at "
-                    f"{height:.3f} m (standing {standing:.3f} m)")
-        return None
+        if fall_index(roll, pitch, np.array([height]), standing, fall["max_tilt_rad"],
+                      fall["min_height_fraction"]) is None:
+            return None
+        return (f"roll {math.degrees(roll[0]):+.0f} deg, pitch {math.degrees(pitch[0]):+.0f} deg, trunk at "
+                f"{height:.3f} m (standing {standing:.3f} m)")
 
     def pick_up(self) -> None:
         """Put the fallen simulated robot back at its start pose, as a user would with the reset service."""
