@@ -32,6 +32,7 @@ import numpy as np
 
 from .config import load_yaml
 from .errors import CpgConfigError, finite
+from .mapping import Schedule, _knots
 from .profile import ROLES, RobotProfile
 
 
@@ -66,28 +67,25 @@ def _weights(where: str, spec: Any) -> dict[str, float]:
     return {r: _num(f"{where}.{r}", spec.get(r, 0.0), -2.0, 2.0) for r in ROLES}
 
 
-TurnSchedule = tuple[tuple[float, ...], tuple[float, ...]]   # (knots Hz, weights)
-
-
-def _turn_weights(where: str, spec: Any) -> tuple[dict[str, float], dict[str, TurnSchedule]]:
+def _turn_weights(where: str, spec: Any) -> tuple[dict[str, float], dict[str, Schedule]]:
     """Turn weights: a number per role, or a schedule {frequency_hz: [knots], values: [weights]} over the gait
-    frequency (the speed path moves the frequency, so a gait can turn with other joints when it runs faster)."""
+    frequency, as the mapping's (cpg_core.mapping.Schedule; the speed path moves the frequency, so a gait can
+    turn with other joints when it runs faster)."""
     if not isinstance(spec, Mapping) or set(spec) - set(ROLES):
         raise CpgConfigError(where, spec, f"a mapping of joint roles {list(ROLES)} -> weight or schedule")
-    schedules: dict[str, TurnSchedule] = {}
+    schedules: dict[str, Schedule] = {}
     plain = {}
     for role, value in spec.items():
         if isinstance(value, Mapping):
-            knots, values = value.get("frequency_hz"), value.get("values")
-            allowed = ("a schedule {frequency_hz: [knots, increasing], values: [one weight in [-2, 2] per knot]}")
-            if (set(value) != {"frequency_hz", "values"} or not isinstance(knots, (list, tuple)) or not knots
-                    or not isinstance(values, (list, tuple)) or len(values) != len(knots)):
-                raise CpgConfigError(f"{where}.{role}", dict(value), allowed)
-            k = tuple(_num(f"{where}.{role}.frequency_hz", x, 0.0) for x in knots)
-            if any(b <= a for a, b in zip(k, k[1:])):
-                raise CpgConfigError(f"{where}.{role}.frequency_hz", list(knots), allowed)
-            schedules[str(role)] = (k, tuple(_num(f"{where}.{role}.values", x, -2.0, 2.0) for x in values))
-            plain[role] = schedules[str(role)][1][0]
+            values = value.get("values")
+            knots = _knots(f"{where}.{role}.frequency_hz", value.get("frequency_hz"))
+            if set(value) != {"frequency_hz", "values"} or not isinstance(values, (list, tuple)) \
+                    or len(values) != len(knots):
+                raise CpgConfigError(f"{where}.{role}", dict(value), "a schedule {frequency_hz: [knots], values: "
+                                                                     "[one weight in [-2, 2] per knot]}")
+            weights = tuple(_num(f"{where}.{role}.values", x, -2.0, 2.0) for x in values)
+            schedules[str(role)] = Schedule(knots, None, weights)
+            plain[role] = weights[0]
         else:
             plain[role] = value
     return _weights(where, plain), schedules
@@ -103,17 +101,17 @@ class GaitSteering:
     max_differential: float                  # |turn differential| at most this (the gait's peak turn, measured)
     coefficient_range: tuple[float, float]   # the gait's swing coefficient range (shorter side raised to its min)
     heading: HeadingGains | None = None      # the heading loop's gains in this gait (None: the global ones)
-    # roles whose turn weight is a schedule over the gait frequency: role -> (knots Hz, weights), linear in
-    # between and clamped beyond (their entry in turn_weights is the weight at the first knot)
-    turn_weight_schedules: Mapping[str, tuple[tuple[float, ...], tuple[float, ...]]] = field(default_factory=dict)
+    # roles whose turn weight is a schedule over the gait frequency (linear between knots, clamped beyond; their
+    # entry in turn_weights is the weight at the first knot)
+    turn_weight_schedules: Mapping[str, Schedule] = field(default_factory=dict)
 
     def turn_weights_at(self, frequency_hz: float | None) -> Mapping[str, float]:
         """The turn weights where the gait runs at frequency_hz (None: the constant ones)."""
         if frequency_hz is None or not self.turn_weight_schedules:
             return self.turn_weights
         out = dict(self.turn_weights)
-        for role, (knots, values) in self.turn_weight_schedules.items():
-            out[role] = float(np.interp(frequency_hz, knots, values))
+        for role, schedule in self.turn_weight_schedules.items():
+            out[role] = schedule.evaluate(frequency_hz, 1.0)[0]
         return out
 
 
