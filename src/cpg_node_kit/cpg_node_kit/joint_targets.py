@@ -98,7 +98,7 @@ class JointTargetContract:
                 raise TargetRejected("duplicate", f"joint_targets names {quote(name)} twice: expected each joint once")
             seen.add(name)
             for what, unit, values in (("position", "rad", positions), ("velocity", "rad/s", velocities)):
-                if values and not math.isfinite(values[i]):
+                if len(values) and not math.isfinite(values[i]):   # len: numpy arrays have no truth value
                     raise TargetRejected("non_finite", f"joint_targets {what} of {quote(name)} = {values[i]!r}: "
                                                        f"expected a finite number ({unit})")
         merged = np.array(previous, dtype=float, copy=True)
