@@ -18,7 +18,14 @@ between); a stretch after which the number jumps was not observed (the recorder,
 machine, lost messages there) and is reported as such, with each stream's published and received counts.
 The subscriptions take the serialized message (raw): the recorder needs only the message info.
 
-Usage: python benchmarks/bench_soak.py [--quick] [--duration S] [--json PATH]   (in scripts/in_workspace.sh)
+Scheduling (`--realtime-priority P`, default 50, ros2_control's default thread priority): cpg_node runs with
+its parameter realtime_priority:=P and the bare publisher with the same priority, so both publishers are
+scheduled alike; the recorder runs at P - 10 (below the publishers it measures, above every normal process).
+sim_node, aibo_node and the mock run on normal scheduling. `--realtime-priority 0` runs everything on normal
+scheduling (as a user without real-time permission would).
+
+Usage: python benchmarks/bench_soak.py [--quick] [--duration S] [--realtime-priority P] [--json PATH]
+(in scripts/in_workspace.sh)
 """
 from __future__ import annotations
 
@@ -27,7 +34,6 @@ import json
 import os
 import re
 import signal
-import subprocess
 import sys
 import time
 from array import array
@@ -116,19 +122,19 @@ def unexplained(cpg_gaps: list, bare_gaps: list) -> list:
 class Graph:
     """The processes of the soak, started as `ros2 run` would."""
 
-    def __init__(self) -> None:
-        from graph_processes import NodeProcess, ros_env
+    def __init__(self, realtime_priority: int) -> None:
+        import ros_bare_publisher
+        from graph_processes import NodeProcess
         self.mock = NodeProcess("aibo_bridge", "mock_urbi_server", ["--port", "0"])
         self.cpg = self.sim = self.aibo = self.bare_proc = None
         try:
             line = self.mock.wait_for_line("listening on", 20)
             port = int(re.search(r"127\.0\.0\.1:(\d+)", line).group(1))
-            self.cpg = NodeProcess("cpg_ros", "cpg_node", ros_args("cpg_node", rate_hz=RATE_HZ))
+            self.cpg = NodeProcess("cpg_ros", "cpg_node", ros_args("cpg_node", rate_hz=RATE_HZ,
+                                                                   realtime_priority=realtime_priority))
             self.sim = NodeProcess("sim_bridge", "sim_node")
             self.aibo = NodeProcess("aibo_bridge", "aibo_node", ros_args("aibo_node", port=port))
-            self.bare_proc = subprocess.Popen(
-                [sys.executable, str(ROOT / "benchmarks" / "ros_bare_publisher.py"), "--rate", str(RATE_HZ)],
-                env=ros_env(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+            self.bare_proc = ros_bare_publisher.start(RATE_HZ, realtime_priority=realtime_priority)
             self.cpg.wait_for_line("publishing 12 joint targets", 30)
             self.sim.wait_for_line("sim_node ready", 60)
             self.aibo.wait_for_line("connected to", 30)
@@ -157,14 +163,16 @@ class Graph:
         return codes
 
 
-def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
+def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_priority: int = 0) -> dict:
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from sensor_msgs.msg import JointState
     from std_msgs.msg import Float64, String
 
-    graph = Graph()
+    from cpg_node_kit.realtime import set_fifo_priority
+
+    graph = Graph(realtime_priority)
     rclpy.init()
     node = rclpy.create_node("bench_soak")
     executor = SingleThreadedExecutor()
@@ -183,6 +191,7 @@ def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
     qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
     for key, topic in (("cpg", "joint_targets"), ("bare", "bare/joint_targets")):
         node.create_subscription(JointState, topic, record(key), qos, raw=True)
+    recorder_scheduling = set_fifo_priority(max(realtime_priority - 10, 1) if realtime_priority else 0)
     pubs = {"gait": node.create_publisher(String, "cpg/gait", 10),
             "frequency": node.create_publisher(Float64, "cpg/frequency", 10),
             "amplitude": node.create_publisher(Float64, "cpg/amplitude", 10)}
@@ -224,6 +233,7 @@ def run(duration_s: float, warmup_s: float, command_period_s: float) -> dict:
     worst_fds = max((p["fds"]["growth"] or 0.0) for p in procs.values())
     return {
         "benchmark": "soak", "duration_s": duration_s, "warmup_s": warmup_s, "rate_hz": RATE_HZ,
+        "realtime_priority": realtime_priority, "recorder_scheduling": recorder_scheduling,
         "commands_sent": commands_sent,
         "processes": procs, "exit_codes": codes, "alive_at_end": alive,
         "messages": {k: len(v) for k, v in received.items()},
@@ -265,6 +275,8 @@ def table(r: dict) -> str:
                 f"(between messages with consecutive sequence numbers). cpg gaps the bare publisher does not show: "
                 f"{r['cpg_gaps_not_in_bare']} {r['cpg_gaps_not_in_bare_ms'][:10]}; beside a stretch of the bare "
                 f"stream the recorder missed (undecided): {r['cpg_gaps_undecided']}")
+    rows.append(f"scheduling: both publishers realtime_priority {r['realtime_priority']} (0: normal), recorder "
+                f"{r['recorder_scheduling']}")
     rows.append(f"{r['commands_sent']} commands in {r['duration_s']:.0f} s; goals: " +
                 ", ".join(f"{k} {'met' if v else 'NOT met'}" for k, v in r["goals"].items()))
     return "\n".join(rows)
@@ -281,10 +293,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--duration", type=float, default=600.0, help="s of soak")
     parser.add_argument("--warmup", type=float, default=60.0, help="s excluded from the growth figures")
     parser.add_argument("--command-period", type=float, default=3.0, help="s between commands")
+    parser.add_argument("--realtime-priority", type=int, default=50,
+                        help="SCHED_FIFO priority of both publishers (the recorder 10 below); 0: normal scheduling")
     parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args(argv)
     duration, warmup = (15.0, 5.0) if args.quick else (args.duration, args.warmup)
-    result = {**run(duration, warmup, args.command_period), "quick": args.quick}
+    result = {**run(duration, warmup, args.command_period, args.realtime_priority), "quick": args.quick}
     print(table(result))
     if args.json is not None:
         save(args.json, result)

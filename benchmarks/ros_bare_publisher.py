@@ -3,7 +3,8 @@
 Same QoS (reliable, depth 10), same names, positions and velocities filled with cheap values, header stamp from
 the node clock, and the same main as every node (cpg_node_kit.run_node: single-threaded executor, Ctrl-C sets a
 flag and exits 0): the difference to cpg_node is exactly the CPG's work.
-Usage: python benchmarks/ros_bare_publisher.py --rate 500 [--topic bare/joint_targets]
+Usage: python benchmarks/ros_bare_publisher.py --rate 500 [--topic bare/joint_targets] [--realtime-priority P]
+(--realtime-priority: SCHED_FIFO for its threads, as cpg_node's realtime_priority parameter does).
 (benchmarks start it with `start`, in its own process group, and end it with `stop`).
 """
 from __future__ import annotations
@@ -28,14 +29,16 @@ from sensor_msgs.msg import JointState  # noqa: E402
 
 from cpg_core import load_robot_profile  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
+from cpg_node_kit.realtime import set_fifo_priority  # noqa: E402
 from node_parameters import node_defaults  # noqa: E402
 
 
-def start(rate_hz: float, topic: str = "bare/joint_targets") -> subprocess.Popen:
+def start(rate_hz: float, topic: str = "bare/joint_targets", realtime_priority: int = 0) -> subprocess.Popen:
     """This publisher as a process of its own (environment as for the nodes: DDS stays on this machine)."""
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
     from graph_processes import ros_env
-    return subprocess.Popen([sys.executable, __file__, "--rate", str(rate_hz), "--topic", topic], env=ros_env(),
+    return subprocess.Popen([sys.executable, __file__, "--rate", str(rate_hz), "--topic", topic,
+                             "--realtime-priority", str(realtime_priority)], env=ros_env(),
                             stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, start_new_session=True)
 
 
@@ -56,6 +59,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--rate", type=float, default=float(node_defaults("cpg_node")["rate_hz"]),
                         help="publish rate, Hz (default: cpg_node's rate_hz)")
     parser.add_argument("--topic", default="bare/joint_targets")
+    parser.add_argument("--realtime-priority", type=int, default=0, help="SCHED_FIFO priority 1-99 (0: off)")
     args = parser.parse_args(remove_ros_args(argv)[1:])
 
     def make() -> Node:
@@ -73,7 +77,8 @@ def main(argv: list[str] | None = None) -> int:
             pub.publish(msg)
 
         node.create_timer(1.0 / args.rate, tick)
-        node.get_logger().info(f"publishing on {pub.topic_name} at {args.rate:g} Hz")
+        node.get_logger().info(f"publishing on {pub.topic_name} at {args.rate:g} Hz, scheduling "
+                               f"{set_fifo_priority(args.realtime_priority)}")
         return node
 
     return run_node("ros_bare_publisher", make, args=argv)

@@ -28,6 +28,9 @@
                                   # the integration sub-step: cpg_network.yaml integration.max_step_s)
     diagnostics_period_s: 1.0     # (read-only) /diagnostics period, wall time (also while /clock is paused)
     reject_log_period_s: 1.0      # (read-only) the same rejected command within this time is logged once, s
+    realtime_priority: 0          # (read-only) 1-99: run the node's threads with SCHED_FIFO at this priority (as
+                                  # ros2_control's thread_priority), so other processes cannot delay a tick; 0: off.
+                                  # Needs root, CAP_SYS_NICE or an rtprio limit; refused: a warning, normal scheduling
 
     # --- which robot, network and mapping (read-only) ---
     profile: aibo_ers7            # robot profile: joint names, order and limits (config/aibo_ers7.yaml)

@@ -42,10 +42,11 @@ class NodeProcess:
     """A running executable in its own process group; its output is collected line by line."""
 
     def __init__(self, package: str, executable: str, args: Iterable[str] = (),
-                 env: Optional[dict] = None, cwd: Optional[str] = None) -> None:
+                 env: Optional[dict] = None, cwd: Optional[str] = None, prefix: Iterable[str] = ()) -> None:
         self.package = package
         self.executable = executable
-        self.command = [str(executable_path(package, executable)), *map(str, args)]
+        # prefix: a command that execs the node (e.g. setpriv with fewer capabilities), so the pid stays the node's
+        self.command = [*map(str, prefix), str(executable_path(package, executable)), *map(str, args)]
         self._lines: list[str] = []
         self._cond = threading.Condition()
         self.proc = subprocess.Popen(

@@ -2,6 +2,8 @@
 stale targets and when a connection counts as healthy. Millisecond tests: no socket, no thread, no sleep."""
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 
 from aibo_bridge.link_config import LinkConfig
@@ -73,3 +75,51 @@ def test_pings_every_period_a_reply_gives_the_rtt_and_a_lost_reply_is_retried():
 def test_targets_go_stale_after_the_timeout():
     s = LinkSession(CFG)
     assert not s.targets_stale(10.4, targets_at=10.0) and s.targets_stale(10.6, targets_at=10.0)
+
+
+def test_a_frame_that_is_due_or_overdue_has_no_wait():
+    s = LinkSession(CFG)
+    s.opened(0.0)
+    s.streaming(0.0, 0)
+    assert s.wait_s(0.0) == 0.0 and s.wait_s(5.0) == 0.0      # overdue: 0, never negative
+
+
+def test_a_wakeup_exactly_one_period_late_skips_that_tick():
+    s = LinkSession(dataclasses.replace(CFG, frame_period_s=0.25))   # binary-exact times: no rounding at the edge
+    s.opened(0.0)
+    s.streaming(0.0, 0)
+    assert s.frame_due(0.0) == 0.0
+    assert s.frame_due(0.5) == 0.5 and s.frames_missed == 1   # the 0.25 tick is lost, not sent late
+
+
+def test_the_limits_are_exclusive_at_exactly_the_timeout():
+    """silence_timeout_s 1.0, targets_timeout_s 0.5 and binary-exact times: at the limit itself nothing trips."""
+    s = LinkSession(CFG)
+    s.opened(0.5)
+    assert s.silence(1.5) is None and s.silence(1.5 + 2 ** -20)
+    assert not s.targets_stale(1.0, targets_at=0.5) and s.targets_stale(1.0 + 2 ** -20, targets_at=0.5)
+    s.streaming(0.5, 0)
+    s.ping_sent(0.5)
+    assert not s.ping_due(1.5)                                # outstanding for exactly the timeout: kept
+    assert s.ping_due(1.5 + 2 ** -20)                         # beyond it: given up, and the period has passed
+
+
+def test_times_are_differences_whatever_the_clock_starts_at():
+    """A clock near zero (a simulated clock, a fresh boot): now - then, not a ratio or remainder of the two."""
+    s = LinkSession(CFG)
+    s.opened(0.2)
+    s.streaming(0.2, 0)
+    s.ping_sent(0.2)
+    assert s.ping_reply(0.5) == pytest.approx(0.3)
+    s.ping_sent(0.4)
+    assert s.ping_due(1.5)                                    # 1.1 s outstanding: given up and retried
+    assert s.targets_stale(0.8, targets_at=0.2)               # 0.6 s without targets
+
+
+def test_no_readback_since_connect_is_not_healthy_whatever_the_count():
+    """The read-back counter passes 256 after 8 s of streaming: compared by value, not by identity."""
+    s = LinkSession(CFG)
+    s.opened(10.0)
+    s.streaming(10.0, readback_seq=int("1000"))
+    assert not s.check_health(20.0, readback_seq=int("1000"))
+    assert s.check_health(20.0, readback_seq=int("1001"))

@@ -26,13 +26,13 @@ def params_file() -> Path:
     return Path(get_package_share_directory("cpg_core")) / "config" / "cpg_node.yaml"
 
 
-def start_cpg_node(*ros_args: str, params: bool = True) -> NodeProcess:
+def start_cpg_node(*ros_args: str, params: bool = True, prefix: tuple[str, ...] = ()) -> NodeProcess:
     # These tests check the paper's eq. (4) as published, whatever mapping the params file makes the default.
     # Raw targets too (limit_joint_velocity false): eq. (4) itself, not its slew-limited version; the limit is
     # tested in tests/reliability.
     args = ["--ros-args"] + (["--params-file", str(params_file())] if params else []) + \
         ["-p", "mapping:=paper", "-p", "limit_joint_velocity:=false"] + list(ros_args)
-    return NodeProcess("cpg_ros", "cpg_node", args)
+    return NodeProcess("cpg_ros", "cpg_node", args, prefix=prefix)
 
 
 class CpgRig:

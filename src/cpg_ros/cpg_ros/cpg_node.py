@@ -22,7 +22,8 @@ Published
                      s_i = r_i sin(theta_i) / R_ref (dimensionless, +-1 at nominal amplitude).
   ``/diagnostics``   diagnostic_msgs/DiagnosticArray every ``diagnostics_period_s`` of wall time: gait,
                      frequency, amplitude, running/stopped, transition in progress, achieved rate and jitter,
-                     clamped steps, and the last rejected command with its reason.
+                     clamped steps, the scheduling in force (``realtime_priority``: SCHED_FIFO for the
+                     node's threads, cpg_node_kit.realtime) and the last rejected command with its reason.
 Commands
   ``cpg/gait`` std_msgs/String, ``cpg/frequency`` std_msgs/Float64 (gait cycle frequency, Hz),
   ``cpg/amplitude`` std_msgs/Float64 (1.0 = nominal swing), services ``cpg/stop`` and ``cpg/start``
@@ -65,10 +66,11 @@ from std_msgs.msg import Float64, String  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
 from cpg_core import CpgConfigError, LocomotionController, load_gait_table, load_network_config, wrap_pi  # noqa: E402
-from cpg_core.errors import finite_range  # noqa: E402
+from cpg_core.errors import finite_range, integer  # noqa: E402
 from cpg_node_kit.diagnostics import OK, WARN, diagnostic_array, diagnostic_status  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.parameters import Derived, declare_parameters  # noqa: E402
+from cpg_node_kit.realtime import MAX_PRIORITY, set_fifo_priority  # noqa: E402
 from cpg_node_kit.rejections import RejectionLog  # noqa: E402
 
 from .cmd_vel import CmdVelInput  # noqa: E402
@@ -163,11 +165,22 @@ class CpgNode(Node):
         self._timer = self.create_timer(1.0 / rate_hz, self._on_tick)
         # Diagnostics run on wall (steady) time so they keep reporting while a simulator's /clock is paused.
         self.create_timer(diag_period_s, self._on_diagnostics, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.realtime = self._request_realtime(integer("realtime_priority", p["realtime_priority"], 0, MAX_PRIORITY,
+                                                       f"0 (off) or a SCHED_FIFO priority 1..{MAX_PRIORITY}"))
         self.get_logger().info(
             f"publishing {len(self.ctrl.joint_names)} joint targets on {self._targets_pub.topic_name} at "
             f"{rate_hz:g} Hz: gait {self.ctrl.gait}, {self.ctrl.frequency_hz:g} Hz, amplitude "
             f"{self.ctrl.amplitude:g} (allowed gaits {list(self.ctrl.gait_names)}, frequency "
-            f"{list(self.frequency_range_hz)} Hz, amplitude {list(self.amplitude_range)})")
+            f"{list(self.frequency_range_hz)} Hz, amplitude {list(self.amplitude_range)})"
+            f"{'' if self.realtime == 'off' else '; scheduling ' + self.realtime}")
+
+    def _request_realtime(self, priority: int) -> str:
+        """SCHED_FIFO for every thread (cpg_node_kit.realtime), after they all exist; refused: a warning."""
+        try:
+            return set_fifo_priority(priority)
+        except OSError as exc:
+            self.get_logger().warning(f"realtime_priority {priority}: {exc.strerror}; running with normal scheduling")
+            return f"refused: {exc.strerror}"
 
     # ----------------------------------------------------------------------------------------- control loop
     def _on_tick(self) -> None:
@@ -354,6 +367,9 @@ class CpgNode(Node):
         if self.rejections.take_report() and self.rejections.last is not None:
             level = WARN
             problems.append(f"rejected {self.rejections.last.what}")
+        if self.realtime.startswith("refused"):
+            level = WARN
+            problems.append(f"realtime scheduling {self.realtime}")
         drive_problems, drive_values = self.cmd_vel.diagnostics(self.get_clock().now().nanoseconds)
         if drive_problems:
             level = WARN
@@ -398,6 +414,7 @@ class CpgNode(Node):
             "velocity_ratio_max": f"{window_ratio:.3f}",
             "velocity_ratio_max_total": f"{limits.worst_ratio:.3f}",
             "use_sim_time": str(bool(self.get_parameter("use_sim_time").value)).lower(),
+            "realtime_scheduling": self.realtime,
             **self.rejections.diagnostic_values(),
             **drive_values,
             **feedback_values,
