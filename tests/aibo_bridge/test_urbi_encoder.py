@@ -160,3 +160,49 @@ def test_streams_the_profiles_sensor_devices_after_the_joints_in_the_kernels_syn
 def test_sensor_device_names_must_be_plain_identifiers_and_not_joints(device):
     with pytest.raises(LocalProtocolError, match="sensor device"):
         UrbiEncoder(PROFILE, sensor_devices=["accelY", device])
+
+
+@pytest.mark.parametrize("duration_ms, ok", [(1, True), (60000, True), (0, False), (-32, False), (60001, False),
+                                             (True, False), (32.0, False)])
+def test_timed_frame_durations_are_whole_milliseconds_within_a_minute(duration_ms, ok):
+    if ok:
+        frame, _ = ENC.joint_frame({"lf_j3_knee": 0.5}, duration_ms=duration_ms)
+        assert frame == f"legLF3.val = 28.648 time:{duration_ms};\n".encode("ascii")
+    else:
+        with pytest.raises(LocalProtocolError, match=r"duration_ms = .* expected an int in 1\.\.60000"):
+            ENC.joint_frame({"lf_j3_knee": 0.5}, duration_ms=duration_ms)
+
+
+@pytest.mark.parametrize("decimals, ok", [(0, True), (6, True), (-1, False), (7, False), (True, False), (3.0, False)])
+def test_decimals_are_an_int_from_0_to_6(decimals, ok):
+    if ok:
+        frame, _ = UrbiEncoder(PROFILE, decimals=decimals).joint_frame({"lf_j3_knee": 0.5})
+        assert frame == f"legLF3.val = {math.degrees(0.5):.{decimals}f};\n".encode("ascii")
+    else:
+        with pytest.raises(LocalProtocolError, match=r"decimals = .* expected an int in 0\.\.6"):
+            UrbiEncoder(PROFILE, decimals=decimals)
+
+
+def test_read_back_degrees_convert_to_radians_with_the_fraction_kept():
+    m = ENC.by_device["legLF3"]
+    assert m.to_radians(28.6479) == pytest.approx(0.5, abs=1e-6)            # not floored to whole degrees
+    assert ENC.by_device["legLF1"].to_radians(-12.5) == pytest.approx(math.radians(-12.5))
+
+
+def test_more_positions_than_names_are_rejected():
+    with pytest.raises(LocalProtocolError, match="1 joint names but 2 positions"):
+        ENC.validate_targets(["lf_j3_knee"], [0.1, 0.2])
+
+
+def test_a_joint_without_a_urbi_device_is_skipped_and_the_rest_kept(tmp_path):
+    data = yaml.safe_load(find_config("aibo_ers7.yaml").read_text())
+    del data["joints"][0]["urbi"]                      # the first joint has no device: it is left out, not the end
+    path = tmp_path / "partial.yaml"
+    path.write_text(yaml.safe_dump(data))
+    enc = UrbiEncoder(load_robot_profile(str(path)))
+    assert enc.joint_names == NAMES[1:]
+
+
+def test_a_device_map_is_immutable():
+    with pytest.raises(AttributeError):
+        ENC.devices[0].sign = -1.0   # type: ignore[misc]
