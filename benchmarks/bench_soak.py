@@ -18,11 +18,11 @@ between); a stretch after which the number jumps was not observed (the recorder,
 machine, lost messages there) and is reported as such, with each stream's published and received counts.
 The subscriptions take the serialized message (raw): the recorder needs only the message info.
 
-Scheduling (`--realtime-priority P`, default 50, ros2_control's default thread priority): cpg_node runs with
-its parameter realtime_priority:=P and the bare publisher with the same priority, so both publishers are
-scheduled alike; the recorder runs at P - 10 (below the publishers it measures, above every normal process).
-sim_node, aibo_node and the mock run on normal scheduling. `--realtime-priority 0` runs everything on normal
-scheduling (as a user without real-time permission would).
+Scheduling (`--realtime-priority P`, default 50, ros2_control's default thread priority; 0 with --quick):
+cpg_node runs with its parameter realtime_priority:=P and the bare publisher with the same priority, so both
+publishers are scheduled alike; the recorder runs at P - 10 (below the publishers it measures, above every
+normal process). sim_node, aibo_node and the mock run on normal scheduling. `--realtime-priority 0` runs
+everything on normal scheduling (as a user without real-time permission would).
 
 Usage: python benchmarks/bench_soak.py [--quick] [--duration S] [--realtime-priority P] [--json PATH]
 (in scripts/in_workspace.sh)
@@ -293,12 +293,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--duration", type=float, default=600.0, help="s of soak")
     parser.add_argument("--warmup", type=float, default=60.0, help="s excluded from the growth figures")
     parser.add_argument("--command-period", type=float, default=3.0, help="s between commands")
-    parser.add_argument("--realtime-priority", type=int, default=50,
-                        help="SCHED_FIFO priority of both publishers (the recorder 10 below); 0: normal scheduling")
+    parser.add_argument("--realtime-priority", type=int, default=None,
+                        help="SCHED_FIFO priority of both publishers (the recorder 10 below); 0: normal scheduling; "
+                             "default 50, and 0 with --quick (a smoke check must not starve the machine's other "
+                             "jobs, e.g. the test suite's second worker)")
     parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args(argv)
     duration, warmup = (15.0, 5.0) if args.quick else (args.duration, args.warmup)
-    result = {**run(duration, warmup, args.command_period, args.realtime_priority), "quick": args.quick}
+    priority = args.realtime_priority if args.realtime_priority is not None else (0 if args.quick else 50)
+    result = {**run(duration, warmup, args.command_period, priority), "quick": args.quick}
     print(table(result))
     if args.json is not None:
         save(args.json, result)
