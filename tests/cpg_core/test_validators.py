@@ -79,3 +79,48 @@ def test_bounds_text_for_open_and_infinite_ends():
         with pytest.raises(ValueError) as err:
             finite("x", "bad", lo, hi, lo_open=lo_open, hi_open=hi_open)
         assert str(err.value).endswith(f"expected {text}"), (str(err.value), text)
+
+
+def test_integer_bounds_are_inclusive_and_named():
+    assert integer("n", 1, 1, 3) == 1 and integer("n", 3, 1, 3) == 3 and integer("n", -2) == -2
+    assert type(integer("n", np.int32(2), 1, 3)) is int
+    for bad in (0, 4):
+        with pytest.raises(CpgConfigError, match=rf"^n = {bad} is not allowed: expected an integer in \[1, 3\]$"):
+            integer("n", bad, 1, 3)
+    with pytest.raises(CpgConfigError, match=r"expected an integer <= 3$"):
+        integer("n", 4, hi=3)
+    with pytest.raises(CpgConfigError, match=r"expected 0 \(off\) or 1\.\.99$"):
+        integer("p", 100, 0, 99, "0 (off) or 1..99")
+    with pytest.raises(CpgConfigError, match=r"expected an integer$"):
+        integer("n", 1.5)
+
+
+def test_finite_range_edges():
+    assert finite_range("r", [0.0, 5.0], 0.0) == (0.0, 5.0)                   # min itself allowed unless strict
+    assert finite_range("r", [-3, -1]) == (-3.0, -1.0)                        # no floor: negative is fine
+    assert finite_range("r", [0.5, 5.0], 0.0, strict=True) == (0.5, 5.0)
+    with pytest.raises(CpgConfigError, match=r"^r = \[-1\.0, 5\.0\] is not allowed: .* and min >= 0$"):
+        finite_range("r", [-1.0, 5.0], 0.0)
+    with pytest.raises(CpgConfigError, match=r"^r = \[2\.0, 2\.0\] is not allowed"):     # min < max, not <=
+        finite_range("r", [2.0, 2.0])
+    with pytest.raises(CpgConfigError, match=r"^r = \[1\.0, 2\.0, 3\.0\] is not allowed"):  # three: refused whole
+        finite_range("r", [1.0, 2.0, 3.0])
+    with pytest.raises(CpgConfigError, match=r"^r = \[1\.0, 'x'\] is not allowed: expected \[min, max\]"):
+        finite_range("r", [1.0, "x"])                                      # the pair is named, not the item
+
+
+def test_is_finite_real_on_huge_ints_and_numpy():
+    assert is_finite_real(10 ** 300) and not is_finite_real(10 ** 400)    # beyond float range: not finite
+    assert is_finite_real(np.float32(1.5)) and not is_finite_real(np.float64("nan"))
+    assert not is_finite_real(np.bool_(True)) and not is_finite_real(None)
+
+
+def test_undeclared_parameter_reason_names_the_first_unknown_and_the_settable_ones():
+    from types import SimpleNamespace
+    from cpg_core.errors import undeclared_parameter_reason
+    ps = [SimpleNamespace(name="gait"), SimpleNamespace(name="nosuch"), SimpleNamespace(name="other")]
+    assert undeclared_parameter_reason(ps, ["gait", "rate_hz"]) == \
+        "parameter 'nosuch' is not declared by this node: expected one of ['gait', 'rate_hz']"
+    assert undeclared_parameter_reason(ps, ["gait", "rate_hz", "profile"], ["rate_hz", "gait"]).endswith(
+        "expected one of ['gait', 'rate_hz']")
+    assert undeclared_parameter_reason([SimpleNamespace(name="gait")], ["gait"]).startswith("parameter '?'")
