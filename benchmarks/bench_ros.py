@@ -2,7 +2,7 @@
 
 For each rate (200, 500, 1000 Hz), measured by a subscriber in THIS process (cpg_node and the baseline are other
 processes, started as `ros2 run` would):
-- bare: benchmarks/ros_bare_publisher.py, an rclpy timer publishing the same 12-joint JointState, nothing else;
+- bare: benchmarks/ros_bare_publisher.py, the same tick loop publishing the same 12-joint JointState, nothing else;
 - cpg: cpg_node with rate_hz set through its parameter service (one node for all rates).
 Receipt times are the middleware's reception timestamps (rmw message info, system clock, one machine), so the
 subscriber's own Python executor does not colour the numbers. Reported: achieved rate as received,

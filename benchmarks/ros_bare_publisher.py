@@ -1,8 +1,9 @@
 """Baseline for bench_ros: a bare rclpy timer publishing the same 12-joint JointState as cpg_node, nothing else.
 
 Same QoS (reliable, depth 10), same names, positions and velocities filled with cheap values, header stamp from
-the node clock, and the same main as every node (cpg_node_kit.run_node: single-threaded executor, Ctrl-C sets a
-flag and exits 0): the difference to cpg_node is exactly the CPG's work.
+the node clock, the same tick loop (cpg_node_kit.tick_thread, as cpg_node on wall-clock time) and the same main
+as every node (cpg_node_kit.run_node: Ctrl-C sets a flag and exits 0): the difference to cpg_node is exactly the
+CPG's work.
 Usage: python benchmarks/ros_bare_publisher.py --rate 500 [--topic bare/joint_targets] [--realtime-priority P]
 (--realtime-priority: SCHED_FIFO for its threads, as cpg_node's realtime_priority parameter does).
 (benchmarks start it with `start`, in its own process group, and end it with `stop`).
@@ -15,6 +16,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 from cpg_node_kit.stop import STOP
@@ -22,6 +24,7 @@ from cpg_node_kit.stop import STOP
 STOP.install()   # before rclpy, as every node does: a Ctrl-C from here on is a clean stop
 
 import rclpy  # noqa: E402
+from node_parameters import node_defaults  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
 from rclpy.utilities import remove_ros_args  # noqa: E402
@@ -30,7 +33,7 @@ from sensor_msgs.msg import JointState  # noqa: E402
 from cpg_core import load_robot_profile  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.realtime import set_fifo_priority  # noqa: E402
-from node_parameters import node_defaults  # noqa: E402
+from cpg_node_kit.tick_thread import TickThread  # noqa: E402
 
 
 def start(rate_hz: float, topic: str = "bare/joint_targets", realtime_priority: int = 0) -> subprocess.Popen:
@@ -53,6 +56,40 @@ def stop(proc: subprocess.Popen) -> None:
             proc.wait(5)
 
 
+
+class BarePublisher(Node):
+    """The JointState publisher alone, its tick paced as cpg_node paces its own on wall-clock time
+    (cpg_node_kit.tick_thread): the two differ only by the CPG's work."""
+
+    def __init__(self, topic: str, rate_hz: float, realtime_priority: int) -> None:
+        super().__init__("ros_bare_publisher")
+        self._pub = self.create_publisher(JointState, topic,
+                                          QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        self._msg = JointState(name=list(load_robot_profile(node_defaults("cpg_node")["profile"]).joint_names))
+        self.failed: BaseException | None = None
+        self.callback_lock = threading.RLock()
+        self.ticker = TickThread(1.0 / rate_hz, self._tick, self.callback_lock, self._failed)
+        self.get_logger().info(f"publishing on {self._pub.topic_name} at {rate_hz:g} Hz, scheduling "
+                               f"{set_fifo_priority(realtime_priority)}")
+
+    def _tick(self) -> None:
+        now = self.get_clock().now()
+        x = math.sin(now.nanoseconds * 1e-9)
+        msg = self._msg
+        msg.header.stamp = now.to_msg()
+        msg.position = [x] * len(msg.name)
+        msg.velocity = [x] * len(msg.name)
+        self._pub.publish(msg)
+
+    def _failed(self, exc: BaseException) -> None:
+        self.failed = exc
+        rclpy.try_shutdown()
+
+    def destroy_node(self) -> None:
+        self.ticker.stop()
+        super().destroy_node()
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv if argv is None else argv
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -62,26 +99,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--realtime-priority", type=int, default=0, help="SCHED_FIFO priority 1-99 (0: off)")
     args = parser.parse_args(remove_ros_args(argv)[1:])
 
-    def make() -> Node:
-        node = rclpy.create_node("ros_bare_publisher")
-        pub = node.create_publisher(JointState, args.topic,
-                                    QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
-        msg = JointState(name=list(load_robot_profile(node_defaults("cpg_node")["profile"]).joint_names))
+    def make() -> BarePublisher:
+        return BarePublisher(args.topic, args.rate, args.realtime_priority)
 
-        def tick() -> None:
-            now = node.get_clock().now()
-            x = math.sin(now.nanoseconds * 1e-9)
-            msg.header.stamp = now.to_msg()
-            msg.position = [x] * len(msg.name)
-            msg.velocity = [x] * len(msg.name)
-            pub.publish(msg)
-
-        node.create_timer(1.0 / args.rate, tick)
-        node.get_logger().info(f"publishing on {pub.topic_name} at {args.rate:g} Hz, scheduling "
-                               f"{set_fifo_priority(args.realtime_priority)}")
-        return node
-
-    return run_node("ros_bare_publisher", make, args=argv)
+    return run_node("ros_bare_publisher", make, args=argv, start=lambda node: node.ticker.start())
 
 
 if __name__ == "__main__":

@@ -12,6 +12,7 @@ from rclpy.signals import SignalHandlerOptions
 from cpg_core.errors import CpgConfigError
 
 from .stop import STOP
+from .tick_thread import SerializedExecutor
 
 N = TypeVar("N", bound=Node)
 
@@ -50,7 +51,9 @@ def run_node(name: str, factory: Callable[[], N], *, args: Optional[Sequence[str
                 return 0
             logger.error(f"cannot start {name}: {exc}")
             return 1
-        executor = SingleThreadedExecutor()
+        # a node with a control loop of its own (cpg_node_kit.tick_thread) shares its lock with the callbacks
+        lock = getattr(node, "callback_lock", None)
+        executor = SingleThreadedExecutor() if lock is None else SerializedExecutor(lock)
         executor.add_node(node)
         node.create_timer(WAKE_PERIOD_S, lambda: None, clock=Clock(clock_type=ClockType.STEADY_TIME))
         if start is not None and not STOP.requested:

@@ -1,0 +1,77 @@
+"""A node's control loop on a thread of its own, as ros2_control runs its update loop, instead of an executor timer.
+
+rclpy's SingleThreadedExecutor spends about 1 ms of Python per wake-up to find the ready callback (measured on
+this project's 2-core machine: a 0.58 ms cpg_node tick cost 1.57 ms per `spin_once`), so a 1 kHz timer can
+never be met and the loop runs flat out. Here the tick runs on its own thread, paced by the monotonic clock
+(`time.sleep` to the next deadline; a late wake-up skips the lost ticks, never a burst), and the executor only
+wakes for commands and sensor messages. Both hold one lock (`SerializedExecutor` below), so a callback never
+runs in the middle of a tick: the node's state needs no other locking.
+
+Only for wall-clock time: under ``use_sim_time`` a node keeps its executor timer, which follows /clock.
+"""
+from __future__ import annotations
+
+import threading
+import time
+from typing import Callable, Optional
+
+from rclpy.executors import ConditionReachedException, ShutdownException, SingleThreadedExecutor, TimeoutException
+
+
+class TickThread:
+    """Calls ``tick()`` every ``period_s`` seconds holding ``lock``, until `stop`. An exception in a tick ends
+    the loop and is passed to ``on_error`` (the node reports it and stops)."""
+
+    def __init__(self, period_s: float, tick: Callable[[], None], lock: threading.RLock,
+                 on_error: Callable[[BaseException], None], name: str = "tick") -> None:
+        self.period_s = float(period_s)
+        self._tick, self._lock, self._on_error = tick, lock, on_error
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name=name, daemon=True)
+
+    def start(self) -> None:
+        self._thread.start()
+
+    def set_period(self, period_s: float) -> None:
+        self.period_s = float(period_s)   # from the next deadline on
+
+    def stop(self, timeout_s: float = 5.0) -> None:
+        self._stop.set()
+        if self._thread.is_alive() and self._thread is not threading.current_thread():
+            self._thread.join(timeout_s)
+
+    def _run(self) -> None:
+        deadline = time.monotonic()
+        try:
+            while not self._stop.is_set():
+                with self._lock:
+                    if self._stop.is_set():
+                        return
+                    self._tick()
+                deadline += self.period_s
+                now = time.monotonic()
+                if deadline < now - self.period_s:   # more than a period behind: skip to now, no burst
+                    deadline = now
+                if deadline > now:
+                    time.sleep(deadline - now)
+        except BaseException as exc:   # noqa: BLE001 - reported to the node, which ends the process with 1
+            self._on_error(exc)
+
+
+class SerializedExecutor(SingleThreadedExecutor):
+    """A SingleThreadedExecutor that runs every callback holding ``lock`` (shared with a `TickThread`)."""
+
+    def __init__(self, lock: threading.RLock) -> None:
+        super().__init__()
+        self.lock = lock
+
+    def spin_once(self, timeout_sec: Optional[float] = None) -> None:
+        try:
+            handler, _, _ = self.wait_for_ready_callbacks(timeout_sec)
+        except (ShutdownException, TimeoutException, ConditionReachedException):
+            return
+        with self.lock:
+            handler()
+        if handler.exception() is not None:
+            raise handler.exception()
+        handler.result()
