@@ -16,7 +16,6 @@ import os
 import signal
 import subprocess
 import sys
-import threading
 from pathlib import Path
 
 from cpg_node_kit.stop import STOP
@@ -33,7 +32,7 @@ from sensor_msgs.msg import JointState  # noqa: E402
 from cpg_core import load_robot_profile  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.realtime import set_fifo_priority  # noqa: E402
-from cpg_node_kit.tick_thread import TickThread  # noqa: E402
+from cpg_node_kit.tick_thread import TickLock, TickThread  # noqa: E402
 
 
 def start(rate_hz: float, topic: str = "bare/joint_targets", realtime_priority: int = 0) -> subprocess.Popen:
@@ -67,7 +66,7 @@ class BarePublisher(Node):
                                           QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self._msg = JointState(name=list(load_robot_profile(node_defaults("cpg_node")["profile"]).joint_names))
         self.failed: BaseException | None = None
-        self.callback_lock = threading.RLock()
+        self.callback_lock = TickLock()
         self.ticker = TickThread(1.0 / rate_hz, self._tick, self.callback_lock, self._failed)
         self.get_logger().info(f"publishing on {self._pub.topic_name} at {rate_hz:g} Hz, scheduling "
                                f"{set_fifo_priority(realtime_priority)}")

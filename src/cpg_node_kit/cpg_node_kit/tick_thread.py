@@ -4,8 +4,9 @@ rclpy's SingleThreadedExecutor spends about 1 ms of Python per wake-up to find t
 this project's 2-core machine: a 0.58 ms cpg_node tick cost 1.57 ms per `spin_once`), so a 1 kHz timer can
 never be met and the loop runs flat out. Here the tick runs on its own thread, paced by the monotonic clock
 (`time.sleep` to the next deadline; a late wake-up skips the lost ticks, never a burst), and the executor only
-wakes for commands and sensor messages. Both hold one lock (`SerializedExecutor` below), so a callback never
-runs in the middle of a tick: the node's state needs no other locking.
+wakes for commands and sensor messages. Both hold one `TickLock` (`SerializedExecutor` below), so a callback
+never runs in the middle of a tick and the node's state needs no other locking; a waiting tick goes before the
+next callback, so a flood of commands cannot starve the loop.
 
 Only for wall-clock time: under ``use_sim_time`` a node keeps its executor timer, which follows /clock.
 """
@@ -13,16 +14,42 @@ from __future__ import annotations
 
 import threading
 import time
-from typing import Callable, Optional
+from contextlib import contextmanager
+from typing import Callable, Iterator, Optional
 
 from rclpy.executors import ConditionReachedException, ShutdownException, SingleThreadedExecutor, TimeoutException
+
+
+class TickLock:
+    """The one lock of a node's tick and its callbacks. A tick that waits for it goes before the next callback
+    (a plain lock is not fair: an executor draining a flood of commands would take it back at once)."""
+
+    YIELD_S = 1e-4   # a callback's wait while a tick is waiting for the lock
+
+    def __init__(self) -> None:
+        self._lock = threading.RLock()
+        self._tick_waiting = threading.Event()
+
+    @contextmanager
+    def tick(self) -> Iterator[None]:
+        self._tick_waiting.set()
+        with self._lock:
+            self._tick_waiting.clear()
+            yield
+
+    @contextmanager
+    def callback(self) -> Iterator[None]:
+        while self._tick_waiting.is_set():
+            time.sleep(self.YIELD_S)
+        with self._lock:
+            yield
 
 
 class TickThread:
     """Calls ``tick()`` every ``period_s`` seconds holding ``lock``, until `stop`. An exception in a tick ends
     the loop and is passed to ``on_error`` (the node reports it and stops)."""
 
-    def __init__(self, period_s: float, tick: Callable[[], None], lock: threading.RLock,
+    def __init__(self, period_s: float, tick: Callable[[], None], lock: TickLock,
                  on_error: Callable[[BaseException], None], name: str = "tick") -> None:
         self.period_s = float(period_s)
         self._tick, self._lock, self._on_error = tick, lock, on_error
@@ -44,7 +71,7 @@ class TickThread:
         deadline = time.monotonic()
         try:
             while not self._stop.is_set():
-                with self._lock:
+                with self._lock.tick():
                     if self._stop.is_set():
                         return
                     self._tick()
@@ -61,7 +88,7 @@ class TickThread:
 class SerializedExecutor(SingleThreadedExecutor):
     """A SingleThreadedExecutor that runs every callback holding ``lock`` (shared with a `TickThread`)."""
 
-    def __init__(self, lock: threading.RLock) -> None:
+    def __init__(self, lock: TickLock) -> None:
         super().__init__()
         self.lock = lock
 
@@ -70,7 +97,7 @@ class SerializedExecutor(SingleThreadedExecutor):
             handler, _, _ = self.wait_for_ready_callbacks(timeout_sec)
         except (ShutdownException, TimeoutException, ConditionReachedException):
             return
-        with self.lock:
+        with self.lock.callback():
             handler()
         if handler.exception() is not None:
             raise handler.exception()

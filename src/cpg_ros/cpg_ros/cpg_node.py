@@ -52,7 +52,6 @@ from cpg_node_kit.stop import STOP
 STOP.install()   # before the slow imports: a Ctrl-C from here on is a clean stop (cpg_node_kit.stop)
 
 import sys  # noqa: E402
-import threading  # noqa: E402
 import traceback  # noqa: E402
 from typing import Any, Optional  # noqa: E402
 
@@ -77,7 +76,7 @@ from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.parameters import Derived, declare_parameters  # noqa: E402
 from cpg_node_kit.realtime import MAX_PRIORITY, set_fifo_priority  # noqa: E402
 from cpg_node_kit.rejections import RejectionLog  # noqa: E402
-from cpg_node_kit.tick_thread import TickThread  # noqa: E402
+from cpg_node_kit.tick_thread import TickLock, TickThread  # noqa: E402
 
 from .cmd_vel import CmdVelInput  # noqa: E402
 from .sensory_feedback import PARAMETERS as FEEDBACK_PARAMETERS  # noqa: E402
@@ -171,7 +170,7 @@ class CpgNode(Node):
         # The tick: on wall-clock time a thread of its own (cpg_node_kit.tick_thread: an executor timer cannot
         # keep 1 kHz in rclpy), started by `start_ticking` once the executor exists; on simulated time an
         # executor timer, which follows /clock. Callbacks and ticks share callback_lock: never interleaved.
-        self.callback_lock = threading.RLock()
+        self.callback_lock = TickLock()
         self.failed: Optional[BaseException] = None
         self._tick_thread: Optional[TickThread] = None
         self._timer: Optional[Timer] = None
