@@ -203,3 +203,54 @@ def test_malformed_line_has_a_tag_only_when_its_prefix_was_valid():
         feed_all([b"[1:pawLF 1\n"]), UrbiParser(max_line_bytes=16).feed(b"[00000001:pawLF] 1.000000\n")
     assert tagged[0].tag == "pawLF" and "neither number" in tagged[0].reason
     assert tagged[1].tag is None and garbage[0].tag is None and overlong[0].tag is None
+
+
+# -- edges the mutation run found unpinned (make mutation MUTATION_ARGS="--only urbi_parser") -----------------------
+
+def test_the_default_limits_are_16_kib_a_line_and_16_mib_a_binary():
+    from aibo_bridge.urbi.parser import MAX_BINARY_BYTES, MAX_LINE_BYTES
+    assert (MAX_LINE_BYTES, MAX_BINARY_BYTES) == (16 * 1024, 16 * 1024 * 1024)    # README "aibo_node" promises
+    prefix = b"[00000001:t] "
+    text = "a" * (MAX_LINE_BYTES - len(prefix) - 2)
+    at_limit = prefix + b'"' + text.encode() + b'"'
+    assert UrbiParser().feed(at_limit + b"\n") == [StringEvent(1, "t", text)]
+    over = UrbiParser().feed(at_limit + b" \n")
+    assert len(over) == 1 and isinstance(over[0], MalformedLine) and "longer than 16384 bytes" in over[0].reason
+    header = b"[00000001:cam] BIN %d jpeg\n"
+    assert UrbiParser().feed(header % MAX_BINARY_BYTES) == []                       # allowed: waits for the bytes
+    big = UrbiParser().feed(header % (MAX_BINARY_BYTES + 1))
+    assert isinstance(big[0], MalformedLine) and "exceeds 16777216" in big[0].reason
+
+
+def test_a_line_limit_below_16_bytes_is_refused():
+    assert UrbiParser(max_line_bytes=16).max_line_bytes == 16
+    with pytest.raises(LocalProtocolError, match="max_line_bytes = 15: expected >= 16"):
+        UrbiParser(max_line_bytes=15)
+
+
+def test_an_overlong_unterminated_line_is_skipped_and_the_next_one_parsed_whole():
+    for extra in (1, 2, 7):                      # odd and even lengths: the cut is exactly after the newline
+        p = UrbiParser(max_line_bytes=16)
+        first = p.feed(b"x" * (16 + extra))
+        assert len(first) == 1 and isinstance(first[0], MalformedLine)
+        assert p.feed(b"yy" * extra + b"\n[00000002:t] 3.5\n") == [NumberEvent(2, "t", 3.5)]
+
+
+def test_a_binary_payload_is_delivered_as_soon_as_its_last_byte_arrives():
+    p = UrbiParser()
+    assert p.feed(b"[00000003:cam] BIN 3 raw\nab") == []
+    assert p.feed(b"c") == [BinaryEvent(3, "cam", "raw", b"abc")]
+
+
+def test_crlf_lines_lose_only_the_cr():
+    assert UrbiParser().feed(b"[00000004:t] 12\r\n") == [NumberEvent(4, "t", 12.0)]
+    assert UrbiParser().feed(b'[00000004:t] "ab"\r\n') == [StringEvent(4, "t", "ab")]
+
+
+def test_string_escapes_and_lists_of_strings():
+    assert UrbiParser().feed(b'[00000005:t] "a\\nb\\tc\\\\d\\"e"\n') == [StringEvent(5, "t", 'a\nb\tc\\d"e')]
+    assert UrbiParser().feed(b'[00000005:t] ["a", "bc", ""]\n') == [ListEvent(5, "t", ("a", "bc", ""))]
+    assert UrbiParser().feed(b'[00000005:t] [1.5,"x",2.5]\n') == [ListEvent(5, "t", (1.5, "x", 2.5))]
+    for bad in (b'["]', b'["a]', b'[a"]', b'[1.5'):
+        ev = UrbiParser().feed(b"[00000005:t] " + bad + b"\n")
+        assert len(ev) == 1 and isinstance(ev[0], MalformedLine), bad

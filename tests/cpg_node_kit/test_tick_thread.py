@@ -1,0 +1,86 @@
+"""cpg_node_kit.tick_thread: the control loop's own thread, its lock with the executor's callbacks, its failure
+path. Synchronised with events and polls with a deadline, never with sleeps; no timing goal (bench_ros, soak)."""
+from __future__ import annotations
+
+import threading
+import time
+
+import pytest
+
+from cpg_node_kit.tick_thread import TickLock, TickThread
+
+
+def wait_until(condition, timeout_s: float = 10.0, what: str = "") -> None:
+    deadline = time.monotonic() + timeout_s
+    while not condition():
+        assert time.monotonic() < deadline, f"timed out waiting for {what}"
+        time.sleep(0.001)
+
+
+def test_ticks_until_stopped_and_not_after():
+    ticks: list[float] = []
+    loop = TickThread(0.001, lambda: ticks.append(time.monotonic()), TickLock(), on_error=pytest.fail)
+    loop.start()
+    wait_until(lambda: len(ticks) >= 20, what="20 ticks")
+    loop.stop()
+    assert not loop._thread.is_alive()          # joined: no tick can follow
+
+
+def test_a_tick_that_raises_ends_the_loop_and_is_reported():
+    errors: list[BaseException] = []
+    calls = []
+
+    def tick() -> None:
+        calls.append(1)
+        if len(calls) == 3:
+            raise RuntimeError("bug in the tick")
+    loop = TickThread(0.001, tick, TickLock(), on_error=errors.append)
+    loop.start()
+    wait_until(lambda: errors, what="the error report")
+    assert isinstance(errors[0], RuntimeError) and str(errors[0]) == "bug in the tick" and len(calls) == 3
+    loop.stop()
+
+
+def test_a_callback_never_runs_inside_a_tick():
+    lock, inside, overlaps = TickLock(), threading.Event(), []
+
+    def tick() -> None:
+        inside.set()
+        time.sleep(0.0005)      # a tick that takes a while, so a callback would overlap it if it could
+        inside.clear()
+    loop = TickThread(0.001, tick, lock, on_error=pytest.fail)
+    loop.start()
+    for _ in range(300):
+        with lock.callback():
+            overlaps.append(inside.is_set())
+    loop.stop()
+    assert not any(overlaps)
+
+
+def test_a_flood_of_callbacks_does_not_starve_the_tick():
+    lock, ticks, stop = TickLock(), [], threading.Event()
+
+    def flood() -> None:        # an executor draining queued commands back to back
+        while not stop.is_set():
+            with lock.callback():
+                time.sleep(0.0002)
+    flooder = threading.Thread(target=flood, daemon=True)
+    flooder.start()
+    loop = TickThread(0.001, lambda: ticks.append(1), lock, on_error=pytest.fail)
+    loop.start()
+    try:
+        wait_until(lambda: len(ticks) >= 100, timeout_s=10.0, what="100 ticks during the flood")
+    finally:
+        loop.stop()
+        stop.set()
+        flooder.join(5)
+
+
+def test_the_period_can_change_while_running():
+    ticks: list[float] = []
+    loop = TickThread(0.5, lambda: ticks.append(time.monotonic()), TickLock(), on_error=pytest.fail)
+    loop.start()
+    wait_until(lambda: len(ticks) >= 1, what="the first tick")
+    loop.set_period(0.001)
+    wait_until(lambda: len(ticks) >= 50, timeout_s=10.0, what="ticks at the new period")
+    loop.stop()
