@@ -124,3 +124,13 @@ def test_undeclared_parameter_reason_names_the_first_unknown_and_the_settable_on
     assert undeclared_parameter_reason(ps, ["gait", "rate_hz", "profile"], ["rate_hz", "gait"]).endswith(
         "expected one of ['gait', 'rate_hz']")
     assert undeclared_parameter_reason([SimpleNamespace(name="gait")], ["gait"]).startswith("parameter '?'")
+
+
+def test_open_ends_compare_values_not_objects():
+    zero = float("0")                                  # equal to the bound, another object
+    with pytest.raises(CpgConfigError, match=r"> 0$"):
+        finite("dt", zero, 0.0, lo_open=True)
+    with pytest.raises(CpgConfigError, match=r"and min > 0$"):
+        finite_range("f", [float("0"), 5.0], 0.0, strict=True)
+    with pytest.raises(CpgConfigError, match=r"expected \[min, max\], two finite numbers with min < max$"):
+        finite_range("r", [3.0, 1.0])                  # no floor given: none in the text
