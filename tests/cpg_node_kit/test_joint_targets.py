@@ -12,6 +12,7 @@ import pytest
 from cpg_core.profile import load_robot_profile
 from cpg_node_kit.joint_targets import UNKNOWN_NAMES_KEPT, JointTargetContract, TargetRejected, receive
 from cpg_node_kit.rejections import RejectionLog
+from support.log_lines import Lines
 
 NAMES = ("a", "b", "c")
 
@@ -90,21 +91,8 @@ def test_the_unknown_name_cap_is_the_documented_sixteen():
     assert UNKNOWN_NAMES_KEPT == 16      # README "The joint_targets contract" and /diagnostics promise it
 
 
-class _Lines:
-    """A logger that keeps what the RejectionLog writes (the node's rclpy logger in the bridges)."""
-
-    def __init__(self) -> None:
-        self.lines: list[tuple[str, str]] = []
-
-    def warning(self, text: str) -> None:
-        self.lines.append(("warning", text))
-
-    def error(self, text: str) -> None:
-        self.lines.append(("error", text))
-
-
-def _logs() -> tuple[RejectionLog, RejectionLog, _Lines, _Lines]:
-    rejected, warned = _Lines(), _Lines()
+def _logs() -> tuple[RejectionLog, RejectionLog, Lines, Lines]:
+    rejected, warned = Lines(), Lines()
     return RejectionLog(rejected, 1.0), RejectionLog(warned, 1.0, prefix=""), rejected, warned
 
 

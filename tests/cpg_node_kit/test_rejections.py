@@ -1,6 +1,8 @@
 """RejectionLog: counts per kind, the same rejection logged once per period, floods bounded, last reason kept."""
 from __future__ import annotations
 
+from support.log_lines import Lines
+
 
 class Clock:
     def __init__(self) -> None:
@@ -8,17 +10,6 @@ class Clock:
 
     def __call__(self) -> float:
         return self.t
-
-
-class Lines:
-    def __init__(self) -> None:
-        self.lines: list[tuple[str, str]] = []
-
-    def error(self, text: str) -> None:
-        self.lines.append(("error", text))
-
-    def warning(self, text: str) -> None:
-        self.lines.append(("warning", text))
 
 
 def make(period_s: float = 1.0):
