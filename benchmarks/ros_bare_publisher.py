@@ -22,7 +22,6 @@ from cpg_node_kit.stop import STOP
 
 STOP.install()   # before rclpy, as every node does: a Ctrl-C from here on is a clean stop
 
-import rclpy  # noqa: E402
 from node_parameters import node_defaults  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
@@ -32,7 +31,7 @@ from sensor_msgs.msg import JointState  # noqa: E402
 from cpg_core import load_robot_profile  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.realtime import set_fifo_priority  # noqa: E402
-from cpg_node_kit.tick_thread import TickLock, TickThread  # noqa: E402
+from cpg_node_kit.tick_thread import TickThread  # noqa: E402
 
 
 def start(rate_hz: float, topic: str = "bare/joint_targets", realtime_priority: int = 0) -> subprocess.Popen:
@@ -55,7 +54,6 @@ def stop(proc: subprocess.Popen) -> None:
             proc.wait(5)
 
 
-
 class BarePublisher(Node):
     """The JointState publisher alone, its tick paced as cpg_node paces its own on wall-clock time
     (cpg_node_kit.tick_thread): the two differ only by the CPG's work."""
@@ -65,9 +63,7 @@ class BarePublisher(Node):
         self._pub = self.create_publisher(JointState, topic,
                                           QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self._msg = JointState(name=list(load_robot_profile(node_defaults("cpg_node")["profile"]).joint_names))
-        self.failed: BaseException | None = None
-        self.callback_lock = TickLock()
-        self.ticker = TickThread(1.0 / rate_hz, self._tick, self.callback_lock, self._failed)
+        self.tick_thread = TickThread(1.0 / rate_hz, self._tick)   # run by run_node, as cpg_node's
         self.get_logger().info(f"publishing on {self._pub.topic_name} at {rate_hz:g} Hz, scheduling "
                                f"{set_fifo_priority(realtime_priority)}")
 
@@ -79,14 +75,6 @@ class BarePublisher(Node):
         msg.position = [x] * len(msg.name)
         msg.velocity = [x] * len(msg.name)
         self._pub.publish(msg)
-
-    def _failed(self, exc: BaseException) -> None:
-        self.failed = exc
-        rclpy.try_shutdown()
-
-    def destroy_node(self) -> None:
-        self.ticker.stop()
-        super().destroy_node()
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -101,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
     def make() -> BarePublisher:
         return BarePublisher(args.topic, args.rate, args.realtime_priority)
 
-    return run_node("ros_bare_publisher", make, args=argv, start=lambda node: node.ticker.start())
+    return run_node("ros_bare_publisher", make, args=argv)
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@ import time
 
 import pytest
 
-from cpg_node_kit.tick_thread import TickLock, TickThread
+from cpg_node_kit.tick_thread import TickThread
 
 
 def wait_until(condition, timeout_s: float = 10.0, what: str = "") -> None:
@@ -19,7 +19,7 @@ def wait_until(condition, timeout_s: float = 10.0, what: str = "") -> None:
 
 def test_ticks_until_stopped_and_not_after():
     ticks: list[float] = []
-    loop = TickThread(0.001, lambda: ticks.append(time.monotonic()), TickLock(), on_error=pytest.fail)
+    loop = TickThread(0.001, lambda: ticks.append(time.monotonic()), on_error=pytest.fail)
     loop.start()
     wait_until(lambda: len(ticks) >= 20, what="20 ticks")
     loop.stop()
@@ -34,7 +34,7 @@ def test_a_tick_that_raises_ends_the_loop_and_is_reported():
         calls.append(1)
         if len(calls) == 3:
             raise RuntimeError("bug in the tick")
-    loop = TickThread(0.001, tick, TickLock(), on_error=errors.append)
+    loop = TickThread(0.001, tick, on_error=errors.append)
     loop.start()
     wait_until(lambda: errors, what="the error report")
     assert isinstance(errors[0], RuntimeError) and str(errors[0]) == "bug in the tick" and len(calls) == 3
@@ -42,31 +42,31 @@ def test_a_tick_that_raises_ends_the_loop_and_is_reported():
 
 
 def test_a_callback_never_runs_inside_a_tick():
-    lock, inside, overlaps = TickLock(), threading.Event(), []
+    inside, overlaps = threading.Event(), []
 
     def tick() -> None:
         inside.set()
         time.sleep(0.0005)      # a tick that takes a while, so a callback would overlap it if it could
         inside.clear()
-    loop = TickThread(0.001, tick, lock, on_error=pytest.fail)
+    loop = TickThread(0.001, tick, on_error=pytest.fail)
     loop.start()
     for _ in range(300):
-        with lock.callback():
+        with loop.lock.callback():
             overlaps.append(inside.is_set())
     loop.stop()
     assert not any(overlaps)
 
 
 def test_a_flood_of_callbacks_does_not_starve_the_tick():
-    lock, ticks, stop = TickLock(), [], threading.Event()
+    ticks, stop = [], threading.Event()
+    loop = TickThread(0.001, lambda: ticks.append(1), on_error=pytest.fail)
 
     def flood() -> None:        # an executor draining queued commands back to back
         while not stop.is_set():
-            with lock.callback():
+            with loop.lock.callback():
                 time.sleep(0.0002)
     flooder = threading.Thread(target=flood, daemon=True)
     flooder.start()
-    loop = TickThread(0.001, lambda: ticks.append(1), lock, on_error=pytest.fail)
     loop.start()
     try:
         wait_until(lambda: len(ticks) >= 100, timeout_s=10.0, what="100 ticks during the flood")
@@ -78,7 +78,7 @@ def test_a_flood_of_callbacks_does_not_starve_the_tick():
 
 def test_the_period_can_change_while_running():
     ticks: list[float] = []
-    loop = TickThread(0.5, lambda: ticks.append(time.monotonic()), TickLock(), on_error=pytest.fail)
+    loop = TickThread(0.5, lambda: ticks.append(time.monotonic()), on_error=pytest.fail)
     loop.start()
     wait_until(lambda: len(ticks) >= 1, what="the first tick")
     loop.set_period(0.001)

@@ -46,13 +46,17 @@ class TickLock:
 
 
 class TickThread:
-    """Calls ``tick()`` every ``period_s`` seconds holding ``lock``, until `stop`. An exception in a tick ends
-    the loop and is passed to ``on_error`` (the node reports it and stops)."""
+    """Calls ``tick()`` every ``period_s`` seconds holding its `lock`, until `stop`. An exception in a tick ends
+    the loop and is passed to ``on_error``. A node that has one as its ``tick_thread`` attribute gets it run by
+    `run_node`: callbacks under the same lock, started after the executor exists, stopped before the node is
+    destroyed, a failure logged and the process ended with exit code 1."""
 
-    def __init__(self, period_s: float, tick: Callable[[], None], lock: TickLock,
-                 on_error: Callable[[BaseException], None], name: str = "tick") -> None:
+    def __init__(self, period_s: float, tick: Callable[[], None],
+                 on_error: Optional[Callable[[BaseException], None]] = None, name: str = "tick") -> None:
         self.period_s = float(period_s)
-        self._tick, self._lock, self._on_error = tick, lock, on_error
+        self.lock = TickLock()
+        self.on_error = on_error
+        self._tick = tick
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, name=name, daemon=True)
 
@@ -71,7 +75,7 @@ class TickThread:
         deadline = time.monotonic()
         try:
             while not self._stop.is_set():
-                with self._lock.tick():
+                with self.lock.tick():
                     if self._stop.is_set():
                         return
                     self._tick()
@@ -81,8 +85,9 @@ class TickThread:
                     deadline = now
                 if deadline > now:
                     time.sleep(deadline - now)
-        except BaseException as exc:   # noqa: BLE001 - reported to the node, which ends the process with 1
-            self._on_error(exc)
+        except BaseException as exc:   # noqa: BLE001 - reported (run_node: logged, the process ends with 1)
+            if self.on_error is not None:
+                self.on_error(exc)
 
 
 class SerializedExecutor(SingleThreadedExecutor):

@@ -52,11 +52,9 @@ from cpg_node_kit.stop import STOP
 STOP.install()   # before the slow imports: a Ctrl-C from here on is a clean stop (cpg_node_kit.stop)
 
 import sys  # noqa: E402
-import traceback  # noqa: E402
 from typing import Any, Optional  # noqa: E402
 
 import numpy as np  # noqa: E402
-import rclpy  # noqa: E402
 from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult  # noqa: E402
 from rclpy.clock import Clock, ClockType  # noqa: E402
@@ -76,7 +74,7 @@ from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.parameters import Derived, declare_parameters  # noqa: E402
 from cpg_node_kit.realtime import MAX_PRIORITY, set_fifo_priority  # noqa: E402
 from cpg_node_kit.rejections import RejectionLog  # noqa: E402
-from cpg_node_kit.tick_thread import TickLock, TickThread  # noqa: E402
+from cpg_node_kit.tick_thread import TickThread  # noqa: E402
 
 from .cmd_vel import CmdVelInput  # noqa: E402
 from .sensory_feedback import PARAMETERS as FEEDBACK_PARAMETERS  # noqa: E402
@@ -168,17 +166,14 @@ class CpgNode(Node):
         self._step_clock = StepClock(1.0 / rate_hz, self._effective_max_step(rate_hz))
         self._rate = RateMonitor(rate_hz)
         # The tick: on wall-clock time a thread of its own (cpg_node_kit.tick_thread: an executor timer cannot
-        # keep 1 kHz in rclpy), started by `start_ticking` once the executor exists; on simulated time an
-        # executor timer, which follows /clock. Callbacks and ticks share callback_lock: never interleaved.
-        self.callback_lock = TickLock()
-        self.failed: Optional[BaseException] = None
-        self._tick_thread: Optional[TickThread] = None
+        # keep 1 kHz in rclpy), which run_node starts, serialises with the callbacks and stops; on simulated
+        # time an executor timer, which follows /clock.
+        self.tick_thread: Optional[TickThread] = None
         self._timer: Optional[Timer] = None
         if self.get_parameter("use_sim_time").value:
             self._timer = self.create_timer(1.0 / rate_hz, self._on_tick)
         else:
-            self._tick_thread = TickThread(1.0 / rate_hz, self._on_tick, self.callback_lock, self._tick_failed,
-                                           name="cpg_tick")
+            self.tick_thread = TickThread(1.0 / rate_hz, self._on_tick, name="cpg_tick")
         # Diagnostics run on wall (steady) time so they keep reporting while a simulator's /clock is paused.
         self.create_timer(diag_period_s, self._on_diagnostics, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.realtime = self._request_realtime(integer("realtime_priority", p["realtime_priority"], 0, MAX_PRIORITY,
@@ -189,22 +184,6 @@ class CpgNode(Node):
             f"{self.ctrl.amplitude:g} (allowed gaits {list(self.ctrl.gait_names)}, frequency "
             f"{list(self.frequency_range_hz)} Hz, amplitude {list(self.amplitude_range)})"
             f"{'' if self.realtime == 'off' else '; scheduling ' + self.realtime}")
-
-    def start_ticking(self) -> None:
-        """Start the tick thread (run_node's start hook: the executor exists by then)."""
-        if self._tick_thread is not None:
-            self._tick_thread.start()
-
-    def _tick_failed(self, exc: BaseException) -> None:
-        """A tick raised (a bug): report it with its traceback and end the node (exit code 1)."""
-        self.failed = exc
-        self.get_logger().error("control loop failed: " + "".join(traceback.format_exception(exc)))
-        rclpy.try_shutdown()
-
-    def destroy_node(self) -> None:
-        if self._tick_thread is not None:
-            self._tick_thread.stop()
-        super().destroy_node()
 
     def _request_realtime(self, priority: int) -> str:
         """SCHED_FIFO for every thread (cpg_node_kit.realtime), after they all exist; refused: a warning."""
@@ -261,8 +240,8 @@ class CpgNode(Node):
         self._step_clock.nominal_step_s = 1.0 / rate_hz
         self._step_clock.max_tick_advance_s = self._effective_max_step(rate_hz)
         self._rate.reset(rate_hz)
-        if self._tick_thread is not None:
-            self._tick_thread.set_period(1.0 / rate_hz)
+        if self.tick_thread is not None:
+            self.tick_thread.set_period(1.0 / rate_hz)
         elif self._timer is not None:
             self.destroy_timer(self._timer)
             self._timer = self.create_timer(1.0 / rate_hz, self._on_tick)
@@ -460,7 +439,7 @@ class CpgNode(Node):
 
 
 def main(args: Optional[list[str]] = None) -> int:
-    return run_node(NODE_NAME, CpgNode, args=args, start=CpgNode.start_ticking)
+    return run_node(NODE_NAME, CpgNode, args=args)
 
 
 if __name__ == "__main__":
