@@ -22,6 +22,9 @@ legs: [LF, RF, RH, LH]
 # The output mapping cpg_node uses in front of the REAL robot (aibo.launch.py, bringup.launch.py bridge:=aibo,
 # make demo-aibo): eq. (4) as published. The sim_* mappings are tuned on PyBullet's servo model, not on a robot.
 hardware_mapping: paper
+# Link lengths and offsets of the legs (cpg_core.kinematics; the simulator's URDF is built from the same file):
+# what a foot-path mapping (config/mapping_sim_feet.yaml) solves its inverse kinematics with.
+leg_geometry: aibo_ers7_geometry.yaml
 leg_layout:
   LF: {end: front, side: left}
   RF: {end: front, side: right}

@@ -9,7 +9,6 @@
 
   <exec_depend>cpg_core</exec_depend>
   <exec_depend>cpg_node_kit</exec_depend>
-  <exec_depend>cpg_tools</exec_depend>  <!-- the mock server's paw switches: cpg_tools.kinematics -->
   <exec_depend>rclpy</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from cpg_core.errors import CpgConfigError
-from cpg_tools.kinematics import UnreachableTargetError, forward_kinematics, load_leg_geometries
+from cpg_core.kinematics import UnreachableTargetError, forward_kinematics, load_leg_geometries
 from cpg_tools.reference import (JointTrajectories, amplitude_spectrum, derive_cpg_mapping, foot_locus,
                                 fourier_series, joint_trajectories, lagrange_interpolate, load_reference_gait,
                                 parse_reference_gait, swing_nodes, to_body_frame, uniform_phase)

@@ -12,7 +12,8 @@ import pytest
 import yaml
 
 from cpg_core import CpgConfigError, LocomotionController, load_mapping, load_robot_profile
-from sim_bridge.tuning.space import load_tuning_spec, tuning_spec_from_dict
+from cpg_core.mapping import mapping_from_dict
+from sim_bridge.tuning.space import find_tuning_file, load_tuning_spec, tuning_spec_from_dict
 from sim_bridge.tuning.study import FINISHED, JOURNAL_NAME, open_storage
 from support.processes import executable_path, ros_env
 
@@ -173,3 +174,28 @@ def test_a_rerun_with_another_search_space_is_refused(tmp_path):
     other.write_text(yaml.safe_dump(data))
     out = tune_gait(other, "--trials", "1", "--report", report, timeout=60)
     assert out.returncode == 2 and "another search space" in out.stderr, out.stderr
+
+
+def test_a_foot_path_study_writes_loci_fields_and_starts_from_the_base_loci():
+    spec = load_tuning_spec("trot_feet")
+    base = spec.base_params()       # trial 0: mapping_sim_feet.yaml's own values
+    assert base["hind_stance_height"] == pytest.approx(0.10) and base["front_neutral_x"] == pytest.approx(0.038)
+    data = spec.mapping_data({**base, "hind_step_height": 0.04, "duty_factor": 0.55})
+    path = data["gaits"]["trot"]["foot_path"]
+    assert path["hind"]["step_height_m"] == 0.04 and path["duty_factor"] == 0.55
+    loaded = load_mapping_from(data)
+    values = loaded.for_gait("trot").foot_path.values
+    assert values[2, PROFILE.legs.index("RH")] == pytest.approx(0.10)   # stance_height_m of a hind leg
+    bad = _raw_feet()
+    bad["parameters"][0]["path"] = "gaits.trot.foot_path.middle.duty_factor"
+    with pytest.raises(CpgConfigError) as exc:
+        tuning_spec_from_dict(bad, source="feet.yaml")
+    assert "parameters[0].paths[0]" in exc.value.parameter and "foot_path" in exc.value.allowed
+
+
+def load_mapping_from(data):
+    return mapping_from_dict(data, PROFILE)
+
+
+def _raw_feet():
+    return yaml.safe_load(find_tuning_file("trot_feet").read_text())

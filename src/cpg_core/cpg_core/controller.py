@@ -25,12 +25,13 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
 from .errors import CpgConfigError, finite, finite_range, integer
 from .feedback import FeedbackConfig, SensoryFeedback
+from .foot_path import FootPathMapper, FootPathPoint, ResolvedFootPath
 from .gaits import GaitTable, load_gait_table
 from .limits import VelocityLimiter
 from .mapping import MappingPoint, MappingProfile, ResolvedMapping, load_mapping
@@ -99,6 +100,33 @@ class _Blend:
         self.point = m.at(frequency_hz, amplitude)
         self.offset_centre = centre - self.point.centre
         self.offset_gain = gain - self.point.signed_gain
+
+
+class _FootBlend:
+    """The foot loci in force: the target gait's (scheduled) loci plus an offset from a switch that fades out
+    with (1 - s(t)), as `_Blend` does for the joint mapping."""
+
+    def __init__(self, path: ResolvedFootPath, frequency_hz: float, amplitude: float) -> None:
+        self.target = path
+        self._key: tuple[float, float] | None = None
+        self.point = path.at(frequency_hz, amplitude)
+        self.offset = np.zeros_like(path.values)
+
+    def evaluate(self, frequency_hz: float, amplitude: float) -> FootPathPoint:
+        key = (frequency_hz, amplitude)
+        if self.target.scheduled and key != self._key:
+            self.point = self.target.at(frequency_hz, amplitude)
+            self._key = key
+        return self.point
+
+    def in_force(self, weight: float) -> np.ndarray:
+        return self.point.values + weight * self.offset if weight != 0.0 else self.point.values
+
+    def retarget(self, path: ResolvedFootPath, frequency_hz: float, amplitude: float, weight: float) -> None:
+        values = self.in_force(weight)
+        self.target, self._key = path, None
+        self.point = path.at(frequency_hz, amplitude)
+        self.offset = values - self.point.values
 
 
 class _SwingModulation:
@@ -179,6 +207,12 @@ class LocomotionController:
         self.scheduler = PatternScheduler(self.network, self.topology.parents, pattern, self.config.transition,
                                           body=self.topology.body)
         self._blend = _Blend(self._maps[self._gait], self.frequency_hz, self._amplitude)
+        self._feet: FootPathMapper | None = None   # a foot-path mapping (cpg_core.foot_path) drives the feet
+        path = self._maps[self._gait].foot_path
+        if path is not None:
+            j1 = [self.topology.names.index(self.profile.joint(leg, "j1").name) for leg in self.profile.legs]
+            self._feet = FootPathMapper(self.profile, np.array(j1))
+            self._foot_blend = _FootBlend(path, self.frequency_hz, self._amplitude)
         self._running = True
         self._hold_remaining = 0.0
         self._max_step = self.config.max_step_s
@@ -269,6 +303,9 @@ class LocomotionController:
         self._gait = name
         weight = 1.0 - self.scheduler.blend if self.scheduler.transition is not None else 0.0
         self._blend.retarget(self._maps[name], self._omega / TWO_PI, self._schedule_amplitude, weight)
+        if self._feet is not None:
+            self._foot_blend.retarget(cast(ResolvedFootPath, self._maps[name].foot_path), self._omega / TWO_PI,
+                                      self._schedule_amplitude, weight)
         self.scheduler.switch(self._pattern(name))
         if self.feedback is not None:
             self.feedback.set_gait(name)
@@ -378,13 +415,28 @@ class LocomotionController:
             self._amplitude_slew = math.copysign(self._amplitude_rate, delta)
 
     def _targets(self) -> JointTargets:
-        net, sc = self.network, self._scratch
+        net = self.network
         theta, r, rdot = self._state_views
         thdot = net.state_derivative()[0, 0]       # reused as the next step's first RK stage
         fb = self.feedback
         if fb is not None and fb.phase_engaged:
             thdot = thdot + fb.phase_rate          # the phase rate the feedback adds (cpg_core.feedback)
-        sin, cos, rs, rsdot = sc
+        weight = 1.0 - self.scheduler.blend if self.scheduler.transition is not None else 0.0
+        if self._feet is not None:
+            raw, vel, unreachable = self._foot_swing(theta, thdot, r, rdot, weight)
+        else:
+            (raw, vel), unreachable = self._joint_swing(theta, thdot, r, rdot, weight), 0
+        if fb is not None and fb.correction.any():   # posture reflex: shifted centres (its rate not in vel)
+            raw += fb.correction
+        pos = np.minimum(raw, self._upper)
+        np.maximum(pos, self._lower, out=pos)
+        clamped = int(np.count_nonzero(pos != raw)) + unreachable
+        self.clamp_count += clamped
+        return JointTargets(pos, vel, clamped)
+
+    def _joint_swing(self, theta, thdot, r, rdot, weight: float) -> tuple[np.ndarray, np.ndarray]:
+        """Eq. (4): centre + gain x r sin(theta) per joint, and its time derivative."""
+        sin, cos, rs, rsdot = self._scratch
         np.sin(theta, out=sin)
         np.cos(theta, out=cos)
         np.multiply(r, sin, out=rs)                # r sin(theta) = R_ref s
@@ -393,15 +445,12 @@ class LocomotionController:
         rsdot += rdot * sin                        # d/dt (r sin theta)
         b, sched = self._blend, self.scheduler
         p = b.evaluate(self._omega / TWO_PI, self._schedule_amplitude)
-        weight = 1.0 - sched.blend if sched.transition is not None else 0.0
         centre, signed_gain = b.in_force(weight)
         gain = signed_gain * self._inv_rref        # per unit of r sin(theta)
         if self._steer.active:   # steering (cpg_core.steering) in force
             rs, rsdot = self._steered_swing(rs, rsdot, sin, cos, r, rdot, thdot)
         raw = gain * rs
         raw += centre
-        if fb is not None and fb.correction.any():   # posture reflex: shifted centres (its rate not in vel)
-            raw += fb.correction
         vel = gain * rsdot
         if weight != 0.0 or sched.blend_rate != 0.0:   # d/dt of the fading switch offset
             vel -= sched.blend_rate * (b.offset_centre + b.offset_gain * (rs * self._inv_rref))
@@ -409,11 +458,21 @@ class LocomotionController:
             fdot = self._omega_slew / TWO_PI
             vel += fdot * p.dcentre_df + self._amplitude_slew * p.dcentre_da
             vel += (fdot * p.dgain_df + self._amplitude_slew * p.dgain_da) * (rs * self._inv_rref)
-        pos = np.minimum(raw, self._upper)
-        np.maximum(pos, self._lower, out=pos)
-        clamped = int(np.count_nonzero(pos != raw))
-        self.clamp_count += clamped
-        return JointTargets(pos, vel, clamped)
+        return raw, vel
+
+    def _foot_swing(self, theta, thdot, r, rdot, weight: float) -> tuple[np.ndarray, np.ndarray, int]:
+        """A foot-path mapping (cpg_core.foot_path): the feet's loci in force, through inverse kinematics."""
+        b, sched, feet = self._foot_blend, self.scheduler, cast(FootPathMapper, self._feet)
+        p = b.evaluate(self._omega / TWO_PI, self._schedule_amplitude)
+        values = b.in_force(weight)
+        d_values = np.zeros_like(values)
+        if weight != 0.0 or sched.blend_rate != 0.0:
+            d_values -= sched.blend_rate * b.offset
+        if self._omega_slew != 0.0 or self._amplitude_slew != 0.0:
+            d_values += (self._omega_slew / TWO_PI) * p.d_df + self._amplitude_slew * p.d_da
+        j1 = feet.j1
+        stride, d_stride = self._steer.coeff[0][j1], self._steer.rate[0][j1]   # the J1 stride scale per leg
+        return feet.targets(values, d_values, theta, thdot, r, rdot, self._rref, stride, d_stride)
 
     def _steered_swing(self, rs, rsdot, sin, cos, r, rdot, thdot) -> tuple[np.ndarray, np.ndarray]:
         """a r sin(theta) + b r cos(theta) and its time derivative (with the coefficients' slew)."""

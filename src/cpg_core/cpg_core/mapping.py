@@ -26,12 +26,15 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any, Callable, Mapping
 
 import numpy as np
 
 from .config import load_yaml
 from .errors import CpgConfigError, finite
+from .foot_path import FIELDS as FOOT_FIELDS
+from .foot_path import FootPathMapper, ResolvedFootPath, resolve_foot_path
+from .foot_path import check_field as check_foot_field
 from .profile import ROLES, RobotProfile
 
 FIELDS = ("centre_deg", "gain_deg", "lead_cycles", "polarity")
@@ -106,6 +109,9 @@ class ResolvedMapping:
     polarity: np.ndarray     # +1 / -1
     lead_cycles: np.ndarray  # cycles (0 for J1)
     schedules: tuple[tuple[str, int, Schedule], ...] = ()   # (field, joint index, schedule)
+    # A foot-path mapping (cpg_core.foot_path) drives the joints through its feet instead; centre is then its
+    # stance pose and gain zero.
+    foot_path: ResolvedFootPath | None = None
 
     @property
     def signed_gain(self) -> np.ndarray:
@@ -158,7 +164,11 @@ def _knots(where: str, value: Any) -> tuple[float, ...]:
     return knots
 
 
-def _schedule(where: str, field: str, spec: Mapping[str, Any]) -> Schedule:
+def _schedule(where: str, field: str, spec: Mapping[str, Any],
+              check: "Callable[[str, str, Any], Any] | None" = None) -> Schedule:
+    """A schedule over the command whose values each pass ``check(where, field, value)`` (default: the joint
+    fields' rules)."""
+    check = check or _check_field
     if field == "polarity":
         raise CpgConfigError(where, dict(spec), "+1 or -1 (polarity cannot be scheduled)")
     if not set(spec) <= set(SCHEDULE_KEYS) or "frequency_hz" not in spec or "values" not in spec:
@@ -179,7 +189,7 @@ def _schedule(where: str, field: str, spec: Mapping[str, Any]) -> Schedule:
     for row in rows:
         if not isinstance(row, (list, tuple)) or len(row) != len(fk):
             raise CpgConfigError(f"{where}.values", values, shape)
-        checked.append(tuple(_check_field(f"{where}.values", field, x) for x in row))
+        checked.append(tuple(check(f"{where}.values", field, x) for x in row))
     return Schedule(fk, ak, tuple(checked) if ak is not None else checked[0])
 
 
@@ -226,12 +236,14 @@ def _frequency(where: str, value: Any) -> float:
 
 def mapping_from_dict(data: Mapping[str, Any], profile: RobotProfile, source: str = "mapping") -> MappingProfile:
     """Validate a mapping dict (schema in the module docstring) against a robot profile."""
-    unknown = set(data) - {"name", "description", "profile", "frequency_hz", "joints", "legs", "gaits"}
+    unknown = set(data) - {"name", "description", "profile", "frequency_hz", "joints", "legs", "gaits", "foot_path"}
     if unknown:
         raise CpgConfigError(f"{source} keys", sorted(unknown),
-                             "only name, description, profile, frequency_hz, joints, legs, gaits")
+                             "only name, description, profile, frequency_hz, joints, legs, gaits, foot_path")
     if data.get("profile", profile.name) != profile.name:   # angles written for another robot's joints
         raise CpgConfigError(f"{source}.profile", data["profile"], f"{profile.name!r} (the robot profile in use)")
+    if "foot_path" in data:
+        return _foot_path_mapping(data, profile, source)
     joints = data.get("joints")
     if not isinstance(joints, Mapping) or set(joints) != set(ROLES):
         raise CpgConfigError(f"{source}.joints", joints, f"one entry per joint role {list(ROLES)}")
@@ -278,6 +290,12 @@ def mapping_from_dict(data: Mapping[str, Any], profile: RobotProfile, source: st
         return ResolvedMapping(freq, arrays["centre_deg"], arrays["gain_deg"], arrays["polarity"],
                                arrays["lead_cycles"], tuple(schedules))
 
+    return _mapping_profile(data, source, resolve)
+
+
+def _mapping_profile(data: Mapping[str, Any], source: str,
+                     resolve: Callable[[str | None, Mapping[str, Any] | None], ResolvedMapping]) -> MappingProfile:
+    """The default mapping and one per gait of ``gaits``, each from ``resolve(gait, its section)``."""
     resolved: dict[str | None, ResolvedMapping] = {None: resolve(None, None)}
     gaits = data.get("gaits") or {}
     if not isinstance(gaits, Mapping):
@@ -285,6 +303,44 @@ def mapping_from_dict(data: Mapping[str, Any], profile: RobotProfile, source: st
     for gait, spec in gaits.items():
         resolved[str(gait)] = resolve(str(gait), spec)
     return MappingProfile(str(data.get("name", source)), str(data.get("description", "")), resolved)
+
+
+def _foot_field(where: str, field: str, value: Any) -> Any:
+    if isinstance(value, Mapping):
+        return _schedule(where, field, value, check=check_foot_field)
+    if field not in FOOT_FIELDS:
+        raise CpgConfigError(where, value, f"a field among {list(FOOT_FIELDS)}")
+    return check_foot_field(where, field, value)
+
+
+def _foot_path_mapping(data: Mapping[str, Any], profile: RobotProfile, source: str) -> MappingProfile:
+    """A foot-path mapping (cpg_core.foot_path): loci per gait, the joints by inverse kinematics."""
+    for key in ("joints", "legs"):
+        if key in data:
+            raise CpgConfigError(f"{source}.{key}", data[key], "no joint fields in a foot_path mapping (its joints "
+                                                               "come from the feet by inverse kinematics)")
+    base_freq = _frequency(f"{source}.frequency_hz", data.get("frequency_hz"))
+    mapper = FootPathMapper(profile, np.zeros(len(profile.legs), dtype=int))
+    n = len(profile.joints)
+
+    def resolve(gait: str | None, gait_spec: Mapping[str, Any] | None) -> ResolvedMapping:
+        layers: list[tuple[str, Any]] = [(f"{source}.foot_path", data["foot_path"])]
+        freq = base_freq
+        if gait_spec is not None:
+            where = f"{source}.gaits.{gait}"
+            if not isinstance(gait_spec, Mapping) or not set(gait_spec) <= {"frequency_hz", "foot_path"}:
+                raise CpgConfigError(where, gait_spec, "a mapping with keys among frequency_hz, foot_path")
+            layers.append((f"{where}.foot_path", gait_spec.get("foot_path")))
+            if "frequency_hz" in gait_spec:
+                freq = _frequency(f"{where}.frequency_hz", gait_spec["frequency_hz"])
+        path = resolve_foot_path(f"{source} gait {gait or 'default'}", layers, profile, freq, _foot_field)
+        stance = mapper.stance_pose(path.values)
+        stance.setflags(write=False)
+        zeros = np.zeros(n)
+        zeros.setflags(write=False)
+        return ResolvedMapping(freq, stance, zeros, np.ones(n), zeros, (), path)
+
+    return _mapping_profile(data, source, resolve)
 
 
 def load_mapping(name_or_path: "MappingProfile | str | os.PathLike", profile: RobotProfile) -> MappingProfile:

@@ -43,6 +43,7 @@ class RobotProfile:
     leg_ends: dict[str, str] = field(default_factory=dict, hash=False)    # leg -> front | hind
     leg_sides: dict[str, str] = field(default_factory=dict, hash=False)   # leg -> left | right (REP 103)
     hardware_mapping: str = "paper"   # the mapping to drive the real robot with (the sim ones are tuned on PyBullet)
+    leg_geometry: str | None = None   # link lengths file (cpg_core.kinematics): foot-path mappings need one
     # The simulator's model of the robot (URDF, feet, physics overrides), validated by sim_bridge.robot_model.
     simulation: dict[str, Any] = field(default_factory=dict, hash=False, compare=False)
 
@@ -160,4 +161,9 @@ def load_robot_profile(name_or_path: str | os.PathLike = "aibo_ers7") -> RobotPr
     simulation = data.get("simulation") or {}
     if not isinstance(simulation, dict):
         raise CpgConfigError("profile simulation", simulation, "a mapping (urdf, foot_links, physics)")
-    return RobotProfile(str(data.get("name", ref)), legs, tuple(joints), ends, sides, hardware_mapping, simulation)
+    leg_geometry = data.get("leg_geometry")
+    if leg_geometry is not None and (not isinstance(leg_geometry, str) or not leg_geometry):
+        raise CpgConfigError("profile leg_geometry", leg_geometry,
+                             "a geometry file name such as aibo_ers7_geometry.yaml")
+    return RobotProfile(str(data.get("name", ref)), legs, tuple(joints), ends, sides, hardware_mapping,
+                        leg_geometry, simulation)

@@ -35,12 +35,12 @@ from cpg_core.config import load_yaml  # noqa: E402
 from cpg_core.controller import LocomotionController  # noqa: E402
 from cpg_core.errors import CpgConfigError  # noqa: E402
 from cpg_core.gaits import GaitTable, load_gait_table  # noqa: E402
+from cpg_core.kinematics import forward_kinematics, knee_position, load_leg_geometries  # noqa: E402
 from cpg_core.network import TWO_PI, OscillatorNetwork, wrap_pi  # noqa: E402
 from cpg_core.network_config import NetworkConfig, load_network_config  # noqa: E402
 from cpg_core.topology import body_network  # noqa: E402
 from cpg_core.transitions import PatternScheduler  # noqa: E402
 
-from .kinematics import forward_kinematics, knee_position, load_leg_geometries  # noqa: E402
 from .reference import (  # noqa: E402
     PAPER_MAPPING_FILE,
     amplitude_spectrum,

@@ -29,10 +29,9 @@ import yaml
 
 from cpg_core.config import load_yaml
 from cpg_core.errors import CpgConfigError, finite, integer
+from cpg_core.kinematics import LegGeometry, inverse_kinematics, load_leg_geometries
 from cpg_core.network import TWO_PI
 from cpg_core.profile import ROLES
-
-from .kinematics import LegGeometry, inverse_kinematics, load_leg_geometries
 
 REFERENCE_FILE = "reference_gait.yaml"
 PAPER_MAPPING_FILE = "mapping_paper.yaml"
@@ -194,7 +193,7 @@ def uniform_phase(samples: int) -> np.ndarray:
 def joint_trajectories(ref: ReferenceGait, geometries: dict[str, LegGeometry] | None = None) -> JointTrajectories:
     """The reference's joint angles per leg, by inverse kinematics of its foot loci.
 
-    Raises `cpg_tools.kinematics.UnreachableTargetError` naming the leg and the first sample it cannot reach.
+    Raises `cpg_core.kinematics.UnreachableTargetError` naming the leg and the first sample it cannot reach.
     """
     geoms = geometries or load_leg_geometries()
     phase = uniform_phase(ref.samples_per_cycle)

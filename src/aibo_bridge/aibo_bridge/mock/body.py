@@ -24,7 +24,7 @@ import numpy as np
 
 from cpg_core.config import load_yaml
 from cpg_core.errors import CpgConfigError, finite
-from cpg_tools.kinematics import GEOMETRY_FILE, LegGeometry, forward_kinematics, load_leg_geometries
+from cpg_core.kinematics import GEOMETRY_FILE, LegGeometry, forward_kinematics, load_leg_geometries
 
 from ..urbi.encoder import DeviceMap, UrbiEncoder
 from ..urbi.sensors import SensorMap

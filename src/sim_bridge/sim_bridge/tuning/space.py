@@ -47,6 +47,8 @@ from typing import Any, Mapping, Sequence
 
 from cpg_core.config import config_dirs, load_yaml
 from cpg_core.errors import CpgConfigError, finite
+from cpg_core.foot_path import ENDS as FOOT_ENDS
+from cpg_core.foot_path import FIELDS as FOOT_FIELDS
 from cpg_core.gaits import load_gait_table
 from cpg_core.mapping import FIELDS, mapping_from_dict
 from cpg_core.profile import RobotProfile, load_robot_profile
@@ -159,19 +161,28 @@ class TuningSpec:
         base = mapping_from_dict(self.base_mapping_data, self.profile, source=self.base_mapping)
         resolved = base.for_gait(self.gait)
         for p in self.parameters:
-            leg, role, field = _leaf(p.paths[0], self.profile)
-            k = self.profile.index(self.profile.joint(leg or self.profile.legs[0], role).name)
             frequencies = p.frequency_knots or (resolved.frequency_hz,)
             knots = [(f, a) for a in (p.amplitude_knots or (1.0,)) for f in frequencies]
             for name, (f, a) in zip(p.optuna_names(), knots):
-                point = resolved.at(f, a)
-                value = {"centre_deg": math.degrees(point.centre[k]),
-                         "gain_deg": math.degrees(abs(point.signed_gain[k])),
-                         "lead_cycles": float(point.lead_cycles[k])}.get(field)
-                if value is None:   # frequency_hz
-                    value = resolved.frequency_hz
+                value = self._base_value(resolved, p.paths[0], f, a)
                 out[name] = min(max(value, p.low), p.high)
         return out
+
+    def _base_value(self, resolved: Any, path: str, frequency_hz: float, amplitude: float) -> float:
+        """The value the base mapping gives the field at ``path`` at one command."""
+        keys = path.split(".")
+        if "foot_path" in keys:   # a foot-path field (cpg_core.foot_path): its first leg of that end
+            end = keys[-2] if keys[-2] in FOOT_ENDS else None
+            leg_i = next(i for i, lg in enumerate(self.profile.legs)
+                         if end is None or self.profile.is_front(lg) == (end == "front"))
+            return float(resolved.foot_path.at(frequency_hz, amplitude).values[FOOT_FIELDS.index(keys[-1]), leg_i])
+        leg, role, field = _leaf(path, self.profile)
+        k = self.profile.index(self.profile.joint(leg or self.profile.legs[0], role).name)
+        point = resolved.at(frequency_hz, amplitude)
+        value = {"centre_deg": math.degrees(point.centre[k]),
+                 "gain_deg": math.degrees(abs(point.signed_gain[k])),
+                 "lead_cycles": float(point.lead_cycles[k])}.get(field)
+        return resolved.frequency_hz if value is None else value   # frequency_hz
 
     def at_frequency(self, frequency_hz: float) -> "TuningSpec":
         """The study's slice at one commanded frequency (``tune_gait --frequency``): only that frequency's
@@ -233,6 +244,11 @@ def _check_path(where: str, path: Any, gait: str, profile: RobotProfile) -> str:
     if keys[0] == "gaits" and keys[1:2] != [gait]:
         raise CpgConfigError(where, path, f"a path of the tuned gait (gaits.{gait}...) or a shared one")
     rest = keys[2:] if keys[:2] == ["gaits", gait] else keys
+    if rest[:1] == ["foot_path"]:   # a foot-path mapping (cpg_core.foot_path)
+        if not ((len(rest) == 2 or (len(rest) == 3 and rest[1] in FOOT_ENDS)) and rest[-1] in FOOT_FIELDS):
+            raise CpgConfigError(where, path, f"a foot-path mapping path [gaits.{gait}.]foot_path.[front.|hind.]"
+                                              f"<field> with field in {list(FOOT_FIELDS)}")
+        return path
     ok = (len(rest) == 3 and rest[0] == "joints" and rest[1] in roles) or \
          (len(rest) == 4 and rest[0] == "legs" and rest[1] in legs and rest[2] in roles)
     if not ok or rest[-1] not in FIELDS or rest[-1] == "polarity":

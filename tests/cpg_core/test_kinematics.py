@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from cpg_core.errors import CpgConfigError
-from cpg_tools.kinematics import (UnreachableTargetError, forward_kinematics, inverse_kinematics,
+from cpg_core.kinematics import (UnreachableTargetError, forward_kinematics, inverse_kinematics,
                                  load_leg_geometries)
 
 LEGS = ("LF", "RF", "RH", "LH")

@@ -31,10 +31,10 @@ from typing import Any
 
 import numpy as np
 
-from cpg_core.config import load_yaml
-from cpg_core.errors import CpgConfigError, finite
-from cpg_core.network import TWO_PI
-from cpg_core.profile import RobotProfile, load_robot_profile
+from .config import load_yaml
+from .errors import CpgConfigError, finite
+from .network import TWO_PI
+from .profile import RobotProfile, load_robot_profile
 
 GEOMETRY_FILE = "aibo_ers7_geometry.yaml"
 # Tolerance on the reach tests, so points computed by FK at the edge of the workspace stay reachable.
@@ -82,11 +82,17 @@ def _positive(where: str, value: Any) -> float:
     return finite(where, value, 0.0, allowed="a positive finite length in metres", lo_open=True)
 
 
-def load_leg_geometries(geometry: str | os.PathLike | dict = GEOMETRY_FILE,
+def load_leg_geometries(geometry: str | os.PathLike | dict | None = None,
                         profile: RobotProfile | str = "aibo_ers7") -> dict[str, LegGeometry]:
-    """Read the leg geometry (file name, path or already-loaded dict) and the profile's limits, per leg."""
-    data = geometry if isinstance(geometry, dict) else load_yaml(geometry)
+    """Read the leg geometry (file name, path or already-loaded dict; None: the profile's ``leg_geometry``) and
+    the profile's limits, per leg."""
     prof = profile if isinstance(profile, RobotProfile) else load_robot_profile(profile)
+    if geometry is None:
+        if prof.leg_geometry is None:
+            raise CpgConfigError(f"profile {prof.name} leg_geometry", None,
+                                 "a geometry file name (link lengths of the legs) in the robot profile")
+        geometry = prof.leg_geometry
+    data = geometry if isinstance(geometry, dict) else load_yaml(geometry)
     try:
         hip = data["hip_offset"]
         thigh = data["thigh"]
@@ -184,39 +190,19 @@ def inverse_kinematics(geom: LegGeometry, positions: np.ndarray, frame: str = "b
         p = p_in
     else:
         raise CpgConfigError("frame", frame, "'body' or 'leg'")
-    px, py, pz = p[..., 0], p[..., 1], p[..., 2]
-    d_f, d_o, l1, l2 = geom.thigh_fore_aft, geom.thigh_outward, geom.thigh_length, geom.shank_length
-
-    # Knee: |p|^2 = d_f^2 + d_o^2 + l1^2 + l2^2 + 2 l2 (d_f sin(phi) + l1 cos(phi)), phi = q3 + shank_angle.
-    rho = math.hypot(d_f, l1)
-    alpha = math.atan2(d_f, l1)
-    cos_arg = (np.sum(p * p, axis=-1) - d_f ** 2 - d_o ** 2 - l1 ** 2 - l2 ** 2) / (2 * l2 * rho)
+    q, cos_arg, ratio = _solve(p, geom.thigh_fore_aft, geom.thigh_outward, geom.thigh_length, geom.shank_length,
+                               geom.shank_angle)
     bad = np.abs(cos_arg) > 1 + _REACH_EPS
     if np.any(bad):
         lo, hi = geom.reach()
         raise UnreachableTargetError(
             f"{geom.leg} foot position", _describe(p_in, bad),
             f"a hip-to-foot distance in [{lo:.4f}, {hi:.4f}] m")
-    phi = alpha + np.arccos(np.clip(cos_arg, -1.0, 1.0))
-    q3 = phi - geom.shank_angle
-
-    # Abductor: p_y = d_o cos(q2) + c' sin(q2), c' = l1 + l2 cos(phi) the knee-to-foot drop in the thigh frame.
-    a = d_f + l2 * np.sin(phi)
-    c_down = l1 + l2 * np.cos(phi)
-    rho2 = np.hypot(d_o, c_down)
-    ratio = py / rho2
     bad = np.abs(ratio) > 1 + _REACH_EPS
     if np.any(bad):
         raise UnreachableTargetError(
             f"{geom.leg} foot position", _describe(p_in, bad),
             "a lateral offset the abductor can reach (|outward| <= the leg's length in the y-z plane)")
-    q2 = np.arctan2(c_down, d_o) - np.arccos(np.clip(ratio, -1.0, 1.0))
-
-    # Rotator: (a, z2) turned by q1 is (p_x, p_z).
-    z2 = d_o * np.sin(q2) - c_down * np.cos(q2)
-    q1 = np.arctan2(pz, px) - np.arctan2(z2, a)
-    q1 = (q1 + np.pi) % (TWO_PI) - np.pi
-    q = np.stack([q1, q2, q3], axis=-1)
 
     if check_limits:
         lower, upper = np.asarray(geom.lower), np.asarray(geom.upper)
@@ -231,3 +217,49 @@ def inverse_kinematics(geom: LegGeometry, positions: np.ndarray, frame: str = "b
                 f" needing j1 {qk[0]:.1f}, j2 {qk[1]:.1f}, j3 {qk[2]:.1f} deg",
                 f"a point reachable within the joint limits (deg): {limits}")
     return q
+
+
+def _solve(p: np.ndarray, d_f: Any, d_o: Any, l1: Any, l2: Any, shank_angle: Any) -> tuple[np.ndarray, ...]:
+    """Joint angles for leg-frame points ``p`` (..., 3), the lengths broadcasting against p[..., 0].
+
+    Returns (q, knee cosine argument, abductor ratio): an argument beyond +-1 means out of reach, and q is then
+    the pose that gets closest along that degree of freedom (the leg stretched or folded, J2 at its reach).
+    """
+    px, py, pz = p[..., 0], p[..., 1], p[..., 2]
+    # Knee: |p|^2 = d_f^2 + d_o^2 + l1^2 + l2^2 + 2 l2 (d_f sin(phi) + l1 cos(phi)), phi = q3 + shank_angle.
+    rho = np.hypot(d_f, l1)
+    alpha = np.arctan2(d_f, l1)
+    cos_arg = (np.sum(p * p, axis=-1) - d_f ** 2 - d_o ** 2 - l1 ** 2 - l2 ** 2) / (2 * l2 * rho)
+    phi = alpha + np.arccos(np.clip(cos_arg, -1.0, 1.0))
+    q3 = phi - shank_angle
+    # Abductor: p_y = d_o cos(q2) + c' sin(q2), c' = l1 + l2 cos(phi) the knee-to-foot drop in the thigh frame.
+    a = d_f + l2 * np.sin(phi)
+    c_down = l1 + l2 * np.cos(phi)
+    ratio = py / np.hypot(d_o, c_down)
+    q2 = np.arctan2(c_down, d_o) - np.arccos(np.clip(ratio, -1.0, 1.0))
+    # Rotator: (a, z2) turned by q1 is (p_x, p_z).
+    z2 = d_o * np.sin(q2) - c_down * np.cos(q2)
+    q1 = np.arctan2(pz, px) - np.arctan2(z2, a)
+    q1 = (q1 + np.pi) % (TWO_PI) - np.pi
+    return np.stack([q1, q2, q3], axis=-1), cos_arg, ratio
+
+
+class LegChains:
+    """All legs of a robot as arrays (in the order given), to solve every foot at once on each control tick.
+
+    `inverse` never raises: a point out of reach gives the closest pose along each degree of freedom and is
+    flagged, so a controller can saturate and report instead of stopping.
+    """
+
+    def __init__(self, geometries: "list[LegGeometry] | tuple[LegGeometry, ...]") -> None:
+        g = list(geometries)
+        self.legs = tuple(x.leg for x in g)
+        self.hip = np.array([x.hip for x in g], dtype=float)
+        self.mirror = np.array([x.mirror for x in g])
+        self._lengths = tuple(np.array([getattr(x, k) for x in g], dtype=float) for k in
+                              ("thigh_fore_aft", "thigh_outward", "thigh_length", "shank_length", "shank_angle"))
+
+    def inverse(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Body-frame foot positions (legs, 3) m -> (joint angles (legs, 3) rad, out of reach (legs,) bool)."""
+        q, cos_arg, ratio = _solve((positions - self.hip) * self.mirror, *self._lengths)
+        return q, (np.abs(cos_arg) > 1 + _REACH_EPS) | (np.abs(ratio) > 1 + _REACH_EPS)

@@ -1,0 +1,199 @@
+"""Foot-path output mapping: each leg's oscillator phase drives its foot along a locus in the trunk frame, and
+closed-form inverse kinematics (cpg_core.kinematics) turns the four feet into the 12 joint targets.
+
+Why. The paper's eq. (4) maps every joint to a sinusoid; where a foot then touches down depends on how the trunk
+rolls and pitches over the legs, so the footfall pattern drifts off the gait table as soon as the command or the
+ground changes. Here the CPG keeps the rhythm and the gait's phase pattern (the network is unchanged), and the
+locus decides when a foot is on the ground: it lands at a fixed phase of its leg's J1 oscillator, on a stance
+line at a fixed height under the hip, steeply, so a small change of trunk height moves the touchdown little.
+This is the pattern-formation layer of Bellegarda and Ijspeert's CPG-RL (2022), with a duty factor of its own.
+
+The locus of one leg, phase psi in [0, 1) cycles, psi = theta_J1 / 2 pi + touchdown_phase_cycles, 0 = touchdown:
+- stance (psi < duty_factor, s = psi / duty): x = neutral + L (1/2 - s), a straight line backwards at
+  z = -stance_height - ground_press sin(pi s) (it presses into the ground a little mid-stance);
+- swing (s = (psi - duty) / (1 - duty)): x = neutral + L (s - sin(2 pi s) / (2 pi) - 1/2), a cycloid forwards that
+  starts and ends at rest, z = -stance_height + step_height (1 - |2 s - 1| ** lift_exponent).
+L = step_length x (r / R_ref) x the steering's stride scale of the leg's J1 (so the amplitude command and the
+turn differential scale the stride, and a stop folds the legs into the stance pose); step_height and ground_press
+scale with min(r / R_ref, 1). x is forward in the trunk frame for every leg, relative to the leg's hip; y =
+lateral_m outward of the hip.
+
+Schema, in a mapping file, instead of ``joints``/``legs`` (any field may be a schedule, as in cpg_core.mapping):
+
+    foot_path:                     # every leg
+      duty_factor: 0.5
+      front: {neutral_x_m: 0.03, stance_height_m: 0.10}     # the front legs (profile leg_layout)
+      hind: {neutral_x_m: -0.04, stance_height_m: 0.10}
+    gaits:
+      walk: {frequency_hz: 2.0, foot_path: {duty_factor: 0.65, hind: {step_height_m: 0.03}}}
+
+Layering (later wins, field by field): foot_path < foot_path.<end> < gaits.<gait>.foot_path <
+gaits.<gait>.foot_path.<end>. Every field must be set for every leg after layering.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable, Mapping
+
+import numpy as np
+
+from .errors import CpgConfigError, finite
+from .kinematics import LegChains, load_leg_geometries
+from .profile import RobotProfile
+
+# field -> (rule for a value, what is allowed)
+FIELD_RULES: dict[str, tuple[Callable[[float], bool], str]] = {
+    "neutral_x_m": (lambda v: abs(v) <= 1.0, "metres forward of the hip (negative: behind), within [-1, 1]"),
+    "lateral_m": (lambda v: abs(v) <= 1.0, "metres outward of the hip, within [-1, 1]"),
+    "stance_height_m": (lambda v: 0.0 < v <= 2.0, "the hip's height above the stance line, in (0, 2] m"),
+    "step_length_m": (lambda v: 0.0 <= v <= 2.0, "a stride length in [0, 2] m"),
+    "step_height_m": (lambda v: 0.0 <= v <= 1.0, "a swing height in [0, 1] m"),
+    "ground_press_m": (lambda v: 0.0 <= v <= 0.1, "a depth in [0, 0.1] m"),
+    "duty_factor": (lambda v: 0.1 <= v <= 0.9, "a stance fraction of the cycle within [0.1, 0.9]"),
+    "lift_exponent": (lambda v: 1.0 <= v <= 20.0, "an exponent within [1, 20] (2: parabola, larger: flatter top)"),
+    "touchdown_phase_cycles": (lambda v: -1.0 <= v <= 1.0, "a phase in cycles within [-1, 1]"),
+}
+FIELDS = tuple(FIELD_RULES)
+ENDS = ("front", "hind")
+_F = {f: i for i, f in enumerate(FIELDS)}
+_EPS_S = 1e-4   # time step of the numerical joint velocity (the locus is differentiated along the state's motion)
+
+
+def check_field(where: str, field: str, value: Any) -> float:
+    """One value of a foot-path field, checked against its rule."""
+    rule, allowed = FIELD_RULES[field]
+    v = finite(where, value)
+    if not rule(v):
+        raise CpgConfigError(where, v, allowed)
+    return v
+
+
+@dataclass(frozen=True)
+class FootPathPoint:
+    """A gait's foot path at one command: values (fields, legs) and their sensitivities to the command."""
+    values: np.ndarray
+    d_df: np.ndarray     # per Hz
+    d_da: np.ndarray     # per unit amplitude
+
+
+@dataclass(frozen=True)
+class ResolvedFootPath:
+    """One gait's foot path in the profile's leg order (schedules kept: ``at`` evaluates them)."""
+    values: np.ndarray                                  # (fields, legs) at the gait's frequency, amplitude 1
+    schedules: tuple[tuple[int, int, Any], ...] = ()    # (field index, leg index, cpg_core.mapping.Schedule)
+
+    @property
+    def scheduled(self) -> bool:
+        return bool(self.schedules)
+
+    def at(self, frequency_hz: float, amplitude: float) -> FootPathPoint:
+        values, d_df, d_da = self.values.copy(), np.zeros_like(self.values), np.zeros_like(self.values)
+        for f, leg, sched in self.schedules:
+            values[f, leg], d_df[f, leg], d_da[f, leg] = sched.evaluate(frequency_hz, amplitude)
+        return FootPathPoint(values, d_df, d_da)
+
+
+def resolve_foot_path(where: str, layers: list[tuple[str, Any]], profile: RobotProfile,
+                      frequency_hz: float, field_value: Callable[[str, str, Any], Any]) -> ResolvedFootPath:
+    """Layer the ``foot_path`` sections (``(where, section)`` from the file's top down) into one gait's path.
+
+    ``field_value(where, field, value)`` turns a YAML value into a float or a Schedule (cpg_core.mapping does
+    the schedules, so both mapping kinds share one schedule syntax).
+    """
+    per_leg: list[dict[str, Any]] = [{} for _ in profile.legs]
+    allowed = set(FIELDS) | set(ENDS)
+    for at, section in layers:
+        if section is None:
+            continue
+        if not isinstance(section, Mapping) or not set(section) <= allowed:
+            raise CpgConfigError(at, section, f"a mapping with keys among {list(FIELDS) + list(ENDS)}")
+        for key, value in section.items():   # a layer's fields for every leg first, its ends override them
+            if key not in ENDS:
+                v = field_value(f"{at}.{key}", key, value)
+                for leg_fields in per_leg:
+                    leg_fields[key] = v
+        for end in ENDS:
+            fields = section.get(end)
+            if fields is None:
+                continue
+            if not isinstance(fields, Mapping) or not set(fields) <= set(FIELDS):
+                raise CpgConfigError(f"{at}.{end}", fields, f"a mapping with keys among {list(FIELDS)}")
+            for leg_i, leg in enumerate(profile.legs):
+                if profile.is_front(leg) == (end == "front"):
+                    for field, v in fields.items():
+                        per_leg[leg_i][field] = field_value(f"{at}.{end}.{field}", field, v)
+    values = np.zeros((len(FIELDS), len(profile.legs)))
+    schedules = []
+    for leg_i, leg in enumerate(profile.legs):
+        missing = [f for f in FIELDS if f not in per_leg[leg_i]]
+        if missing:
+            raise CpgConfigError(f"{where} {leg}", sorted(per_leg[leg_i]), f"the fields {missing} as well")
+        for field, v in per_leg[leg_i].items():
+            if hasattr(v, "evaluate"):
+                schedules.append((_F[field], leg_i, v))
+                v = v.evaluate(frequency_hz, 1.0)[0]
+            values[_F[field], leg_i] = v
+    values.setflags(write=False)
+    return ResolvedFootPath(values, tuple(schedules))
+
+
+class FootPathMapper:
+    """Oscillator state -> joint targets through the foot loci and inverse kinematics of one robot."""
+
+    def __init__(self, profile: RobotProfile, j1_oscillator: np.ndarray) -> None:
+        geoms = load_leg_geometries(None, profile)
+        self.chains = LegChains([geoms[leg] for leg in profile.legs])
+        self.j1 = np.asarray(j1_oscillator, dtype=int)                      # per leg: its J1 oscillator index
+        self.joint_index = np.array([[profile.index(profile.joint(leg, r).name) for r in ("j1", "j2", "j3")]
+                                     for leg in profile.legs])             # (legs, 3) -> profile order
+        self.side = np.array([profile.side_sign(leg) for leg in profile.legs])
+        self._n = len(profile.joints)
+
+    def joints(self, values: np.ndarray, phase_cycles: np.ndarray, stride: np.ndarray,
+               lift: np.ndarray) -> tuple[np.ndarray, int]:
+        """(joint angles in profile order, feet out of reach) for the loci ``values`` (fields, legs) at leg
+        phases (cycles), stride scales and lift scales (per leg)."""
+        q, out = self.chains.inverse(self.feet(values, phase_cycles, stride, lift))
+        angles = np.empty(self._n)
+        angles[self.joint_index] = q
+        return angles, int(np.count_nonzero(out))
+
+    def feet(self, values: np.ndarray, phase_cycles: np.ndarray, stride: np.ndarray,
+             lift: np.ndarray) -> np.ndarray:
+        """Body-frame foot positions (legs, 3) m."""
+        v = values
+        duty = v[_F["duty_factor"]]
+        psi = np.mod(phase_cycles + v[_F["touchdown_phase_cycles"]], 1.0)
+        stance = psi < duty
+        s = np.where(stance, psi / duty, (psi - duty) / (1.0 - duty))
+        length = v[_F["step_length_m"]] * stride
+        dx = np.where(stance, 0.5 - s, s - np.sin(2.0 * math.pi * s) / (2.0 * math.pi) - 0.5) * length
+        arch = 1.0 - np.abs(2.0 * s - 1.0) ** v[_F["lift_exponent"]]
+        dz = np.where(stance, -v[_F["ground_press_m"]] * np.sin(math.pi * s), v[_F["step_height_m"]] * arch) * lift
+        hip = self.chains.hip
+        return np.stack([hip[:, 0] + v[_F["neutral_x_m"]] + dx,
+                         hip[:, 1] + self.side * v[_F["lateral_m"]],
+                         hip[:, 2] - v[_F["stance_height_m"]] + dz], axis=-1)
+
+    def stance_pose(self, values: np.ndarray) -> np.ndarray:
+        """Joint angles with every foot at its neutral point on the stance line (the stop pose)."""
+        zero = np.zeros(len(self.j1))
+        return self.joints(values, zero, zero, zero)[0]
+
+    def targets(self, values: np.ndarray, d_values: np.ndarray, theta: np.ndarray, thdot: np.ndarray,
+                r: np.ndarray, rdot: np.ndarray, r_ref: float, stride: np.ndarray,
+                d_stride: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+        """(positions, velocities, feet out of reach) from the oscillators (theta, r and their rates, all
+        oscillators) and the loci with their rate of change ``d_values`` (a switch's blend, a moving command).
+
+        The velocity is the locus differentiated along the state's motion (a step of _EPS_S), so the phase, the
+        amplitude, the blend and the steering all contribute, as in the sinusoidal mapping's analytic one."""
+        j1 = self.j1
+        phase, rate = theta[j1] / (2.0 * math.pi), thdot[j1] / (2.0 * math.pi)
+        amp, amp_rate = r[j1] / r_ref, rdot[j1] / r_ref
+        pos, out = self.joints(values, phase, amp * stride, np.minimum(amp, 1.0))
+        amp2 = amp + _EPS_S * amp_rate
+        ahead, _ = self.joints(values + _EPS_S * d_values, phase + _EPS_S * rate,
+                               amp2 * (stride + _EPS_S * d_stride), np.minimum(amp2, 1.0))
+        return pos, (ahead - pos) / _EPS_S, out

@@ -1,0 +1,183 @@
+"""Foot-path mapping (cpg_core.foot_path): the feet follow their loci, the joints come from inverse kinematics,
+the targets stay continuous through switches and commands, and bad files are refused with the key named."""
+import copy
+import math
+
+import numpy as np
+import pytest
+
+from cpg_core.config import load_yaml
+from cpg_core.controller import LocomotionController
+from cpg_core.errors import CpgConfigError
+from cpg_core.foot_path import FIELDS, FootPathMapper
+from cpg_core.kinematics import forward_kinematics, load_leg_geometries
+from cpg_core.mapping import mapping_from_dict
+from cpg_core.profile import load_robot_profile
+
+PROFILE = load_robot_profile("aibo_ers7")
+DT = 0.005
+
+
+@pytest.fixture(scope="module")
+def data():
+    return load_yaml("mapping_sim_feet.yaml")
+
+
+def _values(mapping, gait):
+    return mapping.for_gait(gait).foot_path.values
+
+
+def _field(values, name, leg=0):
+    return values[FIELDS.index(name), leg]
+
+
+def _feet_by_fk(angles):
+    geoms = load_leg_geometries(None, PROFILE)
+    return np.array([forward_kinematics(geoms[leg], angles[3 * i:3 * i + 3]) for i, leg in enumerate(PROFILE.legs)])
+
+
+def test_the_feet_follow_the_locus_through_touchdown_lift_off_and_mid_swing(data):
+    mapping = mapping_from_dict(data, PROFILE)
+    values = _values(mapping, "trot")
+    mapper = FootPathMapper(PROFILE, np.array([0, 3, 6, 9]))
+    hip = mapper.chains.hip
+    duty, length = _field(values, "duty_factor"), _field(values, "step_length_m")
+    height, stance = _field(values, "step_height_m"), _field(values, "stance_height_m")
+    one = np.ones(4)
+    for phase, dx, dz in ((0.0, length / 2, 0.0),                        # touchdown: front of the stride
+                          (duty, -length / 2, 0.0),                      # lift-off: back of the stride
+                          (duty + (1 - duty) / 2, 0.0, height)):         # mid-swing: the arch's top
+        angles, out = mapper.joints(values, np.full(4, phase), one, one)
+        assert out == 0
+        feet = _feet_by_fk(angles)
+        neutral = hip[:, 0] + values[FIELDS.index("neutral_x_m")]
+        np.testing.assert_allclose(feet[:, 0], neutral + dx, atol=1e-9)
+        np.testing.assert_allclose(feet[:, 2], hip[:, 2] - values[FIELDS.index("stance_height_m")] + dz,
+                                   atol=1e-9)
+    # mid-stance presses into the ground by ground_press_m
+    angles, _ = mapper.joints(values, np.full(4, duty / 2), one, one)
+    assert _feet_by_fk(angles)[0, 2] == pytest.approx(-stance - _field(values, "ground_press_m"), abs=1e-9)
+
+
+def test_the_stance_pose_puts_every_foot_on_its_neutral_point_and_a_stop_returns_there(data):
+    mapping = mapping_from_dict(data, PROFILE)
+    values = _values(mapping, "trot")
+    feet = _feet_by_fk(mapping.for_gait("trot").centre)
+    hip = FootPathMapper(PROFILE, np.zeros(4, dtype=int)).chains.hip
+    np.testing.assert_allclose(feet[:, 0], hip[:, 0] + values[FIELDS.index("neutral_x_m")], atol=1e-9)
+    np.testing.assert_allclose(np.abs(feet[:, 1]) - np.abs(hip[:, 1]), values[FIELDS.index("lateral_m")], atol=1e-9)
+    c = LocomotionController(mapping=mapping, gait="trot")
+    for _ in range(200):
+        c.step(DT)
+    assert np.ptp(c.targets.positions - mapping.for_gait("trot").centre) > 0.1   # walking, away from the stance
+    c.stop()
+    for _ in range(600):
+        c.step(DT)
+    np.testing.assert_allclose(c.targets.positions, mapping.for_gait("trot").centre, atol=1e-3)
+
+
+def _stride(c, leg=0, ticks=400):
+    """Fore-aft travel of one foot over two cycles at 2 Hz."""
+    xs = []
+    for _ in range(ticks):
+        xs.append(_feet_by_fk(c.step(DT).positions)[leg, 0])
+    return np.ptp(xs[200:])
+
+
+def test_the_amplitude_command_and_the_steering_scale_the_stride(data):
+    base = _stride(LocomotionController(mapping=mapping_from_dict(data, PROFILE), gait="trot"))
+    wide = _stride(LocomotionController(mapping=mapping_from_dict(data, PROFILE), gait="trot", amplitude=1.2))
+    assert wide == pytest.approx(1.2 * base, rel=0.02)
+    c = LocomotionController(mapping=mapping_from_dict(data, PROFILE), gait="trot")
+    in_phase = np.ones(12)
+    right_j1 = [PROFILE.index(PROFILE.joint(leg, "j1").name) for leg in PROFILE.legs if not PROFILE.is_left(leg)]
+    in_phase[right_j1] = 0.5
+    c.set_swing_modulation(in_phase, np.zeros(12))
+    right = PROFILE.legs.index(next(leg for leg in PROFILE.legs if not PROFILE.is_left(leg)))
+    assert _stride(c, leg=right) == pytest.approx(0.5 * base, rel=0.03)
+
+
+def test_the_published_velocity_is_the_derivative_of_the_positions(data):
+    c = LocomotionController(mapping=mapping_from_dict(data, PROFILE), gait="walk")
+    for _ in range(100):
+        c.step(DT)
+    c.set_gait("trot")   # through a switch, where the blend moves the loci too
+    errs, scale = [], []
+    prev = c.step(DT / 10).positions.copy()
+    for _ in range(1000):
+        t = c.step(DT / 10)
+        fd = (t.positions - prev) / (DT / 10)
+        errs.append(np.abs(fd - t.velocities))
+        scale.append(np.abs(fd))
+        prev = t.positions.copy()
+    # Away from the stance/swing corners (a kink in the locus) the two agree closely.
+    assert np.median(errs) < 0.02 * np.median(scale) + 1e-3
+
+
+def test_targets_stay_continuous_through_every_switch_between_foot_path_gaits(data):
+    d = copy.deepcopy(data)   # loci that differ from gait to gait, so a switch without the blend would jump
+    for k, gait in enumerate(("walk", "trot", "pace", "bound")):
+        d["gaits"][gait]["foot_path"] = {"stance_height_m": 0.09 + 0.006 * k, "step_length_m": 0.07 - 0.01 * k,
+                                         "front": {"neutral_x_m": 0.02 + 0.01 * k}}
+    mapping = mapping_from_dict(d, PROFILE)
+    steady = LocomotionController(mapping=mapping, gait="walk")
+    steps = []
+    for _ in range(400):
+        prev = steady.targets.positions.copy()
+        steps.append(np.max(np.abs(steady.step(DT).positions - prev)))
+    largest_steady = max(steps)
+    for new in ("trot", "pace", "bound"):
+        c = LocomotionController(mapping=mapping, gait="walk")
+        for _ in range(200):
+            c.step(DT)
+        c.set_gait(new)
+        jumps = []
+        while c.transition_in_progress or len(jumps) < 200:
+            prev = c.targets.positions.copy()
+            jumps.append(np.max(np.abs(c.step(DT).positions - prev)))
+        assert max(jumps) < 2.0 * largest_steady, new
+
+
+def test_a_schedule_moves_the_locus_with_the_frequency(data):
+    d = copy.deepcopy(data)
+    d["gaits"]["trot"]["foot_path"] = {"step_length_m": {"frequency_hz": [1.5, 2.5], "values": [0.02, 0.06]}}
+    mapping = mapping_from_dict(d, PROFILE)
+    path = mapping.for_gait("trot").foot_path
+    assert _field(path.at(2.0, 1.0).values, "step_length_m") == pytest.approx(0.04)
+    assert _field(path.at(2.0, 1.0).d_df, "step_length_m") == pytest.approx(0.04)
+    assert _stride(LocomotionController(mapping=mapping, gait="trot", frequency_hz=2.5)) > \
+        2.5 * _stride(LocomotionController(mapping=mapping, gait="trot", frequency_hz=1.5))
+
+
+def test_a_foot_out_of_reach_saturates_and_is_counted_never_nan(data):
+    d = copy.deepcopy(data)
+    d["gaits"]["trot"]["foot_path"] = {"stance_height_m": 0.2}   # beyond the 0.136 m leg
+    c = LocomotionController(mapping=mapping_from_dict(d, PROFILE), gait="trot")
+    t = c.step(DT)
+    assert np.all(np.isfinite(t.positions)) and np.all(np.isfinite(t.velocities))
+    assert t.clamped >= 4
+
+
+@pytest.mark.parametrize("change, names", [
+    (lambda d: d["foot_path"].pop("duty_factor"), "duty_factor"),
+    (lambda d: d["foot_path"].update(duty_factor=0.95), "duty_factor"),
+    (lambda d: d["foot_path"].update(step_height_m=math.nan), "step_height_m"),
+    (lambda d: d["foot_path"]["front"].update(knee=1.0), "front"),
+    (lambda d: d.update(joints={"j1": {"centre_deg": 0, "gain_deg": 1}}), "joints"),
+    (lambda d: d["gaits"]["trot"].update(legs={}), "gaits.trot"),
+    (lambda d: d["gaits"]["trot"].update(foot_path={"lift_exponent": {"frequency_hz": [2.0], "values": [0.5]}}),
+     "lift_exponent"),
+])
+def test_a_bad_foot_path_is_refused_naming_the_key(data, change, names):
+    d = copy.deepcopy(data)
+    change(d)
+    with pytest.raises(CpgConfigError) as err:
+        mapping_from_dict(d, PROFILE, source="mapping_sim_feet.yaml")
+    assert names in str(err.value)
+
+
+def test_a_profile_without_leg_geometry_cannot_use_a_foot_path(data):
+    import dataclasses
+    bare = dataclasses.replace(PROFILE, leg_geometry=None)
+    with pytest.raises(CpgConfigError, match="leg_geometry"):
+        mapping_from_dict(data, bare)
