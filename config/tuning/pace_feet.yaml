@@ -14,8 +14,8 @@ parameters:
   - {name: ground_press, path: gaits.pace.foot_path.ground_press_m, low: 0.0, high: 0.01}
   - {name: lift_exponent, path: gaits.pace.foot_path.lift_exponent, low: 2.0, high: 8.0}
   - {name: lateral, path: gaits.pace.foot_path.lateral_m, low: 0.01, high: 0.045}
-  - {name: front_step_height, path: gaits.pace.foot_path.front.step_height_m, low: 0.015, high: 0.045}
-  - {name: hind_step_height, path: gaits.pace.foot_path.hind.step_height_m, low: 0.015, high: 0.045}
+  - {name: front_step_height, path: gaits.pace.foot_path.front.step_height_m, low: 0.015, high: 0.06}
+  - {name: hind_step_height, path: gaits.pace.foot_path.hind.step_height_m, low: 0.015, high: 0.06}
   - {name: front_stance_height, path: gaits.pace.foot_path.front.stance_height_m, low: 0.088, high: 0.112}
   - {name: hind_stance_height, path: gaits.pace.foot_path.hind.stance_height_m, low: 0.088, high: 0.112}
   - {name: front_neutral_x, path: gaits.pace.foot_path.front.neutral_x_m, low: 0.0, high: 0.05}

@@ -30,6 +30,7 @@ setup(
             'assemble_mapping = sim_bridge.tuning.assemble:main',
             'viz_node = sim_bridge.viz_node:main',
             'sim_speed_map = sim_bridge.speed_map:main',
+            'sim_touchdown_trim = sim_bridge.touchdown_trim:main',
         ],
     },
 )

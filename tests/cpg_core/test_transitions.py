@@ -133,3 +133,15 @@ def test_controller_perturbation_recovers_within_one_cycle():
     lf = ctrl.state().phases[0]
     _assert_sustained_lock(lambda: (ctrl.step(0.005), ctrl.scheduler.error())[1], 1.0 / ctrl.frequency_hz, 0.005)
     assert ctrl.state().phases[0] != lf       # the hold was released
+
+
+@pytest.mark.parametrize("name", ["linear", "smoothstep", "cosine"])
+def test_every_blend_profile_reports_its_own_rate(name):
+    """s(x) goes 0 -> 1 and ds/dx is its derivative: the rate feeds the frequency shift and the joint velocities."""
+    from cpg_core.transitions import PROFILES
+    f = PROFILES[name]
+    assert f(0.0)[0] == pytest.approx(0.0) and f(1.0)[0] == pytest.approx(1.0)
+    h = 1e-6
+    for x in np.linspace(0.05, 0.95, 19):
+        numeric = (f(x + h)[0] - f(x - h)[0]) / (2 * h)
+        assert f(x)[1] == pytest.approx(numeric, rel=1e-6, abs=1e-9), (name, x)

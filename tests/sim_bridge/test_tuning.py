@@ -7,12 +7,14 @@ import subprocess
 import time
 from pathlib import Path
 
+import numpy as np
 import optuna
 import pytest
 import yaml
 
 from cpg_core import CpgConfigError, LocomotionController, load_mapping, load_robot_profile
 from cpg_core.mapping import mapping_from_dict
+from sim_bridge.tuning.output import write_mapping_file
 from sim_bridge.tuning.space import find_tuning_file, load_tuning_spec, tuning_spec_from_dict
 from sim_bridge.tuning.study import FINISHED, JOURNAL_NAME, open_storage
 from support.processes import executable_path, ros_env
@@ -176,7 +178,7 @@ def test_a_rerun_with_another_search_space_is_refused(tmp_path):
     assert out.returncode == 2 and "another search space" in out.stderr, out.stderr
 
 
-def test_a_foot_path_study_writes_loci_fields_and_starts_from_the_base_loci():
+def test_a_foot_path_study_writes_loci_fields_and_starts_from_the_base_loci(tmp_path):
     spec = load_tuning_spec("trot_feet")
     base = spec.base_params()       # trial 0: mapping_sim_feet.yaml's own values
     assert base["hind_stance_height"] == pytest.approx(0.10) and base["front_neutral_x"] == pytest.approx(0.038)
@@ -186,6 +188,9 @@ def test_a_foot_path_study_writes_loci_fields_and_starts_from_the_base_loci():
     loaded = load_mapping_from(data)
     values = loaded.for_gait("trot").foot_path.values
     assert values[2, PROFILE.legs.index("RH")] == pytest.approx(0.10)   # stance_height_m of a hind leg
+    written = write_mapping_file(data, ["test"], tmp_path / "mapping_feet.yaml", PROFILE)   # the tuner's output
+    again = load_mapping(str(written), PROFILE).for_gait("trot").foot_path.values
+    np.testing.assert_array_equal(again, values)
     bad = _raw_feet()
     bad["parameters"][0]["path"] = "gaits.trot.foot_path.middle.duty_factor"
     with pytest.raises(CpgConfigError) as exc:

@@ -62,10 +62,12 @@ def write_mapping(spec: TuningSpec, study: optuna.Study, trial: FrozenTrial, pat
 def write_mapping_file(data: dict[str, Any], header: list[str], path: str | Path, profile: Any) -> Path:
     """A mapping YAML with ``header`` as its comment block; refuses (CpgConfigError) what would not load."""
     mapping_from_dict(data, profile, source=str(data.get("name", path)))   # what is written must load
-    ordered = {k: data[k] for k in ("name", "description", "profile", "frequency_hz", "joints", "legs", "gaits")
-               if k in data}
+    ordered = {k: data[k] for k in ("name", "description", "profile", "frequency_hz", "joints", "legs", "foot_path",
+                                    "gaits") if k in data}
     text = "".join(f"# {line}\n" for line in header)
-    text += "# Schema: see mapping_paper.yaml (schedules: values at frequency knots, linear, clamped at the ends).\n"
+    text += ("# Schema: see cpg_core/foot_path.py (foot-path mappings) or mapping_paper.yaml (joint mappings); "
+             "schedules: values at frequency knots, linear, clamped at the ends.\n" if "foot_path" in data else
+             "# Schema: see mapping_paper.yaml (schedules: values at frequency knots, linear, clamped at the ends).\n")
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(text + yaml.safe_dump(ordered, sort_keys=False, default_flow_style=None, width=110),
