@@ -2,13 +2,17 @@
 # Each leg's J1 oscillator phase drives its foot along a locus under the hip (a straight stance line, a
 # cycloid swing with a flat-topped arch), and inverse kinematics (config/aibo_ers7_geometry.yaml, named by the
 # robot profile) gives the 12 joint targets. The network, gait tables and transitions are the same as with the
-# sinusoidal mappings; only the output mapping differs.
-# Lengths in metres in the trunk frame relative to each hip (x forward, lateral outward); phases in cycles.
-# Starting values (2026-12-24): feet under the sim_gaits stance pose (front 38 mm ahead of the hip, hind 44 mm
-# behind it, 27.5 mm outward), 0.10 m below the hips so a 5 cm stride stays inside the leg's 0.136 m reach.
-# trot: trial 42 of `tune_gait trot_feet` (97 trials, 2026-12-24; none met every constraint: this one had the
-# worst lag error 0.104 cycle, roll/pitch RMS <= 3.2 deg, worst speed 0.092 m/s over the 12 corner conditions).
-# Touchdown trim of trot by sim_touchdown_trim on 2026-12-24 10:30 UTC: iteration 3 of 5, grid main at 8 s per cell, 18/27 cells on the pattern, 0 tilting over 4 deg, mean |hind lag error| 0.018 cycle.
+# sinusoidal mappings; only the output mapping differs. Lengths in metres in the trunk frame relative to each
+# hip (x forward, lateral outward); phases in cycles.
+# How the values were found (2026-12-24; README "The foot-path mapping sim_feet"):
+# - defaults: feet under the sim_gaits stance pose (front 38 mm ahead of the hip, hind 44 mm behind it), 0.10 m
+#   below the hips so a 5 cm stride stays inside the leg's 0.136 m reach (the pace and bound use these: untuned).
+# - trot: `tune_gait trot_feet` over all frequencies (97 trials; trial 42: worst lag error 0.104 cycle, roll/pitch
+#   RMS <= 3.2 deg over the 12 corner conditions), then its 1.5 Hz slice (`--frequency 1.5`, 199 trials,
+#   trial 46, joined by `assemble_mapping trot_feet --base sim_feet`), then the hind touchdown trim
+#   (`sim_touchdown_trim --gait trot`, 5 iterations at gain 0.45 and 6 at gain 0.25, 8 s cells: 25/27 cells on
+#   the pattern).
+# - walk: the trot's 2 Hz locus with duty factor 0.7 (a first guess: 7/27 cells on the pattern).
 # Schema: see cpg_core/foot_path.py (foot-path mappings) or mapping_paper.yaml (joint mappings); schedules: values at frequency knots, linear, clamped at the ends.
 name: sim_feet
 description: Foot-path mapping (task-space loci + inverse kinematics) for the simulated ERS-7
@@ -27,26 +31,58 @@ foot_path:
 gaits:
   walk:
     frequency_hz: 2.0
-    foot_path: {duty_factor: 0.6}
+    foot_path:
+      duty_factor: 0.7
+      step_length_m: 0.0477
+      ground_press_m: 0.0059
+      lift_exponent: 3.0216
+      lateral_m: 0.0326
+      front: {step_height_m: 0.0197, stance_height_m: 0.1066, neutral_x_m: 0.0323}
+      hind: {step_height_m: 0.0316, stance_height_m: 0.1109, neutral_x_m: -0.0313, touchdown_phase_cycles: 0.0412}
   trot:
     frequency_hz: 2.0
     foot_path:
-      duty_factor: 0.635470010668321
-      step_length_m: 0.04766064343558742
-      ground_press_m: 0.005870461933083425
-      lift_exponent: 3.0215654982045703
-      lateral_m: 0.03259670960626432
-      front: {step_height_m: 0.01972584679403559, stance_height_m: 0.10657553722653347, neutral_x_m: 0.032342623048009875}
+      duty_factor:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.6488, 0.6355, 0.6355]
+      step_length_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0582, 0.0477, 0.0477]
+      ground_press_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0068, 0.0059, 0.0059]
+      lift_exponent:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [2.1051, 3.0216, 3.0216]
+      lateral_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0441, 0.0326, 0.0326]
+      front:
+        step_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0325, 0.0197, 0.0197]
+        stance_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.1048, 0.1066, 0.1066]
+        neutral_x_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0375, 0.0323, 0.0323]
       hind:
-        step_height_m: 0.031610152066547055
-        stance_height_m: 0.1109335970411745
-        neutral_x_m: -0.031318580765840646
+        step_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0154, 0.0316, 0.0316]
+        stance_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.1032, 0.1109, 0.1109]
+        neutral_x_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [-0.0324, -0.0313, -0.0313]
         touchdown_phase_cycles:
           frequency_hz: [1.5, 2.0, 2.5]
           amplitude: [0.8, 1.0, 1.2]
           values:
-          - [0.0832, 0.0334, 0.0515]
-          - [0.0477, 0.0454, 0.0052]
-          - [0.0467, 0.0167, 0.0001]
+          - [0.1026, 0.0406, 0.045]
+          - [0.0804, 0.0412, 0.0052]
+          - [0.0389, 0.0186, 0.0058]
   pace: {frequency_hz: 2.0}
   bound: {frequency_hz: 2.0}
