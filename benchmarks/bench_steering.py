@@ -46,13 +46,14 @@ CYCLE_S = 0.5   # one gait cycle at the base 2 Hz
 TURN_SPEEDS_MPS = (0.1, 0.2)   # forward speeds of the turning rows
 
 
-def straight_sweep(duration_s: float, frictions: list[float], gaits: list[str], speed: float) -> list[dict]:
+def straight_sweep(duration_s: float, frictions: list[float], gaits: list[str], speed: float,
+                   mapping: str = MAPPING) -> list[dict]:
     rows = []
     for gait in gaits:
         for mu in frictions:
             with AiboSim(friction=mu) as sim:
                 for closed in (False, True):
-                    m = run_gait(gait, 3.0 + duration_s, mapping=MAPPING, sim=sim, friction=mu, record_series=True,
+                    m = run_gait(gait, 3.0 + duration_s, mapping=mapping, sim=sim, friction=mu, record_series=True,
                                  drive=Drive(lambda t: (speed, 0.0), closed_loop=closed))
                     per10 = 10.0 / m.window_s
                     t, yaw = m.series["t"], np.unwrap(m.series["yaw"])
@@ -67,20 +68,20 @@ def straight_sweep(duration_s: float, frictions: list[float], gaits: list[str], 
     return rows
 
 
-def ros_rows(quick: bool, gaits: list[str] | tuple[str, ...] = ("walk", "trot")) -> dict:
+def ros_rows(quick: bool, gaits: list[str] | tuple[str, ...] = ("walk", "trot"), mapping: str = MAPPING) -> dict:
     """The ROS part. --quick: walk only, closed loop only, short runs, no square, at real-time factor 1."""
     from cmd_vel_rig import CmdVelRig, planar
     out: dict = {"tracking": [], "turning": [], "square": [], "teleop_loss": [], "gait_switch": [],
                  "cpg_rate_hz": []}
     judged = 4.0 if quick else 20.0
-    maps = load_speed_map(MAPPING, load_steering_config())
+    maps = load_speed_map(mapping, load_steering_config())
     speeds = {"walk": [0.2] if quick else [0.1, 0.2, 0.3], "trot": [0.2, 0.3, 0.45]}
     loops = ("closed",) if quick else ("open", "closed")
     for loop in loops:
         feedback = "imu" if loop == "closed" else "none"
         # open loop through ROS: the walk only (the friction sweep has both gaits open and closed loop)
         for gait in [g for g in (("walk",) if quick or loop == "open" else ("walk", "trot")) if g in gaits]:
-            args = ["-p", f"gait:={gait}", "-p", f"mapping:={MAPPING}", "-p", f"feedback:={feedback}"]
+            args = ["-p", f"gait:={gait}", "-p", f"mapping:={mapping}", "-p", f"feedback:={feedback}"]
             with CmdVelRig(cpg_args=args, name="bench_steering", real_time_factor=1.0 if quick else 0.5) as rig:
                 rig.reset()
                 for v in speeds[gait] if loop == "closed" else [0.2]:
@@ -201,15 +202,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--no-ros", action="store_true", help="only the sans-ROS friction sweep")
     parser.add_argument("--gaits", nargs="+", choices=("walk", "trot"), default=["walk", "trot"],
                         help="measure only these gaits (e.g. after changing one gait's steering)")
+    parser.add_argument("--mapping", default=MAPPING, help=f"mapping profile (default: cpg_node's, {MAPPING})")
     args = parser.parse_args(argv)
     started = time.time()
-    result = {"benchmark": "steering", "quick": args.quick, "mapping": MAPPING, "goals": GOALS,
+    result = {"benchmark": "steering", "quick": args.quick, "mapping": args.mapping, "goals": GOALS,
               "straight": straight_sweep(4.0 if args.quick else 10.0, [0.9] if args.quick else [0.6, 0.9, 1.2],
-                                         ["walk"] if args.quick else args.gaits, 0.2)}
+                                         ["walk"] if args.quick else args.gaits, 0.2, args.mapping)}
     opened = [r for r in result["straight"] if r["loop"] == "open"]
     result["open_loop"] = {"runs": len(opened),   # the same-run baseline: open loop beside closed loop
                            "worst_heading_deg_per_10s": max(abs(r["heading_deg_per_10s"]) for r in opened)}
-    result["ros"] = {} if args.no_ros else ros_rows(args.quick, args.gaits)
+    result["ros"] = {} if args.no_ros else ros_rows(args.quick, args.gaits, args.mapping)
     result["wall_s"] = time.time() - started
     print(table(result))
     if args.json:

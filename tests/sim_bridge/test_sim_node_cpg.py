@@ -134,3 +134,11 @@ def test_the_a1_trots_forward_with_profile_a1(probe):
                                        ["-p", "profile:=a1", "-p", "use_sim_time:=true"], mapping="a1")
     assert "FL_upper_joint" in targets.names and "FL_upper_joint" in measured.names
     check_trot(targets, measured, odom, mapping="a1")
+
+
+def test_the_foot_path_mapping_trots_forward_through_ros(probe):
+    """cpg_node with the foot-path mapping `sim_feet` (inverse kinematics in the node, cpg_core.foot_path) behind
+    sim_node, on the simulated clock: the bridge cannot tell it from a joint mapping, and the robot trots forward."""
+    targets, measured, odom = run_trot(probe, ["-p", "sim_time:=true"], ["-p", "use_sim_time:=true"],
+                                       mapping="sim_feet")
+    check_trot(targets, measured, odom, mapping="sim_feet")
