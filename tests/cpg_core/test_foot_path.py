@@ -41,13 +41,16 @@ def test_the_feet_follow_the_locus_through_touchdown_lift_off_and_mid_swing(data
     values = _values(mapping, "trot")
     mapper = FootPathMapper(PROFILE, np.array([0, 3, 6, 9]))
     hip = mapper.chains.hip
-    duty, length = _field(values, "duty_factor"), _field(values, "step_length_m")
-    height, stance = _field(values, "step_height_m"), _field(values, "stance_height_m")
+    def per_leg(name):
+        return values[FIELDS.index(name)]
+    duty, length = per_leg("duty_factor"), per_leg("step_length_m")
+    height, stance = per_leg("step_height_m"), per_leg("stance_height_m")
     one = np.ones(4)
+    trim = values[FIELDS.index("touchdown_phase_cycles")]   # the locus runs this far ahead of the oscillator
     for phase, dx, dz in ((0.0, length / 2, 0.0),                        # touchdown: front of the stride
                           (duty, -length / 2, 0.0),                      # lift-off: back of the stride
                           (duty + (1 - duty) / 2, 0.0, height)):         # mid-swing: the arch's top
-        angles, out = mapper.joints(values, np.full(4, phase), one, one)
+        angles, out = mapper.joints(values, phase - trim, one, one)
         assert out == 0
         feet = _feet_by_fk(angles)
         neutral = hip[:, 0] + values[FIELDS.index("neutral_x_m")]
@@ -55,8 +58,8 @@ def test_the_feet_follow_the_locus_through_touchdown_lift_off_and_mid_swing(data
         np.testing.assert_allclose(feet[:, 2], hip[:, 2] - values[FIELDS.index("stance_height_m")] + dz,
                                    atol=1e-9)
     # mid-stance presses into the ground by ground_press_m
-    angles, _ = mapper.joints(values, np.full(4, duty / 2), one, one)
-    assert _feet_by_fk(angles)[0, 2] == pytest.approx(-stance - _field(values, "ground_press_m"), abs=1e-9)
+    angles, _ = mapper.joints(values, duty / 2 - trim, one, one)
+    np.testing.assert_allclose(_feet_by_fk(angles)[:, 2], -stance - per_leg("ground_press_m"), atol=1e-9)
 
 
 def test_the_stance_pose_puts_every_foot_on_its_neutral_point_and_a_stop_returns_there(data):

@@ -25,7 +25,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from typing import Any, cast
+from typing import Any, Callable, cast
 
 import numpy as np
 
@@ -34,7 +34,7 @@ from .feedback import FeedbackConfig, SensoryFeedback
 from .foot_path import FootPathMapper, FootPathPoint, ResolvedFootPath
 from .gaits import GaitTable, load_gait_table
 from .limits import VelocityLimiter
-from .mapping import MappingPoint, MappingProfile, ResolvedMapping, load_mapping
+from .mapping import MappingPoint, MappingProfile, load_mapping
 from .network import TWO_PI, check_dt
 from .network_config import NetworkConfig, load_network_config
 from .profile import RobotProfile, load_robot_profile
@@ -64,22 +64,24 @@ class ControllerState:
 
 
 class _Blend:
-    """The joint mapping in force: the target gait's (scheduled) mapping plus a decaying offset from a switch.
+    """The mapping in force: the target gait's (scheduled) mapping plus a decaying offset from a switch.
 
-    On a switch the mapping in force (centre, polarity x gain) is snapshotted and stored as an offset from the
-    new gait's mapping at the same command; the offset is then faded out with (1 - s(t)) of the transition. With
-    fixed commands this is exactly the linear blend old -> new; while the frequency or amplitude also moves, the
-    new gait's schedule is followed and the offset still vanishes at s = 1, so the targets stay continuous.
+    On a switch the arrays in force (joint mappings: centre and polarity x gain; foot paths: the loci's fields)
+    are snapshotted and stored as an offset from the new gait's arrays at the same command; the offset is then
+    faded out with (1 - s(t)) of the transition. With fixed commands this is exactly the linear blend old -> new;
+    while the frequency or amplitude also moves, the new gait's schedule is followed and the offset still
+    vanishes at s = 1, so the targets stay continuous.
     """
 
-    def __init__(self, m: ResolvedMapping, frequency_hz: float, amplitude: float) -> None:
-        self.target = m
+    def __init__(self, target: Any, frequency_hz: float, amplitude: float,
+                 arrays: Callable[[Any], tuple[np.ndarray, ...]]) -> None:
+        self._arrays = arrays                    # a point -> the arrays that blend
+        self.target = target
         self._key: tuple[float, float] | None = None
-        self.point = m.at(frequency_hz, amplitude)
-        self.offset_centre = np.zeros_like(m.centre)
-        self.offset_gain = np.zeros_like(m.centre)
+        self.point = target.at(frequency_hz, amplitude)
+        self.offsets = tuple(np.zeros_like(x) for x in arrays(self.point))
 
-    def evaluate(self, frequency_hz: float, amplitude: float) -> MappingPoint:
+    def evaluate(self, frequency_hz: float, amplitude: float) -> Any:
         """The target gait's mapping at this command (cached: schedules only cost when the command moves)."""
         key = (frequency_hz, amplitude)
         if self.target.scheduled and key != self._key:
@@ -87,46 +89,26 @@ class _Blend:
             self._key = key
         return self.point
 
-    def in_force(self, weight: float) -> tuple[np.ndarray, np.ndarray]:
-        """(centre, signed gain) with the switch offset weighted by ``weight`` = 1 - s."""
-        p = self.point
+    def in_force(self, weight: float) -> tuple[np.ndarray, ...]:
+        """The arrays with the switch offset weighted by ``weight`` = 1 - s."""
+        now = self._arrays(self.point)
         if weight == 0.0:
-            return p.centre, p.signed_gain
-        return p.centre + weight * self.offset_centre, p.signed_gain + weight * self.offset_gain
+            return now
+        return tuple(x + weight * o for x, o in zip(now, self.offsets))
 
-    def retarget(self, m: ResolvedMapping, frequency_hz: float, amplitude: float, weight: float) -> None:
-        centre, gain = self.in_force(weight)
-        self.target, self._key = m, None
-        self.point = m.at(frequency_hz, amplitude)
-        self.offset_centre = centre - self.point.centre
-        self.offset_gain = gain - self.point.signed_gain
+    def retarget(self, target: Any, frequency_hz: float, amplitude: float, weight: float) -> None:
+        before = self.in_force(weight)
+        self.target, self._key = target, None
+        self.point = target.at(frequency_hz, amplitude)
+        self.offsets = tuple(b - x for b, x in zip(before, self._arrays(self.point)))
 
 
-class _FootBlend:
-    """The foot loci in force: the target gait's (scheduled) loci plus an offset from a switch that fades out
-    with (1 - s(t)), as `_Blend` does for the joint mapping."""
+def _joint_arrays(p: MappingPoint) -> tuple[np.ndarray, ...]:
+    return p.centre, p.signed_gain
 
-    def __init__(self, path: ResolvedFootPath, frequency_hz: float, amplitude: float) -> None:
-        self.target = path
-        self._key: tuple[float, float] | None = None
-        self.point = path.at(frequency_hz, amplitude)
-        self.offset = np.zeros_like(path.values)
 
-    def evaluate(self, frequency_hz: float, amplitude: float) -> FootPathPoint:
-        key = (frequency_hz, amplitude)
-        if self.target.scheduled and key != self._key:
-            self.point = self.target.at(frequency_hz, amplitude)
-            self._key = key
-        return self.point
-
-    def in_force(self, weight: float) -> np.ndarray:
-        return self.point.values + weight * self.offset if weight != 0.0 else self.point.values
-
-    def retarget(self, path: ResolvedFootPath, frequency_hz: float, amplitude: float, weight: float) -> None:
-        values = self.in_force(weight)
-        self.target, self._key = path, None
-        self.point = path.at(frequency_hz, amplitude)
-        self.offset = values - self.point.values
+def _foot_arrays(p: FootPathPoint) -> tuple[np.ndarray, ...]:
+    return (p.values,)
 
 
 class _SwingModulation:
@@ -206,13 +188,13 @@ class LocomotionController:
                                     method=self.config.method)
         self.scheduler = PatternScheduler(self.network, self.topology.parents, pattern, self.config.transition,
                                           body=self.topology.body)
-        self._blend = _Blend(self._maps[self._gait], self.frequency_hz, self._amplitude)
+        self._blend = _Blend(self._maps[self._gait], self.frequency_hz, self._amplitude, _joint_arrays)
         self._feet: FootPathMapper | None = None   # a foot-path mapping (cpg_core.foot_path) drives the feet
         path = self._maps[self._gait].foot_path
         if path is not None:
             j1 = [self.topology.names.index(self.profile.joint(leg, "j1").name) for leg in self.profile.legs]
             self._feet = FootPathMapper(self.profile, np.array(j1))
-            self._foot_blend = _FootBlend(path, self.frequency_hz, self._amplitude)
+            self._foot_blend = _Blend(path, self.frequency_hz, self._amplitude, _foot_arrays)
         self._running = True
         self._hold_remaining = 0.0
         self._max_step = self.config.max_step_s
@@ -453,7 +435,7 @@ class LocomotionController:
         raw += centre
         vel = gain * rsdot
         if weight != 0.0 or sched.blend_rate != 0.0:   # d/dt of the fading switch offset
-            vel -= sched.blend_rate * (b.offset_centre + b.offset_gain * (rs * self._inv_rref))
+            vel -= sched.blend_rate * (b.offsets[0] + b.offsets[1] * (rs * self._inv_rref))
         if self._omega_slew != 0.0 or self._amplitude_slew != 0.0:   # schedules moving with the command
             fdot = self._omega_slew / TWO_PI
             vel += fdot * p.dcentre_df + self._amplitude_slew * p.dcentre_da
@@ -464,10 +446,10 @@ class LocomotionController:
         """A foot-path mapping (cpg_core.foot_path): the feet's loci in force, through inverse kinematics."""
         b, sched, feet = self._foot_blend, self.scheduler, cast(FootPathMapper, self._feet)
         p = b.evaluate(self._omega / TWO_PI, self._schedule_amplitude)
-        values = b.in_force(weight)
+        (values,) = b.in_force(weight)
         d_values = np.zeros_like(values)
         if weight != 0.0 or sched.blend_rate != 0.0:
-            d_values -= sched.blend_rate * b.offset
+            d_values -= sched.blend_rate * b.offsets[0]
         if self._omega_slew != 0.0 or self._amplitude_slew != 0.0:
             d_values += (self._omega_slew / TWO_PI) * p.d_df + self._amplitude_slew * p.d_da
         j1 = feet.j1
