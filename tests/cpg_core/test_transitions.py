@@ -145,3 +145,23 @@ def test_every_blend_profile_reports_its_own_rate(name):
     for x in np.linspace(0.05, 0.95, 19):
         numeric = (f(x + h)[0] - f(x - h)[0]) / (2 * h)
         assert f(x)[1] == pytest.approx(numeric, rel=1e-6, abs=1e-9), (name, x)
+
+
+def test_a_frequency_change_during_a_switch_keeps_the_pattern_feed_forward():
+    """The set point's rate is fed forward into each oscillator's frequency; a frequency command that arrives
+    mid-switch must keep that term (and drop it once the switch is over)."""
+    c = LocomotionController(mapping="sim_gaits", gait="walk")
+    for _ in range(40):
+        c.step(0.005)
+    c.set_gait("trot")
+    c.step(0.005)
+    sched = c.scheduler
+    assert sched.transition is not None and sched.blend_rate > 0
+    sched.set_base_omega(2 * math.pi * 2.5)
+    expected = sched.base_omega + sched.transition.shift * sched.blend_rate
+    assert np.ptp(expected) > 0.1                       # the feed-forward differs from oscillator to oscillator
+    np.testing.assert_allclose(c.network.omega, expected, rtol=1e-12)
+    while c.transition_in_progress:
+        c.step(0.005)
+    sched.set_base_omega(2 * math.pi * 2.0)
+    np.testing.assert_allclose(c.network.omega, 2 * math.pi * 2.0, rtol=1e-12)
