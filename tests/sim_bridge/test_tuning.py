@@ -13,6 +13,7 @@ import pytest
 import yaml
 
 from cpg_core import CpgConfigError, LocomotionController, load_mapping, load_robot_profile
+from cpg_core.foot_path import FIELDS as FOOT_FIELDS
 from cpg_core.mapping import mapping_from_dict
 from sim_bridge.tuning.output import write_mapping_file
 from sim_bridge.tuning.space import find_tuning_file, load_tuning_spec, tuning_spec_from_dict
@@ -180,14 +181,21 @@ def test_a_rerun_with_another_search_space_is_refused(tmp_path):
 
 def test_a_foot_path_study_writes_loci_fields_and_starts_from_the_base_loci(tmp_path):
     spec = load_tuning_spec("trot_feet")
-    base = spec.base_params()       # trial 0: mapping_sim_feet.yaml's own values
-    assert base["hind_stance_height"] == pytest.approx(0.10) and base["front_neutral_x"] == pytest.approx(0.038)
-    data = spec.mapping_data({**base, "hind_step_height": 0.04, "duty_factor": 0.55})
+    base = spec.base_params()       # trial 0: mapping_sim_feet.yaml's own values, at each frequency knot
+    shipped = load_mapping("sim_feet", PROFILE).for_gait("trot").foot_path
+    rh, lf = PROFILE.legs.index("RH"), PROFILE.legs.index("LF")
+    stance, neutral, step_height, duty = (FOOT_FIELDS.index(f) for f in
+                                          ("stance_height_m", "neutral_x_m", "step_height_m", "duty_factor"))
+    for f in (1.5, 2.0, 2.5):
+        values = shipped.at(f, 1.0).values
+        assert base[f"hind_stance_height@f{f:g}"] == pytest.approx(values[stance, rh], abs=1e-9)
+        assert base[f"front_neutral_x@f{f:g}"] == pytest.approx(values[neutral, lf], abs=1e-9)
+    data = spec.mapping_data({**base, "hind_step_height@f2": 0.04, "duty_factor@f2": 0.55})
     path = data["gaits"]["trot"]["foot_path"]
-    assert path["hind"]["step_height_m"] == 0.04 and path["duty_factor"] == 0.55
+    assert path["hind"]["step_height_m"]["values"][1] == 0.04 and path["duty_factor"]["values"][1] == 0.55
     loaded = load_mapping_from(data)
-    values = loaded.for_gait("trot").foot_path.values
-    assert values[2, PROFILE.legs.index("RH")] == pytest.approx(0.10)   # stance_height_m of a hind leg
+    values = loaded.for_gait("trot").foot_path.at(2.0, 1.0).values
+    assert values[step_height, rh] == pytest.approx(0.04) and values[duty, lf] == pytest.approx(0.55)
     written = write_mapping_file(data, ["test"], tmp_path / "mapping_feet.yaml", PROFILE)   # the tuner's output
     again = load_mapping(str(written), PROFILE).for_gait("trot").foot_path.values
     np.testing.assert_array_equal(again, values)
