@@ -212,3 +212,26 @@ def load_mapping_from(data):
 
 def _raw_feet():
     return yaml.safe_load(find_tuning_file("trot_feet").read_text())
+
+
+def test_a_second_command_on_the_same_journal_is_refused_and_the_first_goes_on(tmp_path):
+    """A local journal serves one command (its --workers share it): a second tune_gait on the same report folder
+    must not mark the first one's running trials failed (which crashed it), but refuse with the reason."""
+    report = tmp_path / "report"
+    cmd = [str(executable_path("sim_bridge", "tune_gait")), str(TINY), "--trials", "2", "--report", str(report),
+           "--output", str(tmp_path / "mapping_tiny_tuned.yaml"), "--no-progress", "--no-plots"]
+    first = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ros_env())
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and first.poll() is None and not (report / "tune_gait.lock").exists():
+        time.sleep(0.1)
+    assert first.poll() is None, "the first command ended before the second could start"
+    second = subprocess.run(cmd, capture_output=True, text=True, env=ros_env(), timeout=60)
+    assert second.returncode == 2, second.stdout + second.stderr
+    assert "no other tune_gait is running" in second.stderr and str(first.pid) in second.stderr, second.stderr
+    stdout, stderr = first.communicate(timeout=240)
+    assert first.returncode == 0 and "Traceback" not in stderr, stdout + stderr
+    trials = study_trials(report / JOURNAL_NAME)
+    assert sum(t.state in FINISHED for t in trials) == 2
+    assert not [t for t in trials if t.state == optuna.trial.TrialState.FAIL]
+    again = subprocess.run(cmd, capture_output=True, text=True, env=ros_env(), timeout=120)   # lock released
+    assert again.returncode == 0 and "2 finished trial(s)" in again.stdout, again.stdout + again.stderr

@@ -21,7 +21,16 @@ from typing import Any, Sequence
 from cpg_core.errors import CpgConfigError
 
 from .space import find_tuning_file
-from .study import FINISHED, create_or_load, fail_orphans, finished_count, load_spec, storage_location, worker_process
+from .study import (
+    FINISHED,
+    create_or_load,
+    fail_orphans,
+    finished_count,
+    hold_journal,
+    load_spec,
+    storage_location,
+    worker_process,
+)
 
 EXIT_INTERRUPTED = 130
 POLL_S = 0.5
@@ -116,6 +125,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         study_name = args.study or spec.study
         report = Path(args.report or Path("reports") / "tuning" / study_name)
         location = storage_location(args.storage, report)
+        journal_lock = hold_journal(report) if args.storage is None else None   # held until the command ends
         import optuna
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         study = create_or_load(spec, location, study_name, args.seed)
@@ -157,6 +167,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     mapping_path = write_mapping(spec, study, best, output, location) if best is not None else None
     write_report(spec, study, report, location, mapping_path, plots=not args.no_plots,
                  gait_plot=not (args.no_gait_plot or args.no_plots or interrupted))
+    if journal_lock is not None:
+        journal_lock.close()                        # the study is whole again: another command may take it
     total = finished_count(study)
     if best is None:
         print(f"tune_gait: no complete trial yet ({total} finished); report in {report}")

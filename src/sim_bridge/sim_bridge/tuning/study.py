@@ -9,6 +9,7 @@ created it; a rerun with another search space is refused instead of mixing the t
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import math
 import os
 import signal
@@ -16,7 +17,7 @@ import socket
 import sys
 import warnings
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 import optuna
 from optuna.storages import RDBStorage
@@ -30,6 +31,7 @@ from .evaluate import Hopeless, SimPool, evaluate_mapping
 from .space import TuningSpec, load_tuning_spec
 
 JOURNAL_NAME = "study.journal"
+LOCK_NAME = "tune_gait.lock"   # held by the one command that runs a local journal (hold_journal)
 FINISHED = (TrialState.COMPLETE, TrialState.PRUNED)
 PRUNED_VIOLATION = 10.0   # per constraint: a pruned trial ranks below every complete one (their sum is < ~20)
 HEARTBEAT_S = 60          # RDB storages: a worker silent this long (x2 grace) has its running trial failed
@@ -78,6 +80,28 @@ def create_or_load(spec: TuningSpec, location: str, study_name: str | None = Non
                              f"({study.user_attrs.get('tuning_file')}); "
                              "use another --study name or report folder")
     return study
+
+
+def hold_journal(report: Path) -> IO[str]:
+    """Take the report folder's lock for this command (a local journal serves one command at a time: its
+    ``--workers`` share it). Another command on the same journal is refused instead of failing this one's
+    running trials as leftovers. The lock is the open file; the OS releases it when the process ends."""
+    report.mkdir(parents=True, exist_ok=True)
+    handle = open(report / LOCK_NAME, "a+", encoding="utf-8")
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        handle.seek(0)
+        holder = handle.read().strip() or "unknown"
+        handle.close()
+        raise CpgConfigError("report folder", str(report),
+                             f"a study no other tune_gait is running (process {holder} holds it): add workers "
+                             "with --workers, or share a --storage database between commands") from None
+    handle.seek(0)
+    handle.truncate()
+    handle.write(str(os.getpid()))
+    handle.flush()
+    return handle
 
 
 def fail_orphans(study: optuna.Study) -> int:
