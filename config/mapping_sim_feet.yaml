@@ -11,7 +11,8 @@
 #   RMS <= 3.2 deg over the 12 corner conditions), then its 1.5 Hz slice (`--frequency 1.5`, 199 trials,
 #   trial 46, joined by `assemble_mapping trot_feet --base sim_feet`), then the hind touchdown trim
 #   (`sim_touchdown_trim --gait trot`, 5 iterations at gain 0.45 and 6 at gain 0.25, 8 s cells: 25/27 cells on
-#   the pattern).
+#   the pattern); turn_sweep 1.0: a turn differential also sweeps the feet along the rotation it asks for
+#   (sim_speed_map: yaw gain 1.0-2.1 rad/s per unit differential, 0.12-0.82 with the stride differential alone).
 # - walk: the trot's 2 Hz locus with duty factor 0.7 (a first guess: 7/27 cells on the pattern).
 # Schema: see cpg_core/foot_path.py (foot-path mappings) or mapping_paper.yaml (joint mappings); schedules: values at frequency knots, linear, clamped at the ends.
 name: sim_feet
@@ -25,6 +26,7 @@ foot_path:
   ground_press_m: 0.005
   lift_exponent: 3.0
   touchdown_phase_cycles: 0.0
+  turn_sweep: 0.0
   lateral_m: 0.0275
   front: {neutral_x_m: 0.038, stance_height_m: 0.1}
   hind: {neutral_x_m: -0.044, stance_height_m: 0.1}
@@ -42,6 +44,7 @@ gaits:
   trot:
     frequency_hz: 2.0
     foot_path:
+      turn_sweep: 1.0
       duty_factor:
         frequency_hz: [1.5, 2.0, 2.5]
         values: [0.6488, 0.6355, 0.6355]

@@ -13,43 +13,43 @@ gaits:
     path:
     - frequency_hz: 1.5
       stride: 0.6
-      speed_mps: 0.0714
-      yaw_gain_rad_s: 0.1163
-      heading_held_deg: 0.8
-      yaw_rates_rad_s: [0.0249, -0.0333]
+      speed_mps: 0.0887
+      yaw_gain_rad_s: 1.0027
+      heading_held_deg: 0.6
+      yaw_rates_rad_s: [0.2471, -0.2542]
       fell: false
     - frequency_hz: 2.0
       stride: 0.6
-      speed_mps: 0.1018
-      yaw_gain_rad_s: 0.8205
-      heading_held_deg: -0.3
-      yaw_rates_rad_s: [0.2045, -0.2058]
+      speed_mps: 0.1011
+      yaw_gain_rad_s: 1.7299
+      heading_held_deg: -0.6
+      yaw_rates_rad_s: [0.4335, -0.4315]
       fell: false
     - frequency_hz: 2.0
       stride: 1.0
-      speed_mps: 0.1549
-      yaw_gain_rad_s: 0.3275
-      heading_held_deg: 0.0
-      yaw_rates_rad_s: [0.0834, -0.0803]
+      speed_mps: 0.1548
+      yaw_gain_rad_s: 1.485
+      heading_held_deg: -0.2
+      yaw_rates_rad_s: [0.3686, -0.3739]
       fell: false
     - frequency_hz: 2.5
       stride: 1.0
-      speed_mps: 0.189
-      yaw_gain_rad_s: 0.4436
-      heading_held_deg: 0.5
-      yaw_rates_rad_s: [0.1188, -0.103]
+      speed_mps: 0.1905
+      yaw_gain_rad_s: 1.8817
+      heading_held_deg: 0.6
+      yaw_rates_rad_s: [0.4725, -0.4684]
       fell: false
     - frequency_hz: 2.5
       stride: 1.25
-      speed_mps: 0.2236
-      yaw_gain_rad_s: 0.3719
-      heading_held_deg: -1.1
-      yaw_rates_rad_s: [0.0991, -0.0869]
+      speed_mps: 0.2206
+      yaw_gain_rad_s: 1.9338
+      heading_held_deg: -0.4
+      yaw_rates_rad_s: [0.4784, -0.4885]
       fell: false
     - frequency_hz: 3.0
       stride: 1.25
-      speed_mps: 0.2397
-      yaw_gain_rad_s: 0.3675
-      heading_held_deg: 0.5
-      yaw_rates_rad_s: [0.0879, -0.0959]
+      speed_mps: 0.235
+      yaw_gain_rad_s: 2.1225
+      heading_held_deg: 0.9
+      yaw_rates_rad_s: [0.5227, -0.5386]
       fell: false

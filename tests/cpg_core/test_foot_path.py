@@ -184,3 +184,29 @@ def test_a_profile_without_leg_geometry_cannot_use_a_foot_path(data):
     bare = dataclasses.replace(PROFILE, leg_geometry=None)
     with pytest.raises(CpgConfigError, match="leg_geometry"):
         mapping_from_dict(data, bare)
+
+
+def test_a_turn_differential_sweeps_the_feet_along_the_rotation_it_asks_for(data):
+    """turn_sweep 1: with right strides 1 + k and left 1 - k the feet also move sideways by x / |y| k L over the
+    stride, front and hind feet opposite ways (a left turn: front feet from left to right during stance)."""
+    mapping = mapping_from_dict(data, PROFILE)
+    values = np.array(_values(mapping, "trot"))
+    values[FIELDS.index("turn_sweep")] = 1.0
+    mapper = FootPathMapper(PROFILE, np.array([0, 3, 6, 9]))
+    k = 0.2
+    stride = np.array([1 + k if not PROFILE.is_left(leg) else 1 - k for leg in PROFILE.legs])
+    assert mapper.turn(stride) == pytest.approx(k)
+    one = np.ones(4)
+    trim = values[FIELDS.index("touchdown_phase_cycles")]
+    duty = values[FIELDS.index("duty_factor")]
+    touchdown = mapper.feet(values, -trim, stride, one, k)
+    lift_off = mapper.feet(values, duty - trim, stride, one, k)
+    x = mapper.chains.hip[:, 0] + values[FIELDS.index("neutral_x_m")]
+    half_width = np.abs(mapper.chains.hip[:, 1]) + values[FIELDS.index("lateral_m")]
+    np.testing.assert_allclose(touchdown[:, 1] - lift_off[:, 1], x / half_width * k * values[FIELDS.index("step_length_m")],
+                               atol=1e-12)
+    front = [PROFILE.legs.index(leg) for leg in PROFILE.legs if PROFILE.is_front(leg)]
+    assert np.all((touchdown[:, 1] - lift_off[:, 1])[front] > 0)            # front feet sweep right in stance
+    values[FIELDS.index("turn_sweep")] = 0.0
+    np.testing.assert_allclose(mapper.feet(values, -trim, stride, one, k)[:, 1],
+                               mapper.feet(values, duty - trim, stride, one, k)[:, 1], atol=1e-12)

@@ -15,7 +15,8 @@ The locus of one leg, phase psi in [0, 1) cycles, psi = theta_J1 / 2 pi + touchd
   starts and ends at rest, z = -stance_height + step_height (1 - |2 s - 1| ** lift_exponent).
 L = step_length x (r / R_ref) x the steering's stride scale of the leg's J1 (so the amplitude command and the
 turn differential scale the stride, and a stop folds the legs into the stance pose); step_height and ground_press
-scale with min(r / R_ref, 1). x is forward in the trunk frame for every leg, relative to the leg's hip; y =
+scale with min(r / R_ref, 1). With ``turn_sweep`` > 0 a turn differential also sweeps the feet sideways along
+the rotation it asks for (`FootPathMapper.feet`), so the stride turns instead of only lengthening on one side. x is forward in the trunk frame for every leg, relative to the leg's hip; y =
 lateral_m outward of the hip.
 
 Schema, in a mapping file, instead of ``joints``/``legs`` (any field may be a schedule, as in cpg_core.mapping):
@@ -53,6 +54,8 @@ FIELD_RULES: dict[str, tuple[Callable[[float], bool], str]] = {
     "duty_factor": (lambda v: 0.1 <= v <= 0.9, "a stance fraction of the cycle within [0.1, 0.9]"),
     "lift_exponent": (lambda v: 1.0 <= v <= 20.0, "an exponent within [1, 20] (2: parabola, larger: flatter top)"),
     "touchdown_phase_cycles": (lambda v: -1.0 <= v <= 1.0, "a phase in cycles within [-1, 1]"),
+    "turn_sweep": (lambda v: 0.0 <= v <= 2.0, "a fraction within [0, 2] of the rotation a turn differential asks "
+                                               "for (0: the feet only lengthen and shorten their strides)"),
 }
 FIELDS = tuple(FIELD_RULES)
 ENDS = ("front", "hind")
@@ -151,29 +154,36 @@ class FootPathMapper:
         self._n = len(profile.joints)
 
     def joints(self, values: np.ndarray, phase_cycles: np.ndarray, stride: np.ndarray,
-               lift: np.ndarray) -> tuple[np.ndarray, int]:
+               lift: np.ndarray, sweep: np.ndarray | float = 0.0) -> tuple[np.ndarray, int]:
         """(joint angles in profile order, feet out of reach) for the loci ``values`` (fields, legs) at leg
-        phases (cycles), stride scales and lift scales (per leg)."""
-        q, out = self.chains.inverse(self.feet(values, phase_cycles, stride, lift))
+        phases (cycles), stride scales, lift scales and turn sweeps (per leg; see `feet`)."""
+        q, out = self.chains.inverse(self.feet(values, phase_cycles, stride, lift, sweep))
         angles = np.empty(self._n)
         angles[self.joint_index] = q
         return angles, int(np.count_nonzero(out))
 
     def feet(self, values: np.ndarray, phase_cycles: np.ndarray, stride: np.ndarray,
-             lift: np.ndarray) -> np.ndarray:
-        """Body-frame foot positions (legs, 3) m."""
+             lift: np.ndarray, sweep: np.ndarray | float = 0.0) -> np.ndarray:
+        """Body-frame foot positions (legs, 3) m.
+
+        ``sweep`` turns the stride: a turn differential k (right strides 1 + k, left 1 - k) asks the trunk to
+        rotate by k L / |y| per stance about its centre (|y| the foot's distance from the midline); with
+        sweep = k, every foot also moves sideways by that rotation, x / |y| k L over the stride (front feet one
+        way, hind feet the other), scaled by the leg's ``turn_sweep``."""
         v = values
         duty = v[_F["duty_factor"]]
         psi = np.mod(phase_cycles + v[_F["touchdown_phase_cycles"]], 1.0)
         stance = psi < duty
         s = np.where(stance, psi / duty, (psi - duty) / (1.0 - duty))
-        length = v[_F["step_length_m"]] * stride
-        dx = np.where(stance, 0.5 - s, s - np.sin(2.0 * math.pi * s) / (2.0 * math.pi) - 0.5) * length
+        along = np.where(stance, 0.5 - s, s - np.sin(2.0 * math.pi * s) / (2.0 * math.pi) - 0.5)   # +-1/2
+        dx = along * v[_F["step_length_m"]] * stride
         arch = 1.0 - np.abs(2.0 * s - 1.0) ** v[_F["lift_exponent"]]
         dz = np.where(stance, -v[_F["ground_press_m"]] * np.sin(math.pi * s), v[_F["step_height_m"]] * arch) * lift
         hip = self.chains.hip
-        return np.stack([hip[:, 0] + v[_F["neutral_x_m"]] + dx,
-                         hip[:, 1] + self.side * v[_F["lateral_m"]],
+        x = hip[:, 0] + v[_F["neutral_x_m"]]
+        half_width = np.abs(hip[:, 1]) + v[_F["lateral_m"]]
+        dy = along * v[_F["step_length_m"]] * v[_F["turn_sweep"]] * sweep * x / half_width
+        return np.stack([x + dx, hip[:, 1] + self.side * v[_F["lateral_m"]] + dy,
                          hip[:, 2] - v[_F["stance_height_m"]] + dz], axis=-1)
 
     def stance_pose(self, values: np.ndarray) -> np.ndarray:
@@ -192,8 +202,14 @@ class FootPathMapper:
         j1 = self.j1
         phase, rate = theta[j1] / (2.0 * math.pi), thdot[j1] / (2.0 * math.pi)
         amp, amp_rate = r[j1] / r_ref, rdot[j1] / r_ref
-        pos, out = self.joints(values, phase, amp * stride, np.minimum(amp, 1.0))
+        turn, d_turn = self.turn(stride), self.turn(d_stride)
+        pos, out = self.joints(values, phase, amp * stride, np.minimum(amp, 1.0), amp * turn)
         amp2 = amp + _EPS_S * amp_rate
         ahead, _ = self.joints(values + _EPS_S * d_values, phase + _EPS_S * rate,
-                               amp2 * (stride + _EPS_S * d_stride), np.minimum(amp2, 1.0))
+                               amp2 * (stride + _EPS_S * d_stride), np.minimum(amp2, 1.0),
+                               amp2 * (turn + _EPS_S * d_turn))
         return pos, (ahead - pos) / _EPS_S, out
+
+    def turn(self, stride: np.ndarray) -> float:
+        """The turn differential k of per-leg stride scales: (mean right - mean left) / 2 (positive: left)."""
+        return float(np.mean(stride[self.side < 0]) - np.mean(stride[self.side > 0])) / 2.0
