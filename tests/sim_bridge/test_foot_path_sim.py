@@ -1,0 +1,33 @@
+"""The foot-path mapping sim_feet on the simulated robot (sans-ROS runner): the trot lands on its footfall pattern,
+level, and cmd_vel turns it at the commanded rate (README "The foot-path mapping sim_feet")."""
+import math
+
+import numpy as np
+import pytest
+
+from sim_bridge.drive import Drive
+from sim_bridge.runner import run_gait
+
+pytestmark = pytest.mark.sim
+
+
+def test_the_foot_path_trot_lands_on_its_pattern_and_stays_level():
+    m = run_gait("trot", 10.0, mapping="sim_feet", warmup_s=3.0)
+    assert not m.fell and m.forward_speed_mps > 0.1, m.forward_speed_mps
+    # 2 Hz is the middle of the grid, where the trimmed trot lands within 0.02 cycle (grid floor 0.05)
+    assert m.max_lag_error < 0.05, (m.footfall_lag, m.expected_lag)
+    assert math.degrees(max(m.roll_rms_rad, m.pitch_rms_rad)) < 4.0
+    assert min(m.duty_factor.values()) > 0.4
+
+
+@pytest.mark.parametrize("yaw_rate", [0.3, -0.3])
+def test_cmd_vel_turns_the_foot_path_trot_at_the_commanded_rate(yaw_rate):
+    """The turn sweep: at 0.2 m/s the joint mapping's trot turns 23-26 % short of 0.3 rad/s; this one within 25 %."""
+    m = run_gait("trot", 9.0, mapping="sim_feet", drive=Drive(lambda t: (0.2, yaw_rate), closed_loop=True),
+                 warmup_s=3.0, record_series=True)
+    s = m.series
+    judged = s["t"] >= 4.0
+    yaw = np.unwrap(s["yaw"][judged])
+    rate = (yaw[-1] - yaw[0]) / (s["t"][judged][-1] - s["t"][judged][0])
+    assert not m.fell
+    assert np.sign(rate) == np.sign(yaw_rate) and abs(rate - yaw_rate) < 0.25 * abs(yaw_rate), rate
