@@ -16,8 +16,8 @@ The locus of one leg, phase psi in [0, 1) cycles, psi = theta_J1 / 2 pi + touchd
 L = step_length x (r / R_ref) x the steering's stride scale of the leg's J1 (so the amplitude command and the
 turn differential scale the stride, and a stop folds the legs into the stance pose); step_height and ground_press
 scale with min(r / R_ref, 1). With ``turn_sweep`` > 0 a turn differential also sweeps the feet sideways along
-the rotation it asks for (`FootPathMapper.feet`), so the stride turns instead of only lengthening on one side. x is forward in the trunk frame for every leg, relative to the leg's hip; y =
-lateral_m outward of the hip.
+the rotation it asks for (`FootPathMapper.feet`), so the stride turns instead of only lengthening on one side.
+x is forward in the trunk frame for every leg, relative to the leg's hip; y = lateral_m outward of the hip.
 
 Schema, in a mapping file, instead of ``joints``/``legs`` (any field may be a schedule, as in cpg_core.mapping):
 
