@@ -151,6 +151,7 @@ class FootPathMapper:
         self.joint_index = np.array([[profile.index(profile.joint(leg, r).name) for r in ("j1", "j2", "j3")]
                                      for leg in profile.legs])             # (legs, 3) -> profile order
         self.side = np.array([profile.side_sign(leg) for leg in profile.legs])
+        self._right, self._left = self.side < 0, self.side > 0
         self._n = len(profile.joints)
 
     def joints(self, values: np.ndarray, phase_cycles: np.ndarray, stride: np.ndarray,
@@ -212,4 +213,4 @@ class FootPathMapper:
 
     def turn(self, stride: np.ndarray) -> float:
         """The turn differential k of per-leg stride scales: (mean right - mean left) / 2 (positive: left)."""
-        return float(np.mean(stride[self.side < 0]) - np.mean(stride[self.side > 0])) / 2.0
+        return float(np.mean(stride[self._right]) - np.mean(stride[self._left])) / 2.0

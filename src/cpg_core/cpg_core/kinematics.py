@@ -253,7 +253,6 @@ class LegChains:
 
     def __init__(self, geometries: "list[LegGeometry] | tuple[LegGeometry, ...]") -> None:
         g = list(geometries)
-        self.legs = tuple(x.leg for x in g)
         self.hip = np.array([x.hip for x in g], dtype=float)
         self.mirror = np.array([x.mirror for x in g])
         self._lengths = tuple(np.array([getattr(x, k) for x in g], dtype=float) for k in

@@ -32,7 +32,6 @@ import numpy as np
 
 from .config import load_yaml
 from .errors import CpgConfigError, finite
-from .foot_path import FIELDS as FOOT_FIELDS
 from .foot_path import FootPathMapper, ResolvedFootPath, resolve_foot_path
 from .foot_path import check_field as check_foot_field
 from .profile import ROLES, RobotProfile
@@ -306,10 +305,9 @@ def _mapping_profile(data: Mapping[str, Any], source: str,
 
 
 def _foot_field(where: str, field: str, value: Any) -> Any:
+    """A foot-path value or schedule (resolve_foot_path has checked the field names)."""
     if isinstance(value, Mapping):
         return _schedule(where, field, value, check=check_foot_field)
-    if field not in FOOT_FIELDS:
-        raise CpgConfigError(where, value, f"a field among {list(FOOT_FIELDS)}")
     return check_foot_field(where, field, value)
 
 
@@ -343,6 +341,12 @@ def _foot_path_mapping(data: Mapping[str, Any], profile: RobotProfile, source: s
     return _mapping_profile(data, source, resolve)
 
 
+def mapping_file(name_or_path: str | os.PathLike) -> str:
+    """The file of a mapping profile: a name (``'paper'`` -> ``mapping_paper.yaml``) or a path as given."""
+    ref = str(name_or_path)
+    return ref if ref.endswith((".yaml", ".yml")) or os.sep in ref else f"mapping_{ref}.yaml"
+
+
 def load_mapping(name_or_path: "MappingProfile | str | os.PathLike", profile: RobotProfile) -> MappingProfile:
     """Load a mapping profile: a name (``'paper'`` -> ``mapping_paper.yaml``) or a path to a YAML file."""
     if isinstance(name_or_path, MappingProfile):
@@ -350,7 +354,7 @@ def load_mapping(name_or_path: "MappingProfile | str | os.PathLike", profile: Ro
     ref = str(name_or_path)
     if not isinstance(name_or_path, (str, os.PathLike)) or not ref:
         raise CpgConfigError("mapping", name_or_path, "a mapping profile name (e.g. 'paper') or a YAML path")
-    file = ref if ref.endswith((".yaml", ".yml")) or os.sep in ref else f"mapping_{ref}.yaml"
+    file = mapping_file(ref)
     return mapping_from_dict(load_yaml(file), profile, source=os.path.basename(file))
 
 

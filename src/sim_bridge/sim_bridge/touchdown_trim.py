@@ -24,7 +24,6 @@ import argparse
 import copy
 import datetime as dt
 import math
-import os
 import sys
 import tempfile
 from pathlib import Path
@@ -34,7 +33,8 @@ import numpy as np
 
 from cpg_core.config import find_config, load_yaml
 from cpg_core.errors import CpgConfigError
-from cpg_core.mapping import mapping_from_dict
+from cpg_core.foot_path import FIELDS
+from cpg_core.mapping import mapping_file, mapping_from_dict
 from cpg_core.profile import load_robot_profile
 
 from .gait_grid import GRID_FILE, grid_cells, run_grid
@@ -63,8 +63,7 @@ def with_trim(data: dict[str, Any], gait: str, frequencies: Sequence[float], amp
     """A copy of the mapping dict with the gait's hind touchdown trim set to the schedule ``trim`` (A, F)."""
     out = copy.deepcopy(data)
     gaits = out.setdefault("gaits", {})
-    section = gaits.setdefault(gait, {}) or {}
-    gaits[gait] = section
+    gaits[gait] = section = gaits.get(gait) or {}
     hind = section.setdefault("foot_path", {}).setdefault("hind", {})
     hind["touchdown_phase_cycles"] = {"frequency_hz": [float(f) for f in frequencies],
                                       "amplitude": [float(a) for a in amplitudes],
@@ -72,16 +71,14 @@ def with_trim(data: dict[str, Any], gait: str, frequencies: Sequence[float], amp
     return out
 
 
-def _start_trim(data: dict[str, Any], gait: str, shape: tuple[int, int]) -> np.ndarray:
-    value = (((data.get("gaits") or {}).get(gait) or {}).get("foot_path") or {}).get("hind", {}).get(
-        "touchdown_phase_cycles", (data.get("foot_path") or {}).get("hind", {}).get(
-            "touchdown_phase_cycles", (data.get("foot_path") or {}).get("touchdown_phase_cycles", 0.0)))
-    if isinstance(value, dict):
-        values = np.asarray(value.get("values"), dtype=float)
-        if values.shape == shape:
-            return values
-        return np.full(shape, float(np.mean(values)))
-    return np.full(shape, float(value))
+def _start_trim(data: dict[str, Any], gait: str, profile: Any, frequencies: Sequence[float],
+                amplitudes: Sequence[float]) -> np.ndarray:
+    """The hind trim the mapping gives now at every (amplitude, frequency) knot, whatever its layering."""
+    path = mapping_from_dict(data, profile).for_gait(gait).foot_path
+    if path is None:
+        raise CpgConfigError("mapping", data.get("name"), "a foot-path mapping (a foot_path section)")
+    field, leg = FIELDS.index("touchdown_phase_cycles"), profile.legs.index(_hind_legs(profile)[0])
+    return np.array([[path.at(f, a).values[field, leg] for f in frequencies] for a in amplitudes])
 
 
 def calibrate(data: dict[str, Any], gait: str, grid: dict[str, Any], iterations: int, gain: float,
@@ -94,18 +91,15 @@ def calibrate(data: dict[str, Any], gait: str, grid: dict[str, Any], iterations:
     floors = floors or {"max_tilt_rms_deg": 4.0, "lag_tolerance_cycles": 0.05}
     tilt_max, tolerance = math.radians(floors["max_tilt_rms_deg"]), floors["lag_tolerance_cycles"]
     prof = load_robot_profile(profile)
-    if "foot_path" not in data:
-        raise CpgConfigError("mapping", data.get("name"), "a foot-path mapping (a foot_path section)")
     frequencies, amplitudes = list(grid["frequencies_hz"]), list(grid["amplitudes"])
-    trim = _start_trim(data, gait, (len(amplitudes), len(frequencies)))
+    trim = _start_trim(data, gait, prof, frequencies, amplitudes)
     cells = grid_cells(grid, [gait])
     history: list[dict[str, Any]] = []
     with tempfile.TemporaryDirectory() as tmp:
         for it in range(iterations):
             candidate = with_trim(data, gait, frequencies, amplitudes, trim)
-            mapping_from_dict(candidate, prof)   # refuse a bad file before simulating it
             path = Path(tmp) / f"mapping_trim_{it}.yaml"
-            write_mapping_file(candidate, [], path, prof)
+            write_mapping_file(candidate, [], path, prof)   # refuses a file that would not load
             results = run_grid(cells, duration_s, str(path), workers=workers, profile=profile)
             errors = hind_lag_errors(results, frequencies, amplitudes, _hind_legs(prof))
             on = sum(1 for c in results
@@ -145,9 +139,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--out", required=True, help="mapping file to write (e.g. config/mapping_sim_feet.yaml)")
     args = p.parse_args(argv)
     try:
-        ref = args.mapping
-        path = ref if ref.endswith((".yaml", ".yml")) or os.sep in ref else f"mapping_{ref}.yaml"
-        source = str(find_config(path))
+        source = str(find_config(mapping_file(args.mapping)))
         data = load_yaml(source)
         spec = load_yaml(GRID_FILE)
         if args.grid not in spec["grids"]:

@@ -18,6 +18,7 @@ from typing import Any, Mapping, Sequence
 
 from cpg_core.config import load_yaml
 from cpg_core.errors import CpgConfigError
+from cpg_core.mapping import mapping_file
 
 from .space import TuningSpec, load_tuning_spec
 
@@ -98,8 +99,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             if not number.isdigit():
                 raise CpgConfigError("--trial", item, "STUDY=N with N a trial number")
             picks[study] = int(number)
-        base_file = args.base if args.base.endswith((".yaml", ".yml")) else f"mapping_{args.base}.yaml"
-        base = load_yaml(base_file)
+        base = load_yaml(mapping_file(args.base))
         parts, header = [], [f"Assembled by assemble_mapping from {args.base} and the slice studies in {args.reports}:"]
         for name in args.tuning_files:
             spec = load_tuning_spec(name)

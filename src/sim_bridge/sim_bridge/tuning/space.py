@@ -50,7 +50,7 @@ from cpg_core.errors import CpgConfigError, finite
 from cpg_core.foot_path import ENDS as FOOT_ENDS
 from cpg_core.foot_path import FIELDS as FOOT_FIELDS
 from cpg_core.gaits import load_gait_table
-from cpg_core.mapping import FIELDS, mapping_from_dict
+from cpg_core.mapping import FIELDS, mapping_file, mapping_from_dict
 from cpg_core.profile import RobotProfile, load_robot_profile
 
 TOP_KEYS = ("study", "gait", "profile", "base_mapping", "output_mapping", "parameters", "conditions", "objective",
@@ -360,8 +360,7 @@ def tuning_spec_from_dict(data: Any, source: str = "tuning", default_study: str 
     base = top["base_mapping"]
     if not isinstance(base, str) or not base:
         raise CpgConfigError(f"{source}.base_mapping", base, "a mapping name (e.g. sim_tuned) or a YAML path")
-    base_file = base if base.endswith((".yaml", ".yml")) or os.sep in base else f"mapping_{base}.yaml"
-    base_data = load_yaml(base_file)
+    base_data = load_yaml(mapping_file(base))
     raw_params = top["parameters"]
     if not isinstance(raw_params, list) or not raw_params:
         raise CpgConfigError(f"{source}.parameters", raw_params, "a non-empty list of parameters")
