@@ -78,7 +78,10 @@ def test_viz_node_turns_sim_nodes_foot_contacts_into_markers(probe):
     with NodeProcess("sim_bridge", "viz_node") as viz, NodeProcess("sim_bridge", "sim_node") as sim:
         viz.wait_for_line("viz_node ready", 30)
         sim.wait_for_line("sim_node ready", 30)
-        probe.spin_until(lambda: len(got) >= 3, 30, "foot_contact_markers from viz_node")
-    markers = got[-1].markers
-    assert [m.header.frame_id for m in markers] == ["lf_shank", "rf_shank", "rh_shank", "lh_shank"]
-    assert all(m.color.g > 0.7 for m in markers), "the robot stands: every foot on the ground"
+        probe.spin_until(lambda: len(got) >= 1, 30, "foot_contact_markers from viz_node")
+        # The robot is dropped onto the ground at spawn, so the first markers may show feet still in the air; once
+        # it has landed and stands, every foot is on the ground and every marker turns green.
+        probe.spin_until(lambda: all(m.color.g > 0.7 for m in got[-1].markers), 30,
+                         "markers of a standing robot: every foot green (on the ground)")
+    assert all([m.header.frame_id for m in msg.markers] == ["lf_shank", "rf_shank", "rh_shank", "lh_shank"]
+               for msg in got)
