@@ -13,7 +13,11 @@
 #   (`sim_touchdown_trim --gait trot`, 5 iterations at gain 0.45 and 6 at gain 0.25, 8 s cells: 25/27 cells on
 #   the pattern); turn_sweep 1.0: a turn differential also sweeps the feet along the rotation it asks for
 #   (sim_speed_map: yaw gain 1.0-2.1 rad/s per unit differential, 0.12-0.82 with the stride differential alone).
-# - walk: the trot's 2 Hz locus with duty factor 0.7 (a first guess: 7/27 cells on the pattern).
+# - walk: `tune_gait walk_feet --study walk_feet_sway` (147 trials, 12 min; trial 139: worst lag error 0.092 cycle,
+#   roll/pitch RMS <= 4.8 deg over the 12 corner conditions), then sway_m 0.0125 by a scan (0 / 0.005 / 0.01 /
+#   0.0115 / 0.0125 / 0.0135 / 0.015 / 0.02 over the 8 s grid): the trunk leans away from each swinging foot, so it no
+#   longer tips onto it (14 -> 17 of 27 cells on the pattern, tilt 5.1 -> 4.0 deg). The hind touchdown trim did not
+#   help the walk (sim_touchdown_trim --gait walk: 8-10 of 27 cells, the error moves with friction, not the trim).
 # Schema: see cpg_core/foot_path.py (foot-path mappings) or mapping_paper.yaml (joint mappings); schedules: values at frequency knots, linear, clamped at the ends.
 name: sim_feet
 description: Foot-path mapping (task-space loci + inverse kinematics) for the simulated ERS-7
@@ -34,13 +38,15 @@ gaits:
   walk:
     frequency_hz: 2.0
     foot_path:
-      duty_factor: 0.7
-      step_length_m: 0.0477
-      ground_press_m: 0.0059
-      lift_exponent: 3.0216
-      lateral_m: 0.0326
-      front: {step_height_m: 0.0197, stance_height_m: 0.1066, neutral_x_m: 0.0323}
-      hind: {step_height_m: 0.0316, stance_height_m: 0.1109, neutral_x_m: -0.0313, touchdown_phase_cycles: 0.0412}
+      duty_factor: 0.7307
+      step_length_m: 0.0534
+      ground_press_m: 0.0076
+      lift_exponent: 6.4796
+      lateral_m: 0.0431
+      sway_m: 0.0125
+      turn_sweep: 1.0
+      front: {step_height_m: 0.0425, stance_height_m: 0.1023, neutral_x_m: 0.0041}
+      hind: {step_height_m: 0.0426, stance_height_m: 0.0934, neutral_x_m: -0.056, touchdown_phase_cycles: 0.0944}
   trot:
     frequency_hz: 2.0
     foot_path:

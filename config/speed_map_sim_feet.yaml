@@ -1,5 +1,5 @@
 # Speed map of mapping 'sim_feet', measured in the simulator by:
-#   sim_speed_map --mapping sim_feet --gaits trot --out config/speed_map_sim_feet.yaml
+#   sim_speed_map --mapping sim_feet --gaits walk --out config/speed_map_sim_feet.yaml --update
 # on 2026-12-24 (8 s runs, 3 s warm-up, friction 0.9). GENERATED: do not edit, rerun the command.
 # Per point of the gait's path (config/steering.yaml): speed_mps with the heading held (closed loop),
 # yaw_gain_rad_s = yaw rate per unit turn differential (open loop, +-d runs: yaw_rates_rad_s),
@@ -52,4 +52,42 @@ gaits:
       yaw_gain_rad_s: 2.1225
       heading_held_deg: 0.9
       yaw_rates_rad_s: [0.5227, -0.5386]
+      fell: false
+  walk:
+    measured_by: sim_speed_map --mapping sim_feet --gaits walk --out config/speed_map_sim_feet.yaml --update on 2026-12-24
+    path:
+    - frequency_hz: 1.2
+      stride: 0.6
+      speed_mps: 0.0859
+      yaw_gain_rad_s: 0.4527
+      heading_held_deg: 1.1
+      yaw_rates_rad_s: [0.1132, -0.1132]
+      fell: false
+    - frequency_hz: 2.0
+      stride: 0.6
+      speed_mps: 0.1099
+      yaw_gain_rad_s: 1.0856
+      heading_held_deg: -0.3
+      yaw_rates_rad_s: [0.2743, -0.2685]
+      fell: false
+    - frequency_hz: 2.0
+      stride: 0.9
+      speed_mps: 0.1598
+      yaw_gain_rad_s: 1.0841
+      heading_held_deg: 0.1
+      yaw_rates_rad_s: [0.2697, -0.2724]
+      fell: false
+    - frequency_hz: 2.0
+      stride: 1.2
+      speed_mps: 0.1944
+      yaw_gain_rad_s: 0.6729
+      heading_held_deg: 1.0
+      yaw_rates_rad_s: [0.1683, -0.1681]
+      fell: false
+    - frequency_hz: 2.5
+      stride: 1.2
+      speed_mps: 0.1997
+      yaw_gain_rad_s: 0.1185
+      heading_held_deg: -9.5
+      yaw_rates_rad_s: [0.0044, -0.0548]
       fell: false

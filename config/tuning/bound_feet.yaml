@@ -21,6 +21,7 @@ parameters:
   - {name: front_neutral_x, path: gaits.bound.foot_path.front.neutral_x_m, low: 0.0, high: 0.05}
   - {name: hind_neutral_x, path: gaits.bound.foot_path.hind.neutral_x_m, low: -0.06, high: 0.0}
   - {name: hind_touchdown_phase, path: gaits.bound.foot_path.hind.touchdown_phase_cycles, low: -0.1, high: 0.1}
+  - {name: sway, path: gaits.bound.foot_path.sway_m, low: 0.0, high: 0.04}
 conditions:                     # the grid's corners in amplitude and friction (its middle values lie in between)
   frequency_hz: [1.5, 2.0, 2.5]
   amplitude: [0.8, 1.2]

@@ -210,3 +210,36 @@ def test_a_turn_differential_sweeps_the_feet_along_the_rotation_it_asks_for(data
     values[FIELDS.index("turn_sweep")] = 0.0
     np.testing.assert_allclose(mapper.feet(values, -trim, stride, one, k)[:, 1],
                                mapper.feet(values, duty - trim, stride, one, k)[:, 1], atol=1e-12)
+
+
+def test_sway_leans_the_trunk_away_from_a_swinging_foot_and_only_while_it_swings(data):
+    """sway_m on LF alone: at LF's mid-swing every foot moves sway_m towards LF's hip (the trunk away from LF);
+    at LF's mid-stance and at a stop nothing moves; a file without sway_m loads with 0 (older files unchanged)."""
+    mapping = mapping_from_dict(data, PROFILE)
+    values = np.array(_values(mapping, "trot"))
+    assert np.all(values[FIELDS.index("sway_m")] == 0.0)
+    mapper = FootPathMapper(PROFILE, np.array([0, 3, 6, 9]))
+    lf = PROFILE.legs.index("LF")
+    duty, trim = values[FIELDS.index("duty_factor")], values[FIELDS.index("touchdown_phase_cycles")]
+    one = np.ones(4)
+    phase = np.full(4, duty[lf] / 2) - trim             # every leg mid-stance ...
+    mid_swing = phase.copy()
+    mid_swing[lf] = duty[lf] + (1 - duty[lf]) / 2 - trim[lf]   # ... but LF mid-swing
+    still = mapper.feet(values, mid_swing, one, one)
+    values[FIELDS.index("sway_m"), lf] = 0.02
+    shift = mapper.feet(values, mid_swing, one, one) - still
+    hip = mapper.chains.hip[lf, :2] - np.mean(mapper.chains.hip[:, :2], axis=0)
+    np.testing.assert_allclose(shift[:, :2], np.tile(0.02 * hip / np.linalg.norm(hip), (4, 1)), atol=1e-12)
+    assert np.all(shift[:, 2] == 0.0) and hip[0] > 0 and hip[1] > 0   # LF: forward and left of the centre
+    mid_stance = mapper.feet(values, phase, one, one)
+    values[FIELDS.index("sway_m"), lf] = 0.0
+    np.testing.assert_allclose(mid_stance, mapper.feet(values, phase, one, one), atol=1e-12)
+    values[FIELDS.index("sway_m"), lf] = 0.02
+    np.testing.assert_allclose(mapper.stance_pose(values), mapping.for_gait("trot").centre, atol=1e-12)
+
+
+def test_a_negative_sway_is_refused_naming_the_value_and_the_range(data):
+    d = copy.deepcopy(data)
+    d["gaits"]["walk"]["foot_path"]["sway_m"] = -0.01
+    with pytest.raises(CpgConfigError, match=r"sway_m.*-0.01.*\[0, 0.1\] m"):
+        mapping_from_dict(d, PROFILE, source="mapping_sim_feet.yaml")

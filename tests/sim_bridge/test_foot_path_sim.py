@@ -1,5 +1,5 @@
-"""The foot-path mapping sim_feet on the simulated robot (sans-ROS runner): the trot lands on its footfall pattern,
-level, and cmd_vel turns it at the commanded rate (README "The foot-path mapping sim_feet")."""
+"""The foot-path mapping sim_feet on the simulated robot (sans-ROS runner): the trot and the walk land on their
+footfall patterns, level, and cmd_vel turns it at the commanded rate (README "The foot-path mapping sim_feet")."""
 import math
 
 import numpy as np
@@ -18,6 +18,15 @@ def test_the_foot_path_trot_lands_on_its_pattern_and_stays_level():
     assert m.max_lag_error < 0.05, (m.footfall_lag, m.expected_lag)
     assert math.degrees(max(m.roll_rms_rad, m.pitch_rms_rad)) < 4.0
     assert min(m.duty_factor.values()) > 0.4
+
+
+def test_the_swaying_foot_path_walk_lands_on_its_pattern_and_stays_level():
+    """The walk leans away from each swinging foot (sway_m); at 2 Hz and amplitude 0.8 it lands within 0.01-0.03
+    cycle in the 30 s grid at every friction (grid floor 0.05)."""
+    m = run_gait("walk", 10.0, mapping="sim_feet", amplitude=0.8, warmup_s=3.0)
+    assert not m.fell and m.forward_speed_mps > 0.08, m.forward_speed_mps
+    assert m.max_lag_error < 0.05, (m.footfall_lag, m.expected_lag)
+    assert math.degrees(max(m.roll_rms_rad, m.pitch_rms_rad)) < 4.0
 
 
 @pytest.mark.parametrize("yaw_rate", [0.3, -0.3])

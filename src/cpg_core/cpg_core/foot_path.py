@@ -17,6 +17,8 @@ L = step_length x (r / R_ref) x the steering's stride scale of the leg's J1 (so 
 turn differential scale the stride, and a stop folds the legs into the stance pose); step_height and ground_press
 scale with min(r / R_ref, 1). With ``turn_sweep`` > 0 a turn differential also sweeps the feet sideways along
 the rotation it asks for (`FootPathMapper.feet`), so the stride turns instead of only lengthening on one side.
+With ``sway_m`` > 0 the trunk leans away from each swinging foot (every foot shifts towards that foot's hip),
+so it stays over the feet that carry it (`FootPathMapper._sway`); it scales like step_height.
 x is forward in the trunk frame for every leg, relative to the leg's hip; y = lateral_m outward of the hip.
 
 Schema, in a mapping file, instead of ``joints``/``legs`` (any field may be a schedule, as in cpg_core.mapping):
@@ -28,6 +30,7 @@ Schema, in a mapping file, instead of ``joints``/``legs`` (any field may be a sc
     gaits:
       walk: {frequency_hz: 2.0, foot_path: {duty_factor: 0.65, hind: {step_height_m: 0.03}}}
 
+Fields left out take FIELD_DEFAULTS (sway_m: 0).
 Layering (later wins, field by field): foot_path < foot_path.<end> < gaits.<gait>.foot_path <
 gaits.<gait>.foot_path.<end>. Every field must be set for every leg after layering.
 """
@@ -56,8 +59,11 @@ FIELD_RULES: dict[str, tuple[Callable[[float], bool], str]] = {
     "touchdown_phase_cycles": (lambda v: -1.0 <= v <= 1.0, "a phase in cycles within [-1, 1]"),
     "turn_sweep": (lambda v: 0.0 <= v <= 2.0, "a fraction within [0, 2] of the rotation a turn differential asks "
                                                "for (0: the feet only lengthen and shorten their strides)"),
+    "sway_m": (lambda v: 0.0 <= v <= 0.1, "how far the trunk leans away from this foot while it swings, in "
+                                          "[0, 0.1] m"),
 }
 FIELDS = tuple(FIELD_RULES)
+FIELD_DEFAULTS = {"sway_m": 0.0}   # fields a file may leave out (added later; 0 keeps older files' motion)
 ENDS = ("front", "hind")
 _F = {f: i for i, f in enumerate(FIELDS)}
 _EPS_S = 1e-4   # time step of the numerical joint velocity (the locus is differentiated along the state's motion)
@@ -104,7 +110,7 @@ def resolve_foot_path(where: str, layers: list[tuple[str, Any]], profile: RobotP
     ``field_value(where, field, value)`` turns a YAML value into a float or a Schedule (cpg_core.mapping does
     the schedules, so both mapping kinds share one schedule syntax).
     """
-    per_leg: list[dict[str, Any]] = [{} for _ in profile.legs]
+    per_leg: list[dict[str, Any]] = [dict(FIELD_DEFAULTS) for _ in profile.legs]
     allowed = set(FIELDS) | set(ENDS)
     for at, section in layers:
         if section is None:
@@ -153,6 +159,8 @@ class FootPathMapper:
         self.side = np.array([profile.side_sign(leg) for leg in profile.legs])
         self._right, self._left = self.side < 0, self.side > 0
         self._n = len(profile.joints)
+        hips = self.chains.hip[:, :2] - np.mean(self.chains.hip[:, :2], axis=0)
+        self._outward = hips / np.linalg.norm(hips, axis=1, keepdims=True)   # (legs, 2) trunk centre -> hip
 
     def joints(self, values: np.ndarray, phase_cycles: np.ndarray, stride: np.ndarray,
                lift: np.ndarray, sweep: np.ndarray | float = 0.0) -> tuple[np.ndarray, int]:
@@ -184,8 +192,22 @@ class FootPathMapper:
         x = hip[:, 0] + v[_F["neutral_x_m"]]
         half_width = np.abs(hip[:, 1]) + v[_F["lateral_m"]]
         dy = along * v[_F["step_length_m"]] * v[_F["turn_sweep"]] * sweep * x / half_width
-        return np.stack([x + dx, hip[:, 1] + self.side * v[_F["lateral_m"]] + dy,
+        sway = self._sway(v, psi, duty, lift)
+        return np.stack([x + dx + sway[0], hip[:, 1] + self.side * v[_F["lateral_m"]] + dy + sway[1],
                          hip[:, 2] - v[_F["stance_height_m"]] + dz], axis=-1)
+
+    def _sway(self, v: np.ndarray, psi: np.ndarray, duty: np.ndarray, lift: np.ndarray) -> np.ndarray:
+        """The trunk's lean away from the swinging feet, as a shift (x, y) of every foot in the trunk frame.
+
+        Why: with a foot in the air the trunk's centre sits on the edge of the other feet's support (a diagonal
+        in the walk, a side in the pace, an end in the bound), so it tips onto the swinging foot and lands it
+        early. Moving every foot towards the swinging one's hip by ``sway_m`` x a raised-cosine window centred on
+        mid-swing, twice the swing long (at most a cycle), leans the trunk back over its support first."""
+        swing = 1.0 - duty
+        half = np.minimum(swing, 0.5)
+        d = np.mod(psi - (duty + swing / 2.0) + 0.5, 1.0) - 0.5             # cycles from mid-swing, [-1/2, 1/2)
+        window = np.where(np.abs(d) < half, np.cos(0.5 * math.pi * d / half) ** 2, 0.0)
+        return (v[_F["sway_m"]] * window * lift) @ self._outward
 
     def stance_pose(self, values: np.ndarray) -> np.ndarray:
         """Joint angles with every foot at its neutral point on the stance line (the stop pose)."""
