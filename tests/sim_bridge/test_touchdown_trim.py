@@ -8,7 +8,7 @@ import pytest
 from cpg_core.config import load_yaml
 from cpg_core.mapping import mapping_from_dict
 from cpg_core.profile import load_robot_profile
-from sim_bridge.touchdown_trim import calibrate
+from sim_bridge.touchdown_trim import calibrate, hind_lag_errors
 from support.processes import executable_path, ros_env
 
 pytestmark = pytest.mark.sim
@@ -31,6 +31,16 @@ def test_the_trim_moves_against_the_measured_hind_error_and_keeps_the_best_itera
     trim = best["gaits"]["trot"]["foot_path"]["hind"]["touchdown_phase_cycles"]
     assert trim["frequency_hz"] == [2.0] and trim["amplitude"] == [1.0]
     assert mapping_from_dict(best, PROFILE).for_gait("trot").foot_path.scheduled
+
+
+def test_a_leg_without_footfalls_is_left_out_of_the_hind_error_not_a_crash():
+    """A cell where a hind foot never lifts has no lag to time (None, or NaN after JSON); the knot then averages
+    the legs and cells that have one, and a knot with none stays NaN (no change of trim there)."""
+    def cell(f, rh, lh):
+        return {"frequency_hz": f, "amplitude": 1.0, "lag_error": {"LF": 0.0, "RH": rh, "LH": lh}}
+    cells = [cell(2.0, None, 0.1), cell(2.0, float("nan"), 0.3), cell(2.5, None, None)]
+    errors = hind_lag_errors(cells, [2.0, 2.5], [1.0], ("RH", "LH"))
+    assert errors[0, 0] == pytest.approx(0.2) and np.isnan(errors[0, 1])
 
 
 def test_a_joint_mapping_is_refused_with_exit_2(tmp_path):

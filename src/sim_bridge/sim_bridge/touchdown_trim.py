@@ -41,6 +41,11 @@ from .gait_grid import GRID_FILE, grid_cells, run_grid
 from .tuning.output import write_mapping_file
 
 
+def _timed(error: Any) -> bool:
+    """A lag error there is: a leg that made no footfall to time has None (NaN after JSON)."""
+    return error is not None and math.isfinite(error)
+
+
 def _hind_legs(profile: Any) -> tuple[str, ...]:
     return tuple(leg for leg in profile.legs if not profile.is_front(leg))
 
@@ -51,8 +56,9 @@ def hind_lag_errors(cells: Sequence[dict[str, Any]], frequencies: Sequence[float
     errors = np.full((len(amplitudes), len(frequencies)), np.nan)
     for i, a in enumerate(amplitudes):
         for j, f in enumerate(frequencies):
-            values = [c["lag_error"][leg] for c in cells if c["frequency_hz"] == f and c["amplitude"] == a
-                      for leg in hind if c["lag_error"].get(leg) == c["lag_error"].get(leg)]
+            values = [e for c in cells if c["frequency_hz"] == f and c["amplitude"] == a
+                      for e in (c["lag_error"].get(leg) for leg in hind)
+                      if _timed(e)]
             if values:
                 errors[i, j] = float(np.mean(values))
     return errors
@@ -102,8 +108,7 @@ def calibrate(data: dict[str, Any], gait: str, grid: dict[str, Any], iterations:
             write_mapping_file(candidate, [], path, prof)   # refuses a file that would not load
             results = run_grid(cells, duration_s, str(path), workers=workers, profile=profile)
             errors = hind_lag_errors(results, frequencies, amplitudes, _hind_legs(prof))
-            on = sum(1 for c in results
-                     if c["max_lag_error"] == c["max_lag_error"] and c["max_lag_error"] <= tolerance)
+            on = sum(1 for c in results if _timed(c["max_lag_error"]) and c["max_lag_error"] <= tolerance)
             tilted = sum(1 for c in results if max(c["roll_rms_rad"], c["pitch_rms_rad"]) > tilt_max)
             record = {"iteration": it, "trim": trim.round(4).tolist(), "hind_error": np.round(errors, 4).tolist(),
                       "on_pattern": on, "cells": len(results), "mean_abs_error": float(np.nanmean(np.abs(errors))),
