@@ -6,7 +6,7 @@
 # hip (x forward, lateral outward); phases in cycles.
 # How the values were found (2026-12-24; README "The foot-path mapping sim_feet"):
 # - defaults: feet under the sim_gaits stance pose (front 38 mm ahead of the hip, hind 44 mm behind it), 0.10 m
-#   below the hips so a 5 cm stride stays inside the leg's 0.136 m reach (the pace and bound use these: untuned).
+#   below the hips so a 5 cm stride stays inside the leg's 0.136 m reach (each gait below overrides them).
 # - trot: `tune_gait trot_feet` over all frequencies (97 trials; trial 42: worst lag error 0.104 cycle, roll/pitch
 #   RMS <= 3.2 deg over the 12 corner conditions), then its 1.5 Hz slice (`--frequency 1.5`, 199 trials,
 #   trial 46, joined by `assemble_mapping trot_feet --base sim_feet`), then the hind touchdown trim
@@ -18,6 +18,12 @@
 #   0.0115 / 0.0125 / 0.0135 / 0.015 / 0.02 over the 8 s grid): the trunk leans away from each swinging foot, so it no
 #   longer tips onto it (14 -> 17 of 27 cells on the pattern, tilt 5.1 -> 4.0 deg). The hind touchdown trim did not
 #   help the walk (sim_touchdown_trim --gait walk: 8-10 of 27 cells, the error moves with friction, not the trim).
+# - pace: `tune_gait pace_feet --study pace_feet_sway` (281 trials, 10 min, sway_m in 15-45 mm, duty 0.5-0.7;
+#   trial 156: worst lag error 0.131 cycle, roll/pitch RMS <= 4.6 deg over the 12 corner conditions, forward in
+#   every one). Without sway every pace candidate went backwards.
+# - bound: `tune_gait bound_feet --study bound_feet_sway` (163 trials, 10 min, sway_m in 10-45 mm, duty 0.5-0.8;
+#   trial 18: forward in all 12 corner conditions, worst lag error 0.149 cycle, pitch RMS <= 7.8 deg). The
+#   untuned bound went backwards everywhere.
 # Schema: see cpg_core/foot_path.py (foot-path mappings) or mapping_paper.yaml (joint mappings); schedules: values at frequency knots, linear, clamped at the ends.
 name: sim_feet
 description: Foot-path mapping (task-space loci + inverse kinematics) for the simulated ERS-7
@@ -93,5 +99,25 @@ gaits:
           - [0.1026, 0.0406, 0.045]
           - [0.0804, 0.0412, 0.0052]
           - [0.0389, 0.0186, 0.0058]
-  pace: {frequency_hz: 2.0}
-  bound: {frequency_hz: 2.0}
+  pace:
+    frequency_hz: 2.0
+    foot_path:
+      duty_factor: 0.6868
+      step_length_m: 0.0763
+      ground_press_m: 0.0066
+      lift_exponent: 3.5321
+      lateral_m: 0.044
+      sway_m: 0.0216
+      front: {step_height_m: 0.0171, stance_height_m: 0.1037, neutral_x_m: 0.0322}
+      hind: {step_height_m: 0.0172, stance_height_m: 0.1105, neutral_x_m: -0.0181, touchdown_phase_cycles: 0.087}
+  bound:
+    frequency_hz: 2.0
+    foot_path:
+      duty_factor: 0.742
+      step_length_m: 0.0574
+      ground_press_m: 0.0017
+      lift_exponent: 3.1361
+      lateral_m: 0.0218
+      sway_m: 0.0399
+      front: {step_height_m: 0.0557, stance_height_m: 0.1094, neutral_x_m: 0.0421}
+      hind: {step_height_m: 0.0484, stance_height_m: 0.101, neutral_x_m: -0.0124, touchdown_phase_cycles: -0.0368}

@@ -9,7 +9,7 @@ profile: aibo_ers7
 base_mapping: sim_feet
 output_mapping: bound_feet_tuned
 parameters:
-  - {name: duty_factor, path: gaits.bound.foot_path.duty_factor, low: 0.42, high: 0.65}
+  - {name: duty_factor, path: gaits.bound.foot_path.duty_factor, low: 0.5, high: 0.8}
   - {name: step_length, path: gaits.bound.foot_path.step_length_m, low: 0.03, high: 0.08}
   - {name: ground_press, path: gaits.bound.foot_path.ground_press_m, low: 0.0, high: 0.01}
   - {name: lift_exponent, path: gaits.bound.foot_path.lift_exponent, low: 2.0, high: 8.0}
@@ -21,7 +21,7 @@ parameters:
   - {name: front_neutral_x, path: gaits.bound.foot_path.front.neutral_x_m, low: 0.0, high: 0.05}
   - {name: hind_neutral_x, path: gaits.bound.foot_path.hind.neutral_x_m, low: -0.06, high: 0.0}
   - {name: hind_touchdown_phase, path: gaits.bound.foot_path.hind.touchdown_phase_cycles, low: -0.1, high: 0.1}
-  - {name: sway, path: gaits.bound.foot_path.sway_m, low: 0.0, high: 0.04}
+  - {name: sway, path: gaits.bound.foot_path.sway_m, low: 0.01, high: 0.045}
 conditions:                     # the grid's corners in amplitude and friction (its middle values lie in between)
   frequency_hz: [1.5, 2.0, 2.5]
   amplitude: [0.8, 1.2]

@@ -1,5 +1,6 @@
-"""The foot-path mapping sim_feet on the simulated robot (sans-ROS runner): the trot and the walk land on their
-footfall patterns, level, and cmd_vel turns it at the commanded rate (README "The foot-path mapping sim_feet")."""
+"""The foot-path mapping sim_feet on the simulated robot (sans-ROS runner): every gait lands on its footfall pattern
+and goes forward, the trot, walk and pace level, and cmd_vel turns the trot at the commanded rate (README "The
+foot-path mapping sim_feet")."""
 import math
 
 import numpy as np
@@ -27,6 +28,24 @@ def test_the_swaying_foot_path_walk_lands_on_its_pattern_and_stays_level():
     assert not m.fell and m.forward_speed_mps > 0.08, m.forward_speed_mps
     assert m.max_lag_error < 0.05, (m.footfall_lag, m.expected_lag)
     assert math.degrees(max(m.roll_rms_rad, m.pitch_rms_rad)) < 4.0
+
+
+def test_the_swaying_foot_path_pace_goes_forward_on_its_pattern():
+    """Without sway every pace candidate went backwards (the trunk fell onto the swinging side's feet); with it the
+    pace goes forward in every grid cell, and at 2.5 Hz, amplitude 0.8 lands within 0.02 cycle, level."""
+    m = run_gait("pace", 10.0, mapping="sim_feet", frequency_hz=2.5, amplitude=0.8, warmup_s=3.0)
+    assert not m.fell and m.forward_speed_mps > 0.08, m.forward_speed_mps
+    assert m.max_lag_error < 0.05, (m.footfall_lag, m.expected_lag)
+    assert math.degrees(max(m.roll_rms_rad, m.pitch_rms_rad)) < 4.0
+
+
+def test_the_swaying_foot_path_bound_goes_forward_on_its_pattern():
+    """The untuned bound went backwards in every cell; the tuned, swaying one goes forward in every cell, and at
+    2 Hz, amplitude 1.2 lands within 0.01 cycle. It pitches (5 deg RMS there), so no level assertion."""
+    m = run_gait("bound", 10.0, mapping="sim_feet", frequency_hz=2.0, amplitude=1.2, warmup_s=3.0)
+    assert not m.fell and m.forward_speed_mps > 0.05, m.forward_speed_mps
+    assert m.max_lag_error < 0.05, (m.footfall_lag, m.expected_lag)
+    assert math.degrees(m.pitch_rms_rad) < 8.0
 
 
 @pytest.mark.parametrize("yaw_rate", [0.3, -0.3])
