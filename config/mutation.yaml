@@ -32,3 +32,7 @@ targets:
     tests: [tests/cpg_core/test_mapping.py, tests/cpg_core/test_mapping_schedules.py, tests/cpg_core/test_controller.py,
             tests/cpg_core/test_limits.py]
     timeout_s: 300
+  cpg_core_foot_path:
+    modules: [src/cpg_core/cpg_core/foot_path.py]
+    tests: [tests/cpg_core/test_foot_path.py]
+    timeout_s: 300
