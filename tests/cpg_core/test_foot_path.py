@@ -165,6 +165,10 @@ def test_a_foot_out_of_reach_saturates_and_is_counted_never_nan(data):
     (lambda d: d["foot_path"].pop("duty_factor"), "duty_factor"),
     (lambda d: d["foot_path"].update(duty_factor=0.95), "duty_factor"),
     (lambda d: d["foot_path"].update(step_height_m=math.nan), "step_height_m"),
+    (lambda d: d["foot_path"].update(duty_factor=0.05), "duty_factor"),
+    (lambda d: d["foot_path"].update(lateral_m=1.5), "lateral_m"),
+    (lambda d: d["foot_path"].update(ground_press_m=0.2), "ground_press_m"),
+    (lambda d: d["foot_path"]["hind"].update(touchdown_phase_cycles=1.5), "touchdown_phase_cycles"),
     (lambda d: d["foot_path"]["front"].update(knee=1.0), "front"),
     (lambda d: d.update(joints={"j1": {"centre_deg": 0, "gain_deg": 1}}), "joints"),
     (lambda d: d["gaits"]["trot"].update(legs={}), "gaits.trot"),
@@ -243,3 +247,14 @@ def test_a_negative_sway_is_refused_naming_the_value_and_the_range(data):
     d["gaits"]["walk"]["foot_path"]["sway_m"] = -0.01
     with pytest.raises(CpgConfigError, match=r"sway_m.*-0.01.*\[0, 0.1\] m"):
         mapping_from_dict(d, PROFILE, source="mapping_sim_feet.yaml")
+
+
+def test_the_front_and_hind_sections_reach_only_their_own_legs(data):
+    """foot_path.front / .hind of the file land on the profile's front / hind legs only (the default gait, no
+    gait override): the front feet 38 mm ahead of their hips, the hind ones 44 mm behind."""
+    values = mapping_from_dict(data, PROFILE).resolved[None].foot_path.values
+    neutral = values[FIELDS.index("neutral_x_m")]
+    for i, leg in enumerate(PROFILE.legs):
+        end = "front" if PROFILE.is_front(leg) else "hind"
+        assert neutral[i] == data["foot_path"][end]["neutral_x_m"], (leg, neutral[i])
+    assert data["foot_path"]["front"]["neutral_x_m"] != data["foot_path"]["hind"]["neutral_x_m"]
