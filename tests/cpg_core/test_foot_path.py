@@ -88,7 +88,11 @@ def _stride(c, leg=0, ticks=400):
 
 
 def test_the_amplitude_command_and_the_steering_scale_the_stride(data):
-    base = _stride(LocomotionController(mapping=mapping_from_dict(data, PROFILE), gait="trot"))
+    mapping = mapping_from_dict(data, PROFILE)
+    base = _stride(LocomotionController(mapping=mapping, gait="trot"))
+    # at amplitude 1 the stride is the locus's own step length (the oscillator's radius over R_ref is 1)
+    length = mapping.for_gait("trot").foot_path.at(2.0, 1.0).values[FIELDS.index("step_length_m"), 0]
+    assert base == pytest.approx(length, rel=0.03), (base, length)
     wide = _stride(LocomotionController(mapping=mapping_from_dict(data, PROFILE), gait="trot", amplitude=1.2))
     assert wide == pytest.approx(1.2 * base, rel=0.02)
     c = LocomotionController(mapping=mapping_from_dict(data, PROFILE), gait="trot")
