@@ -28,10 +28,14 @@ def nominal(rig):
 def test_publish_rate_joint_names_and_units(rig):
     s = rig.window(2.0)
     assert s.names == rig.profile.joint_names
-    # The configured rate took effect: the ticks that came on time are one period apart (a busy CI delays or
-    # skips others; how punctual the loop is, is bench_ros's job).
-    on_time_period = np.percentile(np.diff(s.stamp), 25)
-    assert on_time_period == pytest.approx(1.0 / RATE_HZ, rel=0.2)
+    # The configured rate took effect: consecutive ticks are one period apart on average. A busy CI skips ticks
+    # (gaps of whole periods, left out here) and publishes some late, which shortens the next gap as much as it
+    # lengthened this one, so the mean of the one-period gaps is the period (the 25th percentile was not: with a
+    # quarter of the ticks 1 ms late it read 4 ms). How punctual the loop is, is bench_ros's job.
+    gaps = np.diff(s.stamp)
+    one_period = gaps[(gaps > 0.5 / RATE_HZ) & (gaps < 1.5 / RATE_HZ)]
+    assert len(one_period) > 0.5 * len(gaps), np.percentile(gaps, [10, 50, 90])
+    assert np.mean(one_period) == pytest.approx(1.0 / RATE_HZ, rel=0.15)
     assert len(s) > 0.2 * RATE_HZ * (s.stamp[-1] - s.stamp[0])
     # Radians within the joint limits (a degree value would be far outside them).
     assert np.all(s.position >= rig.profile.lower - 1e-9) and np.all(s.position <= rig.profile.upper + 1e-9)
