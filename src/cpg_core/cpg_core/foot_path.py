@@ -203,11 +203,14 @@ class FootPathMapper:
         in the walk, a side in the pace, an end in the bound), so it tips onto the swinging foot and lands it
         early. Moving every foot towards the swinging one's hip by ``sway_m`` x a raised-cosine window centred on
         mid-swing, twice the swing long (at most a cycle), leans the trunk back over its support first."""
+        sway = v[_F["sway_m"]]
+        if not sway.any():   # most gaits: skip the window on the tick's path (it runs twice a tick)
+            return np.zeros(2)
         swing = 1.0 - duty
         half = np.minimum(swing, 0.5)
         d = np.mod(psi - (duty + swing / 2.0) + 0.5, 1.0) - 0.5             # cycles from mid-swing, [-1/2, 1/2)
         window = np.where(np.abs(d) < half, np.cos(0.5 * math.pi * d / half) ** 2, 0.0)
-        return (v[_F["sway_m"]] * window * lift) @ self._outward
+        return (sway * window * lift) @ self._outward
 
     def stance_pose(self, values: np.ndarray) -> np.ndarray:
         """Joint angles with every foot at its neutral point on the stance line (the stop pose)."""
