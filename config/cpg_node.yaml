@@ -36,11 +36,13 @@
     profile: aibo_ers7            # robot profile: joint names, order and limits (config/aibo_ers7.yaml)
     gaits_file: gaits.yaml        # gait table (phase lags per leg)
     network_file: cpg_network.yaml  # oscillator parameters
-    # Output mapping profile, config/mapping_<name>.yaml. sim_gaits = the simulated ERS-7's mapping for all four
-    # gaits (what holds where: that file's header and `sim_gait_grid`). sim_tuned = the
-    # paper's eq. (4) with only the hind knees re-phased for walk and trot; `paper` is eq. (4) exactly as
-    # published; `reference` is derived from the trajectory-based reference gait.
-    mapping: sim_gaits
+    # Output mapping profile, config/mapping_<name>.yaml. sim_feet = the simulated ERS-7's foot-path mapping for
+    # all four gaits (each foot on a locus under its hip, cpg_core/foot_path.py; what holds where: that file's
+    # header and `sim_gait_grid`). sim_gaits = the same robot's joint-space mapping (eq. (4) re-tuned per gait:
+    # faster, off its footfall pattern in most of the command range); sim_tuned = eq. (4) with only the hind
+    # knees re-phased for walk and trot; `paper` is eq. (4) exactly as published; `reference` is derived from
+    # the trajectory-based reference gait.
+    mapping: sim_feet
     # (read-only) true: slew-limit every joint target to the profile's max_velocity, so joint_targets never ask
     # a servo for more than it can do (cpg_core/limits.py). false (default): the raw eq. (4) targets, up to ~2x
     # the knees' limit at 2 Hz (~9x at 5 Hz x 1.5); the servos saturate at max_velocity (the simulated ones do

@@ -22,31 +22,31 @@ steps:
   - at_s: 57
     command: 'ros2 service call /cpg/stop std_srvs/srv/Trigger'
   # Steering with cmd_vel (a 10 Hz stream, like teleop_twist_keyboard): forward, turn left, turn right. Every
-  # command is one the walk can do (its speed map: 0.22-0.30 m/s), so the commanded path is the one to follow;
-  # a slower linear.x would saturate at 0.22 m/s and the robot would turn on wider arcs than commanded.
+  # command is one the walk can do (its speed map for the default mapping sim_feet: 0.09-0.20 m/s), so the
+  # commanded path is the one to follow; a faster linear.x would saturate at 0.20 m/s.
   - at_s: 60
-    command: 'ros2 topic pub -r 10 -t 80 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'
+    command: 'ros2 topic pub -r 10 -t 80 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}}"'
   - at_s: 68
-    command: 'ros2 topic pub -r 10 -t 60 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}, angular: {z: 0.3}}"'
+    command: 'ros2 topic pub -r 10 -t 60 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: 0.3}}"'
   - at_s: 74
-    command: 'ros2 topic pub -r 10 -t 60 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}, angular: {z: -0.3}}"'
-  # a square with rounded corners: 4 x (1 m forward, 90 deg left on an arc of 0.83 m radius)
+    command: 'ros2 topic pub -r 10 -t 60 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: -0.3}}"'
+  # a square with rounded corners: 4 x (0.6 m forward, 90 deg left on an arc of 0.5 m radius)
   - at_s: 80
-    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'
+    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}}"'
   - at_s: 84
-    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}, angular: {z: 0.3}}"'
+    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: 0.3}}"'
   - at_s: 89.2
-    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'
+    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}}"'
   - at_s: 93.2
-    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}, angular: {z: 0.3}}"'
+    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: 0.3}}"'
   - at_s: 98.4
-    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'
+    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}}"'
   - at_s: 102.4
-    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}, angular: {z: 0.3}}"'
+    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: 0.3}}"'
   - at_s: 107.6
-    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}}"'
+    command: 'ros2 topic pub -r 10 -t 40 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}}"'
   - at_s: 111.6
-    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.25}, angular: {z: 0.3}}"'
+    command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: 0.3}}"'
   - at_s: 116.8
     command: 'ros2 topic pub --once /cmd_vel geometry_msgs/msg/Twist "{}"'
     hold_s: 3

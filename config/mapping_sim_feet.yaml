@@ -18,6 +18,14 @@
 #   0.0115 / 0.0125 / 0.0135 / 0.015 / 0.02 over the 8 s grid): the trunk leans away from each swinging foot, so it no
 #   longer tips onto it (14 -> 17 of 27 cells on the pattern, tilt 5.1 -> 4.0 deg). The hind touchdown trim did not
 #   help the walk (sim_touchdown_trim --gait walk: 8-10 of 27 cells, the error moves with friction, not the trim).
+#   Those are the 2.5 Hz knot. The 1.5 and 2 Hz knots are slices of walk_feet.yaml over amplitude 0.8 / 1.0 /
+#   1.2 x friction 0.6 / 1.2 (the corners alone left the walk off its pattern at amplitude 1.0):
+#   `tune_gait walk_feet --study walk_feet_a3 --frequency 2.0` (496 trials, 12 min; trial 388: worst lag error
+#   0.030 cycle, roll/pitch RMS <= 3.4 deg; the study's fastest feasible trial 460 missed the pattern in 2 cells
+#   at friction 0.9 of the 8 s grid) and `--study walk_feet_a3_f1.5 --frequency 1.5` (446 trials, 12 min,
+#   starting from trial 422 of a 4-condition slice; trial 286: 0.033 cycle, 3.5 deg), both feasible, written
+#   into the schedules by `assemble_mapping`. With them the walk keeps its pattern in all 27 cells of the 30 s
+#   grid (16 before) and chose almost no sway (2-3 mm) below 2.5 Hz.
 # - pace: `tune_gait pace_feet --study pace_feet_sway` (281 trials, 10 min, sway_m in 15-45 mm, duty 0.5-0.7;
 #   trial 156: worst lag error 0.131 cycle, roll/pitch RMS <= 4.6 deg over the 12 corner conditions, forward in
 #   every one). Without sway every pace candidate went backwards.
@@ -44,15 +52,22 @@ gaits:
   walk:
     frequency_hz: 2.0
     foot_path:
-      duty_factor: 0.7307
-      step_length_m: 0.0534
-      ground_press_m: 0.0076
-      lift_exponent: 6.4796
-      lateral_m: 0.0431
-      sway_m: 0.0125
+      duty_factor: {frequency_hz: [1.5, 2.0, 2.5], values: [0.6996, 0.6555, 0.7307]}
+      step_length_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0521, 0.0782, 0.0534]}
+      ground_press_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0057, 0.0081, 0.0076]}
+      lift_exponent: {frequency_hz: [1.5, 2.0, 2.5], values: [6.9813, 7.2341, 6.4796]}
+      lateral_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0355, 0.0395, 0.0431]}
+      sway_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0188, 0.0032, 0.0125]}
       turn_sweep: 1.0
-      front: {step_height_m: 0.0425, stance_height_m: 0.1023, neutral_x_m: 0.0041}
-      hind: {step_height_m: 0.0426, stance_height_m: 0.0934, neutral_x_m: -0.056, touchdown_phase_cycles: 0.0944}
+      front:
+        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0333, 0.0252, 0.0425]}
+        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.1022, 0.1087, 0.1023]}
+        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0213, 0.0038, 0.0041]}
+      hind:
+        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0375, 0.0415, 0.0426]}
+        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0969, 0.1056, 0.0934]}
+        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [-0.0347, -0.0569, -0.056]}
+        touchdown_phase_cycles: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0528, 0.0704, 0.0944]}
   trot:
     frequency_hz: 2.0
     foot_path:

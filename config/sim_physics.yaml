@@ -41,7 +41,7 @@ runner:
   duration_s: 60.0              # simulated time per gait (the report command)
   warmup_s: 3.0                 # metrics ignore this start-up (except falls)
   contact_debounce_cycles: 0.1  # contact/flight runs shorter than this fraction of a cycle are chatter, not steps
-  mapping: sim_gaits            # default mapping profile of the runner and the tests (config/mapping_<name>.yaml)
+  mapping: sim_feet             # default mapping profile of the runner and the tests (config/mapping_<name>.yaml)
   frictions: [0.6, 0.9, 1.2]    # foot friction values of the straightness check in the report
 terrain:
   # The ground (sim_bridge.disturbances): flat | rough | slope. sim_node's terrain* parameters and the runner's

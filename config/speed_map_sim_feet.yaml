@@ -58,36 +58,29 @@ gaits:
     path:
     - frequency_hz: 1.2
       stride: 0.6
-      speed_mps: 0.0859
-      yaw_gain_rad_s: 0.4527
-      heading_held_deg: 1.1
-      yaw_rates_rad_s: [0.1132, -0.1132]
+      speed_mps: 0.0498
+      yaw_gain_rad_s: 0.5792
+      heading_held_deg: -0.4
+      yaw_rates_rad_s: [0.1486, -0.141]
+      fell: false
+    - frequency_hz: 1.5
+      stride: 0.8
+      speed_mps: 0.0824
+      yaw_gain_rad_s: 0.9026
+      heading_held_deg: -1.2
+      yaw_rates_rad_s: [0.2309, -0.2204]
       fell: false
     - frequency_hz: 2.0
-      stride: 0.6
-      speed_mps: 0.1099
-      yaw_gain_rad_s: 1.0856
-      heading_held_deg: -0.3
-      yaw_rates_rad_s: [0.2743, -0.2685]
-      fell: false
-    - frequency_hz: 2.0
-      stride: 0.9
-      speed_mps: 0.1598
-      yaw_gain_rad_s: 1.0841
-      heading_held_deg: 0.1
-      yaw_rates_rad_s: [0.2697, -0.2724]
-      fell: false
-    - frequency_hz: 2.0
-      stride: 1.2
-      speed_mps: 0.1944
-      yaw_gain_rad_s: 0.6729
-      heading_held_deg: 1.0
-      yaw_rates_rad_s: [0.1683, -0.1681]
+      stride: 0.8
+      speed_mps: 0.1572
+      yaw_gain_rad_s: 0.9997
+      heading_held_deg: -1.3
+      yaw_rates_rad_s: [0.2371, -0.2627]
       fell: false
     - frequency_hz: 2.5
-      stride: 1.2
-      speed_mps: 0.1997
-      yaw_gain_rad_s: 0.1185
-      heading_held_deg: -9.5
-      yaw_rates_rad_s: [0.0044, -0.0548]
+      stride: 1.0
+      speed_mps: 0.1981
+      yaw_gain_rad_s: 1.0276
+      heading_held_deg: -4.4
+      yaw_rates_rad_s: [0.2372, -0.2765]
       fell: false

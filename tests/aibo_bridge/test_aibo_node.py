@@ -19,6 +19,7 @@ pytestmark = pytest.mark.realtime   # wall-clock rates and schedules: run alone 
 PROFILE = load_robot_profile("aibo_ers7")
 NAMES = list(PROFILE.joint_names)
 DEVICES = [j.urbi.device for j in PROFILE.joints]
+HARDWARE_MAPPING = PROFILE.hardware_mapping   # what the launch files give cpg_node in front of a robot
 CFG = load_yaml("mock_urbi_server.yaml")
 STANCE = [0.1, 0.3, 0.9] * 4           # rad, J1 J2 J3 of every leg, inside every device range
 
@@ -209,13 +210,16 @@ def test_bad_parameters_exit_with_a_clear_message():
 
 
 def test_whole_ros_path_cpg_node_to_aibo_node_to_mock_robot_and_back(server, probe):
-    """cpg_node -> joint_targets -> aibo_node -> URBI/TCP -> mock robot -> read-back -> joint_states."""
+    """cpg_node -> joint_targets -> aibo_node -> URBI/TCP -> mock robot -> read-back -> joint_states.
+
+    cpg_node runs the robot's hardware mapping, as aibo.launch.py and bringup.launch.py bridge:=aibo start it
+    (the simulator's foot-path default asks the servos for a fast swing the real ERS-7 was never tuned on)."""
     topics = Topics(probe)
     targets = []
     probe.node.create_subscription(JointState, "joint_targets",
                                    lambda m: targets.append((time.monotonic(), list(m.position))), 10)
     with NodeProcess("aibo_bridge", "aibo_node", node_args(server.port)) as bridge, \
-            NodeProcess("cpg_ros", "cpg_node", []) as cpg:
+            NodeProcess("cpg_ros", "cpg_node", ["--ros-args", "-p", f"mapping:={HARDWARE_MAPPING}"]) as cpg:
         bridge.wait_for_line("connected to 127.0.0.1", 15)
         probe.spin_until(lambda: len(targets) > 10 and len(topics.states) > 10, 20,
                          "joint_targets from cpg_node and joint_states from aibo_node")

@@ -234,3 +234,20 @@ def test_a_turn_weight_may_be_a_schedule_over_the_gait_frequency(tmp_path):
     path.write_text(yaml.safe_dump(data))
     with pytest.raises(CpgConfigError, match=r"gaits\.trot\.turn_weights\.j3\.frequency_hz"):
         load_steering_config(path)
+
+
+def test_a_mapping_may_have_a_speed_path_of_its_own_and_sim_speed_map_measures_that_one(tmp_path):
+    import yaml
+    from cpg_core.config import find_config, load_yaml
+    walk = CONFIG.for_gait("walk")
+    assert walk.path_for("sim_gaits") == walk.path              # no entry: the gait's path
+    assert walk.path_for("sim_feet") != walk.path
+    measured = [(p["frequency_hz"], p["stride"]) for p in load_yaml("speed_map_sim_feet.yaml")["gaits"]["walk"]["path"]]
+    assert measured == list(walk.path_for("sim_feet"))          # the shipped map measured that path, point by point
+    data = load_yaml(find_config("steering.yaml"))
+    data["speed_map"] = str(find_config("steering.yaml").parent / data["speed_map"])
+    data["gaits"]["walk"]["path_by_mapping"] = {"sim_feet": [[2.0, 0.8, 1.0]]}
+    path = tmp_path / "steering.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(CpgConfigError, match=r"gaits\.walk\.path_by_mapping\.sim_feet.*\[frequency Hz, stride\]"):
+        load_steering_config(path)

@@ -17,13 +17,10 @@ from sim_bridge.runner import run_gait, runner_defaults
 
 SHORT_S = 10.0    # 7 s (14 strides at 2 Hz) after a 3 s warm-up
 GRID = load_yaml("gait_grid.yaml")
-# The bound of the shipped mapping is not on its pattern (hind feet 0.2 cycle early; see mapping_sim_gaits.yaml):
-# strict, so this test fails as soon as a mapping fixes it and the mark must go.
-BOUND_OFF_PATTERN = pytest.mark.xfail(strict=True, reason="no bound on its footfall pattern found yet")
 
 
 # walk and trot: tests/sim_bridge/test_locomotion.py (15 s, the same default mapping)
-@pytest.mark.parametrize("gait", ["pace", pytest.param("bound", marks=BOUND_OFF_PATTERN)])
+@pytest.mark.parametrize("gait", ["pace", "bound"])
 def test_shipped_mapping_moves_forward_on_the_footfall_pattern(gait):
     m = run_gait(gait, SHORT_S, mapping=runner_defaults()["mapping"], seed=0, warmup_s=3.0)
     assert not m.fell, m.fall_time_s
@@ -31,7 +28,7 @@ def test_shipped_mapping_moves_forward_on_the_footfall_pattern(gait):
     assert m.strides >= 8, m.strides
     # 0.1 cycle, not the grid's 0.05 floor: the footfall timing is chaotic (a 1e-15 change of one value moves a lag
     # by 0.01), and on another CPU the same shipped pace lands 0.066 off (2026-12-24) where it landed within 0.05
-    # before; the 0.05 floor is the grid benchmark's. Off its pattern a gait is 0.2-0.5 cycle off (the bound below).
+    # before; the 0.05 floor is the grid benchmark's. Off its pattern a gait is 0.2-0.5 cycle off (sim_gaits' bound).
     assert m.max_lag_error <= 2 * GRID["floors"]["lag_tolerance_cycles"], (m.footfall_lag, m.expected_lag)
 
 

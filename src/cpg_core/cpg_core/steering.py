@@ -61,6 +61,12 @@ def _path_points(where: str, spec: Any) -> tuple[tuple[float, float], ...]:
     return tuple((_num(where, p[0], 0.0), _num(where, p[1], -3.0, 3.0)) for p in spec)
 
 
+def _paths_by_mapping(where: str, spec: Any) -> dict[str, tuple[tuple[float, float], ...]]:
+    if not isinstance(spec, Mapping):
+        raise CpgConfigError(where, spec, "a mapping of mapping profile names -> [frequency Hz, stride] points")
+    return {str(m): _path_points(f"{where}.{m}", points) for m, points in spec.items()}
+
+
 def _weights(where: str, spec: Any) -> dict[str, float]:
     if not isinstance(spec, Mapping) or set(spec) - set(ROLES):
         raise CpgConfigError(where, spec, f"a mapping of joint roles {list(ROLES)} -> weight")
@@ -104,6 +110,12 @@ class GaitSteering:
     # roles whose turn weight is a schedule over the gait frequency (linear between knots, clamped beyond; their
     # entry in turn_weights is the weight at the first knot)
     turn_weight_schedules: Mapping[str, Schedule] = field(default_factory=dict)
+    # the speed path of particular mapping profiles (`path_by_mapping`), where theirs differs from `path`
+    paths_by_mapping: Mapping[str, tuple[tuple[float, float], ...]] = field(default_factory=dict)
+
+    def path_for(self, mapping: str) -> tuple[tuple[float, float], ...]:
+        """The speed path sim_speed_map measures for this gait with the mapping profile ``mapping``."""
+        return self.paths_by_mapping.get(mapping, self.path)
 
     def turn_weights_at(self, frequency_hz: float | None) -> Mapping[str, float]:
         """The turn weights where the gait runs at frequency_hz (None: the constant ones)."""
@@ -181,7 +193,8 @@ def load_steering_config(name: str | os.PathLike = "steering.yaml") -> SteeringC
             _path_points(f"gaits.{g}.path", s["path"]),
             _num(f"gaits.{g}.max_differential", s.get("max_differential", max_differential), 0.0, 2.0),
             _pair(f"gaits.{g}.coefficient_range", s.get("coefficient_range", coefficient_range)),
-            _gait_heading(f"gaits.{g}.heading", s.get("heading"), heading), turn_schedules)
+            _gait_heading(f"gaits.{g}.heading", s.get("heading"), heading), turn_schedules,
+            _paths_by_mapping(f"gaits.{g}.path_by_mapping", s.get("path_by_mapping", {})))
     return SteeringConfig(
         linear_x_mps=_pair("limits.linear_x_mps", lim["linear_x_mps"]),
         angular_z_rad_s=_pair("limits.angular_z_rad_s", lim["angular_z_rad_s"]),

@@ -79,7 +79,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         for gait in args.gaits:
             points = []
-            for f, s in cfg.for_gait(gait).path:
+            for f, s in cfg.for_gait(gait).path_for(args.mapping):
                 p = measure_point(gait, args.mapping, f, s, args.duration, args.turn_differential, args.friction, sim)
                 print(f"# {gait} {f:.2f} Hz stride {s:.2f}: {p['speed_mps']:+.3f} m/s (heading held "
                       f"{p['heading_held_deg']:+.1f} deg), yaw gain {p['yaw_gain_rad_s']:+.3f} rad/s"
