@@ -74,7 +74,7 @@ def ros_rows(quick: bool, gaits: list[str] | tuple[str, ...] = ("walk", "trot"),
     out: dict = {"tracking": [], "turning": [], "square": [], "teleop_loss": [], "gait_switch": [],
                  "cpg_rate_hz": []}
     judged = 4.0 if quick else 20.0
-    maps = load_speed_map(mapping, load_steering_config())
+    maps = load_speed_map(mapping, load_steering_config(mapping=mapping))
     speeds = {"walk": [0.2] if quick else [0.1, 0.2, 0.3], "trot": [0.2, 0.3, 0.45]}
     loops = ("closed",) if quick else ("open", "closed")
     for loop in loops:

@@ -58,29 +58,29 @@ gaits:
     path:
     - frequency_hz: 1.2
       stride: 0.6
-      speed_mps: 0.0498
-      yaw_gain_rad_s: 0.5792
-      heading_held_deg: -0.4
-      yaw_rates_rad_s: [0.1486, -0.141]
+      speed_mps: 0.0504
+      yaw_gain_rad_s: 0.6028
+      heading_held_deg: -0.6
+      yaw_rates_rad_s: [0.1529, -0.1485]
       fell: false
     - frequency_hz: 1.5
       stride: 0.8
-      speed_mps: 0.0824
-      yaw_gain_rad_s: 0.9026
-      heading_held_deg: -1.2
-      yaw_rates_rad_s: [0.2309, -0.2204]
+      speed_mps: 0.0828
+      yaw_gain_rad_s: 0.7365
+      heading_held_deg: 0.2
+      yaw_rates_rad_s: [0.1838, -0.1845]
       fell: false
     - frequency_hz: 2.0
       stride: 0.8
-      speed_mps: 0.1572
-      yaw_gain_rad_s: 0.9997
-      heading_held_deg: -1.3
-      yaw_rates_rad_s: [0.2371, -0.2627]
+      speed_mps: 0.1382
+      yaw_gain_rad_s: 0.2225
+      heading_held_deg: -1.5
+      yaw_rates_rad_s: [0.0419, -0.0693]
       fell: false
     - frequency_hz: 2.5
       stride: 1.0
-      speed_mps: 0.1981
-      yaw_gain_rad_s: 1.0276
-      heading_held_deg: -4.4
-      yaw_rates_rad_s: [0.2372, -0.2765]
+      speed_mps: 0.1955
+      yaw_gain_rad_s: 0.6132
+      heading_held_deg: -5.1
+      yaw_rates_rad_s: [0.1255, -0.1811]
       fell: false

@@ -59,9 +59,14 @@ gaits:
     # sim_feet's walk takes 7.8-7.9 cm strides at 1.5-2 Hz: with the heading held at 2 Hz, stride 1.2 spun it
     # (-166 deg, yaw gain -1.0) and stride 1.0 walked 0.094 m/s with its heading 42 deg off (yaw gain 0.21; the
     # longer side of the differential runs out of reach), where stride 0.8 walks 0.157 m/s with yaw gain 1.0; at
-    # 2.5 Hz stride 1.0 turns (1.03) and 1.2 hardly (0.12). So its path (sim_speed_map, 2026-12-24):
-    path_by_mapping:
-      sim_feet: [[1.2, 0.6], [1.5, 0.8], [2.0, 0.8], [2.5, 1.0]]
+    # 2.5 Hz stride 1.0 turns (1.03) and 1.2 hardly (0.12). And a turn at 0.15 m/s (about 2 Hz, stride 0.8)
+    # lengthened the outer strides out of reach: 27-32 deg of a commanded 90 deg corner at 0.3 rad/s, with the
+    # outer side held at 1.0 and the inner one shortened to 0.3 instead 87-89 deg (sans-ROS, closed loop, mu 0.9).
+    # `mappings: {<mapping profile>: {path, max_differential, coefficient_range}}` overrides these for one mapping.
+    mappings:
+      sim_feet:
+        path: [[1.2, 0.6], [1.5, 0.8], [2.0, 0.8], [2.5, 1.0]]
+        coefficient_range: [0.3, 1.0]
   trot:
     stride_weights: {j1: 1.0, j2: 1.0, j3: 1.0}   # trot: the knees push; J1 alone does not change its speed
     # The knees join the turn above 1.9 Hz: with J1 alone the trot turned hard only at its slowest point

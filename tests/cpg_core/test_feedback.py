@@ -14,8 +14,8 @@ SHIPPED = load_feedback_config("feedback.yaml")
 ZERO = SHIPPED.scaled(phase=0.0, posture=0.0)
 
 
-def controller(gait: str = "trot") -> LocomotionController:
-    return LocomotionController(gait=gait, mapping="sim_gaits")
+def controller(gait: str = "trot", mapping: str = "sim_gaits") -> LocomotionController:
+    return LocomotionController(gait=gait, mapping=mapping)
 
 
 def feed(ctrl: LocomotionController, loads=(5.0, 0.0, 0.0, 5.0), tilt=(0.3, -0.25, 2.0, 1.8)) -> None:
@@ -41,15 +41,21 @@ def test_zero_gains_are_exactly_the_open_loop_controller():
     assert closed.feedback.status()["phase"].state == "off"
 
 
+@pytest.mark.parametrize("mapping", ["sim_gaits", "sim_feet"])
 @pytest.mark.parametrize("quarter", [0, 2])
-def test_a_loaded_leg_is_held_near_lift_off_and_advanced_late_in_swing(quarter):
+def test_a_loaded_leg_is_held_near_lift_off_and_advanced_late_in_swing(quarter, mapping):
     # Rule: dtheta/dt += -sigma L cos(theta_J1 - psi). Load only LF where cos > 0 (around its lift-off phase psi)
-    # -> LF falls behind the open-loop controller; half a cycle later (cos < 0) -> LF runs ahead.
+    # -> LF falls behind the open-loop controller; half a cycle later (cos < 0) -> LF runs ahead. psi is the
+    # controller's mapping's own (sim_feet's trot lifts its front feet at 0.60, sim_gaits' at 0.85: a quarter
+    # cycle apart, where the other table's psi would give cos = 0 and no lead at all).
     cfg = replace(SHIPPED.scaled(posture=0.0), sigma_rad_s=8.0, fade_s=0.05)
-    plain, closed = controller(), controller()
+    plain, closed = controller(mapping=mapping), controller(mapping=mapping)
     fb = closed.enable_feedback(cfg)
     lf = closed.topology.j1["LF"]
-    psi = 2 * math.pi * cfg.liftoff_phase_cycles["trot"]["front"]
+    psi = 2 * math.pi * cfg.liftoff_table(mapping)["trot"]["front"]
+    assert (cfg.liftoff_table(mapping) is cfg.liftoff_phase_cycles) == (mapping == "sim_gaits")
+    assert fb.liftoff_phases["LF"] == pytest.approx(cfg.liftoff_table(mapping)["trot"]["front"])
+    assert fb.liftoff_phases["RH"] == pytest.approx(cfg.liftoff_table(mapping)["trot"]["hind"])
     # start where theta_LF - psi = quarter * pi/2 (0: just at lift-off, cos = 1; 2: half a cycle away, cos = -1)
     while abs(math.remainder(plain.network.theta[lf] - psi - quarter * math.pi / 2, 2 * math.pi)) > 0.05:
         plain.step(DT)
@@ -140,6 +146,10 @@ def test_invalid_attitudes_are_rejected_with_the_reason(args, match):
     ({"enabled": "yes"}, r"enabled = 'yes' is not allowed: expected true or false"),
     ({"phase": {"liftoff_phase_cycles": {"trot": {"front": 0.5, "hind": 0.5}}}},
      r"liftoff_phase_cycles = .* `default`"),
+    ({"phase": {"mappings": {"sim_feet": {"sigma_rad_s": 1.0}}}},
+     r"phase.mappings = .* to \{liftoff_phase_cycles: ...\}"),
+    ({"phase": {"mappings": {"sim_feet": {"liftoff_phase_cycles": {"default": {"front": 1.5, "hind": 0.5}}}}}},
+     r"phase.mappings.sim_feet.liftoff_phase_cycles.default.front = 1.5 is not allowed"),
 ])
 def test_invalid_config_is_rejected_with_the_reason(data, match):
     with pytest.raises(CpgConfigError, match=match):

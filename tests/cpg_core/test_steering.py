@@ -236,18 +236,24 @@ def test_a_turn_weight_may_be_a_schedule_over_the_gait_frequency(tmp_path):
         load_steering_config(path)
 
 
-def test_a_mapping_may_have_a_speed_path_of_its_own_and_sim_speed_map_measures_that_one(tmp_path):
+def test_a_mapping_may_override_a_gaits_path_and_ranges_and_sim_speed_map_measured_that_path(tmp_path):
     import yaml
     from cpg_core.config import find_config, load_yaml
-    walk = CONFIG.for_gait("walk")
-    assert walk.path_for("sim_gaits") == walk.path              # no entry: the gait's path
-    assert walk.path_for("sim_feet") != walk.path
+    feet = load_steering_config(mapping="sim_feet")
+    for other in (CONFIG, load_steering_config(mapping="sim_gaits")):    # no override: the gait's own values
+        assert other.for_gait("walk").path == CONFIG.for_gait("walk").path
+        assert other.for_gait("walk").coefficient_range == (0.5, 1.6)
+    walk = feet.for_gait("walk")
+    assert walk.path != CONFIG.for_gait("walk").path and walk.coefficient_range == (0.3, 1.0)
+    assert feet.for_gait("trot") == CONFIG.for_gait("trot")
     measured = [(p["frequency_hz"], p["stride"]) for p in load_yaml("speed_map_sim_feet.yaml")["gaits"]["walk"]["path"]]
-    assert measured == list(walk.path_for("sim_feet"))          # the shipped map measured that path, point by point
+    assert measured == list(walk.path)          # the shipped map measured that path, point by point
     data = load_yaml(find_config("steering.yaml"))
     data["speed_map"] = str(find_config("steering.yaml").parent / data["speed_map"])
-    data["gaits"]["walk"]["path_by_mapping"] = {"sim_feet": [[2.0, 0.8, 1.0]]}
     path = tmp_path / "steering.yaml"
-    path.write_text(yaml.safe_dump(data))
-    with pytest.raises(CpgConfigError, match=r"gaits\.walk\.path_by_mapping\.sim_feet.*\[frequency Hz, stride\]"):
-        load_steering_config(path)
+    for bad, match in (({"sim_feet": {"path": [[2.0, 0.8, 1.0]]}}, r"gaits\.walk\.path.*\[frequency Hz, stride\]"),
+                       ({"sim_feet": {"turn_weights": {"j1": 1.0}}}, r"gaits\.walk\.mappings\.sim_feet.*path")):
+        data["gaits"]["walk"]["mappings"] = bad
+        path.write_text(yaml.safe_dump(data))
+        with pytest.raises(CpgConfigError, match=match):
+            load_steering_config(path, mapping="sim_feet")

@@ -313,7 +313,7 @@ class LocomotionController:
     def enable_feedback(self, config: FeedbackConfig | str | os.PathLike = "feedback.yaml") -> SensoryFeedback:
         """Attach sensory feedback (cpg_core.feedback); feed it through the returned object's set_loads /
         set_attitude. With every gain 0 the controller stays exactly the open-loop one."""
-        self.feedback = SensoryFeedback(self.profile, config)
+        self.feedback = SensoryFeedback(self.profile, config, mapping=self.mapping.name)
         self.feedback.set_gait(self._gait)
         return self.feedback
 

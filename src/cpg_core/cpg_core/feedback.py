@@ -43,6 +43,8 @@ class FeedbackConfig:
     max_rate_fraction: float = 0.5
     liftoff_phase_cycles: Mapping[str, Mapping[str, float]] = field(
         default_factory=lambda: {"default": {"front": 0.75, "hind": 0.25}})
+    # a mapping profile's own lift-off phases (phase.mappings.<name>.liftoff_phase_cycles), where it has them
+    liftoff_phase_cycles_by_mapping: Mapping[str, Mapping[str, Mapping[str, float]]] = field(default_factory=dict)
     roll_gain: Mapping[str, float] = field(default_factory=lambda: dict.fromkeys(ROLES, 0.0))
     roll_rate_gain: Mapping[str, float] = field(default_factory=lambda: dict.fromkeys(ROLES, 0.0))
     pitch_gain: Mapping[str, float] = field(default_factory=lambda: dict.fromkeys(ROLES, 0.0))
@@ -59,6 +61,10 @@ class FeedbackConfig:
         return replace(self, sigma_rad_s=self.sigma_rad_s * phase, roll_gain=times(self.roll_gain),
                        roll_rate_gain=times(self.roll_rate_gain), pitch_gain=times(self.pitch_gain),
                        pitch_rate_gain=times(self.pitch_rate_gain))
+
+    def liftoff_table(self, mapping: str | None) -> Mapping[str, Mapping[str, float]]:
+        """The lift-off phases per gait (and `default`) for a mapping profile: its own, else the common ones."""
+        return self.liftoff_phase_cycles_by_mapping.get(mapping or "", self.liftoff_phase_cycles)
 
     @property
     def posture_gains(self) -> tuple[Mapping[str, float], ...]:
@@ -82,6 +88,13 @@ def _liftoff(where: str, value: Any) -> dict[str, dict[str, float]]:
     return out
 
 
+def _liftoff_by_mapping(where: str, value: Any) -> dict[str, dict[str, dict[str, float]]]:
+    if not isinstance(value, Mapping) or not all(isinstance(v, Mapping) and set(v) == {"liftoff_phase_cycles"}
+                                                 for v in value.values()):
+        raise CpgConfigError(where, value, "a mapping of mapping profile names to {liftoff_phase_cycles: ...}")
+    return {str(m): _liftoff(f"{where}.{m}.liftoff_phase_cycles", v["liftoff_phase_cycles"]) for m, v in value.items()}
+
+
 def feedback_config_from_dict(data: Mapping[str, Any], where: str = "feedback") -> FeedbackConfig:
     """Validate a feedback config (the content of config/feedback.yaml)."""
     if not isinstance(data, Mapping):
@@ -102,6 +115,7 @@ def feedback_config_from_dict(data: Mapping[str, Any], where: str = "feedback") 
                                  hi_open=True),
         liftoff_phase_cycles=_liftoff(f"{where}.phase.liftoff_phase_cycles",
                                       phase.get("liftoff_phase_cycles", {"default": {"front": 0.75, "hind": 0.25}})),
+        liftoff_phase_cycles_by_mapping=_liftoff_by_mapping(f"{where}.phase.mappings", phase.get("mappings", {})),
         roll_gain=_role_gains(f"{where}.posture.roll_gain", posture.get("roll_gain", {})),
         roll_rate_gain=_role_gains(f"{where}.posture.roll_rate_gain", posture.get("roll_rate_gain", {})),
         pitch_gain=_role_gains(f"{where}.posture.pitch_gain", posture.get("pitch_gain", {})),
@@ -155,8 +169,10 @@ class TermStatus:
 class SensoryFeedback:
     """The feedback state of one controller (profile order of legs and joints). See the module docstring."""
 
-    def __init__(self, profile: RobotProfile, config: FeedbackConfig | str | os.PathLike = "feedback.yaml") -> None:
+    def __init__(self, profile: RobotProfile, config: FeedbackConfig | str | os.PathLike = "feedback.yaml",
+                 mapping: str | None = None) -> None:
         self.profile = profile
+        self.mapping = mapping                   # the controller's mapping profile: whose lift-off phases apply
         self.legs = profile.legs
         n = len(profile.joints)
         self._leg_of = np.array([self.legs.index(j.leg) for j in profile.joints])
@@ -194,10 +210,15 @@ class SensoryFeedback:
         self.set_gait(self._gait)
 
     def set_gait(self, gait: str) -> None:
-        table = self.config.liftoff_phase_cycles
+        table = self.config.liftoff_table(self.mapping)
         ends = table.get(gait, table["default"])
         self._gait = gait
         self._psi = TWO_PI * np.where(self._front, ends["front"], ends["hind"])
+
+    @property
+    def liftoff_phases(self) -> dict[str, float]:
+        """The lift-off phase psi (cycles) per leg in force: the controller's mapping's own, for its gait."""
+        return {leg: float(p / TWO_PI) for leg, p in zip(self.legs, self._psi)}
 
     def set_enabled(self, enabled: bool) -> None:
         """Switch every term on or off (the weights fade over fade_s either way)."""

@@ -61,12 +61,6 @@ def _path_points(where: str, spec: Any) -> tuple[tuple[float, float], ...]:
     return tuple((_num(where, p[0], 0.0), _num(where, p[1], -3.0, 3.0)) for p in spec)
 
 
-def _paths_by_mapping(where: str, spec: Any) -> dict[str, tuple[tuple[float, float], ...]]:
-    if not isinstance(spec, Mapping):
-        raise CpgConfigError(where, spec, "a mapping of mapping profile names -> [frequency Hz, stride] points")
-    return {str(m): _path_points(f"{where}.{m}", points) for m, points in spec.items()}
-
-
 def _weights(where: str, spec: Any) -> dict[str, float]:
     if not isinstance(spec, Mapping) or set(spec) - set(ROLES):
         raise CpgConfigError(where, spec, f"a mapping of joint roles {list(ROLES)} -> weight")
@@ -110,12 +104,6 @@ class GaitSteering:
     # roles whose turn weight is a schedule over the gait frequency (linear between knots, clamped beyond; their
     # entry in turn_weights is the weight at the first knot)
     turn_weight_schedules: Mapping[str, Schedule] = field(default_factory=dict)
-    # the speed path of particular mapping profiles (`path_by_mapping`), where theirs differs from `path`
-    paths_by_mapping: Mapping[str, tuple[tuple[float, float], ...]] = field(default_factory=dict)
-
-    def path_for(self, mapping: str) -> tuple[tuple[float, float], ...]:
-        """The speed path sim_speed_map measures for this gait with the mapping profile ``mapping``."""
-        return self.paths_by_mapping.get(mapping, self.path)
 
     def turn_weights_at(self, frequency_hz: float | None) -> Mapping[str, float]:
         """The turn weights where the gait runs at frequency_hz (None: the constant ones)."""
@@ -172,7 +160,24 @@ def _gait_heading(where: str, spec: Any, base: HeadingGains) -> HeadingGains | N
     return replace(base, **{k: _num(f"{where}.{k}", v, 0.0) for k, v in spec.items()})
 
 
-def load_steering_config(name: str | os.PathLike = "steering.yaml") -> SteeringConfig:
+MAPPING_OVERRIDE_KEYS = ("path", "max_differential", "coefficient_range")   # a gait may set these per mapping
+
+
+def _for_mapping(where: str, gait: Mapping[str, Any], mapping: str | None) -> dict[str, Any]:
+    """A gait's steering section with its ``mappings.<mapping>`` overrides applied (every entry validated)."""
+    overrides = gait.get("mappings", {}) or {}
+    if not isinstance(overrides, Mapping):
+        raise CpgConfigError(where, overrides, "a mapping of mapping profile names -> steering keys")
+    for name, keys in overrides.items():
+        if not isinstance(keys, Mapping) or not keys or set(keys) - set(MAPPING_OVERRIDE_KEYS):
+            raise CpgConfigError(f"{where}.{name}", keys, f"a mapping with keys among {list(MAPPING_OVERRIDE_KEYS)}")
+    out = {k: v for k, v in gait.items() if k != "mappings"}
+    out.update(overrides.get(mapping, {}) if mapping is not None else {})
+    return out
+
+
+def load_steering_config(name: str | os.PathLike = "steering.yaml", mapping: str | None = None) -> SteeringConfig:
+    """config/steering.yaml; ``mapping``: with each gait's overrides for that mapping profile (``mappings``)."""
     data = load_yaml(name)
     lim, stride, hd = data["limits"], data["stride"], data["heading"]
     max_differential = _num("stride.max_differential", stride["max_differential"], 0.0, 2.0)
@@ -186,15 +191,15 @@ def load_steering_config(name: str | os.PathLike = "steering.yaml") -> SteeringC
                            _num("heading.max_integral_rad_s", hd["max_integral_rad_s"], 0.0),
                            _num("heading.filter_s", hd["filter_s"], 0.0))
     gaits = {}
-    for g, s in data["gaits"].items():
+    for g, section in data["gaits"].items():
+        s = _for_mapping(f"gaits.{g}.mappings", section, mapping)
         turn, turn_schedules = _turn_weights(f"gaits.{g}.turn_weights", s["turn_weights"])
         gaits[str(g)] = GaitSteering(
             _weights(f"gaits.{g}.stride_weights", s["stride_weights"]), turn,
             _path_points(f"gaits.{g}.path", s["path"]),
             _num(f"gaits.{g}.max_differential", s.get("max_differential", max_differential), 0.0, 2.0),
             _pair(f"gaits.{g}.coefficient_range", s.get("coefficient_range", coefficient_range)),
-            _gait_heading(f"gaits.{g}.heading", s.get("heading"), heading), turn_schedules,
-            _paths_by_mapping(f"gaits.{g}.path_by_mapping", s.get("path_by_mapping", {})))
+            _gait_heading(f"gaits.{g}.heading", s.get("heading"), heading), turn_schedules)
     return SteeringConfig(
         linear_x_mps=_pair("limits.linear_x_mps", lim["linear_x_mps"]),
         angular_z_rad_s=_pair("limits.angular_z_rad_s", lim["angular_z_rad_s"]),

@@ -44,7 +44,7 @@ class CmdVelInput:
         self.feedback_source = str(params["feedback"])
         if self.feedback_source not in FEEDBACK_SOURCES:
             raise CpgConfigError("feedback", self.feedback_source, f"one of {list(FEEDBACK_SOURCES)}")
-        cfg = load_steering_config(params["steering_file"])
+        cfg = load_steering_config(params["steering_file"], mapping=mapping)
         self.steered = SteeredController(ctrl, steering_for(mapping, cfg, ctrl.profile))
         self.command: Optional[tuple[float, float]] = None     # (linear.x, angular.z) in force
         self._last_command_ns = 0

@@ -35,7 +35,7 @@ class DriveSession:
     """Applies a Drive to the controller once per control tick and records commands and steering outputs."""
 
     def __init__(self, drive: Drive, ctrl: LocomotionController, mapping_name: str) -> None:
-        cfg = load_steering_config(drive.steering_config)
+        cfg = load_steering_config(drive.steering_config, mapping=mapping_name)
         maps = drive.speed_map if drive.speed_map is not None else load_speed_map(mapping_name, cfg)
         self.drive = drive
         self.ctrl = ctrl

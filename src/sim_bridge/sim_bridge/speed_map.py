@@ -69,6 +69,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--update", action="store_true",
                         help="keep the other gaits of an existing --out file (each gait records its command)")
     args = parser.parse_args(argv)
+    cfg = load_steering_config(mapping=args.mapping)   # with the mapping's own paths (steering.yaml `mappings`)
     sim = AiboSim(friction=args.friction)
     command = "sim_speed_map " + " ".join(sys.argv[1:] if argv is None else argv)
     stamp = f"{command} on {_dt.date.today().isoformat()}"
@@ -79,7 +80,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         for gait in args.gaits:
             points = []
-            for f, s in cfg.for_gait(gait).path_for(args.mapping):
+            for f, s in cfg.for_gait(gait).path:
                 p = measure_point(gait, args.mapping, f, s, args.duration, args.turn_differential, args.friction, sim)
                 print(f"# {gait} {f:.2f} Hz stride {s:.2f}: {p['speed_mps']:+.3f} m/s (heading held "
                       f"{p['heading_held_deg']:+.1f} deg), yaw gain {p['yaw_gain_rad_s']:+.3f} rad/s"
