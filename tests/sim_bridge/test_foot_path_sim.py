@@ -21,11 +21,12 @@ def test_the_foot_path_trot_lands_on_its_pattern_and_stays_level():
     assert min(m.duty_factor.values()) > 0.4
 
 
-def test_the_swaying_foot_path_walk_lands_on_its_pattern_and_stays_level():
-    """The walk leans away from each swinging foot (sway_m); at 2 Hz and amplitude 0.8 it lands within 0.01-0.03
-    cycle in the 30 s grid at every friction (grid floor 0.05)."""
-    m = run_gait("walk", 10.0, mapping="sim_feet", amplitude=0.8, warmup_s=3.0)
-    assert not m.fell and m.forward_speed_mps > 0.08, m.forward_speed_mps
+@pytest.mark.parametrize("frequency_hz, amplitude, min_speed", [(2.0, 0.8, 0.08), (1.5, 1.0, 0.06)])
+def test_the_foot_path_walk_lands_on_its_pattern_and_stays_level(frequency_hz, amplitude, min_speed):
+    """The walk is tuned per frequency (its 1.5 Hz knot once landed its hind feet 0.08-0.13 cycle early); at
+    2 Hz / amplitude 0.8 and 1.5 Hz / 1.0 it lands within 0.03 cycle in the 30 s grid at every friction (floor 0.05)."""
+    m = run_gait("walk", 10.0, mapping="sim_feet", frequency_hz=frequency_hz, amplitude=amplitude, warmup_s=3.0)
+    assert not m.fell and m.forward_speed_mps > min_speed, m.forward_speed_mps
     assert m.max_lag_error < 0.05, (m.footfall_lag, m.expected_lag)
     assert math.degrees(max(m.roll_rms_rad, m.pitch_rms_rad)) < 4.0
 

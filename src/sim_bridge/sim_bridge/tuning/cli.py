@@ -48,7 +48,8 @@ def build_parser() -> argparse.ArgumentParser:
                                      "default: a journal file in the report folder")
     p.add_argument("--frequency", type=float,
                    help="tune only the slice at this commanded frequency (one of the conditions' frequencies): its "
-                        "conditions, and each frequency schedule's knot there; study name <study>_f<F>")
+                        "conditions, and each frequency schedule's knot there; study name <study>_f<F> (the name "
+                        "assemble_mapping looks for), or --study's as given")
     p.add_argument("--study", help="study name (default: the tuning file's `study`)")
     p.add_argument("--report", help="report folder (default reports/tuning/<study>)")
     p.add_argument("--output", help="mapping YAML to write (default config/mapping_<output_mapping>.yaml)")
