@@ -29,6 +29,10 @@
 # - pace: `tune_gait pace_feet --study pace_feet_sway` (281 trials, 10 min, sway_m in 15-45 mm, duty 0.5-0.7;
 #   trial 156: worst lag error 0.131 cycle, roll/pitch RMS <= 4.6 deg over the 12 corner conditions, forward in
 #   every one). Without sway every pace candidate went backwards.
+#   Those are its 2 and 2.5 Hz knots. Its 1.5 Hz knot: `tune_gait pace_feet --frequency 1.5` (pace_feet.yaml
+#   with frequency knots and amplitude 0.8 / 1.0 / 1.2 x friction 0.6 / 1.2; 352 trials, 10 min, none feasible),
+#   trial 275 (worst lag error 0.020 cycle, roll RMS 4.6 deg), joined by `assemble_mapping pace_feet --base
+#   sim_feet --trial pace_feet_f1.5=275`: the 30 s grid's 1.5 Hz cells all on the pattern (1 of 9 before).
 # - bound: `tune_gait bound_feet --study bound_feet_sway` (163 trials, 10 min, sway_m in 10-45 mm, duty 0.5-0.8;
 #   trial 18: forward in all 12 corner conditions, worst lag error 0.149 cycle, pitch RMS <= 7.8 deg). The
 #   untuned bound went backwards everywhere.
@@ -117,14 +121,21 @@ gaits:
   pace:
     frequency_hz: 2.0
     foot_path:
-      duty_factor: 0.6868
-      step_length_m: 0.0763
-      ground_press_m: 0.0066
-      lift_exponent: 3.5321
-      lateral_m: 0.044
-      sway_m: 0.0216
-      front: {step_height_m: 0.0171, stance_height_m: 0.1037, neutral_x_m: 0.0322}
-      hind: {step_height_m: 0.0172, stance_height_m: 0.1105, neutral_x_m: -0.0181, touchdown_phase_cycles: 0.087}
+      duty_factor: {frequency_hz: [1.5, 2.0, 2.5], values: [0.6685, 0.6868, 0.6868]}
+      step_length_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0756, 0.0763, 0.0763]}
+      ground_press_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.002, 0.0066, 0.0066]}
+      lift_exponent: {frequency_hz: [1.5, 2.0, 2.5], values: [2.8957, 3.5321, 3.5321]}
+      lateral_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0364, 0.044, 0.044]}
+      sway_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0255, 0.0216, 0.0216]}
+      front:
+        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0205, 0.0171, 0.0171]}
+        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0897, 0.1037, 0.1037]}
+        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0349, 0.0322, 0.0322]}
+      hind:
+        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0434, 0.0172, 0.0172]}
+        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.093, 0.1105, 0.1105]}
+        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [-0.043, -0.0181, -0.0181]}
+        touchdown_phase_cycles: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0136, 0.087, 0.087]}
   bound:
     frequency_hz: 2.0
     foot_path:
