@@ -33,6 +33,9 @@
 #   with frequency knots and amplitude 0.8 / 1.0 / 1.2 x friction 0.6 / 1.2; 352 trials, 10 min, none feasible),
 #   trial 275 (worst lag error 0.020 cycle, roll RMS 4.6 deg), joined by `assemble_mapping pace_feet --base
 #   sim_feet --trial pace_feet_f1.5=275`: the 30 s grid's 1.5 Hz cells all on the pattern (1 of 9 before).
+#   Its 2 Hz knot: `tune_gait pace_feet --frequency 2.0` (309 trials, 9 min, none feasible), trial 11 (worst lag
+#   error 0.055 cycle, roll 4.7 deg; `--trial pace_feet_f2=11`): 25 of 27 cells of the 30 s grid on the pattern.
+#   The 2.5 Hz knot keeps trial 156.
 # - bound: `tune_gait bound_feet --study bound_feet_sway` (163 trials, 10 min, sway_m in 10-45 mm, duty 0.5-0.8;
 #   trial 18: forward in all 12 corner conditions, worst lag error 0.149 cycle, pitch RMS <= 7.8 deg). The
 #   untuned bound went backwards everywhere.
@@ -121,21 +124,21 @@ gaits:
   pace:
     frequency_hz: 2.0
     foot_path:
-      duty_factor: {frequency_hz: [1.5, 2.0, 2.5], values: [0.6685, 0.6868, 0.6868]}
-      step_length_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0756, 0.0763, 0.0763]}
-      ground_press_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.002, 0.0066, 0.0066]}
-      lift_exponent: {frequency_hz: [1.5, 2.0, 2.5], values: [2.8957, 3.5321, 3.5321]}
-      lateral_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0364, 0.044, 0.044]}
-      sway_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0255, 0.0216, 0.0216]}
+      duty_factor: {frequency_hz: [1.5, 2.0, 2.5], values: [0.6865, 0.6945, 0.6868]}
+      step_length_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0756, 0.0621, 0.0763]}
+      ground_press_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0021, 0.0065, 0.0066]}
+      lift_exponent: {frequency_hz: [1.5, 2.0, 2.5], values: [3.0988, 4.6062, 3.5321]}
+      lateral_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0439, 0.0435, 0.044]}
+      sway_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0177, 0.0286, 0.0216]}
       front:
-        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0205, 0.0171, 0.0171]}
-        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0897, 0.1037, 0.1037]}
-        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0349, 0.0322, 0.0322]}
+        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0183, 0.0246, 0.0171]}
+        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0899, 0.1028, 0.1037]}
+        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0388, 0.0352, 0.0322]}
       hind:
-        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0434, 0.0172, 0.0172]}
-        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.093, 0.1105, 0.1105]}
-        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [-0.043, -0.0181, -0.0181]}
-        touchdown_phase_cycles: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0136, 0.087, 0.087]}
+        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0521, 0.0309, 0.0172]}
+        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0887, 0.107, 0.1105]}
+        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [-0.0528, -0.0262, -0.0181]}
+        touchdown_phase_cycles: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0147, 0.0175, 0.087]}
   bound:
     frequency_hz: 2.0
     foot_path:
