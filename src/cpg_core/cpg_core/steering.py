@@ -172,7 +172,7 @@ def _for_mapping(where: str, gait: Mapping[str, Any], mapping: str | None) -> di
         if not isinstance(keys, Mapping) or not keys or set(keys) - set(MAPPING_OVERRIDE_KEYS):
             raise CpgConfigError(f"{where}.{name}", keys, f"a mapping with keys among {list(MAPPING_OVERRIDE_KEYS)}")
     out = {k: v for k, v in gait.items() if k != "mappings"}
-    out.update(overrides.get(mapping, {}) if mapping is not None else {})
+    out.update(overrides.get(mapping, {}))
     return out
 
 

@@ -58,10 +58,9 @@ def measure_point(gait: str, mapping: str, frequency_hz: float, stride: float, d
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    cfg = load_steering_config()
     parser = argparse.ArgumentParser(description="Measure the speed map of the steerable gaits in the simulator.")
     parser.add_argument("--mapping", default=runner_defaults()["mapping"])
-    parser.add_argument("--gaits", nargs="+", default=sorted(cfg.gaits))
+    parser.add_argument("--gaits", nargs="+", default=None, help="default: every steerable gait")
     parser.add_argument("--duration", type=float, default=8.0, help="simulated s per run (3 s warm-up)")
     parser.add_argument("--turn-differential", type=float, default=0.25)
     parser.add_argument("--friction", type=float, default=None)
@@ -70,6 +69,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                         help="keep the other gaits of an existing --out file (each gait records its command)")
     args = parser.parse_args(argv)
     cfg = load_steering_config(mapping=args.mapping)   # with the mapping's own paths (steering.yaml `mappings`)
+    gaits_to_measure = args.gaits or sorted(cfg.gaits)
     sim = AiboSim(friction=args.friction)
     command = "sim_speed_map " + " ".join(sys.argv[1:] if argv is None else argv)
     stamp = f"{command} on {_dt.date.today().isoformat()}"
@@ -78,7 +78,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         with open(args.out, encoding="utf-8") as existing:
             gaits = dict((yaml.safe_load(existing) or {}).get("gaits", {}))
     try:
-        for gait in args.gaits:
+        for gait in gaits_to_measure:
             points = []
             for f, s in cfg.for_gait(gait).path:
                 p = measure_point(gait, args.mapping, f, s, args.duration, args.turn_differential, args.friction, sim)
