@@ -169,13 +169,14 @@ def main(argv: list[str] | None = None) -> int:
 
 def report(rec: Recording, plan: list[Step], out: Path, args: argparse.Namespace, exit_codes: dict[str, int]) -> int:
     from demo_report import write_report  # matplotlib is imported only once the run is over
-    summary = write_report(rec, plan, out, bridge=args.bridge, exit_codes=exit_codes,
-                           settle_s=settle_seconds(args.plan, args.time_scale), profile=args.profile)
+    settle_s = settle_seconds(args.plan, args.time_scale)
+    summary = write_report(rec, plan, out, bridge=args.bridge, exit_codes=exit_codes, settle_s=settle_s,
+                           profile=args.profile)
     print(summary["table"])
     print(f"\nReport: {out}/summary.md  (plots: {', '.join(summary['plots'])})")
     if args.render and args.bridge == "sim":
         from demo_render import render_films
-        summary["json"]["films"] = render_films(rec, out, args.profile)
+        summary["json"]["films"] = render_films(rec, out, args.profile, settle_s)
     (out / "summary.json").write_text(json.dumps(summary["json"], indent=2))
     bad = {k: v for k, v in exit_codes.items() if v != 0}
     if bad:

@@ -42,6 +42,8 @@ class Recording:
     odom_quat: list[list[float]] = field(default_factory=list)
     contact_t: list[float] = field(default_factory=list)
     contacts: list[list[bool]] = field(default_factory=list)
+    cpg_t: list[float] = field(default_factory=list)
+    cpg_phase: list[float] = field(default_factory=list)   # the first oscillator's phase (rad, wrapped), cpg/state
     marks: list[tuple[float, Step, float]] = field(default_factory=list)  # (graph time, step, frequency_hz after)
     resets: list[float] = field(default_factory=list)   # graph times the fallen robot was put back (sim reset)
 
@@ -73,6 +75,7 @@ class Recorder:
         self._state_names: list[str] | None = None
         node.create_subscription(JointState, "joint_targets", self._on_targets, 50)
         node.create_subscription(JointState, "joint_states", self._on_states, qos_profile_sensor_data)
+        node.create_subscription(JointState, "cpg/state", self._on_cpg_state, 50)
         if bridge == "sim":
             node.create_subscription(Odometry, "odom", self._on_odom, qos_profile_sensor_data)
             node.create_subscription(JointState, "foot_contacts", self._on_contacts, qos_profile_sensor_data)
@@ -97,6 +100,12 @@ class Recorder:
             self.rec.state_power.append(float(np.sum(np.abs(np.asarray(msg.effort) * np.asarray(msg.velocity)))))
         else:
             self.rec.state_power.append(float("nan"))
+
+    def _on_cpg_state(self, msg: JointState) -> None:
+        # The oscillator frequency in force: cmd_vel sets it without touching the frequency_hz parameter.
+        if msg.position:
+            self.rec.cpg_t.append(_stamp(msg))
+            self.rec.cpg_phase.append(float(msg.position[0]))
 
     def _on_odom(self, msg: Odometry) -> None:
         p, o = msg.pose.pose.position, msg.pose.pose.orientation

@@ -20,7 +20,8 @@ def _slug(text: str) -> str:
     return "".join(c if c.isalnum() else "_" for c in text).strip("_")
 
 
-def render_films(rec: Recording, out: Path, profile: str | None = None) -> list[dict[str, Any]]:
+def render_films(rec: Recording, out: Path, profile: str | None = None,
+                 settle_s: float = 0.0) -> list[dict[str, Any]]:
     """Write out/render/<k>_<command>.gif and .png per segment; one row per segment (paths, frames, sizes)."""
     from sim_bridge.render import RobotRenderer, film_times, render_settings, snapshots_at, write_gif, write_sheet
     from cpg_node_kit.parameters import load_defaults
@@ -29,7 +30,7 @@ def render_films(rec: Recording, out: Path, profile: str | None = None) -> list[
         return []
     settings = render_settings()
     film = settings["film"]
-    segs = segments(rec, float(a["odom_t"][-1]))
+    segs = segments(rec, float(a["odom_t"][-1]), settle_s)
     t0 = segs[0].start if segs else 0.0
     rows = []
     start = time.perf_counter()

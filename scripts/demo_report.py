@@ -32,7 +32,20 @@ class Segment:
     command: str
 
 
-def segments(rec: Recording, end_t: float) -> list[Segment]:
+def measured_frequency(rec: Recording, start: float, end: float) -> float | None:
+    """Mean oscillator frequency (Hz) over [start, end) from cpg/state's unwrapped phase, or None without data."""
+    t, phase = np.asarray(rec.cpg_t, dtype=float), np.asarray(rec.cpg_phase, dtype=float)
+    inside = (t >= start) & (t < end)
+    if np.count_nonzero(inside) < 2:
+        return None
+    cycles = np.unwrap(phase[inside]) / (2.0 * math.pi)
+    span = t[inside][-1] - t[inside][0]
+    return float((cycles[-1] - cycles[0]) / span) if span > 0 else None
+
+
+def segments(rec: Recording, end_t: float, settle_s: float = 0.0) -> list[Segment]:
+    """The run cut at its commands. A segment's frequency is the one the CPG ran at after settle_s (cmd_vel
+    drives the frequency without the parameter); recordings without cpg/state fall back to `frequency_hz`."""
     out: list[Segment] = []
     gait = None
     for t, step, frequency in rec.marks:
@@ -40,6 +53,10 @@ def segments(rec: Recording, end_t: float) -> list[Segment]:
         if out:
             out[-1].end = t
         out.append(Segment(gait, t, end_t, frequency, step.label))
+    for seg in out:
+        measured = measured_frequency(rec, seg.start + min(settle_s, 0.5 * (seg.end - seg.start)), seg.end)
+        if measured is not None and measured > 0.0:
+            seg.frequency_hz = measured
     return out
 
 
@@ -253,7 +270,7 @@ def write_report(rec: Recording, plan: list[Step], out: Path, bridge: str,
                  exit_codes: dict[str, int], settle_s: float, profile: str | None = None) -> dict[str, Any]:
     out.mkdir(parents=True, exist_ok=True)
     end_t = rec.target_t[-1] if rec.target_t else 0.0
-    segs = segments(rec, end_t)
+    segs = segments(rec, end_t, settle_s)
     t0 = segs[0].start if segs else 0.0
     plots = [plot_joints(rec, segs, out, t0, profile)] if rec.target_t else []
     ok = bool(rec.target_t) and bool(rec.state_t)
