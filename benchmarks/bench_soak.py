@@ -119,6 +119,14 @@ def unexplained(cpg_gaps: list, bare_gaps: list) -> list:
     return [g for g in cpg_gaps if not _overlaps(g, bare_gaps)]
 
 
+def containing(gap_list: list, times_s: list[float], slack_s: float = 0.0) -> int:
+    """How many gaps hold one of the times (within slack_s of their ends): what the node was doing then."""
+    t = np.sort(np.asarray(times_s, dtype=float))
+    if t.size == 0:
+        return 0
+    return sum(bool(np.any((t >= a - slack_s) & (t <= b + slack_s))) for a, b in gap_list)
+
+
 class Graph:
     """The processes of the soak, started as `ros2 run` would."""
 
@@ -166,6 +174,7 @@ class Graph:
 def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_priority: int = 0) -> dict:
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
+    from diagnostic_msgs.msg import DiagnosticArray
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from sensor_msgs.msg import JointState
     from std_msgs.msg import Float64, String
@@ -191,6 +200,10 @@ def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_pr
     qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
     for key, topic in (("cpg", "joint_targets"), ("bare", "bare/joint_targets")):
         node.create_subscription(JointState, topic, record(key), qos, raw=True)
+    # cpg_node's other work, to tell what it was doing in a gap: its /diagnostics publishes and our commands
+    diagnostics_ns, commands_ns = array("q"), array("q")
+    node.create_subscription(DiagnosticArray, "/diagnostics",
+                             lambda _m, info: diagnostics_ns.append(info["source_timestamp"]), 10, raw=True)
     recorder_scheduling = set_fifo_priority(max(realtime_priority - 10, 1) if realtime_priority else 0)
     pubs = {"gait": node.create_publisher(String, "cpg/gait", 10),
             "frequency": node.create_publisher(Float64, "cpg/frequency", 10),
@@ -212,6 +225,7 @@ def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_pr
                 next_command += command_period_s
                 kind, value = COMMANDS[commands_sent % len(COMMANDS)]
                 pubs[kind].publish(String(data=value) if kind == "gait" else Float64(data=float(value)))
+                commands_ns.append(time.time_ns())   # the same clock as DDS source timestamps
                 commands_sent += 1
             executor.spin_once(timeout_sec=0.01)
         alive = {name: os.path.exists(f"/proc/{pid}") for name, pid in pids.items()}
@@ -243,6 +257,9 @@ def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_pr
         "gap_limit_ms": limit * 1e3,
         "cpg_gaps": len(cpg_gaps), "bare_gaps": len(bare_gaps), "cpg_gaps_not_in_bare": len(bad),
         "cpg_gaps_not_in_bare_ms": [round((b - a) * 1e3, 2) for a, b in bad[:50]],
+        "cpg_gaps_not_in_bare_holding": {
+            "diagnostics_publish": containing(bad, [t * 1e-9 for t in diagnostics_ns]),
+            "command_within_5ms": containing(bad, [t * 1e-9 for t in commands_ns], slack_s=0.005)},
         "cpg_gap_max_ms": max(((b - a) * 1e3 for a, b in cpg_gaps), default=0.0),
         "bare_gap_max_ms": max(((b - a) * 1e3 for a, b in bare_gaps), default=0.0),
         "goals": {"rss_growth_below_1pct": worst_rss < GOAL_GROWTH, "fd_growth_below_1pct": worst_fds < GOAL_GROWTH,
@@ -274,7 +291,9 @@ def table(r: dict) -> str:
     rows.append(f"expected ~{r['messages_expected']} messages a stream; gap limit {r['gap_limit_ms']:.0f} ms "
                 f"(between messages with consecutive sequence numbers). cpg gaps the bare publisher does not show: "
                 f"{r['cpg_gaps_not_in_bare']} {r['cpg_gaps_not_in_bare_ms'][:10]}; beside a stretch of the bare "
-                f"stream the recorder missed (undecided): {r['cpg_gaps_undecided']}")
+                f"stream the recorder missed (undecided): {r['cpg_gaps_undecided']}; of those not in the bare "
+                f"stream, holding a /diagnostics publish: {r['cpg_gaps_not_in_bare_holding']['diagnostics_publish']}"
+                f", within 5 ms of a command: {r['cpg_gaps_not_in_bare_holding']['command_within_5ms']}")
     rows.append(f"scheduling: both publishers realtime_priority {r['realtime_priority']} (0: normal), recorder "
                 f"{r['recorder_scheduling']}")
     rows.append(f"{r['commands_sent']} commands in {r['duration_s']:.0f} s; goals: " +

@@ -34,3 +34,11 @@ def test_a_cpg_gap_beside_a_bare_stretch_the_recorder_missed_is_undecided_not_ex
     assert bench_soak.unexplained(cpg, [(0.105, 0.112)]) == []          # the bare publisher paused too
     assert bench_soak.unexplained(cpg, [(0.200, 0.210)]) == cpg
     assert bench_soak._overlaps(cpg[0], [(0.090, 0.101)])                # bare not observed there
+
+
+def test_gaps_are_attributed_to_what_the_node_did_in_them():
+    gaps = [(0.100, 0.110), (0.500, 0.507), (0.900, 0.906)]
+    assert bench_soak.containing(gaps, [0.104, 0.2, 0.9055]) == 2        # a /diagnostics publish inside two
+    assert bench_soak.containing(gaps, [0.512]) == 0
+    assert bench_soak.containing(gaps, [0.512], slack_s=0.005) == 1     # a command just after the gap
+    assert bench_soak.containing(gaps, []) == 0

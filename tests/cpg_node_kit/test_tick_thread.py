@@ -84,3 +84,17 @@ def test_the_period_can_change_while_running():
     loop.set_period(0.001)
     wait_until(lambda: len(ticks) >= 50, timeout_s=10.0, what="ticks at the new period")
     loop.stop()
+
+
+def test_the_loop_gets_the_gil_within_half_a_millisecond():
+    # With Python's default 5 ms switch interval, the executor thread's Python work delays a 1 kHz tick 5 periods.
+    import sys
+    before = sys.getswitchinterval()
+    try:
+        sys.setswitchinterval(0.005)
+        loop = TickThread(0.001, lambda: None, on_error=pytest.fail)
+        loop.start()
+        loop.stop()
+        assert sys.getswitchinterval() <= TickThread.SWITCH_INTERVAL_S == 0.0005
+    finally:
+        sys.setswitchinterval(before)

@@ -12,6 +12,7 @@ Only for wall-clock time: under ``use_sim_time`` a node keeps its executor timer
 """
 from __future__ import annotations
 
+import sys
 import threading
 import time
 from contextlib import contextmanager
@@ -60,7 +61,12 @@ class TickThread:
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, name=name, daemon=True)
 
+    # The executor's Python work holds the GIL for up to the switch interval (default 5 ms) before a waiting
+    # tick gets it: 5 periods at 1 kHz. As sim_node and aibo_node do, hand it over within 0.5 ms.
+    SWITCH_INTERVAL_S = 0.0005
+
     def start(self) -> None:
+        sys.setswitchinterval(min(sys.getswitchinterval(), self.SWITCH_INTERVAL_S))
         self._thread.start()
 
     def set_period(self, period_s: float) -> None:
