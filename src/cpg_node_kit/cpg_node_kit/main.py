@@ -1,6 +1,7 @@
 """`run_node`: the one main() of every node (start, spin, stop on SIGINT/SIGTERM, clean destroy, exit code)."""
 from __future__ import annotations
 
+import gc
 import traceback
 from typing import Callable, Optional, Sequence, TypeVar
 
@@ -60,6 +61,10 @@ def run_node(name: str, factory: Callable[[], N], *, args: Optional[Sequence[str
         executor = SingleThreadedExecutor() if ticker is None else SerializedExecutor(ticker.lock)
         executor.add_node(node)
         node.create_timer(WAKE_PERIOD_S, lambda: None, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        # The start-up objects (modules, configuration, the node) live as long as the process: out of the
+        # collector's way, whose full passes over them cost ~20 ms on a 2-core VM (20 periods of a 1 kHz loop).
+        gc.collect()
+        gc.freeze()
         if start is not None and not STOP.requested:
             start(node)
         if ticker is not None and not STOP.requested:
