@@ -38,7 +38,15 @@
 #   The 2.5 Hz knot keeps trial 156.
 # - bound: `tune_gait bound_feet --study bound_feet_sway` (163 trials, 10 min, sway_m in 10-45 mm, duty 0.5-0.8;
 #   trial 18: forward in all 12 corner conditions, worst lag error 0.149 cycle, pitch RMS <= 7.8 deg). The
-#   untuned bound went backwards everywhere.
+#   untuned bound went backwards everywhere. Since 2026-12-24 its knots are slices of bound_feet.yaml
+#   (frequency knots, amplitude 0.8 / 1.0 / 1.2 x friction 0.6 / 1.2, 12 min each, none feasible):
+#   1.5 Hz trial 268 of bound_feet_f1.5 (292 trials; worst lag error 0.029 cycle, pitch RMS 4.3 deg, worst
+#   speed 0.038 m/s) and 2.5 Hz trial 228 of bound_feet_f2.5 (363 trials; 0.076 cycle, 4.3 deg, 0.020 m/s;
+#   the "closest" trial 59 went backwards at 0.116 m/s), joined by `assemble_mapping bound_feet --base sim_feet
+#   --trial ...`. The 2 Hz knot: trial 180 of a study on 14 s runs (a copy of bound_feet.yaml with
+#   conditions.duration_s 14 and study bound_feet_long, `--frequency 2.0`, 202 trials, 13 min; 0.051 cycle,
+#   5.3 deg, 0.021 m/s): on the 30 s grid's 2 Hz cells 7 of 9 on the pattern, against 3 of 9 for the 7 s
+#   study's trial 50 (0.062 cycle, 4.4 deg), whose lags drifted off at amplitude 1.0 after 7 s.
 # Schema: see cpg_core/foot_path.py (foot-path mappings) or mapping_paper.yaml (joint mappings); schedules: values at frequency knots, linear, clamped at the ends.
 name: sim_feet
 description: Foot-path mapping (task-space loci + inverse kinematics) for the simulated ERS-7
@@ -142,11 +150,18 @@ gaits:
   bound:
     frequency_hz: 2.0
     foot_path:
-      duty_factor: 0.742
-      step_length_m: 0.0574
-      ground_press_m: 0.0017
-      lift_exponent: 3.1361
-      lateral_m: 0.0218
-      sway_m: 0.0399
-      front: {step_height_m: 0.0557, stance_height_m: 0.1094, neutral_x_m: 0.0421}
-      hind: {step_height_m: 0.0484, stance_height_m: 0.101, neutral_x_m: -0.0124, touchdown_phase_cycles: -0.0368}
+      duty_factor: {frequency_hz: [1.5, 2.0, 2.5], values: [0.7918, 0.7834, 0.736]}
+      step_length_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.035, 0.0311, 0.0416]}
+      ground_press_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0003, 0.0013, 0.0029]}
+      lift_exponent: {frequency_hz: [1.5, 2.0, 2.5], values: [2.2047, 7.1704, 4.1617]}
+      lateral_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.029, 0.031, 0.0224]}
+      sway_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0238, 0.0234, 0.0422]}
+      front:
+        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.055, 0.0419, 0.0191]}
+        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.1039, 0.1008, 0.1046]}
+        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0457, 0.0427, 0.0306]}
+      hind:
+        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0244, 0.0455, 0.0548]}
+        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.1022, 0.0934, 0.1102]}
+        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [-0.0103, -0.0089, -0.0333]}
+        touchdown_phase_cycles: {frequency_hz: [1.5, 2.0, 2.5], values: [-0.0877, -0.0788, 0.0395]}

@@ -1,6 +1,8 @@
 # Search space and conditions of `tune_gait bound_feet`: the bound's foot path in mapping_sim_feet.yaml
-# (cpg_core.foot_path; schema in src/sim_bridge/sim_bridge/tuning/space.py). One value per field over the whole
-# command range (no schedules): the locus is robot geometry, the CPG sets the timing.
+# (cpg_core.foot_path; schema in src/sim_bridge/sim_bridge/tuning/space.py). Every field is a schedule over the
+# commanded frequency with knots at the grid's frequencies, as in walk_feet.yaml, so one frequency can be tuned
+# alone (`tune_gait bound_feet --frequency 1.5`) and `assemble_mapping bound_feet --base sim_feet` joins the slices.
+# (The bound of 2026-12-23, trial 18 of study bound_feet_sway, was searched with one value per field.)
 # Bounds: the stance line 0.088-0.112 m under the hips keeps an 8 cm stride inside the 0.136 m reach; the
 # touchdown trim of the hind legs takes out a steady offset of their footfalls against the front ones.
 study: bound_feet
@@ -9,22 +11,35 @@ profile: aibo_ers7
 base_mapping: sim_feet
 output_mapping: bound_feet_tuned
 parameters:
-  - {name: duty_factor, path: gaits.bound.foot_path.duty_factor, low: 0.5, high: 0.8}
-  - {name: step_length, path: gaits.bound.foot_path.step_length_m, low: 0.03, high: 0.08}
-  - {name: ground_press, path: gaits.bound.foot_path.ground_press_m, low: 0.0, high: 0.01}
-  - {name: lift_exponent, path: gaits.bound.foot_path.lift_exponent, low: 2.0, high: 8.0}
-  - {name: lateral, path: gaits.bound.foot_path.lateral_m, low: 0.01, high: 0.045}
-  - {name: front_step_height, path: gaits.bound.foot_path.front.step_height_m, low: 0.015, high: 0.06}
-  - {name: hind_step_height, path: gaits.bound.foot_path.hind.step_height_m, low: 0.015, high: 0.06}
-  - {name: front_stance_height, path: gaits.bound.foot_path.front.stance_height_m, low: 0.088, high: 0.112}
-  - {name: hind_stance_height, path: gaits.bound.foot_path.hind.stance_height_m, low: 0.088, high: 0.112}
-  - {name: front_neutral_x, path: gaits.bound.foot_path.front.neutral_x_m, low: 0.0, high: 0.05}
-  - {name: hind_neutral_x, path: gaits.bound.foot_path.hind.neutral_x_m, low: -0.06, high: 0.0}
-  - {name: hind_touchdown_phase, path: gaits.bound.foot_path.hind.touchdown_phase_cycles, low: -0.1, high: 0.1}
-  - {name: sway, path: gaits.bound.foot_path.sway_m, low: 0.01, high: 0.045}
-conditions:                     # the grid's corners in amplitude and friction (its middle values lie in between)
-  frequency_hz: [1.5, 2.0, 2.5]
-  amplitude: [0.8, 1.2]
+  - {name: duty_factor, path: gaits.bound.foot_path.duty_factor, low: 0.5, high: 0.8,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: step_length, path: gaits.bound.foot_path.step_length_m, low: 0.03, high: 0.08,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: ground_press, path: gaits.bound.foot_path.ground_press_m, low: 0.0, high: 0.01,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: lift_exponent, path: gaits.bound.foot_path.lift_exponent, low: 2.0, high: 8.0,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: lateral, path: gaits.bound.foot_path.lateral_m, low: 0.01, high: 0.045,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: front_step_height, path: gaits.bound.foot_path.front.step_height_m, low: 0.015, high: 0.06,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: hind_step_height, path: gaits.bound.foot_path.hind.step_height_m, low: 0.015, high: 0.06,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: front_stance_height, path: gaits.bound.foot_path.front.stance_height_m, low: 0.088, high: 0.112,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: hind_stance_height, path: gaits.bound.foot_path.hind.stance_height_m, low: 0.088, high: 0.112,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: front_neutral_x, path: gaits.bound.foot_path.front.neutral_x_m, low: 0.0, high: 0.05,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: hind_neutral_x, path: gaits.bound.foot_path.hind.neutral_x_m, low: -0.06, high: 0.0,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: hind_touchdown_phase, path: gaits.bound.foot_path.hind.touchdown_phase_cycles, low: -0.1, high: 0.1,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+  - {name: sway, path: gaits.bound.foot_path.sway_m, low: 0.01, high: 0.045,
+     knots: {frequency_hz: [1.5, 2.0, 2.5]}}
+conditions:                     # the grid's amplitudes (the corners alone left the walk off its pattern at
+  frequency_hz: [1.5, 2.0, 2.5]   # amplitude 1.0) and its corner frictions
+  amplitude: [0.8, 1.0, 1.2]
   friction: [0.6, 1.2]
   mass_scale: [1.0]
   seeds: [0]
