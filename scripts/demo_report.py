@@ -87,7 +87,9 @@ def sim_metrics(rec: Recording, segs, settle_s: float, profile: str | None = Non
     for seg in segs:
         o = (a["odom_t"] >= seg.start) & (a["odom_t"] < seg.end)
         c = (a["contact_t"] >= seg.start) & (a["contact_t"] < seg.end)
-        if np.count_nonzero(o) < 10 or np.count_nonzero(c) < 10 or seg.end - seg.start <= settle_s:
+        # a window shorter than one gait cycle after the settling (the stop's hold) has no stride to measure
+        if np.count_nonzero(o) < 10 or np.count_nonzero(c) < 10 or \
+                seg.end - seg.start - settle_s < 1.0 / seg.frequency_hz:
             continue
         m = compute_metrics(gait=seg.gait, mapping="(cpg_node's)", frequency_hz=seg.frequency_hz,
                             expected_lags=gaits[seg.gait]["lags"], t=a["odom_t"][o] - seg.start,

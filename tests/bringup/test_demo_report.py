@@ -48,3 +48,13 @@ def test_a_recording_without_cpg_state_keeps_the_parameter_frequency():
     rec.cpg_t, rec.cpg_phase = [], []
     (seg,) = segments(rec, end_t=12.0, settle_s=3.0)
     assert seg.frequency_hz == PARAMETER_HZ
+
+
+
+def test_a_segment_shorter_than_a_cycle_after_settling_gets_no_row():
+    rec = _walking_recording()
+    stop = Step(8.8, "ros2 service call /cpg/stop std_srvs/srv/Trigger")
+    rec.marks.append((8.8, stop, PARAMETER_HZ))
+    segs = segments(rec, end_t=12.0, settle_s=3.0)        # the stop: 3.2 s, 0.2 s after settling (a cycle 0.56 s)
+    rows = sim_metrics(rec, segs, 3.0)
+    assert [r["command"] for r in rows] == [segs[0].command] and segs[1].command == stop.label
