@@ -121,9 +121,7 @@ def unexplained(cpg_gaps: list, bare_gaps: list) -> list:
 
 def containing(gap_list: list, times_s: list[float], slack_s: float = 0.0) -> int:
     """How many gaps hold one of the times (within slack_s of their ends): what the node was doing then."""
-    t = np.sort(np.asarray(times_s, dtype=float))
-    if t.size == 0:
-        return 0
+    t = np.asarray(times_s, dtype=float)
     return sum(bool(np.any((t >= a - slack_s) & (t <= b + slack_s))) for a, b in gap_list)
 
 
