@@ -47,6 +47,29 @@ def test_a_slice_keeps_one_frequency_and_one_knot_per_schedule():
     assert "hind_knee_centre" in exc.value.parameter and "frequency knots" in exc.value.allowed
 
 
+def test_a_midpoint_slice_holds_the_other_knots_and_runs_halfway_to_them_too():
+    spec = tuning_spec_from_dict(_raw(), source="tiny.yaml", default_study="tiny")
+    sliced = spec.at_frequency(2.2, midpoints=True)
+    assert sliced.study == "tiny_f2.2_mid"
+    assert sorted({c.frequency_hz for c in sliced.conditions}) == [pytest.approx(2.0), 2.2]
+    assert len(sliced.conditions) == len(spec.conditions)          # the slice's conditions at both frequencies
+    assert [n for p in sliced.parameters for n in p.optuna_names()] == ["hind_knee_lead@f2.2", "hind_knee_centre@f2.2"]
+    assert sliced.fingerprint() not in (spec.fingerprint(), spec.at_frequency(2.2).fingerprint())
+    # the trial's mapping is the whole schedule: the 1.8 Hz knot at the base mapping's value, the 2.2 Hz one searched
+    base = spec.base_params()
+    rh = sliced.mapping_data({"hind_knee_lead@f2.2": 0.05, "hind_knee_centre@f2.2": 70.0})["gaits"]["trot"]["legs"]["RH"]
+    assert rh["j3"]["lead_cycles"] == {"frequency_hz": KNOTS, "values": [base["hind_knee_lead@f1.8"], 0.05]}
+    assert rh["j3"]["centre_deg"]["values"] == [base["hind_knee_centre@f1.8"], 70.0]
+    assert set(sliced.base_params()) == {"hind_knee_lead@f2.2", "hind_knee_centre@f2.2"}
+    # an inner knot gets both neighbours' midpoints
+    three = _raw()
+    three["conditions"]["frequency_hz"] = [1.8, 2.2, 2.6]
+    for p in three["parameters"]:
+        p["knots"] = {"frequency_hz": [1.8, 2.2, 2.6]}
+    inner = tuning_spec_from_dict(three, source="tiny.yaml").at_frequency(2.2, midpoints=True)
+    assert sorted({c.frequency_hz for c in inner.conditions}) == pytest.approx([2.0, 2.2, 2.4])
+
+
 def _add(study, params, value, constraints):
     dists = {n: optuna.distributions.FloatDistribution(0.0, 100.0) for n in params}
     study.add_trial(optuna.trial.create_trial(params=params, distributions=dists, value=value,

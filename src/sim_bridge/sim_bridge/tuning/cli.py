@@ -50,6 +50,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="tune only the slice at this commanded frequency (one of the conditions' frequencies): its "
                         "conditions, and each frequency schedule's knot there; study name <study>_f<F> (the name "
                         "assemble_mapping looks for), or --study's as given")
+    p.add_argument("--midpoints", action="store_true",
+                   help="with --frequency: keep the other knots at the base mapping's values and also run the "
+                        "conditions halfway to each neighbouring knot, so the knot is scored where it is "
+                        "interpolated too; study name <study>_f<F>_mid; the mapping written is the whole schedule")
     p.add_argument("--study", help="study name (default: the tuning file's `study`)")
     p.add_argument("--report", help="report folder (default reports/tuning/<study>)")
     p.add_argument("--output", help="mapping YAML to write (default config/mapping_<output_mapping>.yaml)")
@@ -122,7 +126,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.timeout is not None and not args.timeout > 0:
             raise CpgConfigError("--timeout", args.timeout, "a positive number of seconds")
         tuning_file = str(find_tuning_file(args.tuning_file))
-        spec = load_spec(tuning_file, args.frequency)
+        if args.midpoints and args.frequency is None:
+            raise CpgConfigError("--midpoints", True, "--midpoints together with --frequency F")
+        spec = load_spec(tuning_file, args.frequency, args.midpoints)
         study_name = args.study or spec.study
         report = Path(args.report or Path("reports") / "tuning" / study_name)
         location = storage_location(args.storage, report)
@@ -147,7 +153,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ask_lock = ctx.Lock()
     workers = [ctx.Process(target=worker_process, name=f"tune_gait-{k}",
                            args=(tuning_file, location, study_name, args.trials, deadline, args.seed + k, ask_lock,
-                                 args.frequency))
+                                 args.frequency, args.midpoints))
                for k in range(args.workers)]
     interrupted = False
     try:

@@ -47,6 +47,9 @@ def provenance(spec: TuningSpec, study: optuna.Study, trial: FrozenTrial, locati
              f"Conditions ({len(conds)} runs of {spec.duration_s:g} s, warm-up {spec.warmup_s:g} s): "
              + "; ".join(f"{k} {v}" for k, v in axes.items()) + "."]
     lines.append("Parameters: " + ", ".join(f"{k} = {v:.4g}" for k, v in trial_params(spec, trial).items()) + ".")
+    held = [f"{n} = {v:.4g}" for p in spec.parameters for n, v in p.held]
+    if held:
+        lines.append("Held at the base mapping's values (tune_gait --midpoints): " + ", ".join(held) + ".")
     return lines
 
 

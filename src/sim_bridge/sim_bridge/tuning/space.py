@@ -85,20 +85,27 @@ class Parameter:
     high: float
     frequency_knots: tuple[float, ...] | None = None
     amplitude_knots: tuple[float, ...] | None = None
+    held: tuple[tuple[str, float], ...] = ()   # knots not searched: (knot name, value), see at_frequency
 
-    def optuna_names(self) -> list[str]:
-        """The Optuna parameter names: the name itself, or one per knot (``name@f2.0`` / ``name@f2.0,a1.0``)."""
+    def knot_names(self) -> list[str]:
+        """One name per value: the name itself, or one per knot (``name@f2.0`` / ``name@f2.0,a1.0``)."""
         if self.frequency_knots is None:
             return [self.name]
         if self.amplitude_knots is None:
             return [f"{self.name}@f{f:g}" for f in self.frequency_knots]
         return [f"{self.name}@f{f:g},a{a:g}" for a in self.amplitude_knots for f in self.frequency_knots]
 
+    def optuna_names(self) -> list[str]:
+        """The searched values' Optuna names: every knot's but the held ones."""
+        held = dict(self.held)
+        return [n for n in self.knot_names() if n not in held]
+
     def value_for(self, params: Mapping[str, float]) -> Any:
         """The mapping value for a trial's parameters: a number, or a schedule dict in the mapping schema."""
         if self.frequency_knots is None:
             return float(params[self.name])
-        values = [float(params[n]) for n in self.optuna_names()]
+        held = dict(self.held)
+        values = [float(held[n]) if n in held else float(params[n]) for n in self.knot_names()]
         spec: dict[str, Any] = {"frequency_hz": list(self.frequency_knots)}
         if self.amplitude_knots is None:
             spec["values"] = values
@@ -163,9 +170,10 @@ class TuningSpec:
         for p in self.parameters:
             frequencies = p.frequency_knots or (resolved.frequency_hz,)
             knots = [(f, a) for a in (p.amplitude_knots or (1.0,)) for f in frequencies]
-            for name, (f, a) in zip(p.optuna_names(), knots):
-                value = self._base_value(resolved, p.paths[0], f, a)
-                out[name] = min(max(value, p.low), p.high)
+            searched = set(p.optuna_names())
+            for name, (f, a) in zip(p.knot_names(), knots):
+                if name in searched:
+                    out[name] = min(max(self._base_value(resolved, p.paths[0], f, a), p.low), p.high)
         return out
 
     def _base_value(self, resolved: Any, path: str, frequency_hz: float, amplitude: float) -> float:
@@ -184,13 +192,19 @@ class TuningSpec:
                  "lead_cycles": float(point.lead_cycles[k])}.get(field)
         return resolved.frequency_hz if value is None else value   # frequency_hz
 
-    def at_frequency(self, frequency_hz: float) -> "TuningSpec":
+    def at_frequency(self, frequency_hz: float, midpoints: bool = False) -> "TuningSpec":
         """The study's slice at one commanded frequency (``tune_gait --frequency``): only that frequency's
         conditions, and every frequency schedule cut to its knot there, so the slice searches a third of the
-        dimensions; the knots of several slices' best trials make the schedules again (tuning.assemble)."""
+        dimensions; the knots of several slices' best trials make the schedules again (tuning.assemble).
+
+        With ``midpoints`` (``--midpoints``) the schedules keep their other knots, held at the base mapping's
+        values, and the slice is also run halfway to each neighbouring frequency: knots tuned apart can each be
+        good and still break the gait where they are interpolated, and this scores the knot there too.
+        """
         freqs = sorted({c.frequency_hz for c in self.conditions})
         if frequency_hz not in freqs:
             raise CpgConfigError("--frequency", frequency_hz, f"one of the conditions' frequencies {freqs}")
+        base = self.base_params() if midpoints else {}
         params = []
         for p in self.parameters:
             if p.frequency_knots is None:
@@ -199,19 +213,39 @@ class TuningSpec:
             if frequency_hz not in p.frequency_knots:
                 raise CpgConfigError(f"{self.source}.parameters ({p.name}).knots.frequency_hz", list(p.frequency_knots),
                                      f"knots that include the sliced frequency {frequency_hz:g}")
-            params.append(dataclasses.replace(p, frequency_knots=(frequency_hz,)))
-        return dataclasses.replace(self, study=f"{self.study}_f{frequency_hz:g}", parameters=tuple(params),
-                                   conditions=tuple(c for c in self.conditions if c.frequency_hz == frequency_hz),
-                                   raw={**self.raw, "frequency_slice": frequency_hz})
+            if midpoints:
+                own = [n for n, (f, _) in zip(p.knot_names(), _knot_points(p)) if f == frequency_hz]
+                params.append(dataclasses.replace(
+                    p, held=tuple((n, base[n]) for n in p.knot_names() if n not in own)))
+            else:
+                params.append(dataclasses.replace(p, frequency_knots=(frequency_hz,)))
+        i = freqs.index(frequency_hz)
+        slice_freqs = [frequency_hz]
+        if midpoints:
+            slice_freqs = sorted([0.5 * (frequency_hz + f) for f in freqs[max(i - 1, 0):i]] + slice_freqs
+                                 + [0.5 * (frequency_hz + f) for f in freqs[i + 1:i + 2]])
+        own_conditions = [c for c in self.conditions if c.frequency_hz == frequency_hz]
+        conditions = tuple(dataclasses.replace(c, frequency_hz=f) for f in slice_freqs for c in own_conditions)
+        raw = {**self.raw, "frequency_slice": frequency_hz}
+        if midpoints:
+            raw["held_knots"] = {n: v for p in params for n, v in p.held}
+        return dataclasses.replace(self, study=f"{self.study}_f{frequency_hz:g}{'_mid' if midpoints else ''}",
+                                   parameters=tuple(params), conditions=conditions, raw=raw)
 
     def fingerprint(self) -> str:
         """A hash of what defines the study (space, conditions, objective): a rerun must match it."""
         keys = ("gait", "profile", "base_mapping", "parameters", "conditions", "objective", "prune")
         defining = {k: self.raw.get(k) for k in keys}
-        if "frequency_slice" in self.raw:
-            defining["frequency_slice"] = self.raw["frequency_slice"]
+        for key in ("frequency_slice", "held_knots"):
+            if key in self.raw:
+                defining[key] = self.raw[key]
         text = json.dumps(defining, sort_keys=True, default=str)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _knot_points(p: Parameter) -> list[tuple[float, float]]:
+    """(frequency, amplitude) of each of a scheduled parameter's knots, in knot_names order."""
+    return [(f, a) for a in (p.amplitude_knots or (1.0,)) for f in (p.frequency_knots or ())]
 
 
 def set_path(data: dict[str, Any], path: str, value: Any) -> None:

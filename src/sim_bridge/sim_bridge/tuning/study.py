@@ -195,14 +195,15 @@ def finished_count(study: optuna.Study, with_running: bool = False) -> int:
     return len(study.get_trials(deepcopy=False, states=states))
 
 
-def load_spec(tuning_file: str, frequency_hz: float | None = None) -> TuningSpec:
-    """The tuning file's spec, or its slice at one frequency (``--frequency``)."""
+def load_spec(tuning_file: str, frequency_hz: float | None = None, midpoints: bool = False) -> TuningSpec:
+    """The tuning file's spec, or its slice at one frequency (``--frequency``, ``--midpoints``)."""
     spec = load_tuning_spec(tuning_file)
-    return spec if frequency_hz is None else spec.at_frequency(frequency_hz)
+    return spec if frequency_hz is None else spec.at_frequency(frequency_hz, midpoints)
 
 
 def worker_main(tuning_file: str, location: str, study_name: str, n_trials: int | None, deadline: float | None,
-                seed: int | None, ask_lock: Any = None, frequency_hz: float | None = None) -> int:
+                seed: int | None, ask_lock: Any = None, frequency_hz: float | None = None,
+                midpoints: bool = False) -> int:
     """One worker process: trials until the study has n_trials finished ones, the deadline, or Ctrl-C.
 
     ``ask_lock`` (shared by the workers of one command) makes count-then-ask atomic among them, so they stop at
@@ -212,7 +213,7 @@ def worker_main(tuning_file: str, location: str, study_name: str, n_trials: int 
     guard = Interruptible()
     guard.install()
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    spec = load_spec(tuning_file, frequency_hz)
+    spec = load_spec(tuning_file, frequency_hz, midpoints)
     study = create_or_load(spec, location, study_name, seed)
     pool = SimPool(spec.profile)
     try:
