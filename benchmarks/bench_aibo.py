@@ -11,7 +11,6 @@ Usage: python benchmarks/bench_aibo.py [--json PATH] [--quick]
 """
 from __future__ import annotations
 
-import argparse
 import platform
 import re
 import select
@@ -24,13 +23,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT / "scripts"), str(ROOT / "benchmarks")]   # the launcher; the benchmarks' helpers
 from graph_processes import NodeProcess  # noqa: E402
-from results import write_json  # noqa: E402
 from node_parameters import node_defaults  # noqa: E402
+from results import bench_parser, write_json  # noqa: E402
 
-from cpg_core.config import load_yaml  # noqa: E402
-from cpg_core.profile import load_robot_profile  # noqa: E402
 from aibo_bridge.transport import LinkConfig, UrbiLink  # noqa: E402
 from aibo_bridge.urbi import UrbiEncoder, UrbiParser  # noqa: E402
+from cpg_core.config import load_yaml  # noqa: E402
+from cpg_core.profile import load_robot_profile  # noqa: E402
 
 RATE_GOAL_HZ = 31.25
 RATE_TOLERANCE = 0.01
@@ -137,9 +136,7 @@ def mock_throughput(port: int, duration: float) -> dict:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--json", default=None, help="write results here")
-    ap.add_argument("--quick", action="store_true", help="2 s frame run instead of 60 s (a smoke check)")
+    ap = bench_parser(__doc__, "2 s frame run instead of 60 s (a smoke check)")
     ap.add_argument("--realtime-priority", type=int, default=0, metavar="N",
                     help="run the frame thread SCHED_FIFO at priority N (as aibo_node's realtime_priority)")
     args = ap.parse_args(argv)

@@ -6,8 +6,6 @@ Usage: python benchmarks/bench_core.py [--json PATH] [--quick]
 """
 from __future__ import annotations
 
-import argparse
-import json
 import math
 import os
 import platform
@@ -28,6 +26,9 @@ try:
 except ImportError:  # running from a checkout without the workspace environment
     sys.path.insert(0, str(ROOT / "src" / "cpg_core"))
 from cpg_core import LocomotionController, body_network, load_gait_table, load_network_config  # noqa: E402
+
+sys.path.insert(0, str(ROOT / "benchmarks"))   # run as a file or imported: the benchmarks' helpers
+from results import bench_parser, write_json  # noqa: E402
 
 TICK_GOAL_US = 50.0
 BATCH_GOAL = 5e6
@@ -155,9 +156,7 @@ def bench_batch(batch: int, n_kind: str, steps: int) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", type=Path, default=None, help="write the results here")
-    parser.add_argument("--quick", action="store_true", help="shorter runs, for a smoke check")
+    parser = bench_parser(__doc__, "shorter runs, for a smoke check")
     args = parser.parse_args(argv)
     ticks = 500 if args.quick else 20000
     steps = 10 if args.quick else 400
@@ -178,9 +177,7 @@ def main(argv: list[str] | None = None) -> int:
     result = {"benchmark": "core", "python": platform.python_version(), "numpy": np.__version__,
               "openblas_num_threads": os.environ.get("OPENBLAS_NUM_THREADS"),
               "quick": args.quick, "tick": tick, "batch": batches}
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(result, indent=2))
+    write_json(args.json, result)
     return 0
 
 

@@ -27,13 +27,12 @@ from concurrent.futures import ProcessPoolExecutor
 from typing import Any, Optional
 
 import numpy as np
+from results import bench_parser, write_json
 
 from cpg_core.network import pattern_error
 from sim_bridge.disturbances import Terrain
 from sim_bridge.feedback_loop import Push
 from sim_bridge.runner import run_gait, runner_defaults
-
-from results import write_json
 
 GAITS = ("trot", "walk")
 MODES = ("open", "feedback")
@@ -201,9 +200,7 @@ def table(res: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--json", metavar="PATH")
-    ap.add_argument("--quick", action="store_true", help="one of everything, about a second each")
+    ap = bench_parser(__doc__, "one of everything, about a second each")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--parts", nargs="+", default=list(PARTS), choices=list(PARTS))
     ap.add_argument("--phases", type=int, default=10)

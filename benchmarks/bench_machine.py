@@ -8,14 +8,15 @@ Usage: python benchmarks/bench_machine.py [--json PATH] [--quick]
 """
 from __future__ import annotations
 
-import argparse
-import json
 import os
 import platform
 import sys
 import time
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # run as a file or imported: the helpers
+from results import bench_parser, write_json  # noqa: E402
 
 GAP_S = 0.002
 
@@ -45,9 +46,7 @@ def sleep_overshoot(period_s: float, count: int) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", default=None)
-    parser.add_argument("--quick", action="store_true", help="1.5 s busy loop and 50 sleeps (a smoke check)")
+    parser = bench_parser(__doc__, "1.5 s busy loop and 50 sleeps (a smoke check)")
     args = parser.parse_args(argv)
     busy = busy_loop_gaps(1.5 if args.quick else 10.0)
     sleep = sleep_overshoot(0.032, 50 if args.quick else 300)
@@ -57,10 +56,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"sleep(32 ms) x {sleep['count']}: late by p50 {sleep['p50_ms']:.3f} ms, p99 {sleep['p99_ms']:.3f} ms, "
           f"max {sleep['max_ms']:.3f} ms")
     print("(absolute latency goals below about the largest stall cannot be met by any process on this machine)")
-    if args.json:
-        with open(args.json, "w") as f:
-            json.dump({"benchmark": "machine", "quick": args.quick, "cpus": os.cpu_count(), "busy_loop": busy,
-                       "sleep_overshoot": sleep, "load_average": os.getloadavg()[0]}, f, indent=2)
+    write_json(args.json, {"benchmark": "machine", "quick": args.quick, "cpus": os.cpu_count(), "busy_loop": busy,
+                           "sleep_overshoot": sleep, "load_average": os.getloadavg()[0]})
     return 0
 
 

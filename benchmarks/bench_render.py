@@ -12,7 +12,6 @@ Usage: python benchmarks/bench_render.py [--json PATH] [--quick]
 """
 from __future__ import annotations
 
-import argparse
 import os
 import platform
 import sys
@@ -28,7 +27,7 @@ from sim_bridge.render import RobotRenderer, Snapshot, render_settings, write_gi
 from sim_bridge.runner import runner_defaults  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))   # run as a file or imported: the benchmarks' helpers
-from results import write_json  # noqa: E402
+from results import bench_parser, write_json  # noqa: E402
 
 
 def trot(seconds: float, fps: float, renderer: RobotRenderer | None) -> tuple[dict, list]:
@@ -56,10 +55,7 @@ def trot(seconds: float, fps: float, renderer: RobotRenderer | None) -> tuple[di
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", metavar="PATH")
-    parser.add_argument("--quick", action="store_true", help="0.5 s of simulated time instead of 8 s (a smoke check)")
-    args = parser.parse_args(argv)
+    args = bench_parser(__doc__, "0.5 s of simulated time instead of 8 s (a smoke check)").parse_args(argv)
     settings = render_settings()
     film = settings["film"]
     fps, seconds = float(film["fps"]), 0.5 if args.quick else 8.0

@@ -21,8 +21,6 @@ Usage: python benchmarks/bench_ros.py [--quick] [--json PATH] [--rates 200 500 1
 """
 from __future__ import annotations
 
-import argparse
-import json
 import os
 import sys
 import time
@@ -34,6 +32,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT / "scripts"), str(ROOT / "benchmarks")]   # the launcher; the benchmarks' helpers
 import ros_bare_publisher  # noqa: E402
 from node_parameters import node_defaults, ros_args  # noqa: E402
+from results import bench_parser, write_json  # noqa: E402
 
 RATES_HZ = (200.0, 500.0, 1000.0)
 GOAL_RATE_FRACTION = 0.995
@@ -237,11 +236,9 @@ def print_table(results: dict) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", type=Path, default=ROOT / "bench_results" / "ros.json")
-    parser.add_argument("--quick", action="store_true",
-                        help="a smoke check: the first rate only, 1 s per publisher and 2 commands "
-                             "(instead of 20 s and 40 per rate)")
+    parser = bench_parser(__doc__, "a smoke check: the first rate only, 1 s per publisher and 2 commands "
+                                   "(instead of 20 s and 40 per rate)",
+                          json_default=ROOT / "bench_results" / "ros.json")
     parser.add_argument("--rates", type=float, nargs="*", default=None, help=f"Hz (default {RATES_HZ})")
     args = parser.parse_args(argv)
     seconds, commands = (1.0, 2) if args.quick else (20.0, 40)
@@ -250,9 +247,8 @@ def main(argv: list[str] | None = None) -> int:
           f"(ROS_DOMAIN_ID={os.environ.get('ROS_DOMAIN_ID')})", flush=True)
     results = run(tuple(rates), seconds, commands)
     print_table(results)
-    args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps({"benchmark": "ros", "quick": args.quick, "seconds_per_rate": seconds,
-                                     "commands_per_rate": commands, "results": results}, indent=2))
+    write_json(args.json, {"benchmark": "ros", "quick": args.quick, "seconds_per_rate": seconds,
+                           "commands_per_rate": commands, "results": results})
     print(f"wrote {args.json}")
     return 0
 

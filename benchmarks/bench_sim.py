@@ -12,7 +12,6 @@ Usage: python benchmarks/bench_sim.py [--json PATH] [--quick]
 """
 from __future__ import annotations
 
-import argparse
 import platform
 import sys
 import time
@@ -23,7 +22,7 @@ from sim_bridge.physics import AiboSim
 from sim_bridge.runner import run_gait, runner_defaults
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))   # run as a file or imported: the benchmarks' helpers
-from results import write_json  # noqa: E402
+from results import bench_arguments, write_json  # noqa: E402
 
 RTF_GOAL = 20.0
 
@@ -56,10 +55,7 @@ def controller_only(ticks: int, rate_hz: float) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", metavar="PATH")
-    parser.add_argument("--quick", action="store_true", help="shorter runs (a smoke check)")
-    args = parser.parse_args(argv)
+    args = bench_arguments(__doc__, argv)
     sim_s = 1.0 if args.quick else 30.0
     rate = float(runner_defaults()["controller_rate_hz"])
     bare = bare_physics(int(sim_s * 1000))

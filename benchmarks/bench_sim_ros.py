@@ -22,7 +22,6 @@ Usage: python benchmarks/bench_sim_ros.py [--quick] [--json PATH]   (inside scri
 """
 from __future__ import annotations
 
-import argparse
 import math
 import sys
 import time
@@ -33,8 +32,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT / "scripts"), str(ROOT / "benchmarks")]   # the launcher; the benchmarks' helpers
 import ros_bare_publisher  # noqa: E402
-from results import write_json  # noqa: E402
 from node_parameters import node_defaults, ros_args  # noqa: E402
+from results import bench_parser, write_json  # noqa: E402
 
 GOAL_P99_MS = 2.0
 RATE_HZ = 200.0
@@ -205,10 +204,7 @@ def table(results: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", type=Path, default=None, help="write the results here")
-    parser.add_argument("--quick", action="store_true", help="1 s windows instead of 15 s, no /clock speed runs (a smoke check)")
-    args = parser.parse_args(argv)
+    args = bench_parser(__doc__, "1 s windows instead of 15 s, no /clock speed runs (a smoke check)").parse_args(argv)
     seconds = 1.0 if args.quick else 15.0
     results = run(seconds, args.quick)
     p99 = results["stamped_publisher"]["stamp_to_apply"].get("p99_ms", float("inf"))

@@ -29,8 +29,6 @@ Usage: python benchmarks/bench_soak.py [--quick] [--duration S] [--realtime-prio
 """
 from __future__ import annotations
 
-import argparse
-import json
 import os
 import re
 import signal
@@ -46,6 +44,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from node_parameters import ros_args  # noqa: E402
+from results import bench_parser, write_json  # noqa: E402
 
 RATE_HZ = 1000.0
 GAP_PERIODS = 5.0
@@ -171,8 +170,8 @@ class Graph:
 
 def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_priority: int = 0) -> dict:
     import rclpy
-    from rclpy.executors import SingleThreadedExecutor
     from diagnostic_msgs.msg import DiagnosticArray
+    from rclpy.executors import SingleThreadedExecutor
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from sensor_msgs.msg import JointState
     from std_msgs.msg import Float64, String
@@ -299,14 +298,8 @@ def table(r: dict) -> str:
     return "\n".join(rows)
 
 
-def save(path: Path, result: dict) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(result, indent=2))
-
-
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="15 s with 5 s of warm-up (a smoke check)")
+    parser = bench_parser(__doc__, "15 s with 5 s of warm-up (a smoke check)")
     parser.add_argument("--duration", type=float, default=600.0, help="s of soak")
     parser.add_argument("--warmup", type=float, default=60.0, help="s excluded from the growth figures")
     parser.add_argument("--command-period", type=float, default=3.0, help="s between commands")
@@ -314,14 +307,12 @@ def main(argv: list[str] | None = None) -> int:
                         help="SCHED_FIFO priority of both publishers (the recorder 10 below); 0: normal scheduling; "
                              "default 50, and 0 with --quick (a smoke check must not starve the machine's other "
                              "jobs, e.g. the test suite's second worker)")
-    parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args(argv)
     duration, warmup = (15.0, 5.0) if args.quick else (args.duration, args.warmup)
     priority = args.realtime_priority if args.realtime_priority is not None else (0 if args.quick else 50)
     result = {**run(duration, warmup, args.command_period, priority), "quick": args.quick}
     print(table(result))
-    if args.json is not None:
-        save(args.json, result)
+    write_json(args.json, result)
     return 0
 
 

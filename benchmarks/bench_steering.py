@@ -19,8 +19,6 @@ Usage: python benchmarks/bench_steering.py [--json PATH] [--quick]   (--quick: s
 """
 from __future__ import annotations
 
-import argparse
-import json
 import math
 import sys
 import time
@@ -29,9 +27,10 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
+sys.path[:0] = [str(ROOT / "scripts"), str(ROOT / "benchmarks")]   # the rig; the benchmarks' helpers
 
 from cmd_vel_rig import heading_change  # noqa: E402
+from results import bench_parser, write_json  # noqa: E402
 
 from cpg_core.config import find_config, load_node_parameters  # noqa: E402
 from cpg_core.steering import load_speed_map, load_steering_config  # noqa: E402
@@ -196,9 +195,7 @@ def table(result: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", metavar="PATH")
-    parser.add_argument("--quick", action="store_true", help="shorter runs, fewer rows (a smoke check)")
+    parser = bench_parser(__doc__, "shorter runs, fewer rows (a smoke check)")
     parser.add_argument("--no-ros", action="store_true", help="only the sans-ROS friction sweep")
     parser.add_argument("--gaits", nargs="+", choices=("walk", "trot"), default=["walk", "trot"],
                         help="measure only these gaits (e.g. after changing one gait's steering)")
@@ -214,8 +211,7 @@ def main(argv: list[str] | None = None) -> int:
     result["ros"] = {} if args.no_ros else ros_rows(args.quick, args.gaits, args.mapping)
     result["wall_s"] = time.time() - started
     print(table(result))
-    if args.json:
-        Path(args.json).write_text(json.dumps(result, indent=2), encoding="utf-8")
+    write_json(args.json, result)
     return 0
 
 

@@ -13,7 +13,6 @@ Usage: python benchmarks/bench_tuner.py [--json PATH] [--quick]
 """
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import platform
@@ -31,6 +30,9 @@ from cpg_core.mapping import load_mapping
 from sim_bridge.physics import AiboSim
 from sim_bridge.runner import controller_trace, physics_steps_per_tick, run_gait, runner_defaults
 from sim_bridge.tuning.study import FINISHED, JOURNAL_NAME, open_storage
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))   # run as a file or imported: the benchmarks' helpers
+from results import bench_arguments, write_json  # noqa: E402
 
 OVERHEAD_GOAL = 0.10
 SPEEDUP_GOAL = 1.7
@@ -117,10 +119,7 @@ def tuner_throughput(workers: int, seconds: float, workdir: Path, quick: bool = 
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", metavar="PATH")
-    parser.add_argument("--quick", action="store_true", help="shorter runs (a smoke check)")
-    args = parser.parse_args(argv)
+    args = bench_arguments(__doc__, argv)
     overhead = runner_overhead(1.0 if args.quick else 10.0, 1 if args.quick else 5)
     seconds = 120.0
     with tempfile.TemporaryDirectory(prefix="bench_tuner_") as tmp:
@@ -149,9 +148,7 @@ def main(argv: list[str] | None = None) -> int:
               f"{str(r['finished_trials']) + ' trials in ' + format(r['span_s'], '.0f') + ' s':>30}")
     print(f"{'2 workers / 1 worker':48}  {speedup:>21.2f}x  {'goal >= ' + format(SPEEDUP_GOAL, '.1f') + 'x':>30}")
     print(f"load average during the run: {' / '.join(f'{x:.1f}' for x in os.getloadavg())} on {os.cpu_count()} CPUs")
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
-            json.dump(result, f, indent=2, default=str)
+    write_json(args.json, result)
     return 0
 
 
