@@ -28,17 +28,6 @@ phase:
     walk: {front: 0.71, hind: 0.79}      # resultant length 0.83 / 0.94
     trot: {front: 0.85, hind: 0.86}      # 0.86 / 0.75
     default: {front: 0.78, hind: 0.82}   # pace and bound not measured: between walk and trot
-  mappings:
-    # A mapping profile's own lift-off phases, where its feet lift elsewhere in the cycle (measured the same way,
-    # `python -m sim_bridge.feedback_calibration --gaits walk trot pace bound --mapping sim_feet`, 2026-12-24,
-    # resultant length in the comments). On the foot path a foot lifts where its locus leaves the stance line.
-    sim_feet:
-      liftoff_phase_cycles:
-        walk: {front: 0.645, hind: 0.270}    # 1.00 / 1.00 (the hind feet carry only about a quarter cycle)
-        trot: {front: 0.600, hind: 0.598}    # 1.00 / 1.00
-        pace: {front: 0.035, hind: 0.453}    # 0.97 / 0.51
-        bound: {front: 0.738, hind: 0.877}   # 1.00 / 0.59
-        default: {front: 0.600, hind: 0.598}
 
 posture:
   # Vestibular reflex (Kimura's Tekken): trunk roll and pitch (rad, from the imu orientation or, without one,
@@ -61,3 +50,17 @@ posture:
   rate_deadband_rad_s: 1.5      # the same for the rates, rad/s
   max_correction_rad: 0.25      # |dcentre| of any joint at most this
   rate_limit_rad_s: 5.0         # the correction moves at most this fast (servo-friendly)
+
+mappings:
+  # A mapping profile's own values of any phase or posture key, where its gait differs (the rest as above).
+  sim_feet:
+    phase:
+      # Lift-off phases measured as above on the foot path (`python -m sim_bridge.feedback_calibration --gaits walk
+      # trot pace bound --mapping sim_feet`, 2026-12-24, resultant length in the comments): a foot lifts where its
+      # locus leaves the stance line.
+      liftoff_phase_cycles:
+        walk: {front: 0.645, hind: 0.270}    # 1.00 / 1.00 (the hind feet carry only about a quarter cycle)
+        trot: {front: 0.600, hind: 0.598}    # 1.00 / 1.00
+        pace: {front: 0.035, hind: 0.453}    # 0.97 / 0.51
+        bound: {front: 0.738, hind: 0.877}   # 1.00 / 0.59
+        default: {front: 0.600, hind: 0.598}

@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from cpg_core import CpgConfigError, LocomotionController
-from cpg_core.feedback import feedback_config_from_dict, load_feedback_config, tilt_from_gravity
+from cpg_core.feedback import SensoryFeedback, feedback_config_from_dict, load_feedback_config, tilt_from_gravity
+from cpg_core.profile import load_robot_profile
 
 DT = 0.005
 SHIPPED = load_feedback_config("feedback.yaml")
@@ -147,13 +148,37 @@ def test_invalid_attitudes_are_rejected_with_the_reason(args, match):
     ({"phase": {"liftoff_phase_cycles": {"trot": {"front": 0.5, "hind": 0.5}}}},
      r"liftoff_phase_cycles = .* `default`"),
     ({"phase": {"mappings": {"sim_feet": {"sigma_rad_s": 1.0}}}},
-     r"phase.mappings = .* to \{liftoff_phase_cycles: ...\}"),
-    ({"phase": {"mappings": {"sim_feet": {"liftoff_phase_cycles": {"default": {"front": 1.5, "hind": 0.5}}}}}},
-     r"phase.mappings.sim_feet.liftoff_phase_cycles.default.front = 1.5 is not allowed"),
+     r"phase.mappings = .* one of the keys .* top-level `mappings`"),
+    ({"mappings": {"sim_feet": {"sigma_rad_s": 1.0}}},
+     r"mappings.sim_feet = .* to \{phase: \{...\}, posture: \{...\}\}"),
+    ({"mappings": {"sim_feet": {"posture": {"gain": 1.0}}}},
+     r"mappings.sim_feet.posture = \{'gain': 1.0\} is not allowed: expected a mapping of keys among \['roll_gain'"),
+    ({"mappings": {"sim_feet": {"phase": {"liftoff_phase_cycles": {"default": {"front": 1.5, "hind": 0.5}}}}}},
+     r"mappings.sim_feet.phase.liftoff_phase_cycles.default.front = 1.5 is not allowed"),
+    ({"feedback_gain": 1.0}, r"feedback_gain = 1.0 is not allowed: expected one of the keys"),
 ])
 def test_invalid_config_is_rejected_with_the_reason(data, match):
     with pytest.raises(CpgConfigError, match=match):
         feedback_config_from_dict(data)
+
+
+def test_a_mapping_has_its_own_values_where_it_names_them_and_they_scale_with_the_others():
+    data = {"phase": {"sigma_rad_s": 3.0, "liftoff_phase_cycles": {"default": {"front": 0.7, "hind": 0.8}}},
+            "posture": {"roll_gain": {"j3": 3.0}, "tilt_deadband_rad": 0.2},
+            "mappings": {"feet": {"phase": {"sigma_rad_s": 1.0}, "posture": {"roll_gain": {"j2": 0.5}}}}}
+    cfg = feedback_config_from_dict(data)
+    own, common = cfg.for_mapping("feet"), cfg.for_mapping("joints")
+    assert common is cfg and common.sigma_rad_s == 3.0 and common.roll_gain["j3"] == 3.0
+    assert own.sigma_rad_s == 1.0 and own.roll_gain == {"j1": 0.0, "j2": 0.5, "j3": 0.0}
+    assert own.tilt_deadband_rad == 0.2 and own.liftoff_phase_cycles == cfg.liftoff_phase_cycles   # not named
+    half = cfg.scaled(phase=0.5, posture=2.0)
+    assert half.for_mapping("feet").sigma_rad_s == 0.5 and half.for_mapping("feet").roll_gain["j2"] == 1.0
+    assert half.for_mapping("joints").sigma_rad_s == 1.5
+    zero = cfg.scaled(phase=0.0, posture=0.0).for_mapping("feet")
+    assert zero.sigma_rad_s == 0.0 and not any(v for g in zero.posture_gains for v in g.values())
+    # the controller of that mapping runs with its own values
+    fb = SensoryFeedback(load_robot_profile("aibo_ers7"), cfg, mapping="feet")
+    assert fb.config.sigma_rad_s == 1.0
 
 
 def test_tilt_from_the_accelerometer():

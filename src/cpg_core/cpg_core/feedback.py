@@ -30,6 +30,10 @@ from .profile import RobotProfile
 ROLES = ("j1", "j2", "j3")
 TERMS = ("phase", "posture")
 MAX_TILT_RAD = math.pi / 2   # a roll or pitch beyond this is not a trunk attitude the reflex can act on
+POSTURE_GAINS = ("roll_gain", "roll_rate_gain", "pitch_gain", "pitch_rate_gain")
+SECTION_KEYS = {"phase": ("sigma_rad_s", "max_rate_fraction", "liftoff_phase_cycles"),
+                "posture": POSTURE_GAINS + ("tilt_deadband_rad", "rate_deadband_rad_s", "max_correction_rad",
+                                            "rate_limit_rad_s")}
 MAX_LOAD = 1e4               # N (or any unit: loads are normalised to shares); beyond this a reading is garbage
 
 
@@ -43,8 +47,6 @@ class FeedbackConfig:
     max_rate_fraction: float = 0.5
     liftoff_phase_cycles: Mapping[str, Mapping[str, float]] = field(
         default_factory=lambda: {"default": {"front": 0.75, "hind": 0.25}})
-    # a mapping profile's own lift-off phases (phase.mappings.<name>.liftoff_phase_cycles), where it has them
-    liftoff_phase_cycles_by_mapping: Mapping[str, Mapping[str, Mapping[str, float]]] = field(default_factory=dict)
     roll_gain: Mapping[str, float] = field(default_factory=lambda: dict.fromkeys(ROLES, 0.0))
     roll_rate_gain: Mapping[str, float] = field(default_factory=lambda: dict.fromkeys(ROLES, 0.0))
     pitch_gain: Mapping[str, float] = field(default_factory=lambda: dict.fromkeys(ROLES, 0.0))
@@ -53,18 +55,31 @@ class FeedbackConfig:
     rate_limit_rad_s: float = 5.0
     tilt_deadband_rad: float = 0.0
     rate_deadband_rad_s: float = 0.0
+    # a mapping profile's own values of some phase/posture fields (`mappings.<name>` in the file), by field name
+    mapping_overrides: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
 
     def scaled(self, phase: float = 1.0, posture: float = 1.0) -> "FeedbackConfig":
-        """The same config with the phase gain times ``phase`` and every posture gain times ``posture``."""
-        def times(g: Mapping[str, float]) -> dict[str, float]:
-            return {k: v * posture for k, v in g.items()}
-        return replace(self, sigma_rad_s=self.sigma_rad_s * phase, roll_gain=times(self.roll_gain),
-                       roll_rate_gain=times(self.roll_rate_gain), pitch_gain=times(self.pitch_gain),
-                       pitch_rate_gain=times(self.pitch_rate_gain))
+        """The same config with the phase gain times ``phase`` and every posture gain times ``posture`` (the
+        mappings' own gains too)."""
+        def times(fields: Mapping[str, Any]) -> dict[str, Any]:
+            out = dict(fields)
+            if "sigma_rad_s" in out:
+                out["sigma_rad_s"] = out["sigma_rad_s"] * phase
+            for name in POSTURE_GAINS:
+                if name in out:
+                    out[name] = {k: v * posture for k, v in out[name].items()}
+            return out
+        own = times({name: getattr(self, name) for name in ("sigma_rad_s",) + POSTURE_GAINS})
+        return replace(self, **own, mapping_overrides={m: times(o) for m, o in self.mapping_overrides.items()})
+
+    def for_mapping(self, mapping: str | None) -> "FeedbackConfig":
+        """The config in force for a controller with this mapping profile: its own values where it has them."""
+        own = self.mapping_overrides.get(mapping or "")
+        return replace(self, **own, mapping_overrides={}) if own else self
 
     def liftoff_table(self, mapping: str | None) -> Mapping[str, Mapping[str, float]]:
         """The lift-off phases per gait (and `default`) for a mapping profile: its own, else the common ones."""
-        return self.liftoff_phase_cycles_by_mapping.get(mapping or "", self.liftoff_phase_cycles)
+        return self.for_mapping(mapping).liftoff_phase_cycles
 
     @property
     def posture_gains(self) -> tuple[Mapping[str, float], ...]:
@@ -88,17 +103,38 @@ def _liftoff(where: str, value: Any) -> dict[str, dict[str, float]]:
     return out
 
 
-def _liftoff_by_mapping(where: str, value: Any) -> dict[str, dict[str, dict[str, float]]]:
-    if not isinstance(value, Mapping) or not all(isinstance(v, Mapping) and set(v) == {"liftoff_phase_cycles"}
-                                                 for v in value.values()):
-        raise CpgConfigError(where, value, "a mapping of mapping profile names to {liftoff_phase_cycles: ...}")
-    return {str(m): _liftoff(f"{where}.{m}.liftoff_phase_cycles", v["liftoff_phase_cycles"]) for m, v in value.items()}
+def _mapping_overrides(where: str, data: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
+    """`mappings: {<profile>: {phase: {...}, posture: {...}}}`: each validated as the common file with those
+    keys replaced, and kept as the fields it names."""
+    value = data.get("mappings", {}) or {}
+    allowed = "a mapping of mapping profile names to {phase: {...}, posture: {...}} with keys of those sections"
+    if not isinstance(value, Mapping):
+        raise CpgConfigError(f"{where}.mappings", value, allowed)
+    out: dict[str, dict[str, Any]] = {}
+    for name, sections in value.items():
+        at = f"{where}.mappings.{name}"
+        if not isinstance(sections, Mapping) or not sections or set(sections) - {"phase", "posture"}:
+            raise CpgConfigError(at, sections, allowed)
+        merged: dict[str, Any] = {k: v for k, v in data.items() if k != "mappings"}
+        names: list[str] = []
+        for section, keys in sections.items():
+            if not isinstance(keys, Mapping) or not keys or set(keys) - set(SECTION_KEYS[section]):
+                raise CpgConfigError(f"{at}.{section}", keys, f"a mapping of keys among {list(SECTION_KEYS[section])}")
+            merged[section] = {**(data.get(section) or {}), **keys}
+            names += list(keys)
+        resolved = feedback_config_from_dict(merged, at)
+        out[str(name)] = {n: getattr(resolved, n) for n in names}
+    return out
 
 
 def feedback_config_from_dict(data: Mapping[str, Any], where: str = "feedback") -> FeedbackConfig:
     """Validate a feedback config (the content of config/feedback.yaml)."""
     if not isinstance(data, Mapping):
-        raise CpgConfigError(where, data, "a mapping with enabled, timeout_s, fade_s, phase and posture")
+        raise CpgConfigError(where, data, "a mapping with enabled, timeout_s, fade_s, phase, posture and mappings")
+    unknown = sorted(set(data) - {"enabled", "timeout_s", "fade_s", "phase", "posture", "mappings"})
+    if unknown:
+        raise CpgConfigError(f"{where}.{unknown[0]}", data[unknown[0]],
+                             "one of the keys enabled, timeout_s, fade_s, phase, posture, mappings")
     enabled = data.get("enabled", True)
     if not isinstance(enabled, bool):
         raise CpgConfigError(f"{where}.enabled", enabled, "true or false")
@@ -106,6 +142,11 @@ def feedback_config_from_dict(data: Mapping[str, Any], where: str = "feedback") 
     for name, section in (("phase", phase), ("posture", posture)):
         if not isinstance(section, Mapping):
             raise CpgConfigError(f"{where}.{name}", section, "a mapping")
+        extra = sorted(set(section) - set(SECTION_KEYS[name]))
+        if extra:   # e.g. phase.mappings of the older files: now top-level `mappings`
+            raise CpgConfigError(f"{where}.{name}.{extra[0]}", section[extra[0]],
+                                 f"one of the keys {list(SECTION_KEYS[name])} (a mapping's own values go under "
+                                 f"the top-level `mappings`)")
     return FeedbackConfig(
         enabled=enabled,
         timeout_s=finite(f"{where}.timeout_s", data.get("timeout_s", 0.25), 0.0, 60.0, lo_open=True, unit="s"),
@@ -115,7 +156,6 @@ def feedback_config_from_dict(data: Mapping[str, Any], where: str = "feedback") 
                                  hi_open=True),
         liftoff_phase_cycles=_liftoff(f"{where}.phase.liftoff_phase_cycles",
                                       phase.get("liftoff_phase_cycles", {"default": {"front": 0.75, "hind": 0.25}})),
-        liftoff_phase_cycles_by_mapping=_liftoff_by_mapping(f"{where}.phase.mappings", phase.get("mappings", {})),
         roll_gain=_role_gains(f"{where}.posture.roll_gain", posture.get("roll_gain", {})),
         roll_rate_gain=_role_gains(f"{where}.posture.roll_rate_gain", posture.get("roll_rate_gain", {})),
         pitch_gain=_role_gains(f"{where}.posture.pitch_gain", posture.get("pitch_gain", {})),
@@ -127,7 +167,8 @@ def feedback_config_from_dict(data: Mapping[str, Any], where: str = "feedback") 
         tilt_deadband_rad=finite(f"{where}.posture.tilt_deadband_rad", posture.get("tilt_deadband_rad", 0.0),
                                  0.0, 1.0, unit="rad"),
         rate_deadband_rad_s=finite(f"{where}.posture.rate_deadband_rad_s", posture.get("rate_deadband_rad_s", 0.0),
-                                   0.0, 100.0, unit="rad/s"))
+                                   0.0, 100.0, unit="rad/s"),
+        mapping_overrides=_mapping_overrides(where, data))
 
 
 def load_feedback_config(name_or_path: "str | os.PathLike | FeedbackConfig" = "feedback.yaml") -> FeedbackConfig:
@@ -195,7 +236,9 @@ class SensoryFeedback:
 
     # ---- configuration -------------------------------------------------------------------------------------
     def configure(self, config: FeedbackConfig) -> None:
-        """New gains (cpg_node's run-time parameters); the state and the fade weights carry over."""
+        """New gains (cpg_node's run-time parameters); the state and the fade weights carry over. The values in
+        force are the controller's mapping's own where the config has them (`mappings` in feedback.yaml)."""
+        config = config.for_mapping(self.mapping)
         self.config = config
         n = len(self.profile.joints)
         gains = np.zeros((4, n))
@@ -210,7 +253,7 @@ class SensoryFeedback:
         self.set_gait(self._gait)
 
     def set_gait(self, gait: str) -> None:
-        table = self.config.liftoff_table(self.mapping)
+        table = self.config.liftoff_phase_cycles
         ends = table.get(gait, table["default"])
         self._gait = gait
         self._psi = TWO_PI * np.where(self._front, ends["front"], ends["hind"])
