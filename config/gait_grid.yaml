@@ -15,6 +15,11 @@ grids:
     amplitudes: [0.9, 1.1]
     frictions: [0.75, 1.05]
     duration_s: 60.0
+  dense:                         # the main grid with the frequencies halfway between its knots (cmd_vel
+    frequencies_hz: [1.5, 1.75, 2.0, 2.25, 2.5]   # commands any frequency in the range): `sim_gait_grid --grid
+    amplitudes: [0.8, 1.0, 1.2]                    # dense` checks them, `sim_touchdown_trim --grid dense` trims there
+    frictions: [0.6, 0.9, 1.2]
+    duration_s: 30.0
 seed: 0                          # start-pose noise seed of every cell
 floors:
   min_forward_speed_mps: 0.05    # in every cell

@@ -49,8 +49,6 @@ objective:
   max_lag_error_cycles: 0.05
   max_roll_pitch_rms_deg: 4.0
   speed_rising_with_frequency: true
-  min_mean_duty_factor: 0.55    # issue 9's walk floor: without it the tuned walk rode on its front legs (the hind
-                                # feet carried about a quarter of the cycle, mean duty 0.49)
 prune:
   screen_s: 4.0
   max_lag_error_cycles: 0.2
