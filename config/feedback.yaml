@@ -55,6 +55,10 @@ mappings:
   # A mapping profile's own values of any phase or posture key, where its gait differs (the rest as above).
   sim_feet:
     phase:
+      # The load gain on the foot path (bench_feedback.py, 2026-12-24 21:11-21:18 UTC; sigma 3 of 19:06 UTC):
+      # at 3 the walk on +-2 cm fell in 1 of 3 runs, lags 0.24 cycle; at 2 none fell, lags 0.05 (open loop 0.14),
+      # and the trot's lags there went 0.03 -> 0.105; at 0 the walk fell on the +10 and -5 deg slopes.
+      sigma_rad_s: 2.0
       # Lift-off phases measured as above on the foot path (`python -m sim_bridge.feedback_calibration --gaits walk
       # trot pace bound --mapping sim_feet`, 2026-12-24, resultant length in the comments): a foot lifts where its
       # locus leaves the stance line.

@@ -179,6 +179,9 @@ def test_a_mapping_has_its_own_values_where_it_names_them_and_they_scale_with_th
     # the controller of that mapping runs with its own values
     fb = SensoryFeedback(load_robot_profile("aibo_ers7"), cfg, mapping="feet")
     assert fb.config.sigma_rad_s == 1.0
+    # the shipped file: the foot path has its own load gain and lift-off phases, the joint mappings the common ones
+    assert SHIPPED.for_mapping("sim_gaits") is SHIPPED
+    assert SHIPPED.for_mapping("sim_feet").sigma_rad_s == 2.0 != SHIPPED.sigma_rad_s
 
 
 def test_tilt_from_the_accelerometer():
