@@ -36,3 +36,7 @@ targets:
     modules: [src/cpg_core/cpg_core/foot_path.py]
     tests: [tests/cpg_core/test_foot_path.py]
     timeout_s: 300
+  cpg_core_feedback:
+    modules: [src/cpg_core/cpg_core/feedback.py]
+    tests: [tests/cpg_core/test_feedback.py]
+    timeout_s: 60
