@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from cpg_core import CpgConfigError, LocomotionController
-from cpg_core.feedback import SensoryFeedback, feedback_config_from_dict, load_feedback_config, tilt_from_gravity
+from cpg_core.feedback import (SensoryFeedback, feedback_config_from_dict, load_feedback_config,
+                               roll_pitch_of_quaternion, tilt_from_gravity)
 from cpg_core.profile import load_robot_profile
 
 DT = 0.005
@@ -182,6 +183,36 @@ def test_a_mapping_has_its_own_values_where_it_names_them_and_they_scale_with_th
     # the shipped file: the foot path has its own load gain and lift-off phases, the joint mappings the common ones
     assert SHIPPED.for_mapping("sim_gaits") is SHIPPED
     assert SHIPPED.for_mapping("sim_feet").sigma_rad_s == 2.0 != SHIPPED.sigma_rad_s
+
+
+def test_the_posture_reflex_signs_each_joint_by_its_side_and_its_end():
+    # dcentre = side_sign * roll_gain * roll + fore_sign * pitch_gain * pitch (no dead band, no rate limit here)
+    cfg = feedback_config_from_dict({"fade_s": 0.01, "timeout_s": 10.0,
+                                     "posture": {"roll_gain": {"j3": 1.0}, "pitch_gain": {"j1": 1.0},
+                                                 "max_correction_rad": 0.5, "rate_limit_rad_s": 1000.0}})
+    ctrl = controller()
+    fb = ctrl.enable_feedback(cfg)
+    profile = ctrl.profile
+    for _ in range(20):
+        fb.set_attitude(0.2, 0.1)
+        ctrl.step(DT)
+    for k, joint in enumerate(profile.joints):
+        expected = {"j1": profile.fore_sign(joint.leg) * 0.1, "j2": 0.0, "j3": profile.side_sign(joint.leg) * 0.2}
+        assert fb.correction[k] == pytest.approx(expected[joint.role], abs=1e-9), joint.name
+
+
+def test_roll_and_pitch_of_a_quaternion():
+    roll, pitch, yaw = 0.3, -0.2, 0.5             # ZYX, as PyBullet and tf2 compose them
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    q = (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+         cr * cp * cy + sr * sp * sy)
+    assert roll_pitch_of_quaternion(*q) == pytest.approx((roll, pitch))
+    assert roll_pitch_of_quaternion(*(1.4 * v for v in q)) == pytest.approx((roll, pitch))   # normalised first
+    for scale in (0.5, 1.5, 0.0):
+        with pytest.raises(CpgConfigError, match="a unit quaternion"):
+            roll_pitch_of_quaternion(*(scale * v for v in q))
 
 
 def test_tilt_from_the_accelerometer():
