@@ -7,8 +7,13 @@ import numpy as np
 import pytest
 
 from cpg_core import CpgConfigError, LocomotionController
-from cpg_core.feedback import (SensoryFeedback, feedback_config_from_dict, load_feedback_config,
-                               roll_pitch_of_quaternion, tilt_from_gravity)
+from cpg_core.feedback import (
+    SensoryFeedback,
+    feedback_config_from_dict,
+    load_feedback_config,
+    roll_pitch_of_quaternion,
+    tilt_from_gravity,
+)
 from cpg_core.profile import load_robot_profile
 
 DT = 0.005

@@ -57,7 +57,8 @@ def test_a_midpoint_slice_holds_the_other_knots_and_runs_halfway_to_them_too():
     assert sliced.fingerprint() not in (spec.fingerprint(), spec.at_frequency(2.2).fingerprint())
     # the trial's mapping is the whole schedule: the 1.8 Hz knot at the base mapping's value, the 2.2 Hz one searched
     base = spec.base_params()
-    rh = sliced.mapping_data({"hind_knee_lead@f2.2": 0.05, "hind_knee_centre@f2.2": 70.0})["gaits"]["trot"]["legs"]["RH"]
+    data = sliced.mapping_data({"hind_knee_lead@f2.2": 0.05, "hind_knee_centre@f2.2": 70.0})
+    rh = data["gaits"]["trot"]["legs"]["RH"]
     assert rh["j3"]["lead_cycles"] == {"frequency_hz": KNOTS, "values": [base["hind_knee_lead@f1.8"], 0.05]}
     assert rh["j3"]["centre_deg"]["values"] == [base["hind_knee_centre@f1.8"], 70.0]
     assert set(sliced.base_params()) == {"hind_knee_lead@f2.2", "hind_knee_centre@f2.2"}
