@@ -136,6 +136,7 @@ def test_invalid_loads_are_rejected_with_the_reason_and_change_nothing(loads, ma
     ((float("nan"), 0.0), r"trunk roll = nan is not allowed: expected a finite number in \[-1.5708, 1.5708\] rad"),
     ((0.0, 4.0), r"trunk pitch = 4.0 is not allowed"),
     ((0.0, 0.0, 1.0, None), r"trunk rates = \(1.0, None\) is not allowed: expected both"),
+    ((0.0, 0.0, None, 1.0), r"trunk rates = \(None, 1.0\) is not allowed: expected both"),
     ((0.0, 0.0, float("inf"), 0.0), r"trunk roll rate = inf is not allowed"),
 ])
 def test_invalid_attitudes_are_rejected_with_the_reason(args, match):
@@ -162,6 +163,8 @@ def test_invalid_attitudes_are_rejected_with_the_reason(args, match):
     ({"mappings": {"sim_feet": {"phase": {"liftoff_phase_cycles": {"default": {"front": 1.5, "hind": 0.5}}}}}},
      r"mappings.sim_feet.phase.liftoff_phase_cycles.default.front = 1.5 is not allowed"),
     ({"feedback_gain": 1.0}, r"feedback_gain = 1.0 is not allowed: expected one of the keys"),
+    ({"phase": {"liftoff_phase_cycles": {"default": {"front": 0.5, "mid": 0.5}}}},
+     r"liftoff_phase_cycles.default = .* expected \{front: cycles, hind: cycles\}"),
 ])
 def test_invalid_config_is_rejected_with_the_reason(data, match):
     with pytest.raises(CpgConfigError, match=match):
@@ -206,6 +209,27 @@ def test_the_posture_reflex_signs_each_joint_by_its_side_and_its_end():
         assert fb.correction[k] == pytest.approx(expected[joint.role], abs=1e-9), joint.name
 
 
+def test_the_phase_term_is_capped_and_the_posture_correction_is_rate_limited():
+    cfg = feedback_config_from_dict({"enabled": True, "fade_s": 0.01, "timeout_s": 10.0,
+                                     "phase": {"sigma_rad_s": 100.0, "max_rate_fraction": 0.3},
+                                     "posture": {"roll_gain": {"j3": 1.0}, "max_correction_rad": 0.5,
+                                                 "rate_limit_rad_s": 2.0}})
+    assert feedback_config_from_dict({}).enabled          # a file without `enabled` is on
+    ctrl = controller()
+    fb = ctrl.enable_feedback(cfg)
+    omega = 2 * math.pi * ctrl.frequency_hz
+    worst, corrections = 0.0, []
+    for _ in range(40):                                    # 0.2 s: the whole weight on LF, trunk rolled 0.3 rad
+        fb.set_loads([1.0, 0.0, 0.0, 0.0])
+        fb.set_attitude(0.3, 0.0)
+        ctrl.step(DT)
+        worst = max(worst, float(np.max(np.abs(fb.phase_rate))))
+        corrections.append(float(np.max(np.abs(fb.correction))))
+    assert 0.25 * omega < worst <= 0.3 * omega + 1e-9      # sigma 100 rad/s would be far beyond the cap
+    steps = np.diff([0.0] + corrections)
+    assert np.max(steps) <= 2.0 * DT + 1e-9 and corrections[-1] == pytest.approx(0.3)
+
+
 def test_roll_and_pitch_of_a_quaternion():
     roll, pitch, yaw = 0.3, -0.2, 0.5             # ZYX, as PyBullet and tf2 compose them
     cr, sr = math.cos(roll / 2), math.sin(roll / 2)
@@ -223,5 +247,7 @@ def test_roll_and_pitch_of_a_quaternion():
 def test_tilt_from_the_accelerometer():
     roll, pitch = tilt_from_gravity([0.0, 9.81 * math.sin(0.2), 9.81 * math.cos(0.2)])
     assert roll == pytest.approx(0.2) and pitch == pytest.approx(0.0)
+    roll, pitch = tilt_from_gravity([-9.81 * math.sin(0.1), 0.0, 9.81 * math.cos(0.1)])   # nose down: gravity on -x
+    assert roll == pytest.approx(0.0) and pitch == pytest.approx(0.1)
     with pytest.raises(CpgConfigError, match="at least 1 m/s"):
         tilt_from_gravity([0.0, 0.0, 0.0])
