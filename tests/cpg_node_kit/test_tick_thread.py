@@ -98,3 +98,31 @@ def test_the_loop_gets_the_gil_within_half_a_millisecond():
         assert sys.getswitchinterval() <= TickThread.SWITCH_INTERVAL_S == 0.0005
     finally:
         sys.setswitchinterval(before)
+
+
+def test_a_callback_can_let_ticks_run_while_it_does_io():
+    inside, ticks = threading.Event(), []
+
+    def tick() -> None:
+        inside.set()
+        ticks.append(1)
+        inside.clear()
+    loop = TickThread(0.001, tick, on_error=pytest.fail)
+    loop.start()
+    try:
+        with loop.lock.callback():
+            held = len(ticks)
+            with loop.lock.released():     # e.g. a /diagnostics publish
+                wait_until(lambda: len(ticks) >= held + 5, what="ticks while the callback is released")
+            assert not inside.is_set()    # the lock is the callback's again: no tick is running
+            assert loop.lock._lock.acquire(blocking=False)   # held by this thread (re-entrant), not by the loop
+            loop.lock._lock.release()
+    finally:
+        loop.stop()
+
+
+def test_released_outside_a_callback_is_an_error():
+    loop = TickThread(0.001, lambda: None)
+    with pytest.raises(RuntimeError):
+        with loop.lock.released():
+            pass

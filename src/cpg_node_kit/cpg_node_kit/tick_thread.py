@@ -40,10 +40,24 @@ class TickLock:
 
     @contextmanager
     def callback(self) -> Iterator[None]:
-        while self._tick_waiting.is_set():
-            time.sleep(self.YIELD_S)
+        self._wait_for_ticks()
         with self._lock:
             yield
+
+    @contextmanager
+    def released(self) -> Iterator[None]:
+        """Inside a callback: lets ticks run while the callback does I/O that reads none of the node's state
+        (a /diagnostics publish: the message is built, serialised and sent with the loop still ticking)."""
+        self._lock.release()   # RuntimeError if this thread does not hold it: a callback only
+        try:
+            yield
+        finally:
+            self._wait_for_ticks()
+            self._lock.acquire()
+
+    def _wait_for_ticks(self) -> None:
+        while self._tick_waiting.is_set():
+            time.sleep(self.YIELD_S)
 
 
 class TickThread:

@@ -52,6 +52,7 @@ from cpg_node_kit.stop import STOP
 STOP.install()   # before the slow imports: a Ctrl-C from here on is a clean stop (cpg_node_kit.stop)
 
 import sys  # noqa: E402
+from contextlib import nullcontext  # noqa: E402
 from typing import Any, Optional  # noqa: E402
 
 import numpy as np  # noqa: E402
@@ -433,9 +434,12 @@ class CpgNode(Node):
             **drive_values,
             **feedback_values,
         }
-        status = diagnostic_status(f"{self.get_fully_qualified_name()}: CPG", self.profile_name, level, summary,
-                                   values)
-        self._diag_pub.publish(diagnostic_array(self.get_clock().now().to_msg(), status))
+        # Built and sent outside the tick's lock, which reading the state above needs: the message's ~60 key-values
+        # are 0.2 ms of this callback's 0.5 ms here (more when descheduled), time the loop can go on ticking.
+        with self.tick_thread.lock.released() if self.tick_thread is not None else nullcontext():
+            status = diagnostic_status(f"{self.get_fully_qualified_name()}: CPG", self.profile_name, level, summary,
+                                       values)
+            self._diag_pub.publish(diagnostic_array(self.get_clock().now().to_msg(), status))
 
 
 def main(args: Optional[list[str]] = None) -> int:
