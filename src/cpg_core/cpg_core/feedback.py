@@ -238,8 +238,7 @@ class SensoryFeedback:
     def configure(self, config: FeedbackConfig) -> None:
         """New gains (cpg_node's run-time parameters); the state and the fade weights carry over. The values in
         force are the controller's mapping's own where the config has them (`mappings` in feedback.yaml)."""
-        config = config.for_mapping(self.mapping)
-        self.config = config
+        self.config = config = config.for_mapping(self.mapping)
         n = len(self.profile.joints)
         gains = np.zeros((4, n))
         for row, g in enumerate(config.posture_gains):

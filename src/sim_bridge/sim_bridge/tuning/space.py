@@ -95,6 +95,10 @@ class Parameter:
             return [f"{self.name}@f{f:g}" for f in self.frequency_knots]
         return [f"{self.name}@f{f:g},a{a:g}" for a in self.amplitude_knots for f in self.frequency_knots]
 
+    def knot_points(self, frequency_hz: float) -> list[tuple[float, float]]:
+        """(frequency, amplitude) of each value, in knot_names order (``frequency_hz``: an unscheduled one's)."""
+        return [(f, a) for a in (self.amplitude_knots or (1.0,)) for f in (self.frequency_knots or (frequency_hz,))]
+
     def optuna_names(self) -> list[str]:
         """The searched values' Optuna names: every knot's but the held ones."""
         held = dict(self.held)
@@ -168,10 +172,8 @@ class TuningSpec:
         base = mapping_from_dict(self.base_mapping_data, self.profile, source=self.base_mapping)
         resolved = base.for_gait(self.gait)
         for p in self.parameters:
-            frequencies = p.frequency_knots or (resolved.frequency_hz,)
-            knots = [(f, a) for a in (p.amplitude_knots or (1.0,)) for f in frequencies]
             searched = set(p.optuna_names())
-            for name, (f, a) in zip(p.knot_names(), knots):
+            for name, (f, a) in zip(p.knot_names(), p.knot_points(resolved.frequency_hz)):
                 if name in searched:
                     out[name] = min(max(self._base_value(resolved, p.paths[0], f, a), p.low), p.high)
         return out
@@ -214,7 +216,7 @@ class TuningSpec:
                 raise CpgConfigError(f"{self.source}.parameters ({p.name}).knots.frequency_hz", list(p.frequency_knots),
                                      f"knots that include the sliced frequency {frequency_hz:g}")
             if midpoints:
-                own = [n for n, (f, _) in zip(p.knot_names(), _knot_points(p)) if f == frequency_hz]
+                own = [n for n, (f, _) in zip(p.knot_names(), p.knot_points(frequency_hz)) if f == frequency_hz]
                 params.append(dataclasses.replace(
                     p, held=tuple((n, base[n]) for n in p.knot_names() if n not in own)))
             else:
@@ -241,11 +243,6 @@ class TuningSpec:
                 defining[key] = self.raw[key]
         text = json.dumps(defining, sort_keys=True, default=str)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
-
-
-def _knot_points(p: Parameter) -> list[tuple[float, float]]:
-    """(frequency, amplitude) of each of a scheduled parameter's knots, in knot_names order."""
-    return [(f, a) for a in (p.amplitude_knots or (1.0,)) for f in (p.frequency_knots or ())]
 
 
 def set_path(data: dict[str, Any], path: str, value: Any) -> None:
