@@ -32,6 +32,10 @@ targets:
     tests: [tests/cpg_core/test_mapping.py, tests/cpg_core/test_mapping_schedules.py, tests/cpg_core/test_controller.py,
             tests/cpg_core/test_limits.py]
     timeout_s: 300
+  cpg_core_limits:   # the joint speed guarantee alone (a part of cpg_core_mapping small enough for one sitting)
+    modules: [src/cpg_core/cpg_core/limits.py]
+    tests: [tests/cpg_core/test_limits.py]
+    timeout_s: 60
   cpg_core_foot_path:
     modules: [src/cpg_core/cpg_core/foot_path.py]
     tests: [tests/cpg_core/test_foot_path.py]
