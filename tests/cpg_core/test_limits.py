@@ -66,3 +66,40 @@ def test_quote_keeps_a_short_escaped_prefix_of_any_value():
     assert len(quote(list(range(10_000)))) < 100
     assert "is not allowed" in str(CpgConfigError("gait", "x" * 10**6, "one of [walk]"))
     assert len(str(CpgConfigError("gait", "x" * 10**6, "one of [walk]"))) < 200
+
+
+def test_measure_only_passes_targets_unchanged_and_counts_what_would_be_limited():
+    # cpg_node's default (limit_joint_velocity false): the ratio is measured, the targets are not touched
+    lim = VelocityLimiter(np.array([2.0]), np.zeros(1), enforce=False)
+    assert lim.stats().limited_fraction == 0.0 and lim.stats().worst_ratio == 0.0     # nothing seen yet
+    jump = np.array([5.0])
+    pos, vel, n = lim.apply(jump, np.array([-6.0]), 0.01)
+    assert pos is jump and vel[0] == -6.0 and n == 0
+    lim.apply(np.array([5.0]), np.array([2.0]), 0.01)       # exactly at the limit: not over it
+    lim.apply(np.array([5.0]), np.array([0.1]), 0.01)
+    stats = lim.stats()
+    assert (stats.ticks, stats.limited_ticks) == (3, 1) and stats.worst_ratio == pytest.approx(3.0)
+    assert lim.reset_worst() == pytest.approx(3.0)           # a smaller ratio later does not replace the worst
+    lim.apply(np.array([5.0]), np.array([0.1]), 0.01)
+    assert lim.reset_worst() == pytest.approx(0.05) and lim.stats().worst_ratio == pytest.approx(3.0)
+
+
+def test_a_jump_down_is_limited_too_and_a_new_dt_gives_a_new_step_bound():
+    lim = VelocityLimiter(np.array([3.0]), np.zeros(1))
+    pos, vel, n = lim.apply(np.array([-1.0]), np.array([0.0]), 0.01)
+    assert n == 1 and pos == pytest.approx([-0.03]) and vel == pytest.approx([-3.0])
+    pos, vel, n = lim.apply(np.array([-1.0]), np.array([0.0]), 0.02)   # a longer step moves further
+    assert n == 1 and pos == pytest.approx([-0.09])
+    assert lim.stats().limited_ticks == 2 and lim.stats().worst_ratio == 0.0   # asked for no speed at all
+    with pytest.raises(CpgConfigError, match="dt"):
+        lim.apply(np.zeros(1), np.zeros(1), -0.01)
+
+
+@pytest.mark.parametrize("vmax, initial, match", [
+    (np.ones((2, 2)), np.zeros((2, 2)), "max_velocity"),    # not one speed per joint
+    (np.array(1.0), np.zeros(()), "max_velocity"),
+    (np.ones(2), np.zeros(3), "initial"),                   # not one start position per joint
+])
+def test_limits_and_start_positions_of_the_wrong_shape_are_rejected(vmax, initial, match):
+    with pytest.raises(CpgConfigError, match=match):
+        VelocityLimiter(vmax, initial)
