@@ -163,6 +163,9 @@ def test_invalid_attitudes_are_rejected_with_the_reason(args, match):
     ({"mappings": {"sim_feet": {"phase": {"liftoff_phase_cycles": {"default": {"front": 1.5, "hind": 0.5}}}}}},
      r"mappings.sim_feet.phase.liftoff_phase_cycles.default.front = 1.5 is not allowed"),
     ({"feedback_gain": 1.0}, r"feedback_gain = 1.0 is not allowed: expected one of the keys"),
+    ({"phase": {"sigma_rad_s": {"trot": 1.0}}},
+     r"phase.sigma_rad_s = \{'trot': 1.0\} is not allowed: expected a gain in rad/s, or a mapping of gait names"),
+    ({"phase": {"sigma_rad_s": {"trot": -1.0, "default": 2.0}}}, r"phase.sigma_rad_s.trot = -1.0 is not allowed"),
     ({"phase": {"liftoff_phase_cycles": {"default": {"front": 0.5, "mid": 0.5}}}},
      r"liftoff_phase_cycles.default = .* expected \{front: cycles, hind: cycles\}"),
 ])
@@ -191,6 +194,26 @@ def test_a_mapping_has_its_own_values_where_it_names_them_and_they_scale_with_th
     # the shipped file: the foot path has its own load gain and lift-off phases, the joint mappings the common ones
     assert SHIPPED.for_mapping("sim_gaits") is SHIPPED
     assert SHIPPED.for_mapping("sim_feet").sigma_rad_s == 2.0 != SHIPPED.sigma_rad_s
+
+
+def test_a_gait_can_have_a_load_gain_of_its_own():
+    data = {"phase": {"sigma_rad_s": 3.0},
+            "mappings": {"feet": {"phase": {"sigma_rad_s": {"trot": 1.0, "default": 2.0}}}}}
+    cfg = feedback_config_from_dict(data)
+    feet = cfg.for_mapping("feet")
+    assert (feet.sigma_for("trot"), feet.sigma_for("walk"), cfg.sigma_for("trot")) == (1.0, 2.0, 3.0)
+    assert cfg.scaled(phase=0.5).for_mapping("feet").sigma_for("trot") == 0.5   # the run-time scale acts on it too
+    # the controller's feedback uses the gait's own gain, from the switch on
+    ctrl = controller(gait="walk", mapping="sim_feet")
+    own = {"sim_feet": {"phase": {"sigma_rad_s": {"trot": 0.0, "default": 2.0}}}}
+    fb = ctrl.enable_feedback(feedback_config_from_dict({"phase": {"sigma_rad_s": 3.0}, "mappings": own}))
+    feed(ctrl)
+    ctrl.step(DT)
+    assert fb.sigma_rad_s == 2.0 and fb.phase_engaged
+    ctrl.set_gait("trot")
+    ctrl.step(DT)
+    assert fb.sigma_rad_s == 0.0 and not fb.phase_engaged and not fb.phase_rate.any()
+    assert fb.status()["phase"].state == "off"
 
 
 def test_the_posture_reflex_signs_each_joint_by_its_side_and_its_end():

@@ -44,6 +44,8 @@ class FeedbackConfig:
     timeout_s: float = 0.25
     fade_s: float = 0.5
     sigma_rad_s: float = 0.0
+    # gaits with a load gain of their own (the file's `sigma_rad_s: {<gait>: ..., default: ...}`); others: sigma_rad_s
+    gait_sigma_rad_s: Mapping[str, float] = field(default_factory=dict)
     max_rate_fraction: float = 0.5
     liftoff_phase_cycles: Mapping[str, Mapping[str, float]] = field(
         default_factory=lambda: {"default": {"front": 0.75, "hind": 0.25}})
@@ -65,11 +67,13 @@ class FeedbackConfig:
             out = dict(fields)
             if "sigma_rad_s" in out:
                 out["sigma_rad_s"] = out["sigma_rad_s"] * phase
+            if "gait_sigma_rad_s" in out:
+                out["gait_sigma_rad_s"] = {g: v * phase for g, v in out["gait_sigma_rad_s"].items()}
             for name in POSTURE_GAINS:
                 if name in out:
                     out[name] = {k: v * posture for k, v in out[name].items()}
             return out
-        own = times({name: getattr(self, name) for name in ("sigma_rad_s",) + POSTURE_GAINS})
+        own = times({name: getattr(self, name) for name in ("sigma_rad_s", "gait_sigma_rad_s") + POSTURE_GAINS})
         return replace(self, **own, mapping_overrides={m: times(o) for m, o in self.mapping_overrides.items()})
 
     def for_mapping(self, mapping: str | None) -> "FeedbackConfig":
@@ -80,6 +84,10 @@ class FeedbackConfig:
     def liftoff_table(self, mapping: str | None) -> Mapping[str, Mapping[str, float]]:
         """The lift-off phases per gait (and `default`) for a mapping profile: its own, else the common ones."""
         return self.for_mapping(mapping).liftoff_phase_cycles
+
+    def sigma_for(self, gait: str) -> float:
+        """The load gain sigma (rad/s) of a gait: its own, else the common one."""
+        return self.gait_sigma_rad_s.get(gait, self.sigma_rad_s)
 
     @property
     def posture_gains(self) -> tuple[Mapping[str, float], ...]:
@@ -103,6 +111,16 @@ def _liftoff(where: str, value: Any) -> dict[str, dict[str, float]]:
     return out
 
 
+def _sigma(where: str, value: Any) -> tuple[float, dict[str, float]]:
+    """`sigma_rad_s`: one gain for every gait, or `{<gait>: gain, ..., default: gain}`."""
+    if not isinstance(value, Mapping):
+        return finite(where, value, 0.0, 100.0, unit="rad/s"), {}
+    if "default" not in value:
+        raise CpgConfigError(where, value, "a gain in rad/s, or a mapping of gait names (and `default`) to gains")
+    gains = {str(g): finite(f"{where}.{g}", v, 0.0, 100.0, unit="rad/s") for g, v in value.items()}
+    return gains.pop("default"), gains
+
+
 def _mapping_overrides(where: str, data: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
     """`mappings: {<profile>: {phase: {...}, posture: {...}}}`: each validated as the common file with those
     keys replaced, and kept as the fields it names."""
@@ -121,7 +139,7 @@ def _mapping_overrides(where: str, data: Mapping[str, Any]) -> dict[str, dict[st
             if not isinstance(keys, Mapping) or not keys or set(keys) - set(SECTION_KEYS[section]):
                 raise CpgConfigError(f"{at}.{section}", keys, f"a mapping of keys among {list(SECTION_KEYS[section])}")
             merged[section] = {**(data.get(section) or {}), **keys}
-            names += list(keys)
+            names += list(keys) + (["gait_sigma_rad_s"] if "sigma_rad_s" in keys else [])
         resolved = feedback_config_from_dict(merged, at)
         out[str(name)] = {n: getattr(resolved, n) for n in names}
     return out
@@ -147,11 +165,13 @@ def feedback_config_from_dict(data: Mapping[str, Any], where: str = "feedback") 
             raise CpgConfigError(f"{where}.{name}.{extra[0]}", section[extra[0]],
                                  f"one of the keys {list(SECTION_KEYS[name])} (a mapping's own values go under "
                                  f"the top-level `mappings`)")
+    sigma, gait_sigma = _sigma(f"{where}.phase.sigma_rad_s", phase.get("sigma_rad_s", 0.0))
     return FeedbackConfig(
         enabled=enabled,
         timeout_s=finite(f"{where}.timeout_s", data.get("timeout_s", 0.25), 0.0, 60.0, lo_open=True, unit="s"),
         fade_s=finite(f"{where}.fade_s", data.get("fade_s", 0.5), 0.0, 60.0, lo_open=True, unit="s"),
-        sigma_rad_s=finite(f"{where}.phase.sigma_rad_s", phase.get("sigma_rad_s", 0.0), 0.0, 100.0, unit="rad/s"),
+        sigma_rad_s=sigma,
+        gait_sigma_rad_s=gait_sigma,
         max_rate_fraction=finite(f"{where}.phase.max_rate_fraction", phase.get("max_rate_fraction", 0.5), 0.0, 1.0,
                                  hi_open=True),
         liftoff_phase_cycles=_liftoff(f"{where}.phase.liftoff_phase_cycles",
@@ -255,6 +275,7 @@ class SensoryFeedback:
         table = self.config.liftoff_phase_cycles
         ends = table.get(gait, table["default"])
         self._gait = gait
+        self.sigma_rad_s = self.config.sigma_for(gait)   # the load gain in force
         self._psi = TWO_PI * np.where(self._front, ends["front"], ends["hind"])
 
     @property
@@ -274,7 +295,7 @@ class SensoryFeedback:
     def _gain(self, term: str) -> bool:
         if not self.config.enabled:
             return False
-        return self.config.sigma_rad_s > 0 if term == "phase" else self._has_posture_gain
+        return self.sigma_rad_s > 0 if term == "phase" else self._has_posture_gain
 
     # ---- inputs (validated; a rejected input changes nothing) ---------------------------------------------
     def set_loads(self, loads: Sequence[float] | np.ndarray) -> None:
@@ -320,12 +341,12 @@ class SensoryFeedback:
             term.advance(self.time, h, cfg.timeout_s, cfg.fade_s, self._gain(name))
         self._advance_posture(h)
         w = self.terms["phase"].weight
-        self.phase_engaged = w > 0.0 and cfg.sigma_rad_s > 0.0
+        self.phase_engaged = w > 0.0 and self.sigma_rad_s > 0.0
         if not self.phase_engaged:
             if self.phase_rate.any():
                 self.phase_rate[:] = 0.0
             return False
-        per_leg = -w * cfg.sigma_rad_s * self._loads * np.cos(theta[self._j1] - self._psi)
+        per_leg = -w * self.sigma_rad_s * self._loads * np.cos(theta[self._j1] - self._psi)
         cap = cfg.max_rate_fraction * abs(omega)
         np.clip(per_leg, -cap, cap, out=per_leg)
         self.phase_rate = per_leg[self._leg_of]
