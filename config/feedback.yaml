@@ -19,7 +19,8 @@ phase:
   # (liftoff_phase_cycles). A leg still loaded around its lift-off (|phase - psi| < 1/4 cycle) is slowed, so it
   # keeps supporting; a foot loaded in the second half of its swing (touched down early) is advanced into stance.
   sigma_rad_s: 3.0              # gain sigma, rad/s (the oscillators run at 2 pi f, 12.6 rad/s at 2 Hz); 12
-                                # breaks the trot's pattern (diagonal lags 0.39/0.65 instead of 0/0.5)
+                                # breaks the trot's pattern (diagonal lags 0.39/0.65 instead of 0/0.5); or a
+                                # table {<gait>: gain, ..., default: gain} (see sim_feet below)
   max_rate_fraction: 0.5        # |feedback phase rate| <= this x the oscillator frequency: no phase ever stops
   # J1 oscillator phase at lift-off per gait and leg end, cycles in [0, 1): measured open loop with the shipped
   # mapping (sim_gaits) at 2 Hz on flat ground, 20 s, by `python -m sim_bridge.feedback_calibration`
@@ -55,10 +56,13 @@ mappings:
   # A mapping profile's own values of any phase or posture key, where its gait differs (the rest as above).
   sim_feet:
     phase:
-      # The load gain on the foot path (bench_feedback.py, 2026-12-24 21:11-21:18 UTC; sigma 3 of 19:06 UTC):
-      # at 3 the walk on +-2 cm fell in 1 of 3 runs, lags 0.24 cycle; at 2 none fell, lags 0.05 (open loop 0.14),
-      # and the trot's lags there went 0.03 -> 0.105; at 0 the walk fell on the +10 and -5 deg slopes.
-      sigma_rad_s: 2.0
+      # The load gain on the foot path, per gait (a number: every gait; a table: `default` and the gaits with
+      # their own, switched with the gait as the lift-off phases are). Measured with bench_feedback.py on rough
+      # ground, 5 seeds x 60 s (2026-12-24 23:23-23:50 UTC): the trot's worst lag on +-2 cm was 0.40 cycle at
+      # sigma 3, 0.22 at 2, 0.042 at 1 and 0.037 at 0 (open loop 0.040), so the trot gets 1; the walk fell in
+      # 3-4 of 5 runs on +-2 cm at every sigma 0-3 (open loop 4 of 5) and keeps 2 (at 0 it fell on the +10 and
+      # -5 deg slopes; 3 of 3 x 20 s runs at 3 had put one +-2 cm walk down).
+      sigma_rad_s: {trot: 1.0, default: 2.0}
       # Lift-off phases measured as above on the foot path (`python -m sim_bridge.feedback_calibration --gaits walk
       # trot pace bound --mapping sim_feet`, 2026-12-24, resultant length in the comments): a foot lifts where its
       # locus leaves the stance line.

@@ -55,9 +55,9 @@ def test_a_loaded_leg_is_held_near_lift_off_and_advanced_late_in_swing(quarter, 
     # -> LF falls behind the open-loop controller; half a cycle later (cos < 0) -> LF runs ahead. psi is the
     # controller's mapping's own (sim_feet's trot lifts its front feet at 0.60, sim_gaits' at 0.85: a quarter
     # cycle apart, where the other table's psi would give cos = 0 and no lead at all).
-    cfg = replace(SHIPPED.scaled(posture=0.0), sigma_rad_s=8.0, fade_s=0.05)
+    cfg = replace(SHIPPED.scaled(posture=0.0), fade_s=0.05)
     plain, closed = controller(mapping=mapping), controller(mapping=mapping)
-    fb = closed.enable_feedback(cfg)
+    fb = closed.enable_feedback(replace(cfg.for_mapping(mapping), sigma_rad_s=8.0, gait_sigma_rad_s={}))   # every gait
     lf = closed.topology.j1["LF"]
     psi = 2 * math.pi * cfg.liftoff_table(mapping)["trot"]["front"]
     assert (cfg.liftoff_table(mapping) is cfg.liftoff_phase_cycles) == (mapping == "sim_gaits")
@@ -194,6 +194,7 @@ def test_a_mapping_has_its_own_values_where_it_names_them_and_they_scale_with_th
     # the shipped file: the foot path has its own load gain and lift-off phases, the joint mappings the common ones
     assert SHIPPED.for_mapping("sim_gaits") is SHIPPED
     assert SHIPPED.for_mapping("sim_feet").sigma_rad_s == 2.0 != SHIPPED.sigma_rad_s
+    assert SHIPPED.for_mapping("sim_feet").sigma_for("trot") == 1.0   # the trot on the foot path: its own
 
 
 def test_a_gait_can_have_a_load_gain_of_its_own():

@@ -75,10 +75,10 @@ def test_measure_only_passes_targets_unchanged_and_counts_what_would_be_limited(
     jump = np.array([5.0])
     pos, vel, n = lim.apply(jump, np.array([-6.0]), 0.01)
     assert pos is jump and vel[0] == -6.0 and n == 0
-    lim.apply(np.array([5.0]), np.array([2.0]), 0.01)       # exactly at the limit: not over it
-    lim.apply(np.array([5.0]), np.array([0.1]), 0.01)
+    for v in (2.0, 0.1, 3.0):          # exactly at the limit (not over it), under it, over it
+        lim.apply(np.array([5.0]), np.array([v]), 0.01)
     stats = lim.stats()
-    assert (stats.ticks, stats.limited_ticks) == (3, 1) and stats.worst_ratio == pytest.approx(3.0)
+    assert (stats.ticks, stats.limited_ticks) == (4, 2) and stats.worst_ratio == pytest.approx(3.0)
     assert lim.reset_worst() == pytest.approx(3.0)           # a smaller ratio later does not replace the worst
     lim.apply(np.array([5.0]), np.array([0.1]), 0.01)
     assert lim.reset_worst() == pytest.approx(0.05) and lim.stats().worst_ratio == pytest.approx(3.0)
@@ -99,7 +99,14 @@ def test_a_jump_down_is_limited_too_and_a_new_dt_gives_a_new_step_bound():
     (np.ones((2, 2)), np.zeros((2, 2)), "max_velocity"),    # not one speed per joint
     (np.array(1.0), np.zeros(()), "max_velocity"),
     (np.ones(2), np.zeros(3), "initial"),                   # not one start position per joint
+    (np.ones(2), np.zeros(1), "initial"),
 ])
 def test_limits_and_start_positions_of_the_wrong_shape_are_rejected(vmax, initial, match):
     with pytest.raises(CpgConfigError, match=match):
         VelocityLimiter(vmax, initial)
+
+
+def test_the_first_window_reports_its_own_worst_ratio():
+    lim = VelocityLimiter(np.array([2.0]), np.zeros(1))
+    lim.apply(np.zeros(1), np.array([0.1]), 0.01)
+    assert lim.reset_worst() == pytest.approx(0.05)
