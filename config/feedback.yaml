@@ -58,7 +58,7 @@ mappings:
     phase:
       # The load gain on the foot path, per gait (a number: every gait; a table: `default` and the gaits with
       # their own, switched with the gait as the lift-off phases are). Measured with bench_feedback.py on rough
-      # ground, 5 seeds x 60 s (2026-12-24 23:23-23:50 UTC): the trot's worst lag on +-2 cm was 0.40 cycle at
+      # ground, 5 seeds x 60 s (2026-12-24 23:23-23:43 UTC): the trot's worst lag on +-2 cm was 0.40 cycle at
       # sigma 3, 0.22 at 2, 0.042 at 1 and 0.037 at 0 (open loop 0.040), so the trot gets 1; the walk fell in
       # 3-4 of 5 runs on +-2 cm at every sigma 0-3 (open loop 4 of 5) and keeps 2 (at 0 it fell on the +10 and
       # -5 deg slopes; 3 of 3 x 20 s runs at 3 had put one +-2 cm walk down).
