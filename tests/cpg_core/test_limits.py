@@ -75,10 +75,10 @@ def test_measure_only_passes_targets_unchanged_and_counts_what_would_be_limited(
     jump = np.array([5.0])
     pos, vel, n = lim.apply(jump, np.array([-6.0]), 0.01)
     assert pos is jump and vel[0] == -6.0 and n == 0
-    for v in (2.0, 0.1, 3.0):          # exactly at the limit (not over it), under it, over it
+    for v in (2.0, 0.1, 3.0, 2.2):     # exactly at the limit (not over it), under it, over it twice
         lim.apply(np.array([5.0]), np.array([v]), 0.01)
     stats = lim.stats()
-    assert (stats.ticks, stats.limited_ticks) == (4, 2) and stats.worst_ratio == pytest.approx(3.0)
+    assert (stats.ticks, stats.limited_ticks) == (5, 3) and stats.worst_ratio == pytest.approx(3.0)
     assert lim.reset_worst() == pytest.approx(3.0)           # a smaller ratio later does not replace the worst
     lim.apply(np.array([5.0]), np.array([0.1]), 0.01)
     assert lim.reset_worst() == pytest.approx(0.05) and lim.stats().worst_ratio == pytest.approx(3.0)
