@@ -29,8 +29,9 @@ targets:
     timeout_s: 300
   cpg_core_mapping:
     modules: [src/cpg_core/cpg_core/mapping.py, src/cpg_core/cpg_core/controller.py, src/cpg_core/cpg_core/limits.py]
+    # the controller's foot-path and steering branches are tested with their own modules
     tests: [tests/cpg_core/test_mapping.py, tests/cpg_core/test_mapping_schedules.py, tests/cpg_core/test_controller.py,
-            tests/cpg_core/test_limits.py]
+            tests/cpg_core/test_limits.py, tests/cpg_core/test_foot_path.py, tests/cpg_core/test_steering.py]
     timeout_s: 300
   cpg_core_limits:   # the joint speed guarantee alone (a part of cpg_core_mapping small enough for one sitting)
     modules: [src/cpg_core/cpg_core/limits.py]
