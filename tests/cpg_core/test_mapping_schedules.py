@@ -57,6 +57,10 @@ def test_schedule_interpolates_linearly_and_clamps_at_the_end_knots():
     assert dv_df == pytest.approx(((70 - 65) + (75 - 68)) / 2 / 1.0)
     assert dv_da == pytest.approx(((68 - 65) + (75 - 70)) / 2 / 0.4)
     assert Schedule((2.0,), None, (7.0,)).evaluate(9.0, 1.0) == pytest.approx((7.0, 0.0, 0.0))
+    many = Schedule((1.0, 1.5, 2.0, 2.5, 3.0), None, (10.0, 20.0, 40.0, 80.0, 160.0))   # the segment of each x
+    assert [many.evaluate(f, 1.0)[0] for f in (1.25, 1.75, 2.25, 2.75)] == pytest.approx([15.0, 30.0, 60.0, 120.0])
+    one_amplitude = Schedule((1.5, 2.5), (1.0,), ((4.0, 6.0),))                      # one amplitude knot: a row
+    assert one_amplitude.evaluate(2.0, 0.5) == pytest.approx((5.0, 2.0, 0.0))
 
 
 def test_scheduled_mapping_resolves_per_gait_and_evaluates_at_a_command(tmp_path):
