@@ -5,7 +5,7 @@ import textwrap
 import numpy as np
 import pytest
 
-from cpg_core import CpgConfigError, LocomotionController, load_mapping, load_robot_profile
+from cpg_core import CpgConfigError, LocomotionController, load_mapping, load_robot_profile, map_outputs
 
 PROFILE = load_robot_profile("aibo_ers7")
 PAPER_LF_RANGES_DEG = {"j1": (-40.3987, 16.1272), "j2": (-1.8532, 26.0041), "j3": (23.9449, 90.9948)}
@@ -162,3 +162,11 @@ def test_the_ers7_mappings_are_refused_for_another_robot(name):
         load_mapping(name, load_robot_profile("a1"))
     assert exc.value.parameter.endswith(".profile") and "'a1'" in exc.value.allowed
     assert load_mapping(name, PROFILE).name
+
+
+def test_map_outputs_is_eq_4_centre_plus_signed_gain_times_the_output():
+    resolved = load_mapping("paper", load_robot_profile("aibo_ers7")).for_gait("walk")
+    s = np.linspace(-1.0, 1.0, 12)
+    assert np.allclose(map_outputs(s, resolved), resolved.centre + resolved.polarity * resolved.gain * s)
+    assert np.allclose(map_outputs(np.zeros(12), resolved), resolved.centre)
+    assert np.any(resolved.polarity < 0) and np.any(resolved.gain > 0.1)   # both signs and real gains are exercised
