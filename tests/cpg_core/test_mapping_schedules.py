@@ -59,6 +59,10 @@ def test_schedule_interpolates_linearly_and_clamps_at_the_end_knots():
     assert Schedule((2.0,), None, (7.0,)).evaluate(9.0, 1.0) == pytest.approx((7.0, 0.0, 0.0))
     many = Schedule((1.0, 1.5, 2.0, 2.5, 3.0), None, (10.0, 20.0, 40.0, 80.0, 160.0))   # the segment of each x
     assert [many.evaluate(f, 1.0)[0] for f in (1.25, 1.75, 2.25, 2.75)] == pytest.approx([15.0, 30.0, 60.0, 120.0])
+    uneven = Schedule((0.5, 2.0), None, (0.0, 3.0))                                # knots not evenly spaced
+    assert uneven.evaluate(1.25, 1.0) == pytest.approx((1.5, 2.0, 0.0))
+    rows = Schedule((1.5, 2.5), (0.8, 1.0, 1.2), ((0.0, 0.0), (10.0, 10.0), (20.0, 40.0)))   # three amplitude rows
+    assert rows.evaluate(2.5, 1.1) == pytest.approx((25.0, 0.0, 150.0))
     one_amplitude = Schedule((1.5, 2.5), (1.0,), ((4.0, 6.0),))                      # one amplitude knot: a row
     assert one_amplitude.evaluate(2.0, 0.5) == pytest.approx((5.0, 2.0, 0.0))
 
