@@ -87,13 +87,16 @@ def test_unknown_target_names_are_warned_once_and_ignored(probe):
         probe.spin_until(lambda: pub.get_subscription_count() > 0 and states, 20, "sim_node up")
         target = pose.copy()
         target[0] = 0.2
-        for k in range(20):
+        sent = [0]
+
+        def publish() -> None:   # a stream of targets with an extra name, until the node has reported it
             msg = JointState()
             msg.name = names + ["tail_pan"]
-            msg.position = [float(p) for p in target] + [1.0 + k]
+            msg.position = [float(p) for p in target] + [1.0 + sent[0]]
             pub.publish(msg)
-            probe.spin_for(0.02)
-        probe.spin_until(lambda: "tail_pan" in diag.get("unknown_joint_names", ""), 5, "unknown name in diagnostics")
+            sent[0] += 1
+        probe.publish_until(publish, lambda: sent[0] >= 20 and "tail_pan" in diag.get("unknown_joint_names", ""),
+                            20, "unknown name in diagnostics")
         probe.spin_until(lambda: abs(dict(zip(states[-1].name, states[-1].position))[names[0]] - 0.2) < 0.03, 5,
                          "the known joints applied")
         assert sim.interrupt() == 0
