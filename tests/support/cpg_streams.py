@@ -119,12 +119,13 @@ class ParamClient:
         self.describe_client = probe.node.create_client(DescribeParameters, f"{node_fqn}/describe_parameters")
 
     def get(self, name: str) -> Any:
-        resp = self.probe.call(self.get_client, GetParameters.Request(names=[name]))
+        resp = self.probe.call(self.get_client, GetParameters.Request(names=[name]), timeout=20.0, resend_after=3.0)
         return from_value(resp.values[0])
 
     def describe(self, name: str):
         """The ParameterDescriptor (`ros2 param describe`)."""
-        return self.probe.call(self.describe_client, DescribeParameters.Request(names=[name])).descriptors[0]
+        return self.probe.call(self.describe_client, DescribeParameters.Request(names=[name]), timeout=20.0,
+                               resend_after=3.0).descriptors[0]
 
     def set(self, name: str, value: Any):
         """Returns the SetParametersResult (successful, reason)."""

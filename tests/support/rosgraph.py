@@ -43,15 +43,25 @@ class Probe:
         while time.monotonic() < end:
             self.executor.spin_once(timeout_sec=min(0.05, max(0.0, end - time.monotonic())))
 
-    def call(self, client, request, timeout: float = 10.0):
-        """Call a service once the server is up; return the response."""
+    def call(self, client, request, timeout: float = 10.0, resend_after: Optional[float] = None):
+        """Call a service once the server is up; return the response. ``resend_after`` (for requests that only
+        read): send the request again if no reply came within that many seconds, since a reply the server sends
+        before its reply writer has matched this client is lost (the DDS discovery race of ROS 2 services)."""
         deadline = time.monotonic() + timeout
         while not client.wait_for_service(timeout_sec=0.1):
             if time.monotonic() > deadline:
                 raise TimeoutError(f"service {client.srv_name} not available within {timeout} s")
-        future = client.call_async(request)
-        self.spin_until(future.done, max(0.1, deadline - time.monotonic()), f"reply from {client.srv_name}")
-        return future.result()
+        while True:
+            future = client.call_async(request)
+            remaining = deadline - time.monotonic()
+            if resend_after is None or remaining <= resend_after:   # the last attempt
+                self.spin_until(future.done, max(0.1, remaining), f"reply from {client.srv_name}")
+                return future.result()
+            try:
+                self.spin_until(future.done, resend_after, f"reply from {client.srv_name}")
+                return future.result()
+            except TimeoutError:
+                client.remove_pending_request(future)
 
     def close(self) -> None:
         self.executor.remove_node(self.node)
