@@ -54,13 +54,14 @@ class Probe:
         while True:
             future = client.call_async(request)
             remaining = deadline - time.monotonic()
-            if resend_after is None or remaining <= resend_after:   # the last attempt
-                self.spin_until(future.done, max(0.1, remaining), f"reply from {client.srv_name}")
-                return future.result()
+            last = resend_after is None or remaining <= resend_after
             try:
-                self.spin_until(future.done, resend_after, f"reply from {client.srv_name}")
+                self.spin_until(future.done, max(0.1, remaining) if last else resend_after,
+                                f"reply from {client.srv_name}")
                 return future.result()
             except TimeoutError:
+                if last:
+                    raise
                 client.remove_pending_request(future)
 
     def close(self) -> None:

@@ -31,6 +31,7 @@ ROLES = ("j1", "j2", "j3")
 TERMS = ("phase", "posture")
 MAX_TILT_RAD = math.pi / 2   # a roll or pitch beyond this is not a trunk attitude the reflex can act on
 POSTURE_GAINS = ("roll_gain", "roll_rate_gain", "pitch_gain", "pitch_rate_gain")
+PHASE_GAINS = ("sigma_rad_s", "gait_sigma_rad_s")   # the fields the file's one `sigma_rad_s` key sets
 SECTION_KEYS = {"phase": ("sigma_rad_s", "max_rate_fraction", "liftoff_phase_cycles"),
                 "posture": POSTURE_GAINS + ("tilt_deadband_rad", "rate_deadband_rad_s", "max_correction_rad",
                                             "rate_limit_rad_s")}
@@ -65,15 +66,12 @@ class FeedbackConfig:
         mappings' own gains too)."""
         def times(fields: Mapping[str, Any]) -> dict[str, Any]:
             out = dict(fields)
-            if "sigma_rad_s" in out:
-                out["sigma_rad_s"] = out["sigma_rad_s"] * phase
-            if "gait_sigma_rad_s" in out:
-                out["gait_sigma_rad_s"] = {g: v * phase for g, v in out["gait_sigma_rad_s"].items()}
-            for name in POSTURE_GAINS:
-                if name in out:
-                    out[name] = {k: v * posture for k, v in out[name].items()}
+            for names, k in ((PHASE_GAINS, phase), (POSTURE_GAINS, posture)):
+                for name in set(names) & set(out):
+                    value = out[name]   # a gain, or gains by gait / joint role
+                    out[name] = {g: v * k for g, v in value.items()} if isinstance(value, Mapping) else value * k
             return out
-        own = times({name: getattr(self, name) for name in ("sigma_rad_s", "gait_sigma_rad_s") + POSTURE_GAINS})
+        own = times({name: getattr(self, name) for name in PHASE_GAINS + POSTURE_GAINS})
         return replace(self, **own, mapping_overrides={m: times(o) for m, o in self.mapping_overrides.items()})
 
     def for_mapping(self, mapping: str | None) -> "FeedbackConfig":
@@ -139,7 +137,7 @@ def _mapping_overrides(where: str, data: Mapping[str, Any]) -> dict[str, dict[st
             if not isinstance(keys, Mapping) or not keys or set(keys) - set(SECTION_KEYS[section]):
                 raise CpgConfigError(f"{at}.{section}", keys, f"a mapping of keys among {list(SECTION_KEYS[section])}")
             merged[section] = {**(data.get(section) or {}), **keys}
-            names += list(keys) + (["gait_sigma_rad_s"] if "sigma_rad_s" in keys else [])
+            names += [f for key in keys for f in (PHASE_GAINS if key == "sigma_rad_s" else (key,))]
         resolved = feedback_config_from_dict(merged, at)
         out[str(name)] = {n: getattr(resolved, n) for n in names}
     return out
