@@ -13,6 +13,11 @@
 #   (`sim_touchdown_trim --gait trot`, 5 iterations at gain 0.45 and 6 at gain 0.25, 8 s cells: 25/27 cells on
 #   the pattern); turn_sweep 1.0: a turn differential also sweeps the feet along the rotation it asks for
 #   (sim_speed_map: yaw gain 1.0-2.1 rad/s per unit differential, 0.12-0.82 with the stride differential alone).
+#   Its 2.5 Hz knot since 2026-12-25: trial 212 of `tune_gait <copy> --frequency 2.5`, the copy being trot_feet.yaml
+#   with study trot_feet_fast and objective.max_lag_error_cycles 0.12 (288 trials, 12 min;
+#   worst lag error 0.037 cycle, roll/pitch RMS 3.4 deg, 0.22-0.31 m/s over its 6 conditions): duty 0.53 and
+#   5.9 cm strides instead of 0.64 and 4.8 cm; the 30 s grid's best cell 0.223 -> 0.304 m/s, all nine 2.5 Hz
+#   cells on the pattern. The hind touchdown trim is the one measured for the earlier knot.
 # - walk: `tune_gait walk_feet --study walk_feet_sway` (147 trials, 12 min; trial 139: worst lag error 0.092 cycle,
 #   roll/pitch RMS <= 4.8 deg over the 12 corner conditions), then sway_m 0.0125 by a scan (0 / 0.005 / 0.01 /
 #   0.0115 / 0.0125 / 0.0135 / 0.015 / 0.02 over the 8 s grid): the trunk leans away from each swinging foot, so it no
@@ -89,39 +94,39 @@ gaits:
       turn_sweep: 1.0
       duty_factor:
         frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.6488, 0.6355, 0.6355]
+        values: [0.6488, 0.6355, 0.5335]
       step_length_m:
         frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.0582, 0.0477, 0.0477]
+        values: [0.0582, 0.0477, 0.059]
       ground_press_m:
         frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.0068, 0.0059, 0.0059]
+        values: [0.0068, 0.0059, 0.0004]
       lift_exponent:
         frequency_hz: [1.5, 2.0, 2.5]
-        values: [2.1051, 3.0216, 3.0216]
+        values: [2.1051, 3.0216, 7.1652]
       lateral_m:
         frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.0441, 0.0326, 0.0326]
+        values: [0.0441, 0.0326, 0.0251]
       front:
         step_height_m:
           frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.0325, 0.0197, 0.0197]
+          values: [0.0325, 0.0197, 0.0205]
         stance_height_m:
           frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.1048, 0.1066, 0.1066]
+          values: [0.1048, 0.1066, 0.11]
         neutral_x_m:
           frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.0375, 0.0323, 0.0323]
+          values: [0.0375, 0.0323, 0.023]
       hind:
         step_height_m:
           frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.0154, 0.0316, 0.0316]
+          values: [0.0154, 0.0316, 0.039]
         stance_height_m:
           frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.1032, 0.1109, 0.1109]
+          values: [0.1032, 0.1109, 0.1034]
         neutral_x_m:
           frequency_hz: [1.5, 2.0, 2.5]
-          values: [-0.0324, -0.0313, -0.0313]
+          values: [-0.0324, -0.0313, -0.0511]
         touchdown_phase_cycles:
           frequency_hz: [1.5, 2.0, 2.5]
           amplitude: [0.8, 1.0, 1.2]

@@ -1,6 +1,6 @@
 # Speed map of mapping 'sim_feet', measured in the simulator by:
-#   sim_speed_map --mapping sim_feet --gaits walk --out config/speed_map_sim_feet.yaml --update
-# on 2026-12-24 (8 s runs, 3 s warm-up, friction 0.9). GENERATED: do not edit, rerun the command.
+#   sim_speed_map --mapping sim_feet --gaits trot --out config/speed_map_sim_feet.yaml --update
+# on 2026-12-25 (8 s runs, 3 s warm-up, friction 0.9). GENERATED: do not edit, rerun the command.
 # Per point of the gait's path (config/steering.yaml): speed_mps with the heading held (closed loop),
 # yaw_gain_rad_s = yaw rate per unit turn differential (open loop, +-d runs: yaw_rates_rad_s),
 # heading_held_deg = heading change over the judged window of the closed-loop run.
@@ -9,7 +9,7 @@
 mapping: sim_feet
 gaits:
   trot:
-    measured_by: sim_speed_map --mapping sim_feet --gaits trot --out config/speed_map_sim_feet.yaml on 2026-12-24
+    measured_by: sim_speed_map --mapping sim_feet --gaits trot --out config/speed_map_sim_feet.yaml --update on 2026-12-25
     path:
     - frequency_hz: 1.5
       stride: 0.6
@@ -34,24 +34,17 @@ gaits:
       fell: false
     - frequency_hz: 2.5
       stride: 1.0
-      speed_mps: 0.1905
-      yaw_gain_rad_s: 1.8817
-      heading_held_deg: 0.6
-      yaw_rates_rad_s: [0.4725, -0.4684]
+      speed_mps: 0.2693
+      yaw_gain_rad_s: 2.958
+      heading_held_deg: -3.7
+      yaw_rates_rad_s: [0.7299, -0.7491]
       fell: false
     - frequency_hz: 2.5
       stride: 1.25
-      speed_mps: 0.2206
-      yaw_gain_rad_s: 1.9338
-      heading_held_deg: -0.4
-      yaw_rates_rad_s: [0.4784, -0.4885]
-      fell: false
-    - frequency_hz: 3.0
-      stride: 1.25
-      speed_mps: 0.235
-      yaw_gain_rad_s: 2.1225
-      heading_held_deg: 0.9
-      yaw_rates_rad_s: [0.5227, -0.5386]
+      speed_mps: 0.3105
+      yaw_gain_rad_s: 2.925
+      heading_held_deg: -1.9
+      yaw_rates_rad_s: [0.7207, -0.7418]
       fell: false
   walk:
     measured_by: sim_speed_map --mapping sim_feet --gaits walk --out config/speed_map_sim_feet.yaml --update on 2026-12-24

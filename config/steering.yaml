@@ -90,3 +90,9 @@ gaits:
     # 0.6/1.8/1.5 deg). The walk keeps the global gains: every set with more damping let its mu 0.6 yaw bursts
     # run to 16-58 deg.
     heading: {kp_per_s: 1.0, ki_per_s2: 0.3, kd: 1.0}
+    # sim_feet's trot tops out at 0.31 m/s from 2.5 Hz stride 1.2 on (sans-ROS, 15 s, mu 0.9: 2.5 Hz stride
+    # 1.35 0.308 m/s but 0.10 cycle off its pattern, 1.5 0.250; 2.75 Hz stride 1.2 0.310; 3 Hz stride 1.0 0.308,
+    # stride 1.25 0.145 m/s): its path ends at 2.5 Hz.
+    mappings:
+      sim_feet:
+        path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25]]

@@ -3,14 +3,18 @@
 # commanded frequency with knots at the grid's frequencies, so the study runs slice by slice
 # (`tune_gait trot_feet --frequency 1.5`) and `assemble_mapping trot_feet --base sim_feet` joins the slices.
 # The hind touchdown trim is not searched here: `sim_touchdown_trim` measures it afterwards over the whole grid.
-# Bounds: the stance line 0.088-0.112 m under the hips keeps an 8 cm stride inside the 0.136 m reach.
+# Bounds: the stance line 0.088-0.112 m under the hips keeps an 8 cm stride inside the 0.136 m reach. The duty
+# factor reaches down to 0.36 (0.42 before 2026-12-25). The 2.5 Hz knot since then is trial 212 of a slice study
+# on a copy of this file with max_lag_error_cycles 0.12 (study trot_feet_fast, `--frequency 2.5`, 288 trials):
+# the looser bound let the search look at fast strides whose hind feet land late, which the touchdown trim can
+# take out; trial 212 (duty 0.53, 5.9 cm strides, 0.22-0.31 m/s) is within 0.05 cycle without it.
 study: trot_feet
 gait: trot
 profile: aibo_ers7
 base_mapping: sim_feet
 output_mapping: trot_feet_tuned
 parameters:
-  - {name: duty_factor, path: gaits.trot.foot_path.duty_factor, low: 0.42, high: 0.65,
+  - {name: duty_factor, path: gaits.trot.foot_path.duty_factor, low: 0.36, high: 0.65,
      knots: {frequency_hz: [1.5, 2.0, 2.5]}}
   - {name: step_length, path: gaits.trot.foot_path.step_length_m, low: 0.03, high: 0.08,
      knots: {frequency_hz: [1.5, 2.0, 2.5]}}
@@ -34,7 +38,7 @@ parameters:
      knots: {frequency_hz: [1.5, 2.0, 2.5]}}
 conditions:                     # the grid's corners in amplitude and friction (its middle values lie in between)
   frequency_hz: [1.5, 2.0, 2.5]
-  amplitude: [0.8, 1.2]
+  amplitude: [0.8, 1.0, 1.2]   # 1.0 too: with the corners alone the 1.5 Hz knot slowed from 0.8 to 1.0 at mu 1.2
   friction: [0.6, 1.2]
   mass_scale: [1.0]
   seeds: [0]

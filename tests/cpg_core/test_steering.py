@@ -245,9 +245,12 @@ def test_a_mapping_may_override_a_gaits_path_and_ranges_and_sim_speed_map_measur
         assert other.for_gait("walk").coefficient_range == (0.5, 1.6)
     walk = feet.for_gait("walk")
     assert walk.path != CONFIG.for_gait("walk").path and walk.coefficient_range == (0.3, 1.0)
-    assert feet.for_gait("trot") == CONFIG.for_gait("trot")
-    measured = [(p["frequency_hz"], p["stride"]) for p in load_yaml("speed_map_sim_feet.yaml")["gaits"]["walk"]["path"]]
-    assert measured == list(walk.path)          # the shipped map measured that path, point by point
+    trot = feet.for_gait("trot")                # its path only: the rest is the gait's own
+    assert trot.path != CONFIG.for_gait("trot").path
+    assert trot.coefficient_range == CONFIG.for_gait("trot").coefficient_range
+    shipped = load_yaml("speed_map_sim_feet.yaml")["gaits"]
+    for name, gait in (("walk", walk), ("trot", trot)):   # the shipped map measured that path, point by point
+        assert [(p["frequency_hz"], p["stride"]) for p in shipped[name]["path"]] == list(gait.path)
     data = load_yaml(find_config("steering.yaml"))
     data["speed_map"] = str(find_config("steering.yaml").parent / data["speed_map"])
     path = tmp_path / "steering.yaml"
