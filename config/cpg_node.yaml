@@ -9,7 +9,8 @@
 /**:
   ros__parameters:
     # --- what the CPG does (settable at run time: `ros2 param set`, or the cpg/* command topics) ---
-    gait: walk                    # one of the gaits in gaits_file (walk, trot, pace, bound)
+    gait: walk                    # one of the gaits in gaits_file (walk, trot, pace, bound), or auto: a cmd_vel
+                                  # drive picks walk or trot by its speed (steering_file's auto_gait)
     amplitude: 1.0                # swing scale; 1.0 = the paper's eq. (4) joint ranges
     frequency_hz: 0.0             # gait cycle frequency, Hz; 0.0 = the mapping's own frequency (2.0 Hz for the
                                   # shipped mappings), so the mapping file stays its one source

@@ -41,6 +41,14 @@ heading:
                                   # chase. A window mean (delay 0.25 s) instead of a first-order low-pass (0.5 s):
                                   # sans-ROS trot mu 0.9 straight +5.3 -> -3.1 deg/10 s, through ROS the square
                                   # closed 0.47 -> 0.07 m (one run each)
+auto_gait:
+  # `gait: auto` (cpg_node's gait parameter or cpg/gait; cpg_core/auto_gait.py): while cmd_vel drives, its speed
+  # picks the gait, through the CPG's smooth transition: the first gait of `order` whose measured speed range
+  # (the speed map) holds the speed, so the walk serves every speed it can make and the trot takes over above.
+  order: [walk, trot]
+  hysteresis_mps: 0.03   # the gait in force keeps a speed this far beyond its range (saturating there)
+  min_dwell_s: 2.0       # after a switch, the next waits this long: a transition takes about a cycle, and the
+                         # heading loop needs another to settle on the new gait's yaw gain
 gaits:
   # Which joint roles carry the stride (speed) and the turn differential, per gait (measured, see README).
   # path: the (frequency Hz, stride) points a rising speed command moves through, slow to fast; sim_speed_map

@@ -30,6 +30,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
+from .auto_gait import AUTO, AutoGait, AutoGaitConfig, auto_gait_config
 from .config import load_yaml
 from .errors import CpgConfigError, finite
 from .mapping import Schedule, _knots
@@ -141,6 +142,7 @@ class SteeringConfig:
     gaits: Mapping[str, GaitSteering]
     speed_map: str                           # file name pattern, {mapping} replaced
     backward_reason: str                     # why negative linear.x is rejected (measured, see the yaml)
+    auto_gait: AutoGaitConfig | None = None  # `gait: auto` (cpg_core.auto_gait); None: not offered
 
     def for_gait(self, gait: str) -> GaitSteering:
         if gait not in self.gaits:
@@ -207,7 +209,8 @@ def load_steering_config(name: str | os.PathLike = "steering.yaml", mapping: str
         coefficient_range=coefficient_range,
         coefficient_rate_per_s=_num("stride.coefficient_rate_per_s", stride["coefficient_rate_per_s"], 1e-3),
         heading=heading,
-        gaits=gaits, speed_map=str(data["speed_map"]), backward_reason=str(lim.get("backward_reason", "")))
+        gaits=gaits, speed_map=str(data["speed_map"]), backward_reason=str(lim.get("backward_reason", "")),
+        auto_gait=auto_gait_config("auto_gait", data.get("auto_gait"), list(gaits)))
 
 
 # --------------------------------------------------------------------------------------------- speed map
@@ -421,6 +424,13 @@ class Steering:
         self.profile = profile
         self.heading = HeadingController(config.heading)
         self._saturated_sign = 0.0
+        self.auto: AutoGait | None = None
+        self.auto_reason = "an auto_gait section in the steering file"   # why `gait: auto` is refused
+        if config.auto_gait is not None:
+            try:
+                self.auto = AutoGait(config.auto_gait, {g: m.speed_range_mps for g, m in self.speed_maps.items()})
+            except CpgConfigError as exc:
+                self.auto_reason = missing_reason or str(exc)
 
     def steerable(self, gait: str) -> bool:
         return gait in self.speed_maps and gait in self.config.gaits
@@ -451,6 +461,8 @@ class Steering:
         """Forget the heading reference (a new drive starts from the heading the robot has then)."""
         self.heading.reset()
         self._saturated_sign = 0.0
+        if self.auto is not None:
+            self.auto.reset()
 
     def update(self, dt: float, gait: str, speed_mps: float, yaw_rate_rad_s: float,
                feedback: YawFeedback | None) -> SteeringOutput:
@@ -487,14 +499,28 @@ class SteeredController:
         self.ctrl = ctrl
         self.steering = steering
         self.active = False
+        self._auto: AutoGait | None = None   # `gait: auto`: each tick of a drive picks the gait (set_auto_gait)
         self._frequency_before: float | None = None
         self._amplitude_before: float | None = None
         self.last: SteeringOutput | None = None
 
+    def set_auto_gait(self, enabled: bool) -> None:
+        """`gait: auto` on or off; on, the gait in force stays until a drive's speed asks for another."""
+        auto = self.steering.auto if enabled else None
+        if enabled and auto is None:
+            raise CpgConfigError("gait", AUTO, self.steering.auto_reason)
+        if auto is not None and self._auto is None:
+            auto.reset()
+        self._auto = auto
+
+    @property
+    def auto_gait(self) -> bool:
+        return self._auto is not None
+
     def check(self, linear: Sequence[float], angular: Sequence[float]) -> tuple[float, float]:
         """Validate a command for the current gait (raises CpgConfigError with the reason)."""
         gait = self.ctrl.gait
-        if not self.steering.steerable(gait):
+        if not self.steering.steerable(gait) and not self.auto_gait:
             steerable = sorted(g for g in self.steering.speed_maps if self.steering.steerable(g))
             if not steerable:
                 raise CpgConfigError("cmd_vel", "no speed map", self.steering.missing_reason or "a speed map")
@@ -518,6 +544,10 @@ class SteeredController:
             ctrl.set_amplitude(1.0)   # the speed map was measured at the nominal swing
         if not ctrl.running:
             ctrl.start()
+        if self._auto is not None:
+            gait = self._auto.choose(dt, speed_mps, ctrl.gait)
+            if gait != ctrl.gait:
+                ctrl.set_gait(gait)   # the CPG's smooth transition; the plan below is already the new gait's
         out = self.steering.update(dt, ctrl.gait, speed_mps, yaw_rate_rad_s, feedback)
         lo, hi = ctrl.frequency_range_hz
         ctrl.set_frequency(min(max(out.frequency_hz, lo), hi))

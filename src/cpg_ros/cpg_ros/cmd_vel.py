@@ -9,6 +9,7 @@ config/steering.yaml. Interfaces (relative names):
   covariance[0] is -1 is "not provided", REP 145) or ``odom`` (nav_msgs/Odometry: pose yaw, twist angular.z), or
   ``none``. No fresh message within ``feedback_timeout_s``: open loop, and /diagnostics says so.
 - No cmd_vel for ``cmd_vel_timeout_s`` while driving: ramp to the stance pose (as diff_drive_controller/CHAMP).
+- ``gait: auto`` (cpg_core.auto_gait): each tick of a drive picks the gait by the commanded speed.
 """
 from __future__ import annotations
 
@@ -22,8 +23,9 @@ from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import Imu
 
 from cpg_core import CpgConfigError
+from cpg_core.auto_gait import AUTO
 from cpg_core.errors import finite
-from cpg_core.steering import SteeredController, YawFeedback, load_steering_config, steering_for
+from cpg_core.steering import SteeredController, SteeringConfig, YawFeedback, steering_for
 
 FEEDBACK_SOURCES = ("imu", "odom", "none")
 
@@ -36,7 +38,7 @@ def yaw_of(q: Any) -> float:
 class CmdVelInput:
     """cmd_vel subscription, heading feedback, timeout and the diagnostics of the drive."""
 
-    def __init__(self, node: Node, ctrl: Any, params: dict[str, Any], mapping: str,
+    def __init__(self, node: Node, ctrl: Any, params: dict[str, Any], cfg: SteeringConfig, mapping: str,
                  reject: Callable[[str, Exception], None]) -> None:
         self.node, self.ctrl, self._reject = node, ctrl, reject
         self.timeout_s = _positive("cmd_vel_timeout_s", params["cmd_vel_timeout_s"])
@@ -44,7 +46,6 @@ class CmdVelInput:
         self.feedback_source = str(params["feedback"])
         if self.feedback_source not in FEEDBACK_SOURCES:
             raise CpgConfigError("feedback", self.feedback_source, f"one of {list(FEEDBACK_SOURCES)}")
-        cfg = load_steering_config(params["steering_file"], mapping=mapping)
         self.steered = SteeredController(ctrl, steering_for(mapping, cfg, ctrl.profile))
         self.command: Optional[tuple[float, float]] = None     # (linear.x, angular.z) in force
         self._last_command_ns = 0
@@ -141,7 +142,7 @@ class CmdVelInput:
         if name in ("frequency_hz", "amplitude"):
             raise CpgConfigError(name, value, "no frequency/amplitude command while cmd_vel drives (send an "
                                               "all-zero Twist or let cmd_vel time out first)")
-        if name == "gait" and not self.steered.steering.steerable(value):
+        if name == "gait" and value != AUTO and not self.steered.steering.steerable(value):
             raise CpgConfigError("gait", value, "a steerable gait while cmd_vel drives "
                                                 f"{sorted(self.steered.steering.config.gaits)}")
 
@@ -165,6 +166,7 @@ class CmdVelInput:
         heading_error = self.steered.steering.heading.error(fb.yaw_rad) if fb is not None else 0.0
         values = {
             "cmd_vel_driving": str(self.driving).lower(),
+            "auto_gait": str(self.steered.auto_gait).lower(),   # gait: auto (the gait key says which one runs)
             "cmd_vel_linear_x": f"{v:.4g}",
             "cmd_vel_angular_z": f"{w:.4g}",
             "cmd_vel_timeouts_total": str(self.timeouts),

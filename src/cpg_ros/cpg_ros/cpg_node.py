@@ -27,7 +27,8 @@ Published
 Commands
   ``cpg/gait`` std_msgs/String, ``cpg/frequency`` std_msgs/Float64 (gait cycle frequency, Hz),
   ``cpg/amplitude`` std_msgs/Float64 (1.0 = nominal swing), services ``cpg/stop`` and ``cpg/start``
-  (std_srvs/Trigger: ramp the swing to zero and hold the stance pose / ramp it back).
+  (std_srvs/Trigger: ramp the swing to zero and hold the stance pose / ramp it back). The gait ``auto`` (where
+  config/steering.yaml has ``auto_gait``) lets a cmd_vel drive pick walk or trot by its speed (cpg_core.auto_gait).
 Sensed (sensory feedback, cpg_ros.sensory_feedback, off unless ``sensory_feedback``): ``foot_contacts``
   sensor_msgs/JointState (foot loads -> oscillator phases) and ``imu`` sensor_msgs/Imu (trunk tilt -> joint centres).
   Parameters ``gait``, ``frequency_hz``, ``amplitude`` and ``rate_hz`` can also be set with ``ros2 param set``
@@ -69,7 +70,9 @@ from std_msgs.msg import Float64, String  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
 from cpg_core import CpgConfigError, LocomotionController, load_gait_table, load_network_config, wrap_pi  # noqa: E402
+from cpg_core.auto_gait import AUTO  # noqa: E402
 from cpg_core.errors import finite_range, integer  # noqa: E402
+from cpg_core.steering import load_steering_config  # noqa: E402
 from cpg_node_kit.diagnostics import OK, WARN, diagnostic_array, diagnostic_status  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.parameters import Derived, declare_parameters  # noqa: E402
@@ -126,11 +129,15 @@ class CpgNode(Node):
         frequency_hz = None if frequency_hz == 0.0 else check_number("frequency_hz", frequency_hz,
                                                                      self.frequency_range_hz, "Hz")
         amplitude = check_number("amplitude", p["amplitude"], self.amplitude_range)
-        check_gait(p["gait"], load_gait_table(p["gaits_file"]).names)
+        steering = load_steering_config(p["steering_file"], mapping=str(p["mapping"]))
+        auto = steering.auto_gait
+        gait = check_gait(p["gait"], load_gait_table(p["gaits_file"]).names + ((AUTO,) if auto else ()))
+        if auto is not None and gait == AUTO:   # cmd_vel picks the gait; until it drives, auto's slowest
+            gait = auto.order[0]
 
         self.ctrl = LocomotionController(
             profile=p["profile"], gaits=p["gaits_file"], mapping=p["mapping"], network=p["network_file"],
-            gait=str(p["gait"]), frequency_hz=frequency_hz, amplitude=amplitude,
+            gait=gait, frequency_hz=frequency_hz, amplitude=amplitude,
             frequency_range_hz=self.frequency_range_hz, amplitude_range=self.amplitude_range,
             limit_velocity=p["limit_joint_velocity"])
         max_dt_s = self.ctrl.config.max_dt_s
@@ -139,6 +146,9 @@ class CpgNode(Node):
                                  f"at most the network's max_dt_s ({max_dt_s:g} s)")
         self.profile_name = str(p["profile"])
         self.sensory = SensoryFeedbackInput(self, self.ctrl, p, self._reject)   # foot_contacts, imu -> reflexes
+        self.cmd_vel = CmdVelInput(self, self.ctrl, p, steering, str(p["mapping"]), self._reject)   # + feedback
+        if p["gait"] == AUTO:
+            self.cmd_vel.steered.set_auto_gait(True)
         self._sync_parameters()   # parameters hold the values in force, as doubles where a double is meant
         self._describe_runtime_parameters()
 
@@ -155,7 +165,6 @@ class CpgNode(Node):
         self.create_subscription(Float64, "cpg/amplitude", self._on_amplitude, RELIABLE_10)
         self.create_service(Trigger, "cpg/stop", self._on_stop)
         self.create_service(Trigger, "cpg/start", self._on_start)
-        self.cmd_vel = CmdVelInput(self, self.ctrl, p, str(p["mapping"]), self._reject)   # cmd_vel + feedback
 
         self._targets_msg = JointState()
         self._targets_msg.name = list(self.ctrl.joint_names)
@@ -251,7 +260,9 @@ class CpgNode(Node):
     def _check(self, name: str, value: Any) -> Any:
         """Validate a run-time command without applying it; raises CpgConfigError with the reason."""
         if name == "gait":
-            return check_gait(value, self.ctrl.gait_names)
+            if value == AUTO and self.cmd_vel.steered.steering.auto is None:   # no auto_gait, or no speed maps
+                raise CpgConfigError("gait", AUTO, self.cmd_vel.steered.steering.auto_reason)
+            return check_gait(value, self._gait_choices())
         if name == "frequency_hz":
             return check_number(name, value, self.frequency_range_hz, "Hz")
         if name == "amplitude":
@@ -262,11 +273,18 @@ class CpgNode(Node):
             return self.sensory.check(name, value)
         raise CpgConfigError("parameter", name, f"one of {list(RUNTIME_PARAMETERS)} (the others are read-only)")
 
+    def _gait_choices(self) -> list[str]:
+        """What a gait command may be: the gait table's names, and auto where it can work (auto_gait in the
+        steering file, and speed maps for its gaits)."""
+        return list(self.ctrl.gait_names) + ([AUTO] if self.cmd_vel.steered.steering.auto is not None else [])
+
     def _apply(self, name: str, value: Any) -> None:
         value = self._check(name, value)
         self.cmd_vel.guard(name, value)
         if name == "gait":
-            self.ctrl.set_gait(value)
+            self.cmd_vel.steered.set_auto_gait(value == AUTO)
+            if value != AUTO:
+                self.ctrl.set_gait(value)
         elif name == "frequency_hz":
             self.ctrl.set_frequency(value)
         elif name == "amplitude":
@@ -324,7 +342,7 @@ class CpgNode(Node):
         """What `ros2 param describe` shows for the settable parameters: meaning and allowed values."""
         (flo, fhi), (alo, ahi), (rlo, rhi) = self.frequency_range_hz, self.amplitude_range, self.rate_range_hz
         texts = {
-            "gait": ("gait pattern (topic cpg/gait)", f"one of {list(self.ctrl.gait_names)}"),
+            "gait": ("gait pattern (topic cpg/gait); auto: cmd_vel's speed picks it", f"one of {self._gait_choices()}"),
             "frequency_hz": ("gait cycle frequency, Hz (topic cpg/frequency)",
                              f"a finite number in [{flo:g}, {fhi:g}]"),
             "amplitude": ("swing scale, 1.0 = nominal (topic cpg/amplitude)", f"a finite number in [{alo:g}, {ahi:g}]"),
@@ -367,7 +385,8 @@ class CpgNode(Node):
 
     def _sync_parameters(self) -> None:
         """Make gait / frequency_hz / amplitude show what the controller runs, whichever way it was set."""
-        in_force = {"gait": self.ctrl.gait, "frequency_hz": float(self.ctrl.frequency_hz),
+        in_force = {"gait": AUTO if self.cmd_vel.steered.auto_gait else self.ctrl.gait,
+                    "frequency_hz": float(self.ctrl.frequency_hz),
                     "amplitude": float(self.ctrl.amplitude), "rate_hz": float(self.rate_hz)}
         changed = [Parameter(n, value=v) for n, v in in_force.items() if self.get_parameter_or(n).value != v]
         self._write_parameters(changed)

@@ -6,7 +6,7 @@
     m.series["drive"]["speed_cmd"]
 
 The command is a function of simulated time -> (linear.x m/s, angular.z rad/s); `gait_at` (optional) switches
-gaits by time. Closed loop uses the simulated trunk's yaw and yaw rate (what an ideal IMU/odometry reports).
+gaits by time, or `auto_gait` lets the speed pick them (cpg_core.auto_gait). Closed loop uses the simulated trunk's yaw and yaw rate (what an ideal IMU/odometry reports).
 """
 from __future__ import annotations
 
@@ -27,6 +27,7 @@ class Drive:
     command: Callable[[float], tuple[float, float]]   # sim time (s) -> (linear.x m/s, angular.z rad/s)
     closed_loop: bool = True
     gait_at: Optional[Callable[[float], str]] = None
+    auto_gait: bool = False                            # `gait: auto`: the commanded speed picks the gait
     steering_config: str = "steering.yaml"
     speed_map: Optional[dict] = None                   # gait -> GaitSpeedMap (default: the mapping's file)
 
@@ -40,8 +41,9 @@ class DriveSession:
         self.drive = drive
         self.ctrl = ctrl
         self.steered = SteeredController(ctrl, Steering(cfg, maps, ctrl.profile))
+        self.steered.set_auto_gait(drive.auto_gait)
         self.log: dict[str, list] = {k: [] for k in ("t", "speed_cmd", "yaw_rate_cmd", "frequency_hz", "stride",
-                                                     "differential", "yaw_rate", "saturation")}
+                                                     "differential", "yaw_rate", "saturation", "gait")}
 
     def tick(self, t: float, dt: float, sim: AiboSim) -> None:
         if self.drive.gait_at is not None:
@@ -61,6 +63,7 @@ class DriveSession:
         log["differential"].append(math.nan if out is None else out.differential)
         log["yaw_rate"].append(yaw_rate)
         log["saturation"].append("" if out is None else out.speed_saturation)
+        log["gait"].append(self.ctrl.gait)
 
     def series(self) -> dict[str, np.ndarray]:
         return {k: np.asarray(v) for k, v in self.log.items()}

@@ -1,0 +1,91 @@
+"""`gait: auto` without ROS: cpg_core.auto_gait picks walk or trot by the commanded speed (issue 10's option)."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cpg_core import CpgConfigError, LocomotionController, load_robot_profile
+from cpg_core.auto_gait import AutoGait, AutoGaitConfig, auto_gait_config
+from cpg_core.steering import GaitSpeedMap, SteeredController, Steering, load_speed_map, load_steering_config
+
+PROFILE = load_robot_profile("aibo_ers7")
+RANGES = {"walk": (0.05, 0.20), "trot": (0.09, 0.31)}   # sim_feet's measured ranges, rounded
+CONFIG = AutoGaitConfig(("walk", "trot"), hysteresis_mps=0.03, min_dwell_s=1.0)
+
+
+def line_map(gait: str, lo: float, hi: float) -> GaitSpeedMap:
+    a = np.array
+    return GaitSpeedMap(gait, a([1.5, 2.5]), a([0.6, 1.0]), a([lo, hi]), a([1.0, 1.0]))
+
+
+def test_a_speed_goes_to_the_first_gait_that_can_make_it_and_the_gait_in_force_keeps_a_margin():
+    auto = AutoGait(CONFIG, RANGES)
+    assert auto.preferred(0.10, "trot") == "walk"     # both can: the slower gait of the order
+    assert auto.preferred(0.25, "walk") == "trot"     # beyond the walk's range and its margin
+    assert auto.preferred(0.22, "walk") == "walk"     # the walk in force keeps 0.03 m/s beyond its top
+    assert auto.preferred(0.22, "trot") == "trot"     # ...but a trot is not sent back to it
+    assert auto.preferred(0.16, "trot") == "walk"
+    assert auto.preferred(0.90, "walk") == "trot"     # beyond every range: the gait that reaches furthest
+    assert auto.preferred(0.01, "trot") == "walk"     # below every range: the one that goes slowest
+
+
+def test_a_switch_waits_for_the_dwell_time_and_a_stop_or_a_turn_on_the_spot_keeps_the_gait():
+    auto = AutoGait(CONFIG, RANGES)
+    assert auto.choose(0.01, 0.3, "walk") == "trot"   # the first switch of a drive goes at once
+    held = [auto.choose(0.01, 0.1, "trot") for _ in range(99)]
+    assert set(held) == {"trot"}                      # 0.99 s after the switch: not yet
+    assert auto.choose(0.01, 0.1, "trot") == "walk"   # 1.0 s
+    auto.reset()
+    assert auto.choose(0.01, 0.0, "trot") == "trot"   # zero speed: the gait in force
+    assert auto.choose(0.01, 0.0, "pace") == "walk"   # a gait outside the order is left at once
+
+
+def test_auto_gait_config_names_what_is_wrong():
+    steerable = ["walk", "trot"]
+    assert auto_gait_config("auto_gait", None, steerable) is None
+    good = {"order": ["walk", "trot"], "hysteresis_mps": 0.03, "min_dwell_s": 2.0}
+    assert auto_gait_config("auto_gait", good, steerable) == AutoGaitConfig(("walk", "trot"), 0.03, 2.0)
+    for bad, match in (({**good, "order": ["walk", "gallop"]}, r"auto_gait\.order.*gallop.*among \['walk', 'trot'\]"),
+                       ({**good, "order": ["walk"]}, r"two or more"),
+                       ({**good, "hysteresis_mps": -0.1}, r"auto_gait\.hysteresis_mps.*-0\.1"),
+                       ({"order": ["walk", "trot"]}, r"auto_gait.*keys")):
+        with pytest.raises(CpgConfigError, match=match):
+            auto_gait_config("auto_gait", bad, steerable)
+    with pytest.raises(CpgConfigError, match=r"speed map.*trot"):
+        AutoGait(CONFIG, {"walk": (0.05, 0.2)})
+
+
+def test_a_drive_in_auto_switches_the_controller_through_a_transition_and_plans_in_the_new_gait():
+    ctrl = LocomotionController(mapping="sim_feet", gait="walk")
+    steering = Steering(load_steering_config(mapping="sim_feet"),
+                        {"walk": line_map("walk", 0.05, 0.20), "trot": line_map("trot", 0.09, 0.31)}, PROFILE)
+    sc = SteeredController(ctrl, steering)
+    sc.set_auto_gait(True)
+    for _ in range(10):
+        sc.drive(0.01, 0.12, 0.0, None)
+    assert ctrl.gait == "walk" and not ctrl.transition_in_progress
+    sc.drive(0.01, 0.30, 0.0, None)
+    assert ctrl.gait == "trot" and ctrl.transition_in_progress
+    assert sc.last.frequency_hz == pytest.approx(1.5 + (0.30 - 0.09) / (0.31 - 0.09))   # trot's plan
+    sc.set_auto_gait(False)
+    sc.drive(0.01, 0.12, 0.0, None)
+    assert ctrl.gait == "trot"   # off: the gait stays whatever the speed
+
+
+def test_auto_is_refused_with_the_reason_when_it_cannot_work():
+    ctrl = LocomotionController(mapping="sim_feet", gait="walk")
+    only_walk = SteeredController(ctrl, Steering(load_steering_config(mapping="sim_feet"),
+                                                 {"walk": line_map("walk", 0.05, 0.20)}, PROFILE))
+    with pytest.raises(CpgConfigError, match=r"gait.*'auto'.*speed map.*trot"):
+        only_walk.set_auto_gait(True)
+    assert not only_walk.auto_gait
+
+
+def test_the_shipped_steering_offers_auto_over_the_measured_speed_maps():
+    cfg = load_steering_config(mapping="sim_feet")
+    assert cfg.auto_gait.order == ("walk", "trot")
+    steering = Steering(cfg, load_speed_map("sim_feet", cfg), PROFILE)
+    walk_lo, walk_hi = steering.auto.ranges["walk"]
+    assert walk_hi < steering.auto.ranges["trot"][1]   # the trot is the faster one, or auto had no point
+    assert steering.auto.preferred(walk_lo, "trot") == "walk"
+    assert steering.auto.preferred(walk_hi + 2 * cfg.auto_gait.hysteresis_mps, "walk") == "trot"
