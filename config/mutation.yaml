@@ -37,6 +37,10 @@ targets:
     modules: [src/cpg_core/cpg_core/limits.py]
     tests: [tests/cpg_core/test_limits.py]
     timeout_s: 60
+  cpg_core_auto_gait:   # `gait: auto`: which gait a speed command runs in
+    modules: [src/cpg_core/cpg_core/auto_gait.py]
+    tests: [tests/cpg_core/test_auto_gait.py]
+    timeout_s: 60
   cpg_core_foot_path:
     modules: [src/cpg_core/cpg_core/foot_path.py]
     tests: [tests/cpg_core/test_foot_path.py]
