@@ -29,12 +29,25 @@ def test_a_speed_goes_to_the_first_gait_that_can_make_it_and_the_gait_in_force_k
     assert auto.preferred(0.01, "trot") == "walk"     # below every range: the one that goes slowest
 
 
+def test_where_the_slower_gait_cannot_go_slow_the_faster_one_serves_below_it():
+    # sim_tuned's measured ranges: its walk only makes 0.22-0.30 m/s, its trot 0.10-0.38
+    auto = AutoGait(CONFIG, {"walk": (0.22, 0.30), "trot": (0.10, 0.38)})
+    assert auto.preferred(0.22, "trot") == "walk"     # the range's own edge is inside it
+    assert auto.preferred(0.20, "trot") == "trot"
+    assert auto.preferred(0.20, "walk") == "walk"     # the walk in force keeps 0.03 m/s below its range too
+    assert auto.preferred(0.18, "walk") == "trot"
+    assert auto.preferred(0.05, "walk") == "trot"     # below every range: the gait that goes slowest
+
+
 def test_a_switch_waits_for_the_dwell_time_and_a_stop_or_a_turn_on_the_spot_keeps_the_gait():
     auto = AutoGait(CONFIG, RANGES)
     assert auto.choose(0.01, 0.3, "walk") == "trot"   # the first switch of a drive goes at once
     held = [auto.choose(0.01, 0.1, "trot") for _ in range(99)]
     assert set(held) == {"trot"}                      # 0.99 s after the switch: not yet
     assert auto.choose(0.01, 0.1, "trot") == "walk"   # 1.0 s
+    auto.reset()
+    assert auto.choose(0.25, 0.3, "walk") == "trot"
+    assert [auto.choose(0.25, 0.1, "trot") for _ in range(4)] == ["trot"] * 3 + ["walk"]   # at 1.0 s exactly
     auto.reset()
     assert auto.choose(0.01, 0.0, "trot") == "trot"   # zero speed: the gait in force
     assert auto.choose(0.01, 0.0, "pace") == "walk"   # a gait outside the order is left at once
@@ -45,9 +58,12 @@ def test_auto_gait_config_names_what_is_wrong():
     assert auto_gait_config("auto_gait", None, steerable) is None
     good = {"order": ["walk", "trot"], "hysteresis_mps": 0.03, "min_dwell_s": 2.0}
     assert auto_gait_config("auto_gait", good, steerable) == AutoGaitConfig(("walk", "trot"), 0.03, 2.0)
+    assert auto_gait_config("auto_gait", {**good, "min_dwell_s": 0.5}, steerable).min_dwell_s == 0.5
     for bad, match in (({**good, "order": ["walk", "gallop"]}, r"auto_gait\.order.*gallop.*among \['walk', 'trot'\]"),
                        ({**good, "order": ["walk"]}, r"two or more"),
                        ({**good, "hysteresis_mps": -0.1}, r"auto_gait\.hysteresis_mps.*-0\.1"),
+                       ({**good, "min_dwell_s": 61.0}, r"auto_gait\.min_dwell_s.*61"),
+                       ({**good, "min_dwell_s": -0.5}, r"auto_gait\.min_dwell_s.*-0\.5"),
                        ({"order": ["walk", "trot"]}, r"auto_gait.*keys")):
         with pytest.raises(CpgConfigError, match=match):
             auto_gait_config("auto_gait", bad, steerable)
