@@ -27,6 +27,9 @@ def test_a_speed_goes_to_the_first_gait_that_can_make_it_and_the_gait_in_force_k
     assert auto.preferred(0.16, "trot") == "walk"
     assert auto.preferred(0.90, "walk") == "trot"     # beyond every range: the gait that reaches furthest
     assert auto.preferred(0.01, "trot") == "walk"     # below every range: the one that goes slowest
+    assert auto.preferred(0.20, "trot") == "walk"     # a range's top edge is inside it
+    gap = AutoGait(CONFIG, {"walk": (0.05, 0.20), "trot": (0.30, 0.40)})
+    assert gap.preferred(0.27, "walk") == "trot" and gap.preferred(0.24, "trot") == "walk"   # the nearer range
 
 
 def test_where_the_slower_gait_cannot_go_slow_the_faster_one_serves_below_it():
@@ -49,6 +52,8 @@ def test_a_switch_waits_for_the_dwell_time_and_a_stop_or_a_turn_on_the_spot_keep
     assert auto.choose(0.25, 0.3, "walk") == "trot"
     assert [auto.choose(0.25, 0.1, "trot") for _ in range(4)] == ["trot"] * 3 + ["walk"]   # at 1.0 s exactly
     auto.reset()
+    assert auto.choose(0.01, -0.3, "walk") == "trot"  # a speed's size picks the gait, whatever its sign
+    auto.reset()
     assert auto.choose(0.01, 0.0, "trot") == "trot"   # zero speed: the gait in force
     assert auto.choose(0.01, 0.0, "pace") == "walk"   # a gait outside the order is left at once
 
@@ -59,8 +64,13 @@ def test_auto_gait_config_names_what_is_wrong():
     good = {"order": ["walk", "trot"], "hysteresis_mps": 0.03, "min_dwell_s": 2.0}
     assert auto_gait_config("auto_gait", good, steerable) == AutoGaitConfig(("walk", "trot"), 0.03, 2.0)
     assert auto_gait_config("auto_gait", {**good, "min_dwell_s": 0.5}, steerable).min_dwell_s == 0.5
+    three = auto_gait_config("auto_gait", {**good, "order": ["walk", "trot", "pace"]}, steerable + ["pace"])
+    assert three.order == ("walk", "trot", "pace")
     for bad, match in (({**good, "order": ["walk", "gallop"]}, r"auto_gait\.order.*gallop.*among \['walk', 'trot'\]"),
                        ({**good, "order": ["walk"]}, r"two or more"),
+                       ({**good, "order": ["walk", "walk"]}, r"two or more different"),
+                       ({**good, "spare": 1}, r"auto_gait.*keys"),
+                       ({**good, "hysteresis_mps": 1.5}, r"auto_gait\.hysteresis_mps.*1\.5"),
                        ({**good, "hysteresis_mps": -0.1}, r"auto_gait\.hysteresis_mps.*-0\.1"),
                        ({**good, "min_dwell_s": 61.0}, r"auto_gait\.min_dwell_s.*61"),
                        ({**good, "min_dwell_s": -0.5}, r"auto_gait\.min_dwell_s.*-0\.5"),

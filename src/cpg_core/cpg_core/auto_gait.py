@@ -61,16 +61,14 @@ class AutoGait:
 
     def preferred(self, speed_mps: float, current: str) -> str:
         """The first gait of the order whose range holds |speed| (the current one's widened by the hysteresis);
-        beyond every range, the gait that reaches furthest that way."""
+        outside every range, the gait whose range is nearest (beyond them all: the one that reaches furthest)."""
         v = abs(speed_mps)
         for gait in self.config.order:
             lo, hi = self.ranges[gait]
             margin = self.config.hysteresis_mps if gait == current else 0.0
             if lo - margin <= v <= hi + margin:
                 return gait
-        if v > max(hi for _, hi in self.ranges.values()):
-            return max(self.config.order, key=lambda g: self.ranges[g][1])
-        return min(self.config.order, key=lambda g: self.ranges[g][0])
+        return min(self.config.order, key=lambda g: max(self.ranges[g][0] - v, v - self.ranges[g][1]))
 
     def choose(self, dt: float, speed_mps: float, current: str) -> str:
         """The gait to run this tick: `preferred`, unless the last switch was under min_dwell_s ago or the

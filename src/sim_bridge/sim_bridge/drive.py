@@ -6,7 +6,8 @@
     m.series["drive"]["speed_cmd"]
 
 The command is a function of simulated time -> (linear.x m/s, angular.z rad/s); `gait_at` (optional) switches
-gaits by time, or `auto_gait` lets the speed pick them (cpg_core.auto_gait). Closed loop uses the simulated trunk's yaw and yaw rate (what an ideal IMU/odometry reports).
+gaits by time, or `auto_gait` lets the speed pick them (cpg_core.auto_gait). Closed loop uses the simulated
+trunk's yaw and yaw rate (what an ideal IMU/odometry reports).
 """
 from __future__ import annotations
 
