@@ -25,7 +25,7 @@ from sensor_msgs.msg import Imu
 from cpg_core import CpgConfigError
 from cpg_core.auto_gait import AUTO
 from cpg_core.errors import finite
-from cpg_core.steering import SteeredController, SteeringConfig, YawFeedback, steering_for
+from cpg_core.steering import SteeredController, Steering, YawFeedback
 
 FEEDBACK_SOURCES = ("imu", "odom", "none")
 
@@ -38,7 +38,7 @@ def yaw_of(q: Any) -> float:
 class CmdVelInput:
     """cmd_vel subscription, heading feedback, timeout and the diagnostics of the drive."""
 
-    def __init__(self, node: Node, ctrl: Any, params: dict[str, Any], cfg: SteeringConfig, mapping: str,
+    def __init__(self, node: Node, ctrl: Any, params: dict[str, Any], steering: Steering,
                  reject: Callable[[str, Exception], None]) -> None:
         self.node, self.ctrl, self._reject = node, ctrl, reject
         self.timeout_s = _positive("cmd_vel_timeout_s", params["cmd_vel_timeout_s"])
@@ -46,7 +46,7 @@ class CmdVelInput:
         self.feedback_source = str(params["feedback"])
         if self.feedback_source not in FEEDBACK_SOURCES:
             raise CpgConfigError("feedback", self.feedback_source, f"one of {list(FEEDBACK_SOURCES)}")
-        self.steered = SteeredController(ctrl, steering_for(mapping, cfg, ctrl.profile))
+        self.steered = SteeredController(ctrl, steering)
         self.command: Optional[tuple[float, float]] = None     # (linear.x, angular.z) in force
         self._last_command_ns = 0
         self._feedback: Optional[YawFeedback] = None

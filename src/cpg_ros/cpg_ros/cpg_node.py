@@ -72,7 +72,8 @@ from std_srvs.srv import Trigger  # noqa: E402
 from cpg_core import CpgConfigError, LocomotionController, load_gait_table, load_network_config, wrap_pi  # noqa: E402
 from cpg_core.auto_gait import AUTO  # noqa: E402
 from cpg_core.errors import finite_range, integer  # noqa: E402
-from cpg_core.steering import load_steering_config  # noqa: E402
+from cpg_core.profile import load_robot_profile  # noqa: E402
+from cpg_core.steering import load_steering_config, steering_for  # noqa: E402
 from cpg_node_kit.diagnostics import OK, WARN, diagnostic_array, diagnostic_status  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.parameters import Derived, declare_parameters  # noqa: E402
@@ -84,7 +85,7 @@ from .cmd_vel import CmdVelInput  # noqa: E402
 from .sensory_feedback import PARAMETERS as FEEDBACK_PARAMETERS  # noqa: E402
 from .sensory_feedback import SensoryFeedbackInput  # noqa: E402
 from .timing import RateMonitor, StepClock  # noqa: E402
-from .validation import cdr_string, check_gait, check_number  # noqa: E402
+from .validation import cdr_string, check_gait_command, check_number, gait_choices  # noqa: E402
 
 NODE_NAME = "cpg_node"
 PARAMS_FILE = "cpg_node.yaml"
@@ -129,11 +130,11 @@ class CpgNode(Node):
         frequency_hz = None if frequency_hz == 0.0 else check_number("frequency_hz", frequency_hz,
                                                                      self.frequency_range_hz, "Hz")
         amplitude = check_number("amplitude", p["amplitude"], self.amplitude_range)
-        steering = load_steering_config(p["steering_file"], mapping=str(p["mapping"]))
-        auto = steering.auto_gait
-        gait = check_gait(p["gait"], load_gait_table(p["gaits_file"]).names + ((AUTO,) if auto else ()))
-        if auto is not None and gait == AUTO:   # cmd_vel picks the gait; until it drives, auto's slowest
-            gait = auto.order[0]
+        steering = steering_for(str(p["mapping"]), load_steering_config(p["steering_file"], mapping=str(p["mapping"])),
+                                load_robot_profile(p["profile"]))
+        gait = check_gait_command(p["gait"], load_gait_table(p["gaits_file"]).names, steering)
+        if steering.auto is not None and gait == AUTO:   # cmd_vel picks the gait; until it drives, auto's slowest
+            gait = steering.auto.config.order[0]
 
         self.ctrl = LocomotionController(
             profile=p["profile"], gaits=p["gaits_file"], mapping=p["mapping"], network=p["network_file"],
@@ -146,7 +147,7 @@ class CpgNode(Node):
                                  f"at most the network's max_dt_s ({max_dt_s:g} s)")
         self.profile_name = str(p["profile"])
         self.sensory = SensoryFeedbackInput(self, self.ctrl, p, self._reject)   # foot_contacts, imu -> reflexes
-        self.cmd_vel = CmdVelInput(self, self.ctrl, p, steering, str(p["mapping"]), self._reject)   # + feedback
+        self.cmd_vel = CmdVelInput(self, self.ctrl, p, steering, self._reject)   # cmd_vel + heading feedback
         if p["gait"] == AUTO:
             self.cmd_vel.steered.set_auto_gait(True)
         self._sync_parameters()   # parameters hold the values in force, as doubles where a double is meant
@@ -260,9 +261,7 @@ class CpgNode(Node):
     def _check(self, name: str, value: Any) -> Any:
         """Validate a run-time command without applying it; raises CpgConfigError with the reason."""
         if name == "gait":
-            if value == AUTO and self.cmd_vel.steered.steering.auto is None:   # no auto_gait, or no speed maps
-                raise CpgConfigError("gait", AUTO, self.cmd_vel.steered.steering.auto_reason)
-            return check_gait(value, self._gait_choices())
+            return check_gait_command(value, self.ctrl.gait_names, self.cmd_vel.steered.steering)
         if name == "frequency_hz":
             return check_number(name, value, self.frequency_range_hz, "Hz")
         if name == "amplitude":
@@ -272,11 +271,6 @@ class CpgNode(Node):
         if name in FEEDBACK_PARAMETERS:
             return self.sensory.check(name, value)
         raise CpgConfigError("parameter", name, f"one of {list(RUNTIME_PARAMETERS)} (the others are read-only)")
-
-    def _gait_choices(self) -> list[str]:
-        """What a gait command may be: the gait table's names, and auto where it can work (auto_gait in the
-        steering file, and speed maps for its gaits)."""
-        return list(self.ctrl.gait_names) + ([AUTO] if self.cmd_vel.steered.steering.auto is not None else [])
 
     def _apply(self, name: str, value: Any) -> None:
         value = self._check(name, value)
@@ -342,7 +336,8 @@ class CpgNode(Node):
         """What `ros2 param describe` shows for the settable parameters: meaning and allowed values."""
         (flo, fhi), (alo, ahi), (rlo, rhi) = self.frequency_range_hz, self.amplitude_range, self.rate_range_hz
         texts = {
-            "gait": ("gait pattern (topic cpg/gait); auto: cmd_vel's speed picks it", f"one of {self._gait_choices()}"),
+            "gait": ("gait pattern (topic cpg/gait); auto: cmd_vel's speed picks it",
+                     f"one of {gait_choices(self.ctrl.gait_names, self.cmd_vel.steered.steering)}"),
             "frequency_hz": ("gait cycle frequency, Hz (topic cpg/frequency)",
                              f"a finite number in [{flo:g}, {fhi:g}]"),
             "amplitude": ("swing scale, 1.0 = nominal (topic cpg/amplitude)", f"a finite number in [{alo:g}, {ahi:g}]"),

@@ -10,6 +10,8 @@ import struct
 from typing import Any, Optional, Sequence
 
 from cpg_core import CpgConfigError, finite
+from cpg_core.auto_gait import AUTO
+from cpg_core.steering import Steering
 
 # CDR encapsulation ids of a serialized message (big/little endian, XCDR1 and XCDR2 plain): byte order of lengths
 _CDR_BYTE_ORDER = {0: ">", 1: "<", 6: ">", 7: "<"}
@@ -29,6 +31,19 @@ def check_gait(value: Any, allowed: Sequence[str]) -> str:
     if not isinstance(value, str) or value not in allowed:
         raise CpgConfigError("gait", value, f"one of {list(allowed)}")
     return value
+
+
+def gait_choices(names: Sequence[str], steering: Steering) -> list[str]:
+    """What a gait command may be: the gait table's names, and ``auto`` where it can work (an auto_gait section
+    in the steering file and speed maps for its gaits)."""
+    return list(names) + ([AUTO] if steering.auto is not None else [])
+
+
+def check_gait_command(value: Any, names: Sequence[str], steering: Steering) -> str:
+    """A gait name, or ``auto`` where it can work (else refused with the reason it cannot)."""
+    if value == AUTO and steering.auto is None:
+        raise CpgConfigError("gait", AUTO, steering.auto_reason)
+    return check_gait(value, gait_choices(names, steering))
 
 
 def cdr_string(serialized: bytes) -> Optional[str]:
