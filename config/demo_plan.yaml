@@ -49,4 +49,14 @@ steps:
     command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: 0.3}}"'
   - at_s: 116.8
     command: 'ros2 topic pub --once /cmd_vel geometry_msgs/msg/Twist "{}"'
+  # gait auto: the commanded speed picks the gait (config/steering.yaml auto_gait): 0.28 m/s is beyond the
+  # walk's 0.20, so cpg_node switches to trot; back at 0.10 m/s it walks again
+  - at_s: 120
+    command: 'ros2 topic pub --once /cpg/gait std_msgs/msg/String "{data: auto}"'
+  - at_s: 121
+    command: 'ros2 topic pub -r 10 -t 100 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.28}}"'
+  - at_s: 131
+    command: 'ros2 topic pub -r 10 -t 80 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.10}}"'
+  - at_s: 139
+    command: 'ros2 topic pub --once /cmd_vel geometry_msgs/msg/Twist "{}"'
     hold_s: 3

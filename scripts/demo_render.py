@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from demo_recorder import Recording
-from demo_report import segments
+from demo_report import auto_gait, segments
 
 
 def _slug(text: str) -> str:
@@ -30,7 +30,7 @@ def render_films(rec: Recording, out: Path, profile: str | None = None,
         return []
     settings = render_settings()
     film = settings["film"]
-    segs = segments(rec, float(a["odom_t"][-1]), settle_s)
+    segs = segments(rec, float(a["odom_t"][-1]), settle_s, auto_gait())
     t0 = segs[0].start if segs else 0.0
     rows = []
     start = time.perf_counter()

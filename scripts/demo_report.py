@@ -43,16 +43,40 @@ def measured_frequency(rec: Recording, start: float, end: float) -> float | None
     return float((cycles[-1] - cycles[0]) / span) if span > 0 else None
 
 
-def segments(rec: Recording, end_t: float, settle_s: float = 0.0) -> list[Segment]:
+def auto_gait() -> Any:
+    """What `gait: auto` picks in the demo: cpg_core.auto_gait over the steering file and the speed map of the
+    mapping cpg_node runs there (its parameter file's default, for both bridges); None where auto cannot work."""
+    from cpg_core.config import load_node_parameters
+    from cpg_core.profile import load_robot_profile
+    from cpg_core.steering import load_steering_config, steering_for
+    p = load_node_parameters("cpg_node.yaml", "cpg_node")
+    mapping = str(p["mapping"])
+    return steering_for(mapping, load_steering_config(p["steering_file"], mapping=mapping),
+                        load_robot_profile(p["profile"])).auto
+
+
+def segments(rec: Recording, end_t: float, settle_s: float = 0.0, auto: Any = None) -> list[Segment]:
     """The run cut at its commands. A segment's frequency is the one the CPG ran at after settle_s (cmd_vel
-    drives the frequency without the parameter); recordings without cpg/state fall back to `frequency_hz`."""
+    drives the frequency without the parameter); recordings without cpg/state fall back to `frequency_hz`.
+    After a `gait: auto` step a cmd_vel segment runs the gait ``auto`` (an AutoGait) picks for its speed, the same
+    choice cpg_node makes; without one the gait in force stays."""
     out: list[Segment] = []
-    gait = None
+    command, gait = None, None   # the gait command in force, and the gait that runs
     for t, step, frequency in rec.marks:
-        gait = step.gait or gait
+        command = step.gait or command
+        label = step.label
+        if command != "auto":
+            gait = command
+        elif step.twist() is not None:
+            speed = step.twist()[0]
+            if auto is not None and speed != 0.0:
+                gait = auto.preferred(speed, gait)
+            label = f"{label}, gait auto"
+        elif gait is None and auto is not None:   # a plan that starts in auto: cpg_node starts in its slowest
+            gait = auto.config.order[0]
         if out:
             out[-1].end = t
-        out.append(Segment(gait, t, end_t, frequency, step.label))
+        out.append(Segment(gait, t, end_t, frequency, label))
     for seg in out:
         measured = measured_frequency(rec, seg.start + min(settle_s, 0.5 * (seg.end - seg.start)), seg.end)
         if measured is not None and measured > 0.0:
@@ -272,7 +296,7 @@ def write_report(rec: Recording, plan: list[Step], out: Path, bridge: str,
                  exit_codes: dict[str, int], settle_s: float, profile: str | None = None) -> dict[str, Any]:
     out.mkdir(parents=True, exist_ok=True)
     end_t = rec.target_t[-1] if rec.target_t else 0.0
-    segs = segments(rec, end_t, settle_s)
+    segs = segments(rec, end_t, settle_s, auto_gait())
     t0 = segs[0].start if segs else 0.0
     plots = [plot_joints(rec, segs, out, t0, profile)] if rec.target_t else []
     ok = bool(rec.target_t) and bool(rec.state_t)

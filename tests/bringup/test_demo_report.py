@@ -58,3 +58,18 @@ def test_a_segment_shorter_than_a_cycle_after_settling_gets_no_row():
     segs = segments(rec, end_t=12.0, settle_s=3.0)        # the stop: 3.2 s, 0.2 s after settling (a cycle 0.56 s)
     rows = sim_metrics(rec, segs, 3.0)
     assert [r["command"] for r in rows] == [segs[0].command] and segs[1].command == stop.label
+
+
+def test_after_gait_auto_a_cmd_vel_segment_runs_the_gait_auto_picks_for_its_speed():
+    from demo_report import auto_gait
+    rec = _walking_recording()
+    gait_pub = 'ros2 topic pub --once /cpg/gait std_msgs/msg/String "{data: %s}"'
+    twist_pub = 'ros2 topic pub -r 10 -t 30 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: %g}}"'
+    rec.marks = [(0.0, Step(0.0, gait_pub % "walk", gait="walk"), 2.0),
+                 (2.0, Step(2.0, gait_pub % "auto", gait="auto"), 2.0),
+                 (3.0, Step(3.0, twist_pub % 0.28), 2.0),
+                 (6.0, Step(6.0, twist_pub % 0.10), 2.0)]
+    segs = segments(rec, end_t=9.0, auto=auto_gait())   # sim_feet: walk up to 0.20 m/s, trot to 0.31
+    assert [s.gait for s in segs] == ["walk", "walk", "trot", "walk"]
+    assert segs[1].command == "gait: auto" and segs[2].command.endswith(", gait auto")
+    assert [s.gait for s in segments(rec, end_t=9.0)] == ["walk"] * 4   # no AutoGait: the gait in force stays
