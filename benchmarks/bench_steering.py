@@ -15,6 +15,8 @@ Every closed-loop row has its open-loop run beside it (same command, no heading 
    - teleop loss: the stream stops; time to the stance (J1 amplitude < 10 %). Goal <= cmd_vel_timeout_s + 1 cycle;
    - gait switches walk -> trot -> walk while driving 0.2 m/s straight: heading change (cycle means, as the
      straight rows; the end-to-end sample difference and the largest deviation are in the JSON). Goal < 10 deg.
+   - gait auto (closed loop, from the walk): 0.10 -> 0.28 -> 0.10 m/s, the speed picking the gait; speed over
+     each step's last 5 s (goal +-15 %) and the heading change over the whole run (goal < 10 deg).
 Usage: python benchmarks/bench_steering.py [--json PATH] [--quick]   (--quick: shorter runs, fewer rows)
 """
 from __future__ import annotations
@@ -29,7 +31,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT / "scripts"), str(ROOT / "benchmarks")]   # the rig; the benchmarks' helpers
 
-from cmd_vel_rig import heading_change  # noqa: E402
+from cmd_vel_rig import heading_change, planar  # noqa: E402
 from results import bench_parser, write_json  # noqa: E402
 
 from cpg_core.config import find_config, load_node_parameters  # noqa: E402
@@ -71,7 +73,7 @@ def ros_rows(quick: bool, gaits: list[str] | tuple[str, ...] = ("walk", "trot"),
     """The ROS part. --quick: walk only, closed loop only, short runs, no square, at real-time factor 1."""
     from cmd_vel_rig import CmdVelRig, planar
     out: dict = {"tracking": [], "turning": [], "square": [], "teleop_loss": [], "gait_switch": [],
-                 "cpg_rate_hz": []}
+                 "gait_auto": [], "cpg_rate_hz": []}
     judged = 4.0 if quick else 20.0
     maps = load_speed_map(mapping, load_steering_config(mapping=mapping))
     speeds = {"walk": [0.2] if quick else [0.1, 0.2, 0.3], "trot": [0.2, 0.3, 0.45]}
@@ -105,6 +107,9 @@ def ros_rows(quick: bool, gaits: list[str] | tuple[str, ...] = ("walk", "trot"),
                     rig.reset()
                 if gait == "walk":
                     out["gait_switch"].append({"loop": loop, **gait_switches(rig, quick)})
+                    rig.reset()
+                if gait == "walk" and loop == "closed" and not quick:
+                    out["gait_auto"].append(gait_auto(rig))
                     rig.reset()
                 if loop == "closed":
                     out["teleop_loss"].append({"gait": gait, **teleop_loss(rig)})
@@ -147,6 +152,26 @@ def gait_switches(rig, quick: bool) -> dict:
             "max_heading_dev_deg": math.degrees(float(np.max(np.abs(yaw - yaw[0]))))}
 
 
+def gait_auto(rig, steps: tuple[float, ...] = (0.10, 0.28, 0.10), step_s: float = 10.0) -> dict:
+    """`gait: auto` from the walk: each speed for step_s, judged over its last 5 s; the heading over the run."""
+    from std_msgs.msg import String
+    pub = rig.node.create_publisher(String, "cpg/gait", 10)
+    pub.publish(String(data="auto"))
+    t0, speeds = rig.now(), []
+    for v in steps:
+        rig.drive(v, 0.0, step_s - 5.0)
+        t = rig.now()
+        rig.drive(v, 0.0, 5.0)
+        speeds.append(planar(rig.odom_since(t))["speed_mps"])
+    path = rig.odom_since(t0)
+    pub.publish(String(data="walk"))   # auto off again for what follows
+    rig.spin_for(0.5)
+    rig.node.destroy_publisher(pub)
+    return {"commands_mps": list(steps), "speeds_mps": speeds,
+            "errors_rel": [(m - v) / v for m, v in zip(speeds, steps)],
+            "heading_change_deg": math.degrees(heading_change(path[:, 0], np.unwrap(path[:, 3])))}
+
+
 def teleop_loss(rig) -> dict:
     rig.drive(0.2, 0.0, 3.0)
     last = rig.now()
@@ -185,6 +210,11 @@ def table(result: dict) -> str:
     if gs:
         lines.append(f"| gait switches | walk-trot-walk | 0.2 m/s | {gs.get('open', '-')} | {gs.get('closed', '-')} "
                      f"| < 10 deg |")
+    for r in ros.get("gait_auto", []):
+        speeds = " / ".join(f"{m:.3f} ({e:+.0%})" for m, e in zip(r["speeds_mps"], r["errors_rel"]))
+        commands = " -> ".join(f"{v:g}" for v in r["commands_mps"])
+        lines.append(f"| gait auto | walk/trot | {commands} m/s | - | {speeds}, heading "
+                     f"{r['heading_change_deg']:+.1f} deg | +-15 %, < 10 deg |")
     for r in ros.get("teleop_loss", []):
         lines.append(f"| teleop loss | {r['gait']} | 10 Hz stream stops | - | stance after {r['stop_after_s']:.2f} s "
                      f"| <= {r['goal_s']:.2f} s |")
