@@ -48,11 +48,9 @@ def auto_gait() -> Any:
     mapping cpg_node runs there (its parameter file's default, for both bridges); None where auto cannot work."""
     from cpg_core.config import load_node_parameters
     from cpg_core.profile import load_robot_profile
-    from cpg_core.steering import load_steering_config, steering_for
+    from cpg_core.steering import steering_for
     p = load_node_parameters("cpg_node.yaml", "cpg_node")
-    mapping = str(p["mapping"])
-    return steering_for(mapping, load_steering_config(p["steering_file"], mapping=mapping),
-                        load_robot_profile(p["profile"])).auto
+    return steering_for(str(p["mapping"]), load_robot_profile(p["profile"]), p["steering_file"]).auto
 
 
 def segments(rec: Recording, end_t: float, settle_s: float = 0.0, auto: Any = None) -> list[Segment]:
@@ -67,10 +65,9 @@ def segments(rec: Recording, end_t: float, settle_s: float = 0.0, auto: Any = No
         label = step.label
         if command != "auto":
             gait = command
-        elif step.twist() is not None:
-            speed = step.twist()[0]
-            if auto is not None and speed != 0.0:
-                gait = auto.preferred(speed, gait)
+        elif (twist := step.twist()) is not None:
+            if auto is not None and twist[0] != 0.0:
+                gait = auto.preferred(twist[0], gait)
             label = f"{label}, gait auto"
         elif gait is None and auto is not None:   # a plan that starts in auto: cpg_node starts in its slowest
             gait = auto.config.order[0]

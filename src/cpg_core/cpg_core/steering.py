@@ -571,8 +571,10 @@ class SteeredController:
         self.last = None
 
 
-def steering_for(mapping: str, config: SteeringConfig, profile: RobotProfile) -> Steering:
-    """Steering with the mapping's speed map; without one, a Steering that rejects every command saying why."""
+def steering_for(mapping: str, profile: RobotProfile, steering_file: str | os.PathLike = "steering.yaml") -> Steering:
+    """The steering file (with the mapping's overrides) and the mapping's speed map; without a speed map, a
+    Steering that rejects every command saying why."""
+    config = load_steering_config(steering_file, mapping=mapping)
     try:
         return Steering(config, load_speed_map(mapping, config), profile)
     except CpgConfigError as exc:

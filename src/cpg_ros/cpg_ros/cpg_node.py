@@ -73,7 +73,7 @@ from cpg_core import CpgConfigError, LocomotionController, load_gait_table, load
 from cpg_core.auto_gait import AUTO  # noqa: E402
 from cpg_core.errors import finite_range, integer  # noqa: E402
 from cpg_core.profile import load_robot_profile  # noqa: E402
-from cpg_core.steering import load_steering_config, steering_for  # noqa: E402
+from cpg_core.steering import steering_for  # noqa: E402
 from cpg_node_kit.diagnostics import OK, WARN, diagnostic_array, diagnostic_status  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.parameters import Derived, declare_parameters  # noqa: E402
@@ -130,8 +130,7 @@ class CpgNode(Node):
         frequency_hz = None if frequency_hz == 0.0 else check_number("frequency_hz", frequency_hz,
                                                                      self.frequency_range_hz, "Hz")
         amplitude = check_number("amplitude", p["amplitude"], self.amplitude_range)
-        steering = steering_for(str(p["mapping"]), load_steering_config(p["steering_file"], mapping=str(p["mapping"])),
-                                load_robot_profile(p["profile"]))
+        steering = steering_for(str(p["mapping"]), load_robot_profile(p["profile"]), p["steering_file"])
         gait = check_gait_command(p["gait"], load_gait_table(p["gaits_file"]).names, steering)
         if steering.auto is not None and gait == AUTO:   # cmd_vel picks the gait; until it drives, auto's slowest
             gait = steering.auto.config.order[0]
