@@ -17,6 +17,9 @@ name: a1
 legs: [LF, RF, RH, LH]
 # No hardware bridge drives an A1 here: this is the simulator's mapping.
 hardware_mapping: a1
+# Link lengths and offsets of the legs, as in the URDF (cpg_core.kinematics): what a foot-path mapping
+# solves its inverse kinematics with.
+leg_geometry: a1_geometry.yaml
 leg_layout:
   LF: {end: front, side: left}
   RF: {end: front, side: right}

@@ -20,6 +20,9 @@ name: mini_cheetah
 legs: [LF, RF, RH, LH]
 # No hardware bridge drives a Mini Cheetah here: this is the simulator's mapping.
 hardware_mapping: mini_cheetah
+# Link lengths and offsets of the legs, as in the URDF (cpg_core.kinematics): what a foot-path mapping
+# solves its inverse kinematics with.
+leg_geometry: mini_cheetah_geometry.yaml
 leg_layout:
   LF: {end: front, side: left}
   RF: {end: front, side: right}

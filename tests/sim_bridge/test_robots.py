@@ -6,11 +6,13 @@ Profiles load and agree with their URDFs; the runner walks and trots each robot 
 import dataclasses
 import xml.etree.ElementTree as ET
 
+import numpy as np
 import pybullet as pb
 import pytest
 
 from cpg_core.config import load_yaml
 from cpg_core.errors import CpgConfigError
+from cpg_core.kinematics import forward_kinematics, load_leg_geometries
 from cpg_core.mapping import load_mapping
 from cpg_core.profile import load_robot_profile
 from sim_bridge.physics import AiboSim
@@ -104,3 +106,27 @@ def test_runner_moves_each_robot_forward_without_falling(runs, robot, gait):
     assert all(0.05 < d < 0.95 for d in m.duty_factor.values()), m.duty_factor   # every toe steps
     assert m.max_lag_error <= 0.1, (m.footfall_lag, m.expected_lag)
 
+
+
+@pytest.mark.parametrize("robot", ["a1", "mini_cheetah"])
+def test_the_leg_geometry_matches_the_urdf_in_pybullet(robot):
+    """forward_kinematics of the profile's geometry file puts each toe where PyBullet's URDF has it, for random
+    joint angles (toe link frames read back in the trunk link's frame)."""
+    prof = load_robot_profile(robot)
+    geoms = load_leg_geometries(None, prof)
+    with AiboSim(profile=robot) as sim:
+        c, body = sim.client_id, sim.robot
+        rng = np.random.default_rng(7)
+        for _ in range(10):
+            q = np.clip(rng.uniform(sim.lower, sim.upper), -1.5, 2.5)
+            for j, v in zip(sim._jidx, q):
+                pb.resetJointState(body, j, float(v), physicsClientId=c)
+            base = pb.getBasePositionAndOrientation(body, physicsClientId=c)
+            inertial = pb.getDynamicsInfo(body, -1, physicsClientId=c)[3:5]
+            trunk = pb.multiplyTransforms(*base, *pb.invertTransform(*inertial))
+            to_trunk = pb.invertTransform(*trunk)
+            for leg, link in zip(prof.legs, sim._foot_links):
+                toe = pb.getLinkState(body, link, computeForwardKinematics=True, physicsClientId=c)[4]
+                measured = np.array(pb.multiplyTransforms(*to_trunk, toe, [0, 0, 0, 1])[0])
+                qi = [q[prof.index(prof.joint(leg, r).name)] for r in ("j1", "j2", "j3")]
+                np.testing.assert_allclose(forward_kinematics(geoms[leg], qi), measured, atol=1e-6)

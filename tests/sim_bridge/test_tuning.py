@@ -11,6 +11,7 @@ import numpy as np
 import optuna
 import pytest
 import yaml
+from support.processes import executable_path, ros_env
 
 from cpg_core import CpgConfigError, LocomotionController, load_mapping, load_robot_profile
 from cpg_core.foot_path import FIELDS as FOOT_FIELDS
@@ -18,7 +19,6 @@ from cpg_core.mapping import mapping_from_dict
 from sim_bridge.tuning.output import write_mapping_file
 from sim_bridge.tuning.space import find_tuning_file, load_tuning_spec, tuning_spec_from_dict
 from sim_bridge.tuning.study import FINISHED, JOURNAL_NAME, open_storage
-from support.processes import executable_path, ros_env
 
 pytestmark = pytest.mark.sim
 
@@ -62,6 +62,7 @@ def _set(data, path, value):
     ("conditions.friction", "0.9", "conditions.friction", "a non-empty list"),
     ("gait", "gallop", "gait", "one of"),
     ("objective.max_lag", 0.1, "objective.max_lag", "one of the keys"),
+    ("objective.min_foot_duty_factor", 1.5, "objective.min_foot_duty_factor", "within [0.0, 1.0]"),
 ])
 def test_bad_search_space_is_rejected_naming_the_key(path, value, key, allowed):
     data = _raw()
@@ -235,3 +236,20 @@ def test_a_second_command_on_the_same_journal_is_refused_and_the_first_goes_on(t
     assert not [t for t in trials if t.state == optuna.trial.TrialState.FAIL]
     again = subprocess.run(cmd, capture_output=True, text=True, env=ros_env(), timeout=120)   # lock released
     assert again.returncode == 0 and "2 finished trial(s)" in again.stdout, again.stdout + again.stderr
+
+
+def test_the_foot_duty_floor_is_a_constraint_on_the_least_loaded_foot():
+    """A trot carried by its hind pair (front feet down 1 % of the time) is infeasible under
+    min_foot_duty_factor, and only that constraint says so."""
+    from sim_bridge.tuning.evaluate import Evaluation, constraint_names
+    raw = _raw()
+    raw["objective"] = {"min_foot_duty_factor": 0.1}
+    spec = tuning_spec_from_dict(raw, "tiny.yaml")
+    ev = Evaluation(speed_worst_mps=0.9, lag_error_worst=0.01, roll_pitch_rms_worst_deg=1.0, falls=0,
+                    speed_drop_worst_mps=0.0, cost_of_transport_mean=1.0, heading_drift_worst_deg=1.0,
+                    duty_mean_worst=0.25, duty_foot_worst=0.01)
+    names, c = constraint_names(spec), ev.constraints(spec)
+    assert len(names) == len(c) and "foot" in names[-1]
+    assert c[-1] == pytest.approx((0.1 - 0.01) / 0.05) and all(v <= 0 for v in c[:-1])
+    ev.duty_foot_worst = 0.3
+    assert ev.constraints(spec)[-1] < 0

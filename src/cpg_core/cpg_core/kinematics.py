@@ -1,7 +1,11 @@
-"""Leg kinematics of the AIBO ERS-7: forward kinematics and closed-form 3-DOF inverse kinematics per leg.
+"""Leg kinematics: forward kinematics and closed-form 3-DOF inverse kinematics per leg.
 
-Geometry comes from ``config/aibo_ers7_geometry.yaml`` (the same file the simulator's URDF is built from), joint
-senses from the robot profile ``config/aibo_ers7.yaml``:
+A robot profile names its geometry file (``leg_geometry``). Its ``chain`` says which joint comes first:
+``pitch_first`` (the default: the AIBO ERS-7, this module) or ``abduction_first`` (the Unitree A1, the MIT Mini
+Cheetah: cpg_core.abduction_chain). The functions below take either kind of leg.
+
+The ERS-7's geometry comes from ``config/aibo_ers7_geometry.yaml`` (the same file the simulator's URDF is built
+from), joint senses from the robot profile ``config/aibo_ers7.yaml``:
 
 * J1 (rotator) turns about body y and is the proximal joint; positive swings a front leg forward and a hind leg
   backward.
@@ -27,16 +31,19 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Union, cast
 
 import numpy as np
 
+from .abduction_chain import KNEE_BRANCHES, AbductionFirstLeg
+from .abduction_chain import solve as _solve_abduction_first
 from .config import load_yaml
 from .errors import CpgConfigError, finite
 from .network import TWO_PI
 from .profile import RobotProfile, load_robot_profile
 
 GEOMETRY_FILE = "aibo_ers7_geometry.yaml"
+CHAINS = ("pitch_first", "abduction_first")
 # Tolerance on the reach tests, so points computed by FK at the edge of the workspace stay reachable.
 _REACH_EPS = 1e-9
 
@@ -83,7 +90,7 @@ def _positive(where: str, value: Any) -> float:
 
 
 def load_leg_geometries(geometry: str | os.PathLike | dict | None = None,
-                        profile: RobotProfile | str = "aibo_ers7") -> dict[str, LegGeometry]:
+                        profile: RobotProfile | str = "aibo_ers7") -> dict[str, "Leg"]:
     """Read the leg geometry (file name, path or already-loaded dict; None: the profile's ``leg_geometry``) and
     the profile's limits, per leg."""
     prof = profile if isinstance(profile, RobotProfile) else load_robot_profile(profile)
@@ -99,37 +106,71 @@ def load_leg_geometries(geometry: str | os.PathLike | dict | None = None,
         shank = data["shank"]
     except (KeyError, TypeError) as exc:
         raise CpgConfigError("leg geometry", str(exc), "hip_offset, thigh and shank sections") from exc
+    chain = data.get("chain", "pitch_first")
+    if chain not in CHAINS:
+        raise CpgConfigError("leg geometry chain", chain, f"one of {list(CHAINS)}")
     hx, hy = _positive("hip_offset.x", hip.get("x")), _positive("hip_offset.y", hip.get("y"))
-    legs = {}
+    legs: dict[str, Leg] = {}
+    thigh_length = _positive("thigh.length", thigh.get("length"))
     for leg in prof.legs:
         front = prof.is_front(leg)
-        part = shank.get("front" if front else "hind") or {}
         joints = [prof.joint(leg, role) for role in ("j1", "j2", "j3")]
+        hip_xyz = (hx * prof.fore_sign(leg), hy * prof.side_sign(leg), 0.0)
+        lower = (joints[0].lower, joints[1].lower, joints[2].lower)
+        upper = (joints[0].upper, joints[1].upper, joints[2].upper)
+        if chain == "abduction_first":
+            legs[leg] = AbductionFirstLeg(
+                leg=leg, hip=hip_xyz,
+                abduction_offset=finite("abduction_offset_m", data.get("abduction_offset_m"), 0.0,
+                                        allowed="a length in metres >= 0"),
+                thigh_length=thigh_length, shank_length=_positive("shank.length", shank.get("length")),
+                sense=_joint_sense(data.get("joint_sense")), knee_sign=_knee_branch(data.get("knee_points")),
+                lower=lower, upper=upper, is_front=front, is_left=prof.is_left(leg))
+            continue
+        end = "front" if front else "hind"
+        part = shank.get(end) or {}
         legs[leg] = LegGeometry(
-            leg=leg,
-            hip=(hx * prof.fore_sign(leg), hy * prof.side_sign(leg), 0.0),
-            thigh_length=_positive("thigh.length", thigh.get("length")),
+            leg=leg, hip=hip_xyz, thigh_length=thigh_length,
             thigh_fore_aft=finite("thigh.fore_aft", thigh.get("fore_aft")),
             thigh_outward=finite("thigh.outward", thigh.get("outward")),
-            shank_length=_positive(f"shank.{'front' if front else 'hind'}.length", part.get("length")),
-            shank_angle=math.radians(finite(f"shank.{'front' if front else 'hind'}.angle_deg",
-                                             part.get("angle_deg"))),
-            lower=(joints[0].lower, joints[1].lower, joints[2].lower),
-            upper=(joints[0].upper, joints[1].upper, joints[2].upper),
-            is_front=front,
-            is_left=prof.is_left(leg),
-        )
+            shank_length=_positive(f"shank.{end}.length", part.get("length")),
+            shank_angle=math.radians(finite(f"shank.{end}.angle_deg", part.get("angle_deg"))),
+            lower=lower, upper=upper, is_front=front, is_left=prof.is_left(leg))
     return legs
 
 
-def forward_kinematics(geom: LegGeometry, angles: np.ndarray, frame: str = "body") -> np.ndarray:
+def pitch_first_legs(legs: dict[str, "Leg"]) -> dict[str, LegGeometry]:
+    """The legs of a pitch-first (ERS-7) chain, for the tools written for it; another chain is refused."""
+    other = [leg for leg, g in legs.items() if not isinstance(g, LegGeometry)]
+    if other:
+        raise CpgConfigError("leg geometry chain", "abduction_first", "a pitch_first chain (the AIBO ERS-7's)")
+    return cast(dict[str, LegGeometry], legs)
+
+
+def _joint_sense(raw: Any) -> tuple[float, float, float]:
+    allowed = "a mapping {j1: 1 or -1, j2: 1 or -1, j3: 1 or -1} (URDF angle = sense x standard angle)"
+    if not isinstance(raw, dict) or set(raw) != {"j1", "j2", "j3"} or any(raw[r] not in (1, -1) for r in raw):
+        raise CpgConfigError("leg geometry joint_sense", raw, allowed)
+    return (float(raw["j1"]), float(raw["j2"]), float(raw["j3"]))
+
+
+def _knee_branch(raw: Any) -> float:
+    if raw not in KNEE_BRANCHES:
+        raise CpgConfigError("leg geometry knee_points", raw, f"one of {list(KNEE_BRANCHES)}")
+    return KNEE_BRANCHES[raw]
+
+
+def forward_kinematics(geom: "Leg", angles: np.ndarray, frame: str = "body") -> np.ndarray:
     """Foot-ball centre for joint angles ``(..., 3)`` [j1, j2, j3] rad -> positions ``(..., 3)`` metres.
 
-    ``frame`` is ``"body"`` (trunk frame) or ``"leg"`` (the leg frame of the module docstring).
+    ``frame`` is ``"body"`` (trunk frame) or ``"leg"`` (the leg frame of the module docstring; for an
+    abduction-first leg: body axes from its abduction axis).
     """
     q = np.asarray(angles, dtype=float)
     if q.shape[-1:] != (3,):
         raise CpgConfigError("joint angles shape", q.shape, "(..., 3): j1, j2, j3 in radians")
+    if isinstance(geom, AbductionFirstLeg):
+        return _from_hip(geom, geom.forward(q), frame)
     phi = q[..., 2] + geom.shank_angle
     # Foot in the thigh frame (after J1 and J2): knee offset plus the shank, which turns about y.
     a = geom.thigh_fore_aft + geom.shank_length * np.sin(phi)
@@ -154,14 +195,24 @@ def _thigh_to_frame(geom: LegGeometry, q: np.ndarray, a: np.ndarray, b: np.ndarr
     raise CpgConfigError("frame", frame, "'body' or 'leg'")
 
 
-def knee_position(geom: LegGeometry, angles: np.ndarray, frame: str = "body") -> np.ndarray:
+def knee_position(geom: "Leg", angles: np.ndarray, frame: str = "body") -> np.ndarray:
     """Knee axis point for joint angles ``(..., 3)`` rad -> ``(..., 3)`` metres (for drawing the leg)."""
     q = np.asarray(angles, dtype=float)
     if q.shape[-1:] != (3,):
         raise CpgConfigError("joint angles shape", q.shape, "(..., 3): j1, j2, j3 in radians")
+    if isinstance(geom, AbductionFirstLeg):
+        return _from_hip(geom, geom.knee(q), frame)
     shape = q.shape[:-1]
     return _thigh_to_frame(geom, q, np.full(shape, geom.thigh_fore_aft), np.full(shape, geom.thigh_outward),
                            np.full(shape, -geom.thigh_length), frame)
+
+
+def _from_hip(geom: AbductionFirstLeg, p_hip: np.ndarray, frame: str) -> np.ndarray:
+    if frame == "leg":
+        return p_hip
+    if frame == "body":
+        return np.asarray(geom.hip) + p_hip
+    raise CpgConfigError("frame", frame, "'body' or 'leg'")
 
 
 def _describe(points: np.ndarray, bad: np.ndarray) -> str:
@@ -171,7 +222,7 @@ def _describe(points: np.ndarray, bad: np.ndarray) -> str:
         f" ({int(bad.sum())} samples in all)" if bad.sum() > 1 else "")
 
 
-def inverse_kinematics(geom: LegGeometry, positions: np.ndarray, frame: str = "body",
+def inverse_kinematics(geom: "Leg", positions: np.ndarray, frame: str = "body",
                        check_limits: bool = True) -> np.ndarray:
     """Joint angles ``(..., 3)`` rad that put the foot-ball centre at ``positions`` ``(..., 3)`` metres.
 
@@ -184,14 +235,19 @@ def inverse_kinematics(geom: LegGeometry, positions: np.ndarray, frame: str = "b
         raise CpgConfigError("foot positions shape", p_in.shape, "(..., 3) metres")
     if not np.all(np.isfinite(p_in)):
         raise CpgConfigError("foot positions", "non-finite values", "finite coordinates in metres")
+    abduction_first = isinstance(geom, AbductionFirstLeg)
     if frame == "body":
-        p = (p_in - np.asarray(geom.hip)) * geom.mirror
+        p = p_in - np.asarray(geom.hip)
+        p = p if abduction_first else p * cast(LegGeometry, geom).mirror
     elif frame == "leg":
         p = p_in
     else:
         raise CpgConfigError("frame", frame, "'body' or 'leg'")
-    q, cos_arg, ratio = _solve(p, geom.thigh_fore_aft, geom.thigh_outward, geom.thigh_length, geom.shank_length,
-                               geom.shank_angle)
+    if isinstance(geom, AbductionFirstLeg):
+        q, cos_arg, ratio = geom.solve(p)
+    else:
+        q, cos_arg, ratio = _solve(p, geom.thigh_fore_aft, geom.thigh_outward, geom.thigh_length,
+                                   geom.shank_length, geom.shank_angle)
     bad = np.abs(cos_arg) > 1 + _REACH_EPS
     if np.any(bad):
         lo, hi = geom.reach()
@@ -202,7 +258,8 @@ def inverse_kinematics(geom: LegGeometry, positions: np.ndarray, frame: str = "b
     if np.any(bad):
         raise UnreachableTargetError(
             f"{geom.leg} foot position", _describe(p_in, bad),
-            "a lateral offset the abductor can reach (|outward| <= the leg's length in the y-z plane)")
+            "a lateral offset the abductor can reach (|outward| <= the leg's length in the y-z plane)" if
+            not abduction_first else "a point at least the thigh's offset from the abduction axis (y-z plane)")
 
     if check_limits:
         lower, upper = np.asarray(geom.lower), np.asarray(geom.upper)
@@ -248,17 +305,33 @@ class LegChains:
     """All legs of a robot as arrays (in the order given), to solve every foot at once on each control tick.
 
     `inverse` never raises: a point out of reach gives the closest pose along each degree of freedom and is
-    flagged, so a controller can saturate and report instead of stopping.
+    flagged, so a controller can saturate and report instead of stopping. The legs share one chain kind.
     """
 
-    def __init__(self, geometries: "list[LegGeometry] | tuple[LegGeometry, ...]") -> None:
+    def __init__(self, geometries: "list[Leg] | tuple[Leg, ...]") -> None:
         g = list(geometries)
+        self._abduction_first = isinstance(g[0], AbductionFirstLeg)
+        if any(isinstance(x, AbductionFirstLeg) != self._abduction_first for x in g):
+            raise CpgConfigError("leg chains", [type(x).__name__ for x in g], "legs of one chain kind")
         self.hip = np.array([x.hip for x in g], dtype=float)
-        self.mirror = np.array([x.mirror for x in g])
-        self._lengths = tuple(np.array([getattr(x, k) for x in g], dtype=float) for k in
-                              ("thigh_fore_aft", "thigh_outward", "thigh_length", "shank_length", "shank_angle"))
+        self._lengths: tuple[np.ndarray, ...]
+        if self._abduction_first:
+            a = cast(list[AbductionFirstLeg], g)
+            self.mirror = np.ones((len(g), 3))
+            self._lengths = (np.array([x.offset for x in a]), np.array([x.thigh_length for x in a]),
+                             np.array([x.shank_length for x in a]), np.array([x.sense for x in a]),
+                             np.array([x.knee_sign for x in a]))
+        else:
+            p = cast(list[LegGeometry], g)
+            self.mirror = np.array([x.mirror for x in p])
+            self._lengths = tuple(np.array([getattr(x, k) for x in p], dtype=float) for k in
+                                  ("thigh_fore_aft", "thigh_outward", "thigh_length", "shank_length", "shank_angle"))
 
     def inverse(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Body-frame foot positions (legs, 3) m -> (joint angles (legs, 3) rad, out of reach (legs,) bool)."""
-        q, cos_arg, ratio = _solve((positions - self.hip) * self.mirror, *self._lengths)
+        solver = _solve_abduction_first if self._abduction_first else _solve
+        q, cos_arg, ratio = solver((positions - self.hip) * self.mirror, *self._lengths)
         return q, (np.abs(cos_arg) > 1 + _REACH_EPS) | (np.abs(ratio) > 1 + _REACH_EPS)
+
+
+Leg = Union[LegGeometry, AbductionFirstLeg]   # one leg of either chain

@@ -35,7 +35,7 @@ from cpg_core.config import load_yaml  # noqa: E402
 from cpg_core.controller import LocomotionController  # noqa: E402
 from cpg_core.errors import CpgConfigError  # noqa: E402
 from cpg_core.gaits import GaitTable, load_gait_table  # noqa: E402
-from cpg_core.kinematics import forward_kinematics, knee_position, load_leg_geometries  # noqa: E402
+from cpg_core.kinematics import forward_kinematics, knee_position, load_leg_geometries, pitch_first_legs  # noqa: E402
 from cpg_core.network import TWO_PI, OscillatorNetwork, wrap_pi  # noqa: E402
 from cpg_core.network_config import NetworkConfig, load_network_config  # noqa: E402
 from cpg_core.topology import body_network  # noqa: E402
@@ -304,7 +304,7 @@ def fig06(out: Path, cfg: NetworkConfig, gaits: GaitTable) -> Path:
 
 def fig07(out: Path, cfg: NetworkConfig, gaits: GaitTable) -> Path:
     ref = load_reference_gait()
-    geoms = load_leg_geometries()
+    geoms = pitch_first_legs(load_leg_geometries())
     ph = uniform_phase(ref.samples_per_cycle)
     traj = joint_trajectories(ref, geoms)
     fig, ax = plt.subplots(figsize=(11, 5.2), layout="constrained")

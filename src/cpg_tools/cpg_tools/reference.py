@@ -29,7 +29,7 @@ import yaml
 
 from cpg_core.config import load_yaml
 from cpg_core.errors import CpgConfigError, finite, integer
-from cpg_core.kinematics import LegGeometry, inverse_kinematics, load_leg_geometries
+from cpg_core.kinematics import LegGeometry, inverse_kinematics, load_leg_geometries, pitch_first_legs
 from cpg_core.network import TWO_PI
 from cpg_core.profile import ROLES
 
@@ -195,7 +195,7 @@ def joint_trajectories(ref: ReferenceGait, geometries: dict[str, LegGeometry] | 
 
     Raises `cpg_core.kinematics.UnreachableTargetError` naming the leg and the first sample it cannot reach.
     """
-    geoms = geometries or load_leg_geometries()
+    geoms = geometries or pitch_first_legs(load_leg_geometries())
     phase = uniform_phase(ref.samples_per_cycle)
     angles, feet = {}, {}
     for leg, geom in geoms.items():

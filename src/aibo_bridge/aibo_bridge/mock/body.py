@@ -24,7 +24,7 @@ import numpy as np
 
 from cpg_core.config import load_yaml
 from cpg_core.errors import CpgConfigError, finite
-from cpg_core.kinematics import GEOMETRY_FILE, LegGeometry, forward_kinematics, load_leg_geometries
+from cpg_core.kinematics import GEOMETRY_FILE, LegGeometry, forward_kinematics, load_leg_geometries, pitch_first_legs
 
 from ..urbi.encoder import DeviceMap, UrbiEncoder
 from ..urbi.sensors import SensorMap
@@ -60,7 +60,7 @@ class BodySensors:
                       finite("body.tilt.pitch_deg", tilt.get("pitch_deg", 0.0)))
         self._script = parse_tilt_script(cfg.get("tilt_script"))
         geometry_cfg = _geometry_config()
-        geometry = load_leg_geometries(geometry_cfg, profile)
+        geometry = pitch_first_legs(load_leg_geometries(geometry_cfg, profile))
         self._foot_radius = finite("foot.radius", (geometry_cfg.get("foot") or {}).get("radius"))
         self._pressed: dict[str, tuple[tuple[float, ...], bool]] = {}   # paw -> (its leg's degrees, pressed)
         by_joint = UrbiEncoder(profile).by_joint

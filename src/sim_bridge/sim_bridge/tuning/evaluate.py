@@ -6,8 +6,8 @@ Objective and constraints (constrained single objective, documented in the READM
   that their sum (what TPE ranks infeasible trials by) weighs them alike: falls (count), worst footfall-lag error
   minus ``max_lag_error_cycles`` (per ``max_lag_error_cycles``), worst roll/pitch RMS minus
   ``max_roll_pitch_rms_deg`` (per ``max_roll_pitch_rms_deg``), optionally the largest speed drop from one
-  frequency to the next (per SPEED_SCALE_MPS) and the smallest mean duty factor's shortfall below
-  ``min_mean_duty_factor`` (per DUTY_SCALE).
+  frequency to the next (per SPEED_SCALE_MPS), the smallest mean duty factor's shortfall below
+  ``min_mean_duty_factor`` and the smallest foot's shortfall below ``min_foot_duty_factor`` (per DUTY_SCALE).
 - reported, not optimised: mean cost of transport, worst heading drift, per-condition metrics.
 Early stop: a short screening run of the first condition (lags far off or a fall -> pruned), then a fall in any
 condition prunes the trial without running the rest.
@@ -46,6 +46,7 @@ class Evaluation:
     cost_of_transport_mean: float
     heading_drift_worst_deg: float
     duty_mean_worst: float = float("nan")
+    duty_foot_worst: float = float("nan")
     runs: list[dict[str, Any]] = field(default_factory=list)
 
     def constraints(self, spec: TuningSpec) -> list[float]:
@@ -55,9 +56,10 @@ class Evaluation:
              (self.roll_pitch_rms_worst_deg - o.max_roll_pitch_rms_deg) / max(o.max_roll_pitch_rms_deg, 0.1)]
         if o.speed_rising_with_frequency:
             c.append(self.speed_drop_worst_mps / SPEED_SCALE_MPS)
-        if o.min_mean_duty_factor is not None:
-            duty = self.duty_mean_worst if self.duty_mean_worst == self.duty_mean_worst else 0.0
-            c.append((o.min_mean_duty_factor - duty) / DUTY_SCALE)
+        for floor, duty in ((o.min_mean_duty_factor, self.duty_mean_worst),
+                            (o.min_foot_duty_factor, self.duty_foot_worst)):
+            if floor is not None:
+                c.append((floor - (duty if duty == duty else 0.0)) / DUTY_SCALE)
         return c
 
     def attrs(self) -> dict[str, Any]:
@@ -66,7 +68,7 @@ class Evaluation:
                 "speed_drop_worst_mps": self.speed_drop_worst_mps,
                 "cost_of_transport_mean": self.cost_of_transport_mean,
                 "heading_drift_worst_deg": self.heading_drift_worst_deg, "duty_mean_worst": self.duty_mean_worst,
-                "runs": self.runs}
+                "duty_foot_worst": self.duty_foot_worst, "runs": self.runs}
 
 
 def constraint_names(spec: TuningSpec) -> list[str]:
@@ -76,6 +78,8 @@ def constraint_names(spec: TuningSpec) -> list[str]:
         names.append(f"speed drop over f / {SPEED_SCALE_MPS:g} m/s")
     if spec.objective.min_mean_duty_factor is not None:
         names.append(f"(duty floor - worst mean duty) / {DUTY_SCALE:g}")
+    if spec.objective.min_foot_duty_factor is not None:
+        names.append(f"(foot duty floor - worst foot's duty) / {DUTY_SCALE:g}")
     return names
 
 
@@ -87,6 +91,11 @@ def lag_error(m: GaitMetrics) -> float:
 def mean_duty(m: GaitMetrics) -> float:
     duties = [v for v in m.duty_factor.values() if v == v]
     return float(np.mean(duties)) if duties else float("nan")
+
+
+def foot_duty(m: GaitMetrics) -> float:
+    """The least-loaded foot's duty factor (a foot never down: 0)."""
+    return float(min((v if v == v else 0.0 for v in m.duty_factor.values()), default=0.0))
 
 
 def run_summary(c: Condition, m: GaitMetrics) -> dict[str, Any]:
@@ -197,4 +206,5 @@ def evaluate_mapping(spec: TuningSpec, mapping_data: dict[str, Any], pool: SimPo
         cost_of_transport_mean=float(np.mean(cots)) if cots else float("nan"),
         heading_drift_worst_deg=float(max(abs(m.heading_drift_deg) for _, m in rows)),
         duty_mean_worst=float(min((mean_duty(m) for _, m in rows), key=lambda d: d if d == d else -1.0)),
+        duty_foot_worst=min(foot_duty(m) for _, m in rows),
         runs=[run_summary(c, m) for c, m in rows])

@@ -27,6 +27,7 @@ Schema (every key is checked; an error names the key path and what is allowed):
       max_roll_pitch_rms_deg: 4.0    #   roll and pitch RMS at most this
       speed_rising_with_frequency: false   # optional: speed must not drop from one frequency to the next
       min_mean_duty_factor: 0.55     #   optional: every condition's mean duty factor (over the legs) at least this
+      min_foot_duty_factor: 0.1      #   optional: every foot down at least this fraction of every condition
     prune:                           # hopeless trials stop early (Optuna state PRUNED)
       screen_s: 4.0                  # first a short run of the first condition ...
       max_lag_error_cycles: 0.2      # ... pruned if any lag is further off than this, or if it fell;
@@ -58,7 +59,7 @@ TOP_KEYS = ("study", "gait", "profile", "base_mapping", "output_mapping", "param
 PARAMETER_KEYS = ("name", "path", "paths", "low", "high", "knots")
 CONDITION_KEYS = ("frequency_hz", "amplitude", "friction", "mass_scale", "seeds", "duration_s", "warmup_s")
 OBJECTIVE_KEYS = ("max_lag_error_cycles", "max_roll_pitch_rms_deg", "speed_rising_with_frequency",
-                  "min_mean_duty_factor")
+                  "min_mean_duty_factor", "min_foot_duty_factor")
 PRUNE_KEYS = ("screen_s", "max_lag_error_cycles")
 
 
@@ -126,6 +127,7 @@ class Objective:
     max_roll_pitch_rms_deg: float = 4.0
     speed_rising_with_frequency: bool = False
     min_mean_duty_factor: float | None = None
+    min_foot_duty_factor: float | None = None
 
 
 @dataclass(frozen=True)
@@ -418,8 +420,8 @@ def tuning_spec_from_dict(data: Any, source: str = "tuning", default_study: str 
         _number(f"{source}.objective.max_lag_error_cycles", obj.get("max_lag_error_cycles", 0.05), 0.0, 0.5),
         _number(f"{source}.objective.max_roll_pitch_rms_deg", obj.get("max_roll_pitch_rms_deg", 4.0), 0.0, 90.0),
         bool(obj.get("speed_rising_with_frequency", False)),
-        None if obj.get("min_mean_duty_factor") is None else
-        _number(f"{source}.objective.min_mean_duty_factor", obj["min_mean_duty_factor"], 0.0, 1.0))
+        *(None if obj.get(key) is None else _number(f"{source}.objective.{key}", obj[key], 0.0, 1.0)
+          for key in ("min_mean_duty_factor", "min_foot_duty_factor")))
     if not isinstance(obj.get("speed_rising_with_frequency", False), bool):
         raise CpgConfigError(f"{source}.objective.speed_rising_with_frequency",
                              obj["speed_rising_with_frequency"], "true or false")

@@ -27,7 +27,7 @@ from optuna.trial import FrozenTrial, TrialState
 
 from cpg_core.errors import CpgConfigError
 
-from .evaluate import Hopeless, SimPool, evaluate_mapping
+from .evaluate import Hopeless, SimPool, constraint_names, evaluate_mapping
 from .space import TuningSpec, load_tuning_spec
 
 JOURNAL_NAME = "study.journal"
@@ -176,8 +176,7 @@ def run_one_trial(study: optuna.Study, spec: TuningSpec, pool: SimPool, trial: o
                     trial.report(v, k)
         except Hopeless as why:
             trial.set_user_attr("pruned", str(why))
-            n = 3 + spec.objective.speed_rising_with_frequency + (spec.objective.min_mean_duty_factor is not None)
-            trial.set_user_attr("constraints", [PRUNED_VIOLATION] * n)
+            trial.set_user_attr("constraints", [PRUNED_VIOLATION] * len(constraint_names(spec)))
             study.tell(trial, state=TrialState.PRUNED)
             return TrialState.PRUNED
         for key, value in ev.attrs().items():
