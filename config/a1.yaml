@@ -16,7 +16,7 @@
 name: a1
 legs: [LF, RF, RH, LH]
 # No hardware bridge drives an A1 here: this is the simulator's mapping.
-hardware_mapping: a1
+hardware_mapping: a1_feet
 # Link lengths and offsets of the legs, as in the URDF (cpg_core.kinematics): what a foot-path mapping
 # solves its inverse kinematics with.
 leg_geometry: a1_geometry.yaml
@@ -56,4 +56,4 @@ simulation:
         front: {j1: 45.0, j2: 0.0, j3: -90.0}
         hind: {j1: 45.0, j2: 0.0, j3: -90.0}
     runner:
-      mapping: a1
+      mapping: a1_feet   # the foot path (config/mapping_a1_feet.yaml); `a1` is the joint-space one

@@ -1,9 +1,11 @@
 """Output mapping (paper eq. 4): ranges, polarity, clamping, velocities, per-gait overrides, any mapping file."""
 import math
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from cpg_core import CpgConfigError, LocomotionController, load_mapping, load_robot_profile, map_outputs
 
@@ -170,3 +172,13 @@ def test_map_outputs_is_eq_4_centre_plus_signed_gain_times_the_output():
     assert np.allclose(map_outputs(s, resolved), resolved.centre + resolved.polarity * resolved.gain * s)
     assert np.allclose(map_outputs(np.zeros(12), resolved), resolved.centre)
     assert np.any(resolved.polarity < 0) and np.any(resolved.gain > 0.1)   # both signs and real gains are exercised
+
+
+@pytest.mark.parametrize("path", sorted((Path(__file__).parents[2] / "config").glob("mapping_*.yaml")),
+                         ids=lambda p: p.stem)
+def test_every_shipped_mapping_loads_for_its_robot(path):
+    """Each config/mapping_*.yaml is a valid mapping for the profile it names (the ERS-7's if none), every gait."""
+    data = yaml.safe_load(path.read_text())
+    mapping = load_mapping(path.stem.removeprefix("mapping_"), load_robot_profile(data.get("profile", "aibo_ers7")))
+    for gait in ("walk", "trot", "pace", "bound"):
+        assert mapping.for_gait(gait).frequency_hz > 0

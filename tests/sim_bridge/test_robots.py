@@ -43,9 +43,9 @@ def test_profile_names_the_urdf_joints_in_its_order_and_its_limits(robot):
     assert set(model.foot_links.values()) <= links
     assert {profile.leg_ends[leg] + "/" + profile.leg_sides[leg] for leg in profile.legs} == {
         "front/left", "front/right", "hind/left", "hind/right"}
-    # Its mapping is its default in the runner and is written for it.
-    assert runner_defaults(profile=robot)["mapping"] == robot
-    load_mapping(robot, profile)
+    # Its default mapping in the runner (the A1's foot path, the Mini Cheetah's joint mapping) is written for it.
+    default = runner_defaults(profile=robot)["mapping"]
+    assert default in (robot, f"{robot}_feet") and load_mapping(default, profile).name == default
 
 
 def test_a_mapping_for_another_robot_is_refused():
@@ -100,7 +100,7 @@ def runs():
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_runner_moves_each_robot_forward_without_falling(runs, robot, gait):
     m = runs[(robot, gait)]
-    assert m.mapping == robot
+    assert m.mapping == runner_defaults(profile=robot)["mapping"]
     assert not m.fell, m.fall_time_s
     assert m.forward_speed_mps > 0.1, m.forward_speed_mps
     assert all(0.05 < d < 0.95 for d in m.duty_factor.values()), m.duty_factor   # every toe steps

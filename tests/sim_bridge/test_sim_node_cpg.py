@@ -129,11 +129,12 @@ def test_trot_on_the_simulated_clock_at_2x(probe):
 
 def test_the_a1_trots_forward_with_profile_a1(probe):
     """The same two nodes with `profile:=a1` (issue 14): sim_node loads pybullet_data's A1 and cpg_node drives its
-    joints, by the URDF's names, with the A1's mapping; on the simulated clock (a loaded machine slows it only)."""
+    joints, by the URDF's names, with the A1's foot-path mapping (abduction-first inverse kinematics in the node);
+    on the simulated clock (a loaded machine slows it only)."""
     targets, measured, odom = run_trot(probe, ["-p", "profile:=a1", "-p", "sim_time:=true"],
-                                       ["-p", "profile:=a1", "-p", "use_sim_time:=true"], mapping="a1")
+                                       ["-p", "profile:=a1", "-p", "use_sim_time:=true"], mapping="a1_feet")
     assert "FL_upper_joint" in targets.names and "FL_upper_joint" in measured.names
-    check_trot(targets, measured, odom, mapping="a1")
+    check_trot(targets, measured, odom, mapping="a1_feet")
 
 
 def test_the_foot_path_mapping_trots_forward_through_ros(probe):

@@ -253,3 +253,10 @@ def test_the_foot_duty_floor_is_a_constraint_on_the_least_loaded_foot():
     assert c[-1] == pytest.approx((0.1 - 0.01) / 0.05) and all(v <= 0 for v in c[:-1])
     ev.duty_foot_worst = 0.3
     assert ev.constraints(spec)[-1] < 0
+
+
+@pytest.mark.parametrize("path", sorted((Path(__file__).parents[2] / "config" / "tuning").glob("*.yaml")),
+                         ids=lambda p: p.stem)
+def test_every_shipped_tuning_file_loads(path):
+    spec = load_tuning_spec(path)
+    assert spec.parameters and spec.conditions

@@ -4,7 +4,7 @@
     ros2 launch sim_bridge sim.launch.py gui:=true gait:=trot
     ros2 launch sim_bridge sim.launch.py sim_time:=true real_time_factor:=3.0   # faster than real time
     ros2 launch sim_bridge sim.launch.py with_cpg:=false          # only the simulator (drive joint_targets)
-    ros2 launch sim_bridge sim.launch.py profile:=a1 mapping:=a1  # another robot, with its own mapping
+    ros2 launch sim_bridge sim.launch.py profile:=a1 mapping:=a1_feet  # another robot, with its own mapping
 
 Defaults come from the config files, not from here: sim_node's from config/sim_node.yaml, the gait from
 config/cpg_node.yaml and the mapping from the simulator's walking default (config/sim_physics.yaml, runner.mapping).
@@ -44,7 +44,7 @@ def generate_launch_description() -> LaunchDescription:
         DeclareLaunchArgument("with_cpg", default_value="true", description="also start cpg_node"),
         DeclareLaunchArgument("profile", default_value=str(sim_defaults["profile"]),
                               description="robot profile of both nodes (config/<name>.yaml: aibo_ers7, a1, "
-                                          "mini_cheetah); give its mapping too (mapping:=a1)"),
+                                          "mini_cheetah); give its mapping too (mapping:=a1_feet)"),
         DeclareLaunchArgument("gait", default_value=str(cpg_defaults["gait"]), description="cpg_node's gait"),
         DeclareLaunchArgument("mapping", default_value=str(walking_mapping),
                               description="cpg_node's output mapping (config/mapping_<name>.yaml)"),
