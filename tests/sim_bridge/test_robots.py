@@ -130,3 +130,13 @@ def test_the_leg_geometry_matches_the_urdf_in_pybullet(robot):
                 measured = np.array(pb.multiplyTransforms(*to_trunk, toe, [0, 0, 0, 1])[0])
                 qi = [q[prof.index(prof.joint(leg, r).name)] for r in ("j1", "j2", "j3")]
                 np.testing.assert_allclose(forward_kinematics(geoms[leg], qi), measured, atol=1e-6)
+
+
+def test_the_metrics_report_of_another_robot_leaves_out_the_ers7s_paper_mapping(tmp_path):
+    """sim_gait_metrics --profile a1 --mappings <its default>: the ERS-7 report's paper comparison is skipped, as
+    mapping_paper.yaml is written for the ERS-7."""
+    from sim_bridge.report import write_report
+    default = runner_defaults(profile="a1")["mapping"]
+    rows = write_report(tmp_path, gaits=["trot"], mappings=[default], duration_s=2.0, profile="a1")
+    assert [m.mapping for m in rows] == [default]
+    assert (tmp_path / f"gait_{default}_trot.png").exists()

@@ -13,6 +13,10 @@ from typing import Sequence
 
 import numpy as np
 
+from cpg_core.errors import CpgConfigError
+from cpg_core.mapping import load_mapping
+from cpg_core.profile import load_robot_profile
+
 from .metrics import GaitMetrics
 from .metrics_table import metrics_table
 from .runner import run_gait, runner_defaults
@@ -56,6 +60,15 @@ def plot_gait(m: GaitMetrics, path: str | Path, cycles: float = 4.0) -> None:
     plt.close(fig)
 
 
+def _written_for(mapping: str, profile: str) -> bool:
+    """Whether a mapping loads for this robot (the paper's is the ERS-7's)."""
+    try:
+        load_mapping(mapping, load_robot_profile(profile))
+    except CpgConfigError:
+        return False
+    return True
+
+
 def write_report(out_dir: str | Path, gaits: Sequence[str] = ("walk", "trot", "pace", "bound"),
                  mappings: Sequence[str] = ("paper", "sim_tuned"), duration_s: float | None = None,
                  seed: int = 0, profile: str = "aibo_ers7", frequency_hz: float | None = None) -> list[GaitMetrics]:
@@ -63,7 +76,8 @@ def write_report(out_dir: str | Path, gaits: Sequence[str] = ("walk", "trot", "p
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     defaults = runner_defaults(profile=profile)
-    mappings = list(mappings) if list(mappings) != [defaults["mapping"]] else ["paper", defaults["mapping"]]
+    if list(mappings) == [defaults["mapping"]] and _written_for("paper", profile):
+        mappings = ["paper", defaults["mapping"]]   # the default next to eq. (4) as published, on its robot
     rows = []
     for mapping in mappings:
         for gait in gaits:
