@@ -3,7 +3,7 @@
 # Every field is a schedule over frequency with knots at the floors' frequencies (issue 14: 2.0 / 2.5 / 3.0 Hz),
 # so one frequency can be tuned alone (`tune_gait mini_cheetah_feet_trot --frequency 3.0`) and
 # `assemble_mapping mini_cheetah_feet_trot --base mini_cheetah_feet` joins the slices.
-# Bounds: strides up to 0.30 m at 0.23-0.31 m under the hips stay inside the leg's 0.389 m reach; the foot floor
+# Bounds: strides up to 0.36 m at 0.23-0.31 m under the hips stay inside the leg's 0.389 m reach; the foot floor
 # keeps both pairs carrying the trunk (a trot on its hind pair alone is fast and not a trot).
 study: mini_cheetah_feet_trot
 gait: trot
@@ -13,7 +13,7 @@ output_mapping: mini_cheetah_feet_trot
 parameters:
   - {name: duty_factor, path: gaits.trot.foot_path.duty_factor, low: 0.4, high: 0.7,
      knots: {frequency_hz: [2.0, 2.5, 3.0]}}
-  - {name: step_length, path: gaits.trot.foot_path.step_length_m, low: 0.08, high: 0.30,
+  - {name: step_length, path: gaits.trot.foot_path.step_length_m, low: 0.08, high: 0.36,
      knots: {frequency_hz: [2.0, 2.5, 3.0]}}
   - {name: ground_press, path: gaits.trot.foot_path.ground_press_m, low: 0.0, high: 0.02,
      knots: {frequency_hz: [2.0, 2.5, 3.0]}}
