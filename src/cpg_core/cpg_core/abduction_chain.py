@@ -40,6 +40,14 @@ class AbductionFirstLeg:
     is_front: bool
     is_left: bool
 
+    # what `cpg_core.kinematics.inverse_kinematics` says of a point too close to the abduction axis
+    lateral_reach = "a point at least the thigh's offset from the abduction axis (y-z plane)"
+
+    @property
+    def mirror(self) -> np.ndarray:
+        """Body axes are this chain's leg axes (the solver works in them for every leg)."""
+        return np.ones(3)
+
     @property
     def offset(self) -> float:
         """The thigh axis' signed lateral offset (+ on a left leg)."""

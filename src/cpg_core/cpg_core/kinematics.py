@@ -72,6 +72,14 @@ class LegGeometry:
         """diag(sx, sy, 1) as a vector: leg frame -> body frame axes."""
         return np.array([1.0 if self.is_front else -1.0, 1.0 if self.is_left else -1.0, 1.0])
 
+    # what `inverse_kinematics` says of a point too far sideways
+    lateral_reach = "a lateral offset the abductor can reach (|outward| <= the leg's length in the y-z plane)"
+
+    def solve(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Joint angles for leg-frame points ``p`` (..., 3); see `_solve`."""
+        return _solve(p, self.thigh_fore_aft, self.thigh_outward, self.thigh_length, self.shank_length,
+                      self.shank_angle)
+
     @property
     def straight_knee(self) -> float:
         """Knee angle at which the hip-to-foot distance is largest (the two IK branches meet here)."""
@@ -141,8 +149,7 @@ def load_leg_geometries(geometry: str | os.PathLike | dict | None = None,
 
 def pitch_first_legs(legs: dict[str, "Leg"]) -> dict[str, LegGeometry]:
     """The legs of a pitch-first (ERS-7) chain, for the tools written for it; another chain is refused."""
-    other = [leg for leg, g in legs.items() if not isinstance(g, LegGeometry)]
-    if other:
+    if not all(isinstance(g, LegGeometry) for g in legs.values()):
         raise CpgConfigError("leg geometry chain", "abduction_first", "a pitch_first chain (the AIBO ERS-7's)")
     return cast(dict[str, LegGeometry], legs)
 
@@ -235,19 +242,13 @@ def inverse_kinematics(geom: "Leg", positions: np.ndarray, frame: str = "body",
         raise CpgConfigError("foot positions shape", p_in.shape, "(..., 3) metres")
     if not np.all(np.isfinite(p_in)):
         raise CpgConfigError("foot positions", "non-finite values", "finite coordinates in metres")
-    abduction_first = isinstance(geom, AbductionFirstLeg)
     if frame == "body":
-        p = p_in - np.asarray(geom.hip)
-        p = p if abduction_first else p * cast(LegGeometry, geom).mirror
+        p = (p_in - np.asarray(geom.hip)) * geom.mirror
     elif frame == "leg":
         p = p_in
     else:
         raise CpgConfigError("frame", frame, "'body' or 'leg'")
-    if isinstance(geom, AbductionFirstLeg):
-        q, cos_arg, ratio = geom.solve(p)
-    else:
-        q, cos_arg, ratio = _solve(p, geom.thigh_fore_aft, geom.thigh_outward, geom.thigh_length,
-                                   geom.shank_length, geom.shank_angle)
+    q, cos_arg, ratio = geom.solve(p)
     bad = np.abs(cos_arg) > 1 + _REACH_EPS
     if np.any(bad):
         lo, hi = geom.reach()
@@ -257,9 +258,7 @@ def inverse_kinematics(geom: "Leg", positions: np.ndarray, frame: str = "body",
     bad = np.abs(ratio) > 1 + _REACH_EPS
     if np.any(bad):
         raise UnreachableTargetError(
-            f"{geom.leg} foot position", _describe(p_in, bad),
-            "a lateral offset the abductor can reach (|outward| <= the leg's length in the y-z plane)" if
-            not abduction_first else "a point at least the thigh's offset from the abduction axis (y-z plane)")
+            f"{geom.leg} foot position", _describe(p_in, bad), geom.lateral_reach)
 
     if check_limits:
         lower, upper = np.asarray(geom.lower), np.asarray(geom.upper)
@@ -276,7 +275,8 @@ def inverse_kinematics(geom: "Leg", positions: np.ndarray, frame: str = "body",
     return q
 
 
-def _solve(p: np.ndarray, d_f: Any, d_o: Any, l1: Any, l2: Any, shank_angle: Any) -> tuple[np.ndarray, ...]:
+def _solve(p: np.ndarray, d_f: Any, d_o: Any, l1: Any, l2: Any, shank_angle: Any
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Joint angles for leg-frame points ``p`` (..., 3), the lengths broadcasting against p[..., 0].
 
     Returns (q, knee cosine argument, abductor ratio): an argument beyond +-1 means out of reach, and q is then
@@ -314,16 +314,15 @@ class LegChains:
         if any(isinstance(x, AbductionFirstLeg) != self._abduction_first for x in g):
             raise CpgConfigError("leg chains", [type(x).__name__ for x in g], "legs of one chain kind")
         self.hip = np.array([x.hip for x in g], dtype=float)
+        self.mirror = np.array([x.mirror for x in g])
         self._lengths: tuple[np.ndarray, ...]
         if self._abduction_first:
             a = cast(list[AbductionFirstLeg], g)
-            self.mirror = np.ones((len(g), 3))
             self._lengths = (np.array([x.offset for x in a]), np.array([x.thigh_length for x in a]),
                              np.array([x.shank_length for x in a]), np.array([x.sense for x in a]),
                              np.array([x.knee_sign for x in a]))
         else:
             p = cast(list[LegGeometry], g)
-            self.mirror = np.array([x.mirror for x in p])
             self._lengths = tuple(np.array([getattr(x, k) for x in p], dtype=float) for k in
                                   ("thigh_fore_aft", "thigh_outward", "thigh_length", "shank_length", "shank_angle"))
 
