@@ -16,7 +16,7 @@ What the recorder missed is told apart from what the publishers did not publish 
 sequence number: a gap counts only between two messages with consecutive numbers (nothing was published in
 between); a stretch after which the number jumps was not observed (the recorder, one process on a loaded
 machine, lost messages there) and is reported as such, with each stream's published and received counts.
-The subscriptions take the serialized message (raw): the recorder needs only the message info.
+The recorder takes the serialized messages (raw) and keeps only their info.
 
 Scheduling (`--realtime-priority P`, default 50, ros2_control's default thread priority; 0 with --quick):
 cpg_node runs with its parameter realtime_priority:=P and the bare publisher with the same priority, so both
@@ -24,7 +24,23 @@ publishers are scheduled alike; the recorder runs at P - 10 (below the publisher
 normal process). sim_node, aibo_node and the mock run on normal scheduling. `--realtime-priority 0` runs
 everything on normal scheduling (as a user without real-time permission would).
 
-Usage: python benchmarks/bench_soak.py [--quick] [--duration S] [--realtime-priority P] [--json PATH]
+Scheduling in the node: cpg_node's tick thread (and the bare publisher's) runs at P and every other thread of
+the process at P - 1 (cpg_node_kit.realtime), so neither the executor nor a DDS thread holds a CPU a tick waits
+for.
+
+What else limits the loops, found with sched_switch traces (tracefs) on this 2-core VM, kernel 7.3:
+- The fair server (Linux >= 6.12; replaces real-time throttling): when real-time tasks leave the normal tasks of
+  a CPU no time, the kernel runs those for up to 50 ms a second anyway, preempting real-time threads in 3-4 ms
+  slices (one tick thread was held 48 ms). This recorder once took 70 % of a CPU on real-time scheduling (an
+  executor callback per message), which with the two publishers left sim_node ~5 % of the machine: cpg_node's
+  tick, on a CPU 0.6 ms of every 1 ms against the bare publisher's 0.1 ms, was hit six times as often. The
+  recorder now drains both streams in batches (below) and takes ~5 % of a CPU.
+- Pinning (`--cpu N`: both ticks on CPU N, cpg_node's cpu_affinity, the bare publisher's --cpu; default -1,
+  any CPU) keeps a preempted loop from moving to the other CPU, so it is for a CPU kept free of other work
+  (isolcpus), as ros2_control says of its cpu_affinity; here it made gaps more frequent, not fewer.
+Each CPU's steal time (/proc/stat: time the hypervisor ran something else) is reported for the run.
+
+Usage: python benchmarks/bench_soak.py [--quick] [--duration S] [--realtime-priority P] [--cpu N] [--json PATH]
 (in scripts/in_workspace.sh)
 """
 from __future__ import annotations
@@ -127,7 +143,7 @@ def containing(gap_list: list, times_s: list[float], slack_s: float = 0.0) -> in
 class Graph:
     """The processes of the soak, started as `ros2 run` would."""
 
-    def __init__(self, realtime_priority: int) -> None:
+    def __init__(self, realtime_priority: int, cpu: int) -> None:
         import ros_bare_publisher
         from graph_processes import NodeProcess
         self.mock = NodeProcess("aibo_bridge", "mock_urbi_server", ["--port", "0"])
@@ -136,10 +152,11 @@ class Graph:
             line = self.mock.wait_for_line("listening on", 20)
             port = int(re.search(r"127\.0\.0\.1:(\d+)", line).group(1))
             self.cpg = NodeProcess("cpg_ros", "cpg_node", ros_args("cpg_node", rate_hz=RATE_HZ,
-                                                                   realtime_priority=realtime_priority))
+                                                                   realtime_priority=realtime_priority,
+                                                                   cpu_affinity=cpu))
             self.sim = NodeProcess("sim_bridge", "sim_node")
             self.aibo = NodeProcess("aibo_bridge", "aibo_node", ros_args("aibo_node", port=port))
-            self.bare_proc = ros_bare_publisher.start(RATE_HZ, realtime_priority=realtime_priority)
+            self.bare_proc = ros_bare_publisher.start(RATE_HZ, realtime_priority=realtime_priority, cpu=cpu)
             self.cpg.wait_for_line("publishing 12 joint targets", 30)
             self.sim.wait_for_line("sim_node ready", 60)
             self.aibo.wait_for_line("connected to", 30)
@@ -168,7 +185,19 @@ class Graph:
         return codes
 
 
-def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_priority: int = 0) -> dict:
+def steal_ms() -> dict[str, float]:
+    """Each CPU's steal time so far (/proc/stat, in USER_HZ ticks of 10 ms): time the hypervisor ran others."""
+    out = {}
+    with open("/proc/stat") as f:
+        for line in f:
+            fields = line.split()
+            if re.fullmatch(r"cpu\d+", fields[0]) and len(fields) > 8:
+                out[fields[0]] = int(fields[8]) * 1000.0 / os.sysconf("SC_CLK_TCK")
+    return out
+
+
+def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_priority: int = 0,
+        cpu: int = -1) -> dict:
     import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
     from rclpy.executors import SingleThreadedExecutor
@@ -176,15 +205,23 @@ def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_pr
     from sensor_msgs.msg import JointState
     from std_msgs.msg import Float64, String
 
+    from cpg_node_kit.polled_inputs import PolledInputs
     from cpg_node_kit.realtime import set_fifo_priority
 
-    graph = Graph(realtime_priority)
+    graph = Graph(realtime_priority, cpu)
     rclpy.init()
     node = rclpy.create_node("bench_soak")
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     received = {"cpg": array("q"), "bare": array("q")}
     sequence = {"cpg": array("q"), "bare": array("q")}
+
+    # The two 1 kHz streams are taken in batches, about 100 times a second, from subscriptions no executor waits
+    # on (cpg_node_kit.polled_inputs, as cpg_node reads its sensors): an executor callback per message costs
+    # ~0.35 ms of Python, and 2,000 of them a second on real-time scheduling left the normally scheduled nodes so
+    # little CPU that the kernel's fair server preempted the publishers to run them (module docstring).
+    streams = PolledInputs(node)
+    qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 
     def record(key: str):
         stamps, seqs = received[key], sequence[key]
@@ -194,9 +231,8 @@ def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_pr
             seqs.append(info["publication_sequence_number"])
         return on_message
 
-    qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
     for key, topic in (("cpg", "joint_targets"), ("bare", "bare/joint_targets")):
-        node.create_subscription(JointState, topic, record(key), qos, raw=True)
+        streams.subscribe(JointState, topic, record(key), qos, raw=True, with_info=True)
     # cpg_node's other work, to tell what it was doing in a gap: its /diagnostics publishes and our commands
     diagnostics_ns, commands_ns = array("q"), array("q")
     node.create_subscription(DiagnosticArray, "/diagnostics",
@@ -208,6 +244,7 @@ def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_pr
     pids = graph.pids()
     samples: dict[str, dict[str, list[int]]] = {n: {"rss_kb": [], "fds": []} for n in pids}
     commands_sent = 0
+    steal_start = steal_ms()
     try:
         start = time.monotonic()
         next_sample = next_command = start
@@ -225,9 +262,13 @@ def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_pr
                 commands_ns.append(time.time_ns())   # the same clock as DDS source timestamps
                 commands_sent += 1
             executor.spin_once(timeout_sec=0.01)
+            streams.poll()
+        streams.poll()
         alive = {name: os.path.exists(f"/proc/{pid}") for name, pid in pids.items()}
+        steal_end = steal_ms()
     finally:
         codes = graph.stop()
+        streams.destroy()
         node.destroy_node()
         rclpy.try_shutdown()
     warmup = int(warmup_s)
@@ -244,7 +285,8 @@ def run(duration_s: float, warmup_s: float, command_period_s: float, realtime_pr
     worst_fds = max((p["fds"]["growth"] or 0.0) for p in procs.values())
     return {
         "benchmark": "soak", "duration_s": duration_s, "warmup_s": warmup_s, "rate_hz": RATE_HZ,
-        "realtime_priority": realtime_priority, "recorder_scheduling": recorder_scheduling,
+        "realtime_priority": realtime_priority, "recorder_scheduling": recorder_scheduling, "publishers_cpu": cpu,
+        "steal_ms": {c: steal_end[c] - steal_start.get(c, 0.0) for c in steal_end},
         "commands_sent": commands_sent,
         "processes": procs, "exit_codes": codes, "alive_at_end": alive,
         "messages": {k: len(v) for k, v in received.items()},
@@ -291,8 +333,10 @@ def table(r: dict) -> str:
                 f"stream the recorder missed (undecided): {r['cpg_gaps_undecided']}; of those not in the bare "
                 f"stream, holding a /diagnostics publish: {r['cpg_gaps_not_in_bare_holding']['diagnostics_publish']}"
                 f", within 5 ms of a command: {r['cpg_gaps_not_in_bare_holding']['command_within_5ms']}")
-    rows.append(f"scheduling: both publishers realtime_priority {r['realtime_priority']} (0: normal), recorder "
-                f"{r['recorder_scheduling']}")
+    rows.append(f"scheduling: both publishers realtime_priority {r['realtime_priority']} (0: normal), their ticks on "
+                f"{'any CPU' if r['publishers_cpu'] == -1 else 'CPU ' + str(r['publishers_cpu'])}, recorder "
+                f"{r['recorder_scheduling']}; steal time in the run: "
+                + ", ".join(f"{c} {ms:.0f} ms" for c, ms in r["steal_ms"].items()))
     rows.append(f"{r['commands_sent']} commands in {r['duration_s']:.0f} s; goals: " +
                 ", ".join(f"{k} {'met' if v else 'NOT met'}" for k, v in r["goals"].items()))
     return "\n".join(rows)
@@ -307,10 +351,12 @@ def main(argv: list[str] | None = None) -> int:
                         help="SCHED_FIFO priority of both publishers (the recorder 10 below); 0: normal scheduling; "
                              "default 50, and 0 with --quick (a smoke check must not starve the machine's other "
                              "jobs, e.g. the test suite's second worker)")
+    parser.add_argument("--cpu", type=int, default=-1,
+                        help="the CPU both publishers' ticks stay on (a CPU kept free of other work); -1: any")
     args = parser.parse_args(argv)
     duration, warmup = (15.0, 5.0) if args.quick else (args.duration, args.warmup)
     priority = args.realtime_priority if args.realtime_priority is not None else (0 if args.quick else 50)
-    result = {**run(duration, warmup, args.command_period, priority), "quick": args.quick}
+    result = {**run(duration, warmup, args.command_period, priority, args.cpu), "quick": args.quick}
     print(table(result))
     write_json(args.json, result)
     return 0

@@ -5,7 +5,8 @@ the node clock, the same tick loop (cpg_node_kit.tick_thread, as cpg_node on wal
 as every node (cpg_node_kit.run_node: Ctrl-C sets a flag and exits 0): the difference to cpg_node is exactly the
 CPG's work.
 Usage: python benchmarks/ros_bare_publisher.py --rate 500 [--topic bare/joint_targets] [--realtime-priority P]
-(--realtime-priority: SCHED_FIFO for its threads, as cpg_node's realtime_priority parameter does).
+[--cpu N] (--realtime-priority: SCHED_FIFO for its threads, as cpg_node's realtime_priority parameter does;
+--cpu: its tick's thread on CPU N, as cpg_node's cpu_affinity).
 (benchmarks start it with `start`, in its own process group, and end it with `stop`).
 """
 from __future__ import annotations
@@ -34,12 +35,13 @@ from cpg_node_kit.realtime import set_fifo_priority  # noqa: E402
 from cpg_node_kit.tick_thread import TickThread  # noqa: E402
 
 
-def start(rate_hz: float, topic: str = "bare/joint_targets", realtime_priority: int = 0) -> subprocess.Popen:
+def start(rate_hz: float, topic: str = "bare/joint_targets", realtime_priority: int = 0,
+          cpu: int = -1) -> subprocess.Popen:
     """This publisher as a process of its own (environment as for the nodes: DDS stays on this machine)."""
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
     from graph_processes import ros_env
     return subprocess.Popen([sys.executable, __file__, "--rate", str(rate_hz), "--topic", topic,
-                             "--realtime-priority", str(realtime_priority)], env=ros_env(),
+                             "--realtime-priority", str(realtime_priority), "--cpu", str(cpu)], env=ros_env(),
                             stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, start_new_session=True)
 
 
@@ -58,14 +60,15 @@ class BarePublisher(Node):
     """The JointState publisher alone, its tick paced as cpg_node paces its own on wall-clock time
     (cpg_node_kit.tick_thread): the two differ only by the CPG's work."""
 
-    def __init__(self, topic: str, rate_hz: float, realtime_priority: int) -> None:
+    def __init__(self, topic: str, rate_hz: float, realtime_priority: int, cpu: int = -1) -> None:
         super().__init__("ros_bare_publisher")
         self._pub = self.create_publisher(JointState, topic,
                                           QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self._msg = JointState(name=list(load_robot_profile(node_defaults("cpg_node")["profile"]).joint_names))
-        self.tick_thread = TickThread(1.0 / rate_hz, self._tick)   # run by run_node, as cpg_node's
-        self.get_logger().info(f"publishing on {self._pub.topic_name} at {rate_hz:g} Hz, scheduling "
-                               f"{set_fifo_priority(realtime_priority)}")
+        self.tick_thread = TickThread(1.0 / rate_hz, self._tick, cpu=cpu)   # run by run_node, as cpg_node's
+        scheduling = set_fifo_priority(realtime_priority)
+        self.tick_thread.realtime_priority = realtime_priority   # as cpg_node: the loop above the rest
+        self.get_logger().info(f"publishing on {self._pub.topic_name} at {rate_hz:g} Hz, scheduling {scheduling}")
 
     def _tick(self) -> None:
         now = self.get_clock().now()
@@ -84,10 +87,11 @@ def main(argv: list[str] | None = None) -> int:
                         help="publish rate, Hz (default: cpg_node's rate_hz)")
     parser.add_argument("--topic", default="bare/joint_targets")
     parser.add_argument("--realtime-priority", type=int, default=0, help="SCHED_FIFO priority 1-99 (0: off)")
+    parser.add_argument("--cpu", type=int, default=-1, help="the tick's thread on this CPU (-1: any)")
     args = parser.parse_args(remove_ros_args(argv)[1:])
 
     def make() -> BarePublisher:
-        return BarePublisher(args.topic, args.rate, args.realtime_priority)
+        return BarePublisher(args.topic, args.rate, args.realtime_priority, args.cpu)
 
     return run_node("ros_bare_publisher", make, args=argv)
 

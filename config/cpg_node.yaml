@@ -29,9 +29,12 @@
                                   # the integration sub-step: cpg_network.yaml integration.max_step_s)
     diagnostics_period_s: 1.0     # (read-only) /diagnostics period, wall time (also while /clock is paused)
     reject_log_period_s: 1.0      # (read-only) the same rejected command within this time is logged once, s
-    realtime_priority: 0          # (read-only) 1-99: run the node's threads with SCHED_FIFO at this priority (as
-                                  # ros2_control's thread_priority), so other processes cannot delay a tick; 0: off.
+    realtime_priority: 0          # (read-only) 1-99: the tick's thread on SCHED_FIFO at this priority (as
+                                  # ros2_control's thread_priority), the node's other threads one below, so other
+                                  # processes cannot delay a tick; 0: off.
                                   # Needs root, CAP_SYS_NICE or an rtprio limit; refused: a warning, normal scheduling
+    cpu_affinity: -1              # (read-only) on wall-clock time, the CPU the tick's thread stays on (as
+                                  # ros2_control's cpu_affinity), e.g. a core kept free with isolcpus; -1: any CPU
 
     # --- which robot, network and mapping (read-only) ---
     profile: aibo_ers7            # robot profile: joint names, order and limits (config/aibo_ers7.yaml)

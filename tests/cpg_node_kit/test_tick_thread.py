@@ -2,11 +2,15 @@
 path. Synchronised with events and polls with a deadline, never with sleeps; no timing goal (bench_ros, soak)."""
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 import threading
 import time
 
 import pytest
 
+from cpg_core.errors import CpgConfigError
 from cpg_node_kit.tick_thread import TickThread
 
 
@@ -126,3 +130,46 @@ def test_released_outside_a_callback_is_an_error():
     with pytest.raises(RuntimeError):
         with loop.lock.released():
             pass
+
+
+def test_the_loop_thread_stays_on_the_cpu_it_is_given_and_nowhere_else():
+    cpu = max(os.sched_getaffinity(0))
+    seen: list[set[int]] = []
+    loop = TickThread(0.001, lambda: seen.append(os.sched_getaffinity(0)), on_error=pytest.fail, cpu=cpu)
+    loop.start()
+    wait_until(lambda: len(seen) >= 3, what="3 ticks")
+    loop.stop()
+    assert seen[0] == {cpu} and all(s == {cpu} for s in seen)
+    assert os.sched_getaffinity(0) != {cpu} or len(os.sched_getaffinity(0)) == 1   # only the loop's thread
+
+
+def test_any_cpu_leaves_the_affinity_alone_and_a_cpu_not_allowed_is_refused_naming_the_allowed():
+    allowed = os.sched_getaffinity(0)
+    seen: list[set[int]] = []
+    loop = TickThread(0.001, lambda: seen.append(os.sched_getaffinity(0)), on_error=pytest.fail)
+    loop.start()
+    wait_until(lambda: seen, what="a tick")
+    loop.stop()
+    assert seen[0] == allowed
+    with pytest.raises(CpgConfigError, match=r"cpu_affinity = 4096 is not allowed: expected -1 \(any CPU\) or one "
+                                             r"of this process's CPUs \["):
+        TickThread(0.001, lambda: None, cpu=4096)
+    with pytest.raises(CpgConfigError, match="cpu_affinity = True"):
+        TickThread(0.001, lambda: None, cpu=True)
+
+
+_FIFO_PERMITTED = subprocess.run([sys.executable, "-c", "import os; os.sched_setscheduler(0, os.SCHED_FIFO, "
+                                  "os.sched_param(1))"], capture_output=True).returncode == 0
+
+
+@pytest.mark.skipif(not _FIFO_PERMITTED, reason="this machine grants no SCHED_FIFO (root, CAP_SYS_NICE or rtprio)")
+def test_the_loop_thread_runs_at_its_own_priority_and_the_caller_keeps_its_scheduling():
+    seen: list[tuple[int, int]] = []
+    loop = TickThread(0.001, lambda: seen.append((os.sched_getscheduler(0), os.sched_getparam(0).sched_priority)),
+                      on_error=pytest.fail)
+    loop.realtime_priority = 7
+    loop.start()
+    wait_until(lambda: len(seen) >= 3, what="3 ticks")
+    loop.stop()
+    assert set(seen) == {(os.SCHED_FIFO, 7)}
+    assert os.sched_getscheduler(0) == os.SCHED_OTHER   # only the loop's thread

@@ -20,6 +20,8 @@ from typing import Callable, Iterator, Optional
 
 from rclpy.executors import ConditionReachedException, ShutdownException, SingleThreadedExecutor, TimeoutException
 
+from .realtime import check_cpu, pin_this_thread, set_thread_fifo_priority
+
 
 class TickLock:
     """The one lock of a node's tick and its callbacks. A tick that waits for it goes before the next callback
@@ -67,8 +69,13 @@ class TickThread:
     destroyed, a failure logged and the process ended with exit code 1."""
 
     def __init__(self, period_s: float, tick: Callable[[], None],
-                 on_error: Optional[Callable[[BaseException], None]] = None, name: str = "tick") -> None:
+                 on_error: Optional[Callable[[BaseException], None]] = None, name: str = "tick",
+                 cpu: int = -1) -> None:
         self.period_s = float(period_s)
+        self.cpu = check_cpu(cpu)   # -1: any; else the loop's thread stays on this CPU (cpg_node_kit.realtime)
+        # > 0: the loop's thread on SCHED_FIFO at this priority, set by a node after set_fifo_priority (which puts
+        # the process's other threads one below)
+        self.realtime_priority = 0
         self.lock = TickLock()
         self.on_error = on_error
         self._tick = tick
@@ -92,8 +99,10 @@ class TickThread:
             self._thread.join(timeout_s)
 
     def _run(self) -> None:
-        deadline = time.monotonic()
         try:
+            pin_this_thread(self.cpu)
+            set_thread_fifo_priority(self.realtime_priority)
+            deadline = time.monotonic()
             while not self._stop.is_set():
                 with self.lock.tick():
                     if self._stop.is_set():

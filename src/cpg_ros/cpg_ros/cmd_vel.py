@@ -26,6 +26,7 @@ from cpg_core import CpgConfigError
 from cpg_core.auto_gait import AUTO
 from cpg_core.errors import finite
 from cpg_core.steering import SteeredController, Steering, YawFeedback
+from cpg_node_kit.polled_inputs import PolledInputs
 
 FEEDBACK_SOURCES = ("imu", "odom", "none")
 
@@ -39,7 +40,7 @@ class CmdVelInput:
     """cmd_vel subscription, heading feedback, timeout and the diagnostics of the drive."""
 
     def __init__(self, node: Node, ctrl: Any, params: dict[str, Any], steering: Steering,
-                 reject: Callable[[str, Exception], None]) -> None:
+                 reject: Callable[[str, Exception], None], sensors: PolledInputs) -> None:
         self.node, self.ctrl, self._reject = node, ctrl, reject
         self.timeout_s = _positive("cmd_vel_timeout_s", params["cmd_vel_timeout_s"])
         self.feedback_timeout_s = _positive("feedback_timeout_s", params["feedback_timeout_s"])
@@ -58,10 +59,10 @@ class CmdVelInput:
         stamped = bool(params["cmd_vel_stamped"])
         self.topic = node.create_subscription(TwistStamped if stamped else Twist, "cmd_vel",
                                               self._on_twist_stamped if stamped else self._on_twist, 10)
-        if self.feedback_source == "imu":
-            node.create_subscription(Imu, "imu", self._on_imu, qos_profile_sensor_data)
+        if self.feedback_source == "imu":   # read by the tick (sensors.poll), as sensory feedback's
+            sensors.subscribe(Imu, "imu", self._on_imu, qos_profile_sensor_data)
         elif self.feedback_source == "odom":
-            node.create_subscription(Odometry, "odom", self._on_odom, qos_profile_sensor_data)
+            sensors.subscribe(Odometry, "odom", self._on_odom, qos_profile_sensor_data)
 
     # ------------------------------------------------------------------------------------------- inputs
     def _now_ns(self) -> int:

@@ -77,7 +77,8 @@ from cpg_core.steering import steering_for  # noqa: E402
 from cpg_node_kit.diagnostics import OK, WARN, diagnostic_array, diagnostic_status  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.parameters import Derived, declare_parameters  # noqa: E402
-from cpg_node_kit.realtime import MAX_PRIORITY, set_fifo_priority  # noqa: E402
+from cpg_node_kit.polled_inputs import PolledInputs  # noqa: E402
+from cpg_node_kit.realtime import MAX_PRIORITY, check_cpu, set_fifo_priority  # noqa: E402
 from cpg_node_kit.rejections import RejectionLog  # noqa: E402
 from cpg_node_kit.tick_thread import TickThread  # noqa: E402
 
@@ -145,8 +146,12 @@ class CpgNode(Node):
             raise CpgConfigError("max_tick_advance_s", max_tick_advance_s,
                                  f"at most the network's max_dt_s ({max_dt_s:g} s)")
         self.profile_name = str(p["profile"])
-        self.sensory = SensoryFeedbackInput(self, self.ctrl, p, self._reject)   # foot_contacts, imu -> reflexes
-        self.cmd_vel = CmdVelInput(self, self.ctrl, p, steering, self._reject)   # cmd_vel + heading feedback
+        # sensor topics read by the tick itself, not by executor callbacks (cpg_node_kit.polled_inputs)
+        self.sensor_inputs = PolledInputs(self)
+        self.sensory = SensoryFeedbackInput(self, self.ctrl, p, self._reject,   # foot_contacts, imu -> reflexes
+                                            self.sensor_inputs)
+        self.cmd_vel = CmdVelInput(self, self.ctrl, p, steering, self._reject,  # cmd_vel + heading feedback
+                                   self.sensor_inputs)
         if p["gait"] == AUTO:
             self.cmd_vel.steered.set_auto_gait(True)
         self._sync_parameters()   # parameters hold the values in force, as doubles where a double is meant
@@ -183,25 +188,36 @@ class CpgNode(Node):
         if self.get_parameter("use_sim_time").value:
             self._timer = self.create_timer(1.0 / rate_hz, self._on_tick)
         else:
-            self.tick_thread = TickThread(1.0 / rate_hz, self._on_tick, name="cpg_tick")
+            self.tick_thread = TickThread(1.0 / rate_hz, self._on_tick, name="cpg_tick",
+                                          cpu=check_cpu(p["cpu_affinity"]))
         # Diagnostics run on wall (steady) time so they keep reporting while a simulator's /clock is paused.
         self.create_timer(diag_period_s, self._on_diagnostics, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.realtime = self._request_realtime(integer("realtime_priority", p["realtime_priority"], 0, MAX_PRIORITY,
                                                        f"0 (off) or a SCHED_FIFO priority 1..{MAX_PRIORITY}"))
+        tick_cpu = -1 if self.tick_thread is None else self.tick_thread.cpu
         self.get_logger().info(
             f"publishing {len(self.ctrl.joint_names)} joint targets on {self._targets_pub.topic_name} at "
             f"{rate_hz:g} Hz: gait {self.ctrl.gait}, {self.ctrl.frequency_hz:g} Hz, amplitude "
             f"{self.ctrl.amplitude:g} (allowed gaits {list(self.ctrl.gait_names)}, frequency "
             f"{list(self.frequency_range_hz)} Hz, amplitude {list(self.amplitude_range)})"
-            f"{'' if self.realtime == 'off' else '; scheduling ' + self.realtime}")
+            f"{'' if self.realtime == 'off' else '; scheduling ' + self.realtime}"
+            f"{'' if tick_cpu == -1 else f'; tick on CPU {tick_cpu}'}")
+
+    def destroy_node(self) -> None:
+        self.sensor_inputs.destroy()   # not among the node's own entities: destroy_node would leave them
+        super().destroy_node()
 
     def _request_realtime(self, priority: int) -> str:
-        """SCHED_FIFO for every thread (cpg_node_kit.realtime), after they all exist; refused: a warning."""
+        """SCHED_FIFO for every thread (cpg_node_kit.realtime: the tick at `priority`, the rest one below), after they
+        all exist; refused: a warning."""
         try:
-            return set_fifo_priority(priority)
+            realtime = set_fifo_priority(priority)
         except OSError as exc:
             self.get_logger().warning(f"realtime_priority {priority}: {exc.strerror}; running with normal scheduling")
             return f"refused: {exc.strerror}"
+        if self.tick_thread is not None:
+            self.tick_thread.realtime_priority = priority   # the loop above the node's other threads
+        return realtime
 
     # ----------------------------------------------------------------------------------------- control loop
     def _on_tick(self) -> None:
@@ -210,6 +226,7 @@ class CpgNode(Node):
         dt = self._step_clock.step(now_ns)
         if dt <= 0.0:   # the clock went backwards (simulator reset): restart the measurement
             return
+        self.sensor_inputs.poll()   # the imu and foot_contacts messages since the last tick, in order
         self.cmd_vel.tick(dt, now_ns)
         targets = self.ctrl.step(dt)
         msg = self._targets_msg
@@ -443,6 +460,8 @@ class CpgNode(Node):
             "velocity_ratio_max_total": f"{limits.worst_ratio:.3f}",
             "use_sim_time": str(bool(self.get_parameter("use_sim_time").value)).lower(),
             "realtime_scheduling": self.realtime,
+            "tick_cpu": ("executor timer (use_sim_time)" if self.tick_thread is None else
+                         "any" if self.tick_thread.cpu == -1 else str(self.tick_thread.cpu)),
             **self.rejections.diagnostic_values(),
             **drive_values,
             **feedback_values,

@@ -21,6 +21,7 @@ from sensor_msgs.msg import Imu, JointState
 
 from cpg_core.errors import CpgConfigError, finite
 from cpg_core.feedback import load_feedback_config, roll_pitch_of_quaternion, tilt_from_gravity
+from cpg_node_kit.polled_inputs import PolledInputs
 
 PARAMETERS = ("sensory_feedback", "phase_feedback_gain_scale", "posture_reflex_gain_scale")
 MAX_GAIN_SCALE = 3.0
@@ -31,7 +32,7 @@ class SensoryFeedbackInput:
     """Subscriptions, run-time parameters and diagnostics of the controller's sensory feedback."""
 
     def __init__(self, node: Node, ctrl: Any, params: dict[str, Any],
-                 reject: Callable[[str, Exception], None]) -> None:
+                 reject: Callable[[str, Exception], None], sensors: PolledInputs) -> None:
         self.node, self.ctrl, self._reject = node, ctrl, reject
         self.base = load_feedback_config(params["sensory_feedback_file"])
         self.values = {name: params[name] for name in PARAMETERS}
@@ -41,8 +42,9 @@ class SensoryFeedbackInput:
         self._configure()
         self.messages = {"foot_contacts": 0, "imu": 0}
         self._feet = [f"{leg.lower()}_foot" for leg in ctrl.profile.legs]
-        node.create_subscription(JointState, "foot_contacts", self._on_contacts, qos_profile_sensor_data)
-        node.create_subscription(Imu, "imu", self._on_imu, qos_profile_sensor_data)
+        # read by the tick (sensors.poll): a 200 Hz stream costs no executor wake-ups
+        sensors.subscribe(JointState, "foot_contacts", self._on_contacts, qos_profile_sensor_data)
+        sensors.subscribe(Imu, "imu", self._on_imu, qos_profile_sensor_data)
 
     # ---- parameters ------------------------------------------------------------------------------------------
     def check(self, name: str, value: Any) -> Any:
