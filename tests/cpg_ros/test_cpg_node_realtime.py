@@ -15,15 +15,24 @@ _PERMITTED = subprocess.run([sys.executable, "-c", "import os; os.sched_setsched
                              "os.sched_param(1))"], capture_output=True).returncode == 0
 
 
-def _thread_policies(pid: int) -> list[tuple[int, int]]:
-    """(policy, priority) of each thread of a process."""
+def _per_thread(pid: int, read) -> list:
+    """read(tid) for each thread of a process (one that ended meanwhile is left out)."""
     out = []
     for tid in os.listdir(f"/proc/{pid}/task"):
         try:
-            out.append((os.sched_getscheduler(int(tid)), os.sched_getparam(int(tid)).sched_priority))
+            out.append(read(int(tid)))
         except ProcessLookupError:
             continue
     return out
+
+
+def _thread_policies(pid: int) -> list[tuple[int, int]]:
+    """(policy, priority) of each thread of a process."""
+    return _per_thread(pid, lambda tid: (os.sched_getscheduler(tid), os.sched_getparam(tid).sched_priority))
+
+
+def _thread_cpus(pid: int) -> list[set[int]]:
+    return _per_thread(pid, os.sched_getaffinity)
 
 
 def _policies(pid: int) -> set[tuple[int, int]]:
@@ -79,21 +88,17 @@ def test_refused_realtime_is_a_warning_and_the_node_runs_on(probe):
         assert proc.interrupt() == 0, proc.output[-3000:]
 
 
-def test_an_out_of_range_priority_is_a_configuration_error():
-    proc = start_cpg_node("-p", "realtime_priority:=100")
+@pytest.mark.parametrize("parameter, expected", [
+    ("realtime_priority:=100", "realtime_priority = 100 is not allowed: expected 0 (off) or a SCHED_FIFO priority "
+                               "1..99"),
+    ("cpu_affinity:=4096", "cpu_affinity = 4096 is not allowed: expected -1 (any CPU) or one of this process's "
+                           "CPUs ["),
+])
+def test_an_impossible_scheduling_setting_is_a_configuration_error(parameter, expected):
+    proc = start_cpg_node("-p", parameter)
     code = proc.proc.wait(30)
     assert code == 2, proc.output[-3000:]
-    assert "realtime_priority = 100 is not allowed: expected 0 (off) or a SCHED_FIFO priority 1..99" in proc.output
-
-
-def _thread_cpus(pid: int) -> list[set[int]]:
-    out = []
-    for tid in os.listdir(f"/proc/{pid}/task"):
-        try:
-            out.append(os.sched_getaffinity(int(tid)))
-        except ProcessLookupError:
-            continue
-    return out
+    assert expected in proc.output
 
 
 @pytest.mark.skipif(len(os.sched_getaffinity(0)) < 2, reason="pinning to one CPU of one is no test")
@@ -111,10 +116,3 @@ def test_cpu_affinity_pins_the_tick_thread_alone_and_diagnostics_say_so(probe):
         assert rig.latest_diagnostic()["tick_cpu"] == str(cpu)
     finally:
         assert proc.interrupt() == 0, proc.output[-3000:]
-
-
-def test_a_cpu_the_process_may_not_use_is_a_configuration_error():
-    proc = start_cpg_node("-p", "cpu_affinity:=4096")
-    code = proc.proc.wait(30)
-    assert code == 2, proc.output[-3000:]
-    assert "cpu_affinity = 4096 is not allowed: expected -1 (any CPU) or one of this process's CPUs [" in proc.output
