@@ -26,7 +26,8 @@ everything on normal scheduling (as a user without real-time permission would).
 
 Scheduling in the node: cpg_node's tick thread (and the bare publisher's) runs at P and every other thread of
 the process at P - 1 (cpg_node_kit.realtime), so neither the executor nor a DDS thread holds a CPU a tick waits
-for.
+for; both lock their memory (mlockall), so no page a tick touches is read back from disk (this VM's DAMON reclaim
+drops cold file pages: one 102 ms gap with both CPUs idle before that).
 
 What else limits the loops, found with sched_switch traces (tracefs) on this 2-core VM, kernel 7.3:
 - The fair server (Linux >= 6.12; replaces real-time throttling): when real-time tasks leave the normal tasks of
@@ -37,7 +38,8 @@ What else limits the loops, found with sched_switch traces (tracefs) on this 2-c
   recorder now drains both streams in batches (below) and takes ~5 % of a CPU.
 - Pinning (`--cpu N`: both ticks on CPU N, cpg_node's cpu_affinity, the bare publisher's --cpu; default -1,
   any CPU) keeps a preempted loop from moving to the other CPU, so it is for a CPU kept free of other work
-  (isolcpus), as ros2_control says of its cpu_affinity; here it made gaps more frequent, not fewer.
+  (isolcpus), as ros2_control says of its cpu_affinity; here, on a shared CPU, it did not remove the gaps
+  (90 s runs with the old recorder: 19 and 183 gaps in the two streams pinned, 175 and 59 not).
 Each CPU's steal time (/proc/stat: time the hypervisor ran something else) is reported for the run.
 
 Usage: python benchmarks/bench_soak.py [--quick] [--duration S] [--realtime-priority P] [--cpu N] [--json PATH]

@@ -23,6 +23,10 @@ targets:
     modules: [src/cpg_node_kit/cpg_node_kit/joint_targets.py]
     tests: [tests/cpg_node_kit/test_joint_targets.py]
     timeout_s: 60
+  polled_inputs:   # the sensor messages cpg_node's tick takes itself (real rclpy and DDS, in one process)
+    modules: [src/cpg_node_kit/cpg_node_kit/polled_inputs.py]
+    tests: [tests/cpg_node_kit/test_polled_inputs.py]
+    timeout_s: 60
   cpg_core_network:
     modules: [src/cpg_core/cpg_core/network.py, src/cpg_core/cpg_core/transitions.py, src/cpg_core/cpg_core/gaits.py]
     tests: [tests/cpg_core/test_network.py, tests/cpg_core/test_transitions.py, tests/cpg_core/test_gaits.py]

@@ -5,8 +5,10 @@ import threading
 from typing import Iterable
 
 import numpy as np
-import numpy.ma  # noqa: F401 - np.percentile imports it on first use (12-20 ms): here, not inside a node's
-# first /diagnostics callback, which holds the tick's lock (the soak's gap of 11-20 ms one second after start)
+import numpy.ma  # noqa: F401 - imported here, see below
+
+# np.percentile imports numpy.ma on first use (12-20 ms): at import, not inside a node's first /diagnostics
+# callback, which holds the tick's lock (the soak's gap of 11-13 ms one second after start)
 
 
 def summarise_ms(samples_s: Iterable[float]) -> dict[str, float]:
