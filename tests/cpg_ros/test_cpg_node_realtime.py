@@ -1,5 +1,5 @@
 """cpg_node's realtime_priority: SCHED_FIFO on every thread of the real process (the tick's at the priority, the
-rest one below) and its memory locked, refused without permission."""
+rest one below), refused without permission."""
 from __future__ import annotations
 
 import os
@@ -35,12 +35,6 @@ def _thread_cpus(pid: int) -> list[set[int]]:
     return _per_thread(pid, os.sched_getaffinity)
 
 
-def _locked_kb(pid: int) -> int:
-    """The process's memory locked in RAM (VmLck), kB."""
-    with open(f"/proc/{pid}/status") as f:
-        return next(int(line.split()[1]) for line in f if line.startswith("VmLck:"))
-
-
 def _policies(pid: int) -> set[tuple[int, int]]:
     """The (policy, priority) pairs a process's threads run with."""
     return set(_thread_policies(pid))
@@ -59,9 +53,7 @@ def test_realtime_priority_puts_every_thread_on_sched_fifo_and_diagnostics_say_s
         assert set(policies) == {(os.SCHED_FIFO, 10), (os.SCHED_FIFO, 9)} and len(policies) > 3, policies
         probe.spin_until(lambda: rig.latest_diagnostic() is not None, timeout=10, what="/diagnostics")
         d = rig.latest_diagnostic()
-        assert d["realtime_scheduling"].startswith("SCHED_FIFO 10 (") and "at 9), memory locked" in \
-            d["realtime_scheduling"]
-        assert _locked_kb(proc.proc.pid) > 10000   # mlockall: every page of the process (Python, rclpy, DDS)
+        assert d["realtime_scheduling"].startswith("SCHED_FIFO 10 (") and "at 9)" in d["realtime_scheduling"]
         assert "realtime" not in d["message"]
     finally:
         code = proc.interrupt()
@@ -75,7 +67,6 @@ def test_the_default_is_normal_scheduling(probe):
         probe.spin_until(lambda: rig.latest_diagnostic() is not None, timeout=20, what="/diagnostics")
         assert rig.latest_diagnostic()["realtime_scheduling"] == "off"
         assert {policy for policy, _ in _policies(proc.proc.pid)} == {os.SCHED_OTHER}
-        assert _locked_kb(proc.proc.pid) == 0
     finally:
         assert proc.interrupt() == 0, proc.output[-3000:]
 

@@ -15,7 +15,6 @@ node runs on normal scheduling. No rclpy here.
 """
 from __future__ import annotations
 
-import ctypes
 import os
 
 from cpg_core.errors import CpgConfigError
@@ -54,23 +53,6 @@ def set_thread_fifo_priority(priority: int) -> None:
     """The calling thread on SCHED_FIFO at `priority` (0: leave it as it is): the control loop's own."""
     if priority > 0:
         os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))   # pid 0: the calling thread
-
-
-MCL_CURRENT, MCL_FUTURE = 1, 2   # <sys/mman.h>
-
-
-def lock_memory() -> str:
-    """Keep every page of this process in RAM, now and later (mlockall(MCL_CURRENT | MCL_FUTURE)), as
-    ros2_control's ``lock_memory`` does for its real-time loop: a page the kernel has reclaimed (this VM's DAMON
-    reclaim drops cold file pages, e.g. a shared library's code, with 19 GB free) costs a disk read when the loop
-    touches it again (a 100 ms joint_targets gap with both CPUs idle, in the soak). Returns "memory locked";
-    raises OSError with the remedy in its text when not permitted."""
-    libc = ctypes.CDLL(None, use_errno=True)
-    if libc.mlockall(MCL_CURRENT | MCL_FUTURE) != 0:
-        errno = ctypes.get_errno()
-        raise OSError(errno, f"memory lock not permitted ({os.strerror(errno)}): needs root, CAP_IPC_LOCK or a "
-                             "memlock limit (/etc/security/limits.d: '@realtime - memlock unlimited')")
-    return "memory locked"
 
 
 def check_cpu(cpu: int, where: str = "cpu_affinity") -> int:
