@@ -50,11 +50,16 @@ def test_every_handler_of_a_topic_gets_every_message_in_order_and_only_when_poll
     assert inputs.taken == 20 and inputs.poll() == 0
 
 
-def test_a_topic_polled_twice_must_keep_its_type_and_qos(polled):
+def test_a_topic_polled_twice_must_keep_its_type_qos_and_form(polled):
     _probe, _node, inputs = polled
     inputs.subscribe(Imu, "imu", lambda m: None, QOS)
     with pytest.raises(ValueError, match=r"'imu' is polled as Imu with .*; asked for Float64 with"):
         inputs.subscribe(Float64, "imu", lambda m: None, QOS)
+    inputs.subscribe(Imu, "stamps", lambda m, info: None, QOS, raw=True, with_info=True)
+    with pytest.raises(ValueError) as refused:
+        inputs.subscribe(Imu, "stamps", lambda m: None, QOS)
+    known, asked = str(refused.value).split("; asked for ")
+    assert known.endswith(", raw, with message info") and ", raw" not in asked and "message info" not in asked
 
 
 def test_names_follow_the_namespace_and_destroy_ends_the_subscriptions(polled):
