@@ -32,7 +32,7 @@ class PolledInputs:
     def __init__(self, node: Node) -> None:
         self._node = node
         self._topics: dict[str, _Topic] = {}
-        self.taken = 0   # messages taken so far, for /diagnostics and tests
+        self.taken = 0   # messages taken so far
 
     def subscribe(self, msg_type: type, topic: str, handler: Handler, qos: QoSProfile, *, raw: bool = False,
                   with_info: bool = False) -> None:

@@ -63,12 +63,10 @@ def check_cpu(cpu: int, where: str = "cpu_affinity") -> int:
     return cpu
 
 
-def pin_this_thread(cpu: int) -> str:
-    """Keep the calling thread on `cpu` (-1: leave it where the scheduler puts it), as ros2_control's
-    ``cpu_affinity`` pins its update loop: a control loop on a core of its own (isolcpus) is not disturbed by
-    other processes. Returns what is in force for /diagnostics ("any CPU", "CPU 1")."""
-    if check_cpu(cpu) == -1:
-        return "any CPU"
-    os.sched_setaffinity(0, {cpu})   # pid 0: the calling thread
-    return f"CPU {cpu}"
+def pin_this_thread(cpu: int) -> None:
+    """Keep the calling thread on `cpu` (one `check_cpu` passed; -1: leave it where the scheduler puts it), as
+    ros2_control's ``cpu_affinity`` pins its update loop: a control loop on a core of its own (isolcpus) is not
+    disturbed by other processes."""
+    if cpu != -1:
+        os.sched_setaffinity(0, {cpu})   # pid 0: the calling thread
 

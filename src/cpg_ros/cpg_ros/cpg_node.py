@@ -78,7 +78,7 @@ from cpg_node_kit.diagnostics import OK, WARN, diagnostic_array, diagnostic_stat
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.parameters import Derived, declare_parameters  # noqa: E402
 from cpg_node_kit.polled_inputs import PolledInputs  # noqa: E402
-from cpg_node_kit.realtime import MAX_PRIORITY, check_cpu, set_fifo_priority  # noqa: E402
+from cpg_node_kit.realtime import MAX_PRIORITY, set_fifo_priority  # noqa: E402
 from cpg_node_kit.rejections import RejectionLog  # noqa: E402
 from cpg_node_kit.tick_thread import TickThread  # noqa: E402
 
@@ -189,7 +189,7 @@ class CpgNode(Node):
             self._timer = self.create_timer(1.0 / rate_hz, self._on_tick)
         else:
             self.tick_thread = TickThread(1.0 / rate_hz, self._on_tick, name="cpg_tick",
-                                          cpu=check_cpu(p["cpu_affinity"]))
+                                          cpu=p["cpu_affinity"])   # checked there
         # Diagnostics run on wall (steady) time so they keep reporting while a simulator's /clock is paused.
         self.create_timer(diag_period_s, self._on_diagnostics, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.realtime = self._request_realtime(integer("realtime_priority", p["realtime_priority"], 0, MAX_PRIORITY,
