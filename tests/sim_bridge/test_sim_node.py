@@ -42,8 +42,9 @@ def sim():
 class Graph:
     """The test's view of sim_node: the latest joint_states/odom/foot_contacts/diagnostics, a targets publisher."""
 
-    def __init__(self, probe) -> None:
+    def __init__(self, probe, sim: NodeProcess) -> None:
         self.probe = probe
+        self.sim = sim
         node = probe.node
         self.last: dict[str, object] = {}
         self.count = {"joint_states": 0, "odom": 0, "foot_contacts": 0, "diagnostics": 0}
@@ -51,9 +52,17 @@ class Graph:
                             ("/diagnostics", DiagnosticArray)):
             node.create_subscription(kind, topic, self._keeper(topic.lstrip("/")), 10)
         self.pub = node.create_publisher(JointState, "joint_targets", 10)
-        probe.spin_until(lambda: "joint_states" in self.last and "diagnostics" in self.last, 20,
-                         "sim_node's joint_states and diagnostics")
-        probe.spin_until(lambda: self.pub.get_subscription_count() > 0, 10, "sim_node subscribed to joint_targets")
+        self.spin_until(lambda: "joint_states" in self.last and "diagnostics" in self.last, 20,
+                        "sim_node's joint_states and diagnostics")
+        self.spin_until(lambda: self.pub.get_subscription_count() > 0, 10, "sim_node subscribed to joint_targets")
+
+    def spin_until(self, condition, timeout: float, what: str) -> None:
+        """The probe's spin_until; a timeout says whether the module's sim_node still runs, and what it printed."""
+        try:
+            self.probe.spin_until(condition, timeout, what)
+        except TimeoutError as exc:
+            state = "running" if self.sim.alive() else f"exited {self.sim.proc.returncode}"
+            raise TimeoutError(f"{exc}; sim_node {state}, its output ends:\n{self.sim.output[-3000:]}") from None
 
     def _keeper(self, key):
         def keep(msg):
@@ -75,12 +84,12 @@ class Graph:
     def fresh_diag(self) -> dict[str, str]:
         """Diagnostics published after now (so they reflect what the test just did)."""
         n = self.count["diagnostics"]
-        self.probe.spin_until(lambda: self.count["diagnostics"] >= n + 2, 5, "two new /diagnostics messages")
+        self.spin_until(lambda: self.count["diagnostics"] >= n + 2, 5, "two new /diagnostics messages")
         return self.diag()
 
     def wait_diag(self, condition, what: str, timeout: float = 5.0) -> dict[str, str]:
         """Spin until the latest diagnostics satisfy `condition`; return them."""
-        self.probe.spin_until(lambda: condition(self.diag()), timeout, what)
+        self.spin_until(lambda: condition(self.diag()), timeout, what)
         return self.diag()
 
     def send(self, names, positions) -> None:
@@ -94,12 +103,12 @@ class Graph:
         def close() -> bool:
             m = self.measured()
             return all(abs(m[n] - v) < TRACK_TOL for n, v in targets.items())
-        self.probe.spin_until(close, timeout, what)
+        self.spin_until(close, timeout, what)
 
 
 @pytest.fixture
 def graph(sim, probe):
-    return Graph(probe)
+    return Graph(probe, sim)
 
 
 def start_pose() -> np.ndarray:
@@ -108,8 +117,8 @@ def start_pose() -> np.ndarray:
 
 
 def test_publishes_joint_states_odom_and_contacts(graph):
-    graph.probe.spin_until(lambda: all(graph.count[k] > 5 for k in ("joint_states", "odom", "foot_contacts")),
-                           10, "a stream of joint_states, odom and foot_contacts")
+    graph.spin_until(lambda: all(graph.count[k] > 5 for k in ("joint_states", "odom", "foot_contacts")),
+                     10, "a stream of joint_states, odom and foot_contacts")
     js = graph.last["joint_states"]
     assert list(js.name) == NAMES
     assert len(js.position) == len(js.velocity) == len(js.effort) == 12
@@ -183,7 +192,7 @@ def test_targets_beyond_limits_are_clamped_and_counted(graph):
                             "the clamped joint counted in diagnostics")
     assert int(after["clamped_joints_total"]) == int(before["clamped_joints_total"]) + 1
     assert int(after["clamped_joints_last"]) == 1
-    graph.probe.spin_until(lambda: graph.measured()["lf_j3_knee"] > upper - 0.1, 5, "lf knee near its upper limit")
+    graph.spin_until(lambda: graph.measured()["lf_j3_knee"] > upper - 0.1, 5, "lf knee near its upper limit")
     graph.probe.spin_for(0.3)
     assert graph.measured()["lf_j3_knee"] <= upper + 0.02
 
@@ -200,7 +209,7 @@ def test_watchdog_reports_stale_targets_and_recovers(sim, graph):
         assert time.monotonic() < deadline, f"diagnostics never reported fresh targets: {graph.diag()}"
     assert graph.diag()["_level"] == 0
     # Silence: stale after the watchdog timeout, with a log line; the last targets are held.
-    graph.probe.spin_until(lambda: graph.diag()["targets_stale"] == "true", 5, "targets_stale = true")
+    graph.spin_until(lambda: graph.diag()["targets_stale"] == "true", 5, "targets_stale = true")
     stale = graph.diag()
     assert stale["_level"] == 1 and "stale" in stale["_message"]
     assert float(stale["seconds_since_last_target"]) > WATCHDOG_S
@@ -219,7 +228,7 @@ def test_reset_service_returns_to_start_pose(graph):
     probe.spin_for(0.3)
     home = graph.measured()
     graph.send(NAMES, start_pose() + np.tile([0.4, 0.3, 0.6], 4))
-    probe.spin_until(lambda: abs(graph.measured()["lf_j1_rotator"] - home["lf_j1_rotator"]) > 0.3, 5,
+    graph.spin_until(lambda: abs(graph.measured()["lf_j1_rotator"] - home["lf_j1_rotator"]) > 0.3, 5,
                      "the robot moved away from the start pose")
     reply = probe.call(client, Trigger.Request())
     assert reply.success and "start pose" in reply.message
