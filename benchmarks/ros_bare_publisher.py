@@ -31,7 +31,7 @@ from sensor_msgs.msg import JointState  # noqa: E402
 
 from cpg_core import load_robot_profile  # noqa: E402
 from cpg_node_kit.main import run_node  # noqa: E402
-from cpg_node_kit.realtime import lock_mapped_files, set_fifo_priority  # noqa: E402
+from cpg_node_kit.realtime import set_fifo_priority  # noqa: E402
 from cpg_node_kit.tick_thread import TickThread  # noqa: E402
 
 
@@ -67,8 +67,6 @@ class BarePublisher(Node):
         self._msg = JointState(name=list(load_robot_profile(node_defaults("cpg_node")["profile"]).joint_names))
         self.tick_thread = TickThread(1.0 / rate_hz, self._tick, cpu=cpu)   # run by run_node, as cpg_node's
         scheduling = set_fifo_priority(realtime_priority)
-        if realtime_priority:
-            scheduling += ", " + lock_mapped_files()   # as cpg_node
         self.tick_thread.realtime_priority = realtime_priority   # as cpg_node: the loop above the rest
         self.get_logger().info(f"publishing on {self._pub.topic_name} at {rate_hz:g} Hz, scheduling {scheduling}")
 

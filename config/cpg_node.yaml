@@ -31,8 +31,7 @@
     reject_log_period_s: 1.0      # (read-only) the same rejected command within this time is logged once, s
     realtime_priority: 0          # (read-only) 1-99: the tick's thread on SCHED_FIFO at this priority (as
                                   # ros2_control's thread_priority), the node's other threads one below, so other
-                                  # processes cannot delay a tick, and the code it runs locked in RAM (mlock of
-                                  # the read-only file mappings); 0: off.
+                                  # processes cannot delay a tick; 0: off.
                                   # Needs root, CAP_SYS_NICE or an rtprio limit; refused: a warning, normal scheduling
     cpu_affinity: -1              # (read-only) on wall-clock time, the CPU the tick's thread stays on (as
                                   # ros2_control's cpu_affinity), e.g. a core kept free with isolcpus; -1: any CPU

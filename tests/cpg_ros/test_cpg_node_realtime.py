@@ -6,7 +6,6 @@ import os
 import shutil
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 from support.cpg_rig import CpgRig, start_cpg_node
@@ -41,12 +40,6 @@ def _policies(pid: int) -> set[tuple[int, int]]:
     return set(_thread_policies(pid))
 
 
-def _locked_kib(pid: int) -> int:
-    """The process's locked memory (VmLck of /proc/<pid>/status), KiB."""
-    line = next(line for line in Path(f"/proc/{pid}/status").read_text().splitlines() if line.startswith("VmLck:"))
-    return int(line.split()[1])
-
-
 @pytest.mark.skipif(not _PERMITTED, reason="this machine grants no SCHED_FIFO (needs root, CAP_SYS_NICE or rtprio)")
 def test_realtime_priority_puts_every_thread_on_sched_fifo_and_diagnostics_say_so(probe):
     proc = start_cpg_node("-p", "realtime_priority:=10")
@@ -61,9 +54,7 @@ def test_realtime_priority_puts_every_thread_on_sched_fifo_and_diagnostics_say_s
         probe.spin_until(lambda: rig.latest_diagnostic() is not None, timeout=10, what="/diagnostics")
         d = rig.latest_diagnostic()
         assert d["realtime_scheduling"].startswith("SCHED_FIFO 10 (") and "at 9)" in d["realtime_scheduling"]
-        assert d["realtime_scheduling"].endswith("MiB of mapped files locked")
         assert "realtime" not in d["message"]
-        assert _locked_kib(proc.proc.pid) > 10_000   # the interpreter's, numpy's and rclpy's code at least
     finally:
         code = proc.interrupt()
     assert code == 0, proc.output[-3000:]
@@ -76,7 +67,6 @@ def test_the_default_is_normal_scheduling(probe):
         probe.spin_until(lambda: rig.latest_diagnostic() is not None, timeout=20, what="/diagnostics")
         assert rig.latest_diagnostic()["realtime_scheduling"] == "off"
         assert {policy for policy, _ in _policies(proc.proc.pid)} == {os.SCHED_OTHER}
-        assert _locked_kib(proc.proc.pid) == 0
     finally:
         assert proc.interrupt() == 0, proc.output[-3000:]
 

@@ -15,7 +15,6 @@ node runs on normal scheduling. No rclpy here.
 """
 from __future__ import annotations
 
-import ctypes
 import os
 
 from cpg_core.errors import CpgConfigError
@@ -54,31 +53,6 @@ def set_thread_fifo_priority(priority: int) -> None:
     """The calling thread on SCHED_FIFO at `priority` (0: leave it as it is): the control loop's own."""
     if priority > 0:
         os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))   # pid 0: the calling thread
-
-
-def lock_mapped_files() -> str:
-    """Keep the pages of this process's read-only file mappings (the interpreter's and shared libraries' code and
-    constants) in RAM: mlock each one, once, after start-up. This VM's DAMON reclaim drops cold file pages with
-    gigabytes free, and a control loop that touches reclaimed code waits for a disk read (a 102 ms joint_targets
-    gap with both CPUs idle, in a soak). Writable and anonymous memory is left alone: with no swap it cannot be
-    reclaimed, and locking it all (mlockall) made the soak's gaps worse. Returns what was locked ("41 MiB of
-    mapped files locked"); raises OSError with the remedy in its text when not permitted."""
-    libc = ctypes.CDLL(None, use_errno=True)
-    libc.mlock.argtypes = [ctypes.c_void_p, ctypes.c_size_t]
-    locked = 0
-    with open("/proc/self/maps") as maps:
-        for line in maps:   # "start-end perms offset dev inode path"
-            fields = line.split(maxsplit=5)
-            path = fields[5].strip() if len(fields) == 6 else ""
-            if not path.startswith("/") or path.startswith("/dev/") or fields[1][:2] != "r-":
-                continue
-            start, end = (int(x, 16) for x in fields[0].split("-"))
-            if libc.mlock(start, end - start) != 0:
-                errno = ctypes.get_errno()
-                raise OSError(errno, f"memory lock not permitted ({os.strerror(errno)}): needs root, CAP_IPC_LOCK "
-                                     "or a memlock limit (/etc/security/limits.d: '@realtime - memlock unlimited')")
-            locked += end - start
-    return f"{locked / 2**20:.0f} MiB of mapped files locked"
 
 
 def check_cpu(cpu: int, where: str = "cpu_affinity") -> int:

@@ -78,7 +78,7 @@ from cpg_node_kit.diagnostics import OK, WARN, diagnostic_array, diagnostic_stat
 from cpg_node_kit.main import run_node  # noqa: E402
 from cpg_node_kit.parameters import Derived, declare_parameters  # noqa: E402
 from cpg_node_kit.polled_inputs import PolledInputs  # noqa: E402
-from cpg_node_kit.realtime import MAX_PRIORITY, lock_mapped_files, set_fifo_priority  # noqa: E402
+from cpg_node_kit.realtime import MAX_PRIORITY, set_fifo_priority  # noqa: E402
 from cpg_node_kit.rejections import RejectionLog  # noqa: E402
 from cpg_node_kit.tick_thread import TickThread  # noqa: E402
 
@@ -209,7 +209,7 @@ class CpgNode(Node):
 
     def _request_realtime(self, priority: int) -> str:
         """SCHED_FIFO for every thread (cpg_node_kit.realtime: the tick at `priority`, the rest one below), after they
-        all exist, and the code the tick runs kept in RAM (lock_mapped_files); refused: a warning."""
+        all exist; refused: a warning."""
         try:
             realtime = set_fifo_priority(priority)
         except OSError as exc:
@@ -217,13 +217,7 @@ class CpgNode(Node):
             return f"refused: {exc.strerror}"
         if self.tick_thread is not None:
             self.tick_thread.realtime_priority = priority   # the loop above the node's other threads
-        if priority == 0:
-            return realtime
-        try:
-            return f"{realtime}, {lock_mapped_files()}"
-        except OSError as exc:
-            self.get_logger().warning(f"realtime_priority {priority}: {exc.strerror}; code pages may be reclaimed")
-            return f"{realtime}, memory not locked: {exc.strerror}"
+        return realtime
 
     # ----------------------------------------------------------------------------------------- control loop
     def _on_tick(self) -> None:
@@ -418,7 +412,7 @@ class CpgNode(Node):
         if self.rejections.take_report() and self.rejections.last is not None:
             level = WARN
             problems.append(f"rejected {self.rejections.last.what}")
-        if self.realtime.startswith("refused") or "memory not locked" in self.realtime:
+        if self.realtime.startswith("refused"):
             level = WARN
             problems.append(f"realtime scheduling {self.realtime}")
         drive_problems, drive_values = self.cmd_vel.diagnostics(self.get_clock().now().nanoseconds)
