@@ -7,12 +7,18 @@ reports/mutation/<target>.md (counts and every survivor: file, line, operator) a
 
   python scripts/mutation.py                       # every target
   python scripts/mutation.py --only urbi_parser    # one target
+  python scripts/mutation.py --jobs 2              # two mutants at a time, each job in a copy of the tree
+
+--jobs N: cosmic-ray mutates files in place, so N jobs need N trees. Each job copies src/, tests/, config/ and
+scripts/ into reports/mutation/<target>.job<k>/, takes every N-th mutant of the same session (the others are
+marked skipped there, as cosmic-ray's own filters mark them) and runs them; the report merges the N sessions.
 """
 from __future__ import annotations
 
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -23,8 +29,104 @@ ROOT = Path(__file__).resolve().parent.parent
 PACKAGES = ("cpg_core", "cpg_tools", "cpg_node_kit", "cpg_ros", "sim_bridge", "aibo_bridge")
 
 
-def run(cmd: list[str], env: dict[str, str]) -> subprocess.CompletedProcess:
-    return subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
+TREE = ("src", "tests", "config", "scripts", "pytest.ini")   # what a target's tests need of the repository
+
+
+def run(cmd: list[str], env: dict[str, str], cwd: Path = ROOT) -> subprocess.CompletedProcess:
+    return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
+
+
+def source_env(tree: Path) -> dict[str, str]:
+    """The environment a mutant's tests run in: `tree`'s packages first on PYTHONPATH (not the installed copy)."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(tree / "src" / p) for p in PACKAGES] + [env.get("PYTHONPATH", "")])
+    env["PYTEST_DISABLE_PLUGIN_AUTOLOAD"] = "1"   # the unit tests need no plugin; loading them costs ~4 s a mutant
+    return env
+
+
+def copy_tree(dest: Path) -> Path:
+    """A copy of the files a target's tests need, for a job that mutates its own sources."""
+    shutil.rmtree(dest, ignore_errors=True)
+    dest.mkdir(parents=True)
+    for name in TREE:
+        src = ROOT / name
+        if src.is_dir():
+            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+        else:
+            shutil.copy2(src, dest / name)
+    return dest
+
+
+def annotation_spans(path: Path) -> list[tuple[tuple[int, int], tuple[int, int]]]:
+    """(start, end) (line, column) of every annotation in a module that postpones them (`from __future__ import
+    annotations`): such code is never evaluated, so a mutant inside it (`int | None` -> `int - None`) is
+    equivalent by construction and not worth a test run."""
+    import ast
+    tree = ast.parse(path.read_text())
+    if not any(isinstance(n, ast.ImportFrom) and n.module == "__future__" and any(a.name == "annotations" for a in
+                                                                                   n.names) for n in tree.body):
+        return []
+    spans = []
+    for node in ast.walk(tree):
+        notes = []
+        if isinstance(node, ast.arg) or isinstance(node, ast.AnnAssign):
+            notes.append(node.annotation)
+        elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            notes.append(node.returns)
+        spans += [((n.lineno, n.col_offset), (n.end_lineno, n.end_col_offset)) for n in notes if n is not None]
+    return spans
+
+
+def skip_mutants(session: Path, tree: Path, job: int, jobs: int) -> int:
+    """Mark as skipped (as cosmic-ray's own filters do) the mutants inside annotations and those of other jobs;
+    returns how many were skipped as annotations."""
+    from cosmic_ray.work_db import WorkDB, use_db
+    from cosmic_ray.work_item import WorkerOutcome, WorkResult
+    spans: dict[Path, list] = {}
+    in_annotations = 0
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        # the same order in every job's session (job ids are random per session)
+        pending = sorted(db.pending_work_items, key=lambda w: (str(w.mutations[0].module_path),
+                                                               w.mutations[0].operator_name,
+                                                               w.mutations[0].occurrence))
+        for i, item in enumerate(pending):
+            m = item.mutations[0]
+            path = Path(m.module_path)
+            if path not in spans:
+                spans[path] = annotation_spans(tree / path)
+            annotation = any(a <= tuple(m.start_pos) < b for a, b in spans[path])
+            in_annotations += annotation
+            if annotation or i % jobs != job:
+                db.set_result(item.job_id, WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
+    return in_annotations
+
+
+def run_target(name: str, target: dict, out: Path, jobs: int) -> tuple[str, int, str]:
+    """Run one target's mutants in `jobs` trees at once; returns (dumps, mutants skipped in annotations, error):
+    the sessions' dumps joined."""
+    trees = [ROOT] if jobs == 1 else [copy_tree(out / f"{name}.job{k}") for k in range(jobs)]
+    procs = []
+    for k, tree in enumerate(trees):
+        env = source_env(tree)
+        cfg = cosmic_config(name, target, tree if jobs > 1 else out)
+        session = (tree if jobs > 1 else out) / f"{name}.sqlite"
+        session.unlink(missing_ok=True)
+        steps = [["init", str(cfg), str(session)], ["baseline", str(cfg)]]
+        for step in steps:
+            proc = run([sys.executable, "-m", "cosmic_ray.cli", *step], env, tree)
+            if proc.returncode != 0:
+                return "", 0, f"cosmic-ray {step[0]} failed:\n{proc.stdout}{proc.stderr}"
+        skipped = skip_mutants(session, tree, k, jobs)   # the same count in every job
+        procs.append((subprocess.Popen([sys.executable, "-m", "cosmic_ray.cli", "exec", str(cfg), str(session)],
+                                       cwd=tree, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                       text=True), session, env, tree))
+    dumps = []
+    for proc, session, env, tree in procs:
+        output, _ = proc.communicate()
+        if proc.returncode != 0:
+            return "", 0, f"cosmic-ray exec failed:\n{output}"
+        dumps.append(run([sys.executable, "-m", "cosmic_ray.cli", "dump", str(session)], env, tree).stdout)
+    return "\n".join(dumps), skipped, ""
 
 
 def cosmic_config(name: str, target: dict, session_dir: Path) -> Path:
@@ -50,7 +152,7 @@ def survivors(dump: str) -> tuple[int, int, list[dict]]:
         if not line.strip():
             continue
         job, result = json.loads(line)
-        if not result:
+        if not result or result.get("worker_outcome") == "skipped":   # not run, or another job's
             continue
         total += 1
         if result.get("test_outcome") == "survived":
@@ -66,6 +168,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--only", default=None, help="comma-separated target names of config/mutation.yaml")
     parser.add_argument("--out", type=Path, default=ROOT / "reports" / "mutation")
+    parser.add_argument("--jobs", type=int, default=1, help="mutants tested at a time, each job in its own tree")
     args = parser.parse_args(argv)
     targets = yaml.safe_load((ROOT / "config" / "mutation.yaml").read_text())["targets"]
     names = args.only.split(",") if args.only else list(targets)
@@ -73,30 +176,29 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         print(f"mutation: unknown target {unknown[0]!r}: expected one of {sorted(targets)}", file=sys.stderr)
         return 2
+    if args.jobs < 1:
+        print(f"mutation: --jobs {args.jobs}: expected 1 or more", file=sys.stderr)
+        return 2
     args.out.mkdir(parents=True, exist_ok=True)
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(ROOT / "src" / p) for p in PACKAGES] + [env.get("PYTHONPATH", "")])
     summary = {}
     for name in names:
-        cfg = cosmic_config(name, targets[name], args.out)
-        session = args.out / f"{name}.sqlite"
-        session.unlink(missing_ok=True)
-        for step in (["init", str(cfg), str(session)], ["baseline", str(cfg)], ["exec", str(cfg), str(session)]):
-            proc = run([sys.executable, "-m", "cosmic_ray.cli", *step], env)
-            if proc.returncode != 0:
-                print(f"mutation: {name}: cosmic-ray {step[0]} failed:\n{proc.stdout}{proc.stderr}", file=sys.stderr)
-                return 1
-        total, killed, alive = survivors(run([sys.executable, "-m", "cosmic_ray.cli", "dump", str(session)],
-                                             env).stdout)
-        summary[name] = {"mutants": total, "killed": killed, "survived": len(alive), "survivors": alive}
+        dump, skipped, error = run_target(name, targets[name], args.out, args.jobs)
+        if error:
+            print(f"mutation: {name}: {error}", file=sys.stderr)
+            return 1
+        total, killed, alive = survivors(dump)
+        summary[name] = {"mutants": total, "killed": killed, "survived": len(alive), "skipped_in_annotations": skipped,
+                         "survivors": alive}
         lines = [f"# Mutation testing: {name}", "",
                  f"Modules: {', '.join(targets[name]['modules'])}; tests: {', '.join(targets[name]['tests'])}.", "",
                  f"{total} mutants, {killed} killed, {len(alive)} survived"
-                 f" ({100.0 * killed / total if total else 0:.0f} % killed).", "",
+                 f" ({100.0 * killed / total if total else 0:.0f} % killed); {skipped} more inside postponed"
+                 " annotations, skipped (never evaluated).", "",
                  "| file | line | operator | occurrence |", "|---|---|---|---|"]
         lines += [f"| {a['file']} | {a['line']} | {a['operator']} | {a['occurrence']} |" for a in alive]
         (args.out / f"{name}.md").write_text("\n".join(lines) + "\n")
-        print(f"{name}: {total} mutants, {killed} killed, {len(alive)} survived -> {args.out / (name + '.md')}",
+        print(f"{name}: {total} mutants, {killed} killed, {len(alive)} survived, {skipped} skipped in annotations"
+              f" -> {args.out / (name + '.md')}",
               flush=True)
     (args.out / "summary.json").write_text(json.dumps(summary, indent=2))
     return 0

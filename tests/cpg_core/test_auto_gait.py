@@ -1,6 +1,8 @@
 """`gait: auto` without ROS: cpg_core.auto_gait picks walk or trot by the commanded speed (issue 10's option)."""
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -30,6 +32,14 @@ def test_a_speed_goes_to_the_first_gait_that_can_make_it_and_the_gait_in_force_k
     assert auto.preferred(0.20, "trot") == "walk"     # a range's top edge is inside it
     gap = AutoGait(CONFIG, {"walk": (0.05, 0.20), "trot": (0.30, 0.40)})
     assert gap.preferred(0.27, "walk") == "trot" and gap.preferred(0.24, "trot") == "walk"   # the nearer range
+
+
+def test_the_margin_widens_only_the_gait_in_force():
+    # three gaits; beyond the trot's top by less than the margin, nearer the bound's range than the trot's
+    auto = AutoGait(AutoGaitConfig(("walk", "trot", "bound"), 0.1, 1.0),
+                    {"walk": (0.0, 0.1), "trot": (0.3, 0.4), "bound": (0.45, 0.6)})
+    assert auto.preferred(0.44, "walk") == "bound"    # the trot, not in force, gets no margin: the nearer range
+    assert auto.preferred(0.44, "trot") == "trot"     # in force, it keeps 0.1 m/s beyond its top
 
 
 def test_where_the_slower_gait_cannot_go_slow_the_faster_one_serves_below_it():
@@ -64,6 +74,10 @@ def test_auto_gait_config_names_what_is_wrong():
     good = {"order": ["walk", "trot"], "hysteresis_mps": 0.03, "min_dwell_s": 2.0}
     assert auto_gait_config("auto_gait", good, steerable) == AutoGaitConfig(("walk", "trot"), 0.03, 2.0)
     assert auto_gait_config("auto_gait", {**good, "min_dwell_s": 0.5}, steerable).min_dwell_s == 0.5
+    edges = auto_gait_config("auto_gait", {**good, "hysteresis_mps": 1.0, "min_dwell_s": 60.0}, steerable)
+    assert (edges.hysteresis_mps, edges.min_dwell_s) == (1.0, 60.0)   # the allowed ranges' own ends
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        edges.min_dwell_s = 1.0   # a controller's config does not change under it
     three = auto_gait_config("auto_gait", {**good, "order": ["walk", "trot", "pace"]}, steerable + ["pace"])
     assert three.order == ("walk", "trot", "pace")
     for bad, match in (({**good, "order": ["walk", "gallop"]}, r"auto_gait\.order.*gallop.*among \['walk', 'trot'\]"),
