@@ -345,7 +345,7 @@ def table(r: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = bench_parser(__doc__, "15 s with 5 s of warm-up (a smoke check)")
+    parser = bench_parser(__doc__, "8 s with 3 s of warm-up (a smoke check)")
     parser.add_argument("--duration", type=float, default=600.0, help="s of soak")
     parser.add_argument("--warmup", type=float, default=60.0, help="s excluded from the growth figures")
     parser.add_argument("--command-period", type=float, default=3.0, help="s between commands")
@@ -356,7 +356,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--cpu", type=int, default=-1,
                         help="the CPU both publishers' ticks stay on (a CPU kept free of other work); -1: any")
     args = parser.parse_args(argv)
-    duration, warmup = (15.0, 5.0) if args.quick else (args.duration, args.warmup)
+    duration, warmup = (8.0, 3.0) if args.quick else (args.duration, args.warmup)
     priority = args.realtime_priority if args.realtime_priority is not None else (0 if args.quick else 50)
     result = {**run(duration, warmup, args.command_period, priority, args.cpu), "quick": args.quick}
     print(table(result))

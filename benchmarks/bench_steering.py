@@ -74,7 +74,7 @@ def ros_rows(quick: bool, gaits: list[str] | tuple[str, ...] = ("walk", "trot"),
     from cmd_vel_rig import CmdVelRig, planar
     out: dict = {"tracking": [], "turning": [], "square": [], "teleop_loss": [], "gait_switch": [],
                  "gait_auto": [], "cpg_rate_hz": []}
-    judged = 4.0 if quick else 20.0
+    judged = 2.0 if quick else 20.0
     maps = load_speed_map(mapping, load_steering_config(mapping=mapping))
     speeds = {"walk": [0.2] if quick else [0.1, 0.2, 0.3], "trot": [0.2, 0.3, 0.45]}
     loops = ("closed",) if quick else ("open", "closed")
@@ -86,7 +86,7 @@ def ros_rows(quick: bool, gaits: list[str] | tuple[str, ...] = ("walk", "trot"),
             with CmdVelRig(cpg_args=args, name="bench_steering", real_time_factor=1.0 if quick else 0.5) as rig:
                 rig.reset()
                 for v in speeds[gait] if loop == "closed" else [0.2]:
-                    rig.drive(v, 0.0, 2.0 if quick else 3.0)
+                    rig.drive(v, 0.0, 1.0 if quick else 3.0)
                     t0 = rig.now()
                     rig.drive(v, 0.0, judged)
                     p = planar(rig.odom_since(t0))
@@ -95,9 +95,9 @@ def ros_rows(quick: bool, gaits: list[str] | tuple[str, ...] = ("walk", "trot"),
                                             "error_rel": (p["speed_mps"] - v) / v})
                     rig.reset()
                 for tv, w in ((0.2, 0.3),) if quick else [(tv, w) for tv in TURN_SPEEDS_MPS for w in (0.3, -0.3)]:
-                    rig.drive(tv, w, 2.0)
+                    rig.drive(tv, w, 1.0 if quick else 2.0)
                     t0 = rig.now()
-                    rig.drive(tv, w, 3.0 if quick else 8.0)
+                    rig.drive(tv, w, 2.0 if quick else 8.0)
                     p = planar(rig.odom_since(t0))
                     out["turning"].append({"gait": gait, "loop": loop, "command_rad_s": w, "command_mps": tv, **p,
                                            "error_rel": (p["yaw_rate_rad_s"] - w) / abs(w)})
@@ -112,7 +112,7 @@ def ros_rows(quick: bool, gaits: list[str] | tuple[str, ...] = ("walk", "trot"),
                     out["gait_auto"].append(gait_auto(rig))
                     rig.reset()
                 if loop == "closed":
-                    out["teleop_loss"].append({"gait": gait, **teleop_loss(rig)})
+                    out["teleop_loss"].append({"gait": gait, **teleop_loss(rig, 1.5 if quick else 3.0)})
                     rig.reset()
                 out["cpg_rate_hz"].append({"gait": gait, "loop": loop, "achieved": rig.achieved_rate_hz()})
                 print(f"# ROS {loop} {gait} done", file=sys.stderr, flush=True)
@@ -139,11 +139,11 @@ def square(rig, sides: int = 4, side_m: float = 1.5, v: float = 0.2, w: float = 
 def gait_switches(rig, quick: bool) -> dict:
     from std_msgs.msg import String
     pub = rig.node.create_publisher(String, "cpg/gait", 10)
-    rig.drive(0.2, 0.0, 3.0)
+    rig.drive(0.2, 0.0, 1.5 if quick else 3.0)
     t0 = rig.now()
     for gait in ("trot", "walk"):
         pub.publish(String(data=gait))
-        rig.drive(0.2, 0.0, 2.0 if quick else 5.0)
+        rig.drive(0.2, 0.0, 1.5 if quick else 5.0)
     path = rig.odom_since(t0)
     rig.node.destroy_publisher(pub)
     yaw = np.unwrap(path[:, 3])
@@ -172,8 +172,8 @@ def gait_auto(rig, steps: tuple[float, ...] = (0.10, 0.28, 0.10), step_s: float 
             "heading_change_deg": math.degrees(heading_change(path[:, 0], np.unwrap(path[:, 3])))}
 
 
-def teleop_loss(rig) -> dict:
-    rig.drive(0.2, 0.0, 3.0)
+def teleop_loss(rig, drive_s: float = 3.0) -> dict:
+    rig.drive(0.2, 0.0, drive_s)
     last = rig.now()
     rig.silence(2.5)
     stopped = [t for t, r in rig.amplitude if t > last and abs(r) < 0.2]
