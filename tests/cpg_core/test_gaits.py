@@ -1,4 +1,5 @@
 """Gait table loading and validation; footfall order and lags read back from the controller's output traces."""
+import dataclasses
 import math
 import textwrap
 
@@ -19,6 +20,9 @@ def test_table_has_the_four_paper_gaits_in_leg_order():
     d = GAITS["trot"].phase_offsets
     np.testing.assert_allclose(d, -d.T)
     assert d[1, 0] == pytest.approx(math.pi)
+    for table, field, value in ((GAITS, "legs", ("RF",)), (GAITS["walk"], "lags", (0.0,) * 4)):
+        with pytest.raises(dataclasses.FrozenInstanceError):   # a loaded table is shared: it cannot be changed
+            setattr(table, field, value)
 
 
 def _lags_from_outputs(ctrl, seconds):

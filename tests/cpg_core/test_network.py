@@ -206,3 +206,38 @@ def test_bad_run_arguments_raise(duration, dt, parameter):
     with pytest.raises(CpgConfigError) as exc:
         net.run(duration, dt)
     assert exc.value.parameter == parameter and net.t == 0.0
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 5])
+def test_uncoupled_oscillators_turn_at_their_own_frequencies_for_any_size(n):
+    # odd sizes too: the frequencies sit on the diagonal of the kernel's matrix
+    omega = np.arange(1.0, n + 1.0)
+    net = OscillatorNetwork(omega, 0.0, np.zeros((n, n)))
+    net.run(1.0, 1e-3)
+    net.set_omega(2.0 * omega)   # the setter writes the same diagonal
+    net.run(0.5, 1e-3)
+    np.testing.assert_allclose(np.angle(np.exp(1j * (net.theta - 2.0 * omega))), 0.0, atol=1e-9)
+
+
+def test_run_takes_the_fewest_steps_of_at_most_dt():
+    def euler():
+        return OscillatorNetwork([3.0, 5.0], 2.0, [[0.0, 1.0], [-1.0, 0.0]], method="euler", theta0=[0.0, 2.0])
+    once, stepped = euler(), euler()
+    once.run(0.01, 0.01)            # one step, not two halves (euler's two halves land elsewhere)
+    stepped.step(0.01)
+    np.testing.assert_array_equal(once.theta, stepped.theta)
+    short = euler()
+    short.run(0.004, 0.01)          # shorter than dt: one step of the whole duration
+    stepped = euler()
+    stepped.step(0.004)
+    np.testing.assert_array_equal(short.theta, stepped.theta)
+
+
+def test_a_bad_dt_names_the_limit_only_when_there_is_one():
+    from cpg_core.network import check_dt
+    assert check_dt(0.01, maximum=0.01) == 0.01
+    with pytest.raises(CpgConfigError, match=r"dt = 0\.5.*seconds > 0 and <= 0\.1"):
+        check_dt(0.5, maximum=0.1)
+    with pytest.raises(CpgConfigError, match=r"dt = -1.*seconds > 0\b") as info:
+        check_dt(-1.0)
+    assert "<=" not in str(info.value)

@@ -1,11 +1,12 @@
 """Gait transitions by moving the phase-difference set point; perturbation recovery (paper Figs. 5, 6)."""
+import dataclasses
 import itertools
 import math
 
 import numpy as np
 import pytest
 
-from cpg_core import BodyGaitNetwork, LocomotionController, TransitionSettings, load_gait_table
+from cpg_core import BodyGaitNetwork, CpgConfigError, LocomotionController, TransitionSettings, load_gait_table
 
 GAITS = load_gait_table()
 PAIRS = list(itertools.permutations(GAITS.names, 2))
@@ -165,3 +166,33 @@ def test_a_frequency_change_during_a_switch_keeps_the_pattern_feed_forward():
         c.step(0.005)
     sched.set_base_omega(2 * math.pi * 2.0)
     np.testing.assert_allclose(c.network.omega, 2 * math.pi * 2.0, rtol=1e-12)
+
+
+def test_transition_settings_name_what_is_wrong():
+    assert TransitionSettings.from_dict(None) == TransitionSettings()
+    edges = TransitionSettings.from_dict({"duration_s": 0.0, "tolerance_rad": 0.0, "tie_tolerance_rad": 1.2,
+                                          "profile": "linear", "feed_forward": False})
+    assert (edges.duration_s, edges.tie_tolerance_rad, edges.profile) == (0.0, 1.2, "linear")
+    for bad, match in (({"duration": 0.2}, r"transition.*\['duration'\].*only the keys"),
+                       ({"duration_s": -0.5}, r"transition\.duration_s = -0\.5"),
+                       ({"tolerance_rad": -0.5}, r"transition\.tolerance_rad = -0\.5"),
+                       ({"tie_tolerance_rad": -0.5}, r"transition\.tie_tolerance_rad = -0\.5"),
+                       ({"duration_s": math.nan}, r"transition\.duration_s = nan"),
+                       ({"tie_tolerance_rad": math.pi / 2}, r"transition\.tie_tolerance_rad.*< pi/2"),
+                       ({"feed_forward": 1}, r"transition\.feed_forward.*true or false"),
+                       ({"profile": "jerky"}, r"transition\.profile.*'jerky'.*\['cosine', 'linear', 'smoothstep'\]")):
+        with pytest.raises(CpgConfigError, match=match):
+            TransitionSettings.from_dict(bad)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        edges.duration_s = 1.0   # validated once: it cannot change afterwards
+
+
+def test_a_switch_starts_from_the_old_pattern_not_the_new_one():
+    net = BodyGaitNetwork()
+    old = net.scheduler.pattern.copy()
+    net.set_gait("pace")
+    assert net.scheduler.blend == 0.0 and net.scheduler.blend_rate == 0.0   # smoothstep: at rest at s = 0
+    def apart(a, b):   # largest phase difference, modulo a cycle
+        return float(np.abs(np.angle(np.exp(1j * (np.asarray(a) - b)))).max())
+    assert apart(net.scheduler.pattern, old) < 1e-9      # the set point starts where the walk is
+    assert apart(net.scheduler.target, old) > 1.0        # and has all the way to the pace to go
