@@ -11,6 +11,11 @@ targets:
     modules: [src/aibo_bridge/aibo_bridge/urbi/parser.py]
     tests: [tests/aibo_bridge/test_urbi_parser.py]
     timeout_s: 60
+  urbi_sensors:   # the robot's sensor lines (accelerometer, paw switches), the parser's events and errors
+    modules: [src/aibo_bridge/aibo_bridge/urbi/sensors.py, src/aibo_bridge/aibo_bridge/urbi/events.py,
+              src/aibo_bridge/aibo_bridge/urbi/errors.py]
+    tests: [tests/aibo_bridge/test_sensors.py, tests/aibo_bridge/test_urbi_parser.py]
+    timeout_s: 60
   urbi_encoder:
     modules: [src/aibo_bridge/aibo_bridge/urbi/encoder.py]
     tests: [tests/aibo_bridge/test_urbi_encoder.py]
@@ -31,11 +36,13 @@ targets:
     modules: [src/cpg_core/cpg_core/network.py, src/cpg_core/cpg_core/transitions.py, src/cpg_core/cpg_core/gaits.py]
     tests: [tests/cpg_core/test_network.py, tests/cpg_core/test_transitions.py, tests/cpg_core/test_gaits.py]
     timeout_s: 300
-  cpg_core_mapping:
-    modules: [src/cpg_core/cpg_core/mapping.py, src/cpg_core/cpg_core/controller.py, src/cpg_core/cpg_core/limits.py]
-    # the controller's foot-path and steering branches are tested with their own modules
-    tests: [tests/cpg_core/test_mapping.py, tests/cpg_core/test_mapping_schedules.py, tests/cpg_core/test_controller.py,
-            tests/cpg_core/test_limits.py, tests/cpg_core/test_foot_path.py, tests/cpg_core/test_steering.py]
+  cpg_core_mapping:   # the output mapping and its schedules (1,100+ mutants)
+    modules: [src/cpg_core/cpg_core/mapping.py]
+    tests: [tests/cpg_core/test_mapping.py, tests/cpg_core/test_mapping_schedules.py, tests/cpg_core/test_controller.py]
+    timeout_s: 120
+  cpg_core_controller:   # the controller (1,200+ mutants); its foot-path and steering branches have their own tests
+    modules: [src/cpg_core/cpg_core/controller.py]
+    tests: [tests/cpg_core/test_controller.py, tests/cpg_core/test_steering.py, tests/cpg_core/test_foot_path.py]
     timeout_s: 300
   cpg_core_limits:   # the joint speed guarantee alone (a part of cpg_core_mapping small enough for one sitting)
     modules: [src/cpg_core/cpg_core/limits.py]
@@ -53,3 +60,17 @@ targets:
     modules: [src/cpg_core/cpg_core/feedback.py]
     tests: [tests/cpg_core/test_feedback.py]
     timeout_s: 60
+  cpg_core_kinematics:   # the legs' forward and inverse kinematics, both chains
+    modules: [src/cpg_core/cpg_core/kinematics.py, src/cpg_core/cpg_core/abduction_chain.py]
+    tests: [tests/cpg_core/test_kinematics.py, tests/cpg_core/test_abduction_chain.py]
+    timeout_s: 120
+  cpg_core_steering:   # cmd_vel's speed maps, the turn differential and the heading loop
+    modules: [src/cpg_core/cpg_core/steering.py]
+    tests: [tests/cpg_core/test_steering.py, tests/cpg_core/test_auto_gait.py]
+    timeout_s: 120
+  cpg_core_setup:   # what the networks are built from: config lookup, network settings, profiles, topology, integrators
+    modules: [src/cpg_core/cpg_core/config.py, src/cpg_core/cpg_core/network_config.py, src/cpg_core/cpg_core/profile.py,
+              src/cpg_core/cpg_core/topology.py, src/cpg_core/cpg_core/integrators.py, src/cpg_core/cpg_core/body.py]
+    tests: [tests/cpg_core/test_topology.py, tests/cpg_core/test_network.py, tests/cpg_core/test_transitions.py,
+            tests/cpg_core/test_mapping.py, tests/cpg_core/test_validators.py]
+    timeout_s: 300
