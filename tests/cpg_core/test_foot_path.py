@@ -262,3 +262,23 @@ def test_the_front_and_hind_sections_reach_only_their_own_legs(data):
         end = "front" if PROFILE.is_front(leg) else "hind"
         assert neutral[i] == data["foot_path"][end]["neutral_x_m"], (leg, neutral[i])
     assert data["foot_path"]["front"]["neutral_x_m"] != data["foot_path"]["hind"]["neutral_x_m"]
+
+
+@pytest.mark.parametrize("sway", [0.0, 0.02])
+def test_copies_of_the_legs_solve_as_each_alone(data, sway):
+    """The tick solves the state now and a step ahead as two copies of the legs at once (`targets`): each
+    copy's feet, joint angles and out-of-reach count are those of its own call, with and without sway."""
+    values = np.array(_values(mapping_from_dict(data, PROFILE), "walk"))
+    values[FIELDS.index("sway_m")] = sway
+    mapper = FootPathMapper(PROFILE, np.array([0, 3, 6, 9]))
+    rng = np.random.default_rng(7)
+    copies = [(values + 0.001 * k, rng.uniform(0, 1, 4), rng.uniform(0.5, 1.2, 4), rng.uniform(0.5, 1, 4),
+               rng.uniform(-0.3, 0.3, 4)) for k in range(2)]
+    stacked = [np.stack([c[i] for c in copies], axis=1 if i == 0 else 0) for i in range(5)]
+    feet = mapper.feet(*stacked)
+    angles, out = mapper.joints(*stacked)
+    alone = [mapper.joints(*c) for c in copies]
+    for k, c in enumerate(copies):
+        np.testing.assert_allclose(feet[k], mapper.feet(*c), atol=1e-15)
+        np.testing.assert_allclose(angles[k], alone[k][0], atol=1e-12)
+    assert out == sum(a[1] for a in alone)

@@ -165,15 +165,17 @@ class FootPathMapper:
     def joints(self, values: np.ndarray, phase_cycles: np.ndarray, stride: np.ndarray,
                lift: np.ndarray, sweep: np.ndarray | float = 0.0) -> tuple[np.ndarray, int]:
         """(joint angles in profile order, feet out of reach) for the loci ``values`` (fields, legs) at leg
-        phases (cycles), stride scales, lift scales and turn sweeps (per leg; see `feet`)."""
+        phases (cycles), stride scales, lift scales and turn sweeps (per leg; see `feet`). Every argument may
+        have leading axes (e.g. (fields, copies, legs) and (copies, legs)): then so do the angles, and the count
+        is over all copies."""
         q, out = self.chains.inverse(self.feet(values, phase_cycles, stride, lift, sweep))
-        angles = np.empty(self._n)
-        angles[self.joint_index] = q
+        angles = np.empty(q.shape[:-2] + (self._n,))
+        angles[..., self.joint_index] = q
         return angles, int(np.count_nonzero(out))
 
     def feet(self, values: np.ndarray, phase_cycles: np.ndarray, stride: np.ndarray,
              lift: np.ndarray, sweep: np.ndarray | float = 0.0) -> np.ndarray:
-        """Body-frame foot positions (legs, 3) m.
+        """Body-frame foot positions (legs, 3) m (with the arguments' leading axes in front, if any).
 
         ``sweep`` turns the stride: a turn differential k (right strides 1 + k, left 1 - k) asks the trunk to
         rotate by k L / |y| per stance about its centre (|y| the foot's distance from the midline); with
@@ -193,19 +195,20 @@ class FootPathMapper:
         half_width = np.abs(hip[:, 1]) + v[_F["lateral_m"]]
         dy = along * v[_F["step_length_m"]] * v[_F["turn_sweep"]] * sweep * x / half_width
         sway = self._sway(v, psi, duty, lift)
-        return np.stack([x + dx + sway[0], hip[:, 1] + self.side * v[_F["lateral_m"]] + dy + sway[1],
+        return np.stack([x + dx + sway[..., 0:1], hip[:, 1] + self.side * v[_F["lateral_m"]] + dy + sway[..., 1:2],
                          hip[:, 2] - v[_F["stance_height_m"]] + dz], axis=-1)
 
     def _sway(self, v: np.ndarray, psi: np.ndarray, duty: np.ndarray, lift: np.ndarray) -> np.ndarray:
-        """The trunk's lean away from the swinging feet, as a shift (x, y) of every foot in the trunk frame.
+        """The trunk's lean away from the swinging feet, as a shift (x, y) of every foot in the trunk frame (one
+        per copy if the arguments have leading axes).
 
         Why: with a foot in the air the trunk's centre sits on the edge of the other feet's support (a diagonal
         in the walk, a side in the pace, an end in the bound), so it tips onto the swinging foot and lands it
         early. Moving every foot towards the swinging one's hip by ``sway_m`` x a raised-cosine window centred on
         mid-swing, twice the swing long (at most a cycle), leans the trunk back over its support first."""
         sway = v[_F["sway_m"]]
-        if not sway.any():   # most gaits: skip the window on the tick's path (it runs twice a tick)
-            return np.zeros(2)
+        if not sway.any():   # most gaits: skip the window on the tick's path
+            return np.zeros(psi.shape[:-1] + (2,))
         swing = 1.0 - duty
         half = np.minimum(swing, 0.5)
         d = np.mod(psi - (duty + swing / 2.0) + 0.5, 1.0) - 0.5             # cycles from mid-swing, [-1/2, 1/2)
@@ -229,12 +232,16 @@ class FootPathMapper:
         phase, rate = theta[j1] / (2.0 * math.pi), thdot[j1] / (2.0 * math.pi)
         amp, amp_rate = r[j1] / r_ref, rdot[j1] / r_ref
         turn, d_turn = self.turn(stride), self.turn(d_stride)
-        pos, out = self.joints(values, phase, amp * stride, np.minimum(amp, 1.0), amp * turn)
         amp2 = amp + _EPS_S * amp_rate
-        ahead, _ = self.joints(values + _EPS_S * d_values, phase + _EPS_S * rate,
-                               amp2 * (stride + _EPS_S * d_stride), np.minimum(amp2, 1.0),
-                               amp2 * (turn + _EPS_S * d_turn))
-        return pos, (ahead - pos) / _EPS_S, out
+        # the state now and _EPS_S ahead as two copies of the legs, solved in one pass (half the numpy calls)
+        q, out = self.chains.inverse(self.feet(
+            np.stack([values, values + _EPS_S * d_values], axis=1), np.stack([phase, phase + _EPS_S * rate]),
+            np.stack([amp * stride, amp2 * (stride + _EPS_S * d_stride)]),
+            np.stack([np.minimum(amp, 1.0), np.minimum(amp2, 1.0)]),
+            np.stack([amp * turn, amp2 * (turn + _EPS_S * d_turn)])))
+        angles = np.empty((2, self._n))
+        angles[:, self.joint_index] = q
+        return angles[0], (angles[1] - angles[0]) / _EPS_S, int(np.count_nonzero(out[0]))
 
     def turn(self, stride: np.ndarray) -> float:
         """The turn differential k of per-leg stride scales: (mean right - mean left) / 2 (positive: left)."""
