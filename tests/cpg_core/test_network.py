@@ -241,3 +241,40 @@ def test_a_bad_dt_names_the_limit_only_when_there_is_one():
     with pytest.raises(CpgConfigError, match=r"dt = -1.*seconds > 0\b") as info:
         check_dt(-1.0)
     assert "<=" not in str(info.value)
+
+
+def _paper_pair(n=4):
+    def make():
+        return OscillatorNetwork(np.linspace(8.0, 11.0, n), 4.0, GAITS["walk"].phase_offsets, amplitude=2.0,
+                                 theta0=np.linspace(0.0, 2.0, n), r0=1.5)
+    return make(), make()
+
+
+@pytest.mark.parametrize("change", [
+    lambda net: net.set_omega(12.0),
+    lambda net: net.set_omega_unchecked(np.full(4, 12.0)),
+    lambda net: net.set_amplitude(1.0),
+    lambda net: net.set_mu(3.0),
+    lambda net: net.set_damping(2.0),
+    lambda net: net.set_coupling(coupling=1.0 * np.ones((4, 4))),
+    lambda net: net.set_phase_offsets_unchecked(GAITS["trot"].phase_offsets),
+    lambda net: net.set_state(theta=np.zeros(4)),
+    lambda net: net.hold([True, False, False, False]),
+], ids=["omega", "omega_unchecked", "amplitude", "mu", "damping", "coupling", "offsets", "state", "hold"])
+def test_every_change_drops_the_cached_first_stage(change):
+    """state_derivative caches f(y) as the next step's first stage; a step after any change must not use it."""
+    cached, fresh = _paper_pair()
+    cached.state_derivative()
+    for net in (cached, fresh):
+        change(net)
+        net.step(0.01)
+    np.testing.assert_array_equal(cached.y, fresh.y)
+
+
+def test_zero_is_an_allowed_amplitude_and_damping_and_words_are_refused():
+    net = OscillatorNetwork([10.0, 10.0], 1.0, np.zeros((2, 2)), amplitude=0.0, damping=0.0)   # the edges
+    assert np.all(net.amplitude == 0.0) and np.all(net.damping == 0.0)
+    with pytest.raises(CpgConfigError, match=r"omega.*'fast'.*a finite number or a sequence of 2"):
+        net.set_omega("fast")
+    with pytest.raises(CpgConfigError, match=r"damping.*every value >= 0"):
+        net.set_damping(-0.1)

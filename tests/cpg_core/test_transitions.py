@@ -196,3 +196,21 @@ def test_a_switch_starts_from_the_old_pattern_not_the_new_one():
         return float(np.abs(np.angle(np.exp(1j * (np.asarray(a) - b)))).max())
     assert apart(net.scheduler.pattern, old) < 1e-9      # the set point starts where the walk is
     assert apart(net.scheduler.target, old) > 1.0        # and has all the way to the pace to go
+
+
+def test_a_switch_is_in_progress_until_the_oscillators_lock_even_after_the_set_point_arrived():
+    net = BodyGaitNetwork(transition=TransitionSettings(duration_s=0.0))   # the set point jumps at once
+    net.set_gait("pace")
+    net.step(DT)                                  # the set point arrives on the first step
+    assert not net.scheduler.moving and net.error() > 0.05
+    assert net.in_progress                        # the oscillators have not followed yet
+    for _ in range(3000):
+        net.step(DT)
+    assert net.error() < 0.05 and not net.in_progress
+
+
+def test_a_pattern_of_the_wrong_length_is_refused():
+    net = BodyGaitNetwork()
+    for bad in (np.zeros(5), np.zeros((4, 1)), [0.0, 1.0, math.nan, 0.0]):
+        with pytest.raises(CpgConfigError, match=r"(?s)pattern.*4 finite phases"):
+            net.scheduler.switch(bad)
