@@ -260,7 +260,9 @@ def _paper_pair(n=4):
     lambda net: net.set_phase_offsets_unchecked(GAITS["trot"].phase_offsets),
     lambda net: net.set_state(theta=np.zeros(4)),
     lambda net: net.hold([True, False, False, False]),
-], ids=["omega", "omega_unchecked", "amplitude", "mu", "damping", "coupling", "offsets", "state", "hold"])
+    lambda net: (net.y.__setitem__((1, 0, 2), 0.5), net.invalidate()),   # the state written directly
+], ids=["omega", "omega_unchecked", "amplitude", "mu", "damping", "coupling", "offsets", "state", "hold",
+        "invalidate"])
 def test_every_change_drops_the_cached_first_stage(change):
     """state_derivative caches f(y) as the next step's first stage; a step after any change must not use it."""
     cached, fresh = _paper_pair()
@@ -278,3 +280,27 @@ def test_zero_is_an_allowed_amplitude_and_damping_and_words_are_refused():
         net.set_omega("fast")
     with pytest.raises(CpgConfigError, match=r"damping.*every value >= 0"):
         net.set_damping(-0.1)
+
+
+def test_the_first_stage_is_computed_when_nothing_is_cached():
+    net, _ = _paper_pair()
+    k1 = net.state_derivative().copy()            # nothing cached yet: f(y) itself
+    np.testing.assert_array_equal(k1[:, 0], np.stack(net.derivatives()))
+    assert np.any(k1 != 0.0)
+
+
+def test_held_says_which_oscillators_are_held_and_a_bad_mask_is_refused():
+    net, _ = _paper_pair()
+    assert not net.held.any()
+    net.hold([False, True, False, True])
+    assert net.held.tolist() == [False, True, False, True]
+    for bad in ([True] * 3, [True] * 5, [[True]] * 4):
+        with pytest.raises(CpgConfigError, match=r"hold mask.*a boolean sequence of length 4"):
+            net.hold(bad)
+
+
+def test_the_state_views_and_the_defaults():
+    net = OscillatorNetwork([1.0, 2.0, 3.0], 0.0, 0.0, rdot0=[0.1, 0.2, 0.3])   # the size from omega alone
+    assert net.n == 3 and np.all(net.amplitude == 1.0) and np.all(net.r == 1.0)   # R = 1, r starts at R
+    np.testing.assert_array_equal(net.rdot, [0.1, 0.2, 0.3])
+    np.testing.assert_array_equal(net.theta, [0.0, 0.0, 0.0])

@@ -214,3 +214,44 @@ def test_a_pattern_of_the_wrong_length_is_refused():
     for bad in (np.zeros(5), np.zeros((4, 1)), [0.0, 1.0, math.nan, 0.0]):
         with pytest.raises(CpgConfigError, match=r"(?s)pattern.*4 finite phases"):
             net.scheduler.switch(bad)
+
+
+def test_a_scheduler_with_no_switch_is_at_the_end_of_one():
+    net = BodyGaitNetwork()
+    assert (net.scheduler.blend, net.scheduler.blend_rate, net.scheduler.moving) == (1.0, 0.0, False)
+
+
+def test_a_switch_starts_from_the_measured_phases_when_they_are_off_the_pattern():
+    net = BodyGaitNetwork()
+    off = np.array([0.0, 2.0, 4.0, 1.0])            # a perturbed network, far from the walk
+    net.network.set_state(theta=off)
+    net.set_gait("trot")
+    tree = net.scheduler.tree
+    np.testing.assert_allclose(tree.coordinates(net.scheduler.pattern), tree.coordinates(off), atol=1e-12)
+
+
+def test_a_half_cycle_move_goes_forward():
+    from cpg_core.transitions import PatternTransition, PatternTree
+    tree = PatternTree([0, 0])
+    move = PatternTransition(tree, np.array([0.0, 0.0]), np.array([0.0, math.pi]), TransitionSettings())
+    pattern, _, _ = move.at(0.1)                     # half-way (smoothstep): a quarter cycle, ahead
+    assert pattern[1] - pattern[0] == pytest.approx(math.pi / 2)
+    back = PatternTransition(tree, np.array([0.0, 0.0]), np.array([0.0, -math.pi + 0.05]), TransitionSettings())
+    assert back.at(0.1)[0][1] - back.at(0.1)[0][0] == pytest.approx((math.pi + 0.05) / 2)   # within the tie band
+
+
+@pytest.mark.parametrize("parents,reason", [([1, 0], "exactly one root"), ([0, 1, 2], "exactly one root"),
+                                            ([0, -1], "indices in range"), ([0, 3], "indices in range"),
+                                            ([0, 2, 1], "a tree")])
+def test_a_pattern_tree_needs_one_root_and_parents_in_range(parents, reason):
+    from cpg_core.transitions import PatternTree
+    with pytest.raises(CpgConfigError, match=rf"pattern parents.*{reason}"):
+        PatternTree(parents)
+
+
+def test_a_tree_rooted_anywhere_gives_back_the_pattern_it_was_given():
+    from cpg_core.transitions import PatternTree
+    tree = PatternTree([2, 2, 2, 1])                 # root 2; leg 3 hangs off leg 1
+    pattern = np.array([0.5, -1.0, 0.0, 2.5])
+    back = tree.phases(tree.coordinates(pattern))    # the root at 0, the others modulo a cycle
+    np.testing.assert_allclose(np.angle(np.exp(1j * (back - pattern))), 0.0, atol=1e-12)
