@@ -8,6 +8,7 @@ reports/mutation/<target>.md (counts and every survivor: file, line, operator) a
   python scripts/mutation.py                       # every target
   python scripts/mutation.py --only urbi_parser    # one target
   python scripts/mutation.py --jobs 2              # two mutants at a time, each job in a copy of the tree
+  python scripts/mutation.py --only X --recheck    # only the last run's survivors, against today's tests
 
 --jobs N: cosmic-ray mutates files in place, so N jobs need N trees. Each job copies src/, tests/, config/ and
 scripts/ into reports/mutation/<target>.job<k>/, takes every N-th mutant of the same session (the others are
@@ -77,33 +78,38 @@ def annotation_spans(path: Path) -> list[tuple[tuple[int, int], tuple[int, int]]
     return spans
 
 
-def skip_mutants(session: Path, tree: Path, job: int, jobs: int) -> int:
-    """Mark as skipped (as cosmic-ray's own filters do) the mutants inside annotations and those of other jobs;
-    returns how many were skipped as annotations."""
+def skip_mutants(session: Path, tree: Path, job: int, jobs: int,
+                 only: set[tuple[str, str, int]] | None = None) -> int:
+    """Mark as skipped (as cosmic-ray's own filters do) the mutants inside annotations, those not in `only`
+    ((file, operator, occurrence); None: all) and those of other jobs; returns how many were in annotations."""
     from cosmic_ray.work_db import WorkDB, use_db
     from cosmic_ray.work_item import WorkerOutcome, WorkResult
     spans: dict[Path, list] = {}
-    in_annotations = 0
+    in_annotations = wanted = 0
     with use_db(str(session), WorkDB.Mode.open) as db:
         # the same order in every job's session (job ids are random per session)
         pending = sorted(db.pending_work_items, key=lambda w: (str(w.mutations[0].module_path),
                                                                w.mutations[0].operator_name,
                                                                w.mutations[0].occurrence))
-        for i, item in enumerate(pending):
+        for item in pending:
             m = item.mutations[0]
             path = Path(m.module_path)
             if path not in spans:
                 spans[path] = annotation_spans(tree / path)
             annotation = any(a <= tuple(m.start_pos) < b for a, b in spans[path])
             in_annotations += annotation
-            if annotation or i % jobs != job:
-                db.set_result(item.job_id, WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
+            if not annotation and (only is None or (str(path), m.operator_name, m.occurrence) in only):
+                wanted += 1
+                if (wanted - 1) % jobs == job:
+                    continue
+            db.set_result(item.job_id, WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
     return in_annotations
 
 
-def run_target(name: str, target: dict, out: Path, jobs: int) -> tuple[str, int, str]:
-    """Run one target's mutants in `jobs` trees at once; returns (dumps, mutants skipped in annotations, error):
-    the sessions' dumps joined."""
+def run_target(name: str, target: dict, out: Path, jobs: int,
+               only: set[tuple[str, str, int]] | None = None) -> tuple[str, int, str]:
+    """Run one target's mutants (those in `only`, if given) in `jobs` trees at once; returns (dumps, mutants
+    skipped in annotations, error): the sessions' dumps joined."""
     trees = [ROOT] if jobs == 1 else [copy_tree(out / f"{name}.job{k}") for k in range(jobs)]
     procs = []
     for k, tree in enumerate(trees):
@@ -116,7 +122,7 @@ def run_target(name: str, target: dict, out: Path, jobs: int) -> tuple[str, int,
             proc = run([sys.executable, "-m", "cosmic_ray.cli", *step], env, tree)
             if proc.returncode != 0:
                 return "", 0, f"cosmic-ray {step[0]} failed:\n{proc.stdout}{proc.stderr}"
-        skipped = skip_mutants(session, tree, k, jobs)   # the same count in every job
+        skipped = skip_mutants(session, tree, k, jobs, only)   # the same count in every job
         procs.append((subprocess.Popen([sys.executable, "-m", "cosmic_ray.cli", "exec", str(cfg), str(session)],
                                        cwd=tree, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                        text=True), session, env, tree))
@@ -169,6 +175,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--only", default=None, help="comma-separated target names of config/mutation.yaml")
     parser.add_argument("--out", type=Path, default=ROOT / "reports" / "mutation")
     parser.add_argument("--jobs", type=int, default=1, help="mutants tested at a time, each job in its own tree")
+    parser.add_argument("--recheck", action="store_true",
+                        help="test only the survivors summary.json lists for each target (after adding tests)")
     args = parser.parse_args(argv)
     targets = yaml.safe_load((ROOT / "config" / "mutation.yaml").read_text())["targets"]
     names = args.only.split(",") if args.only else list(targets)
@@ -180,19 +188,31 @@ def main(argv: list[str] | None = None) -> int:
         print(f"mutation: --jobs {args.jobs}: expected 1 or more", file=sys.stderr)
         return 2
     args.out.mkdir(parents=True, exist_ok=True)
-    summary = {}
+    summary_path = args.out / "summary.json"
+    summary = json.loads(summary_path.read_text()) if summary_path.is_file() else {}   # other targets' runs stay
     for name in names:
-        dump, skipped, error = run_target(name, targets[name], args.out, args.jobs)
+        only = None
+        if args.recheck:
+            if name not in summary:
+                print(f"mutation: {name}: --recheck needs a run of it in {summary_path}", file=sys.stderr)
+                return 2
+            only = {(a["file"], a["operator"], a["occurrence"]) for a in summary[name]["survivors"]}
+        dump, skipped, error = run_target(name, targets[name], args.out, args.jobs, only)
         if error:
             print(f"mutation: {name}: {error}", file=sys.stderr)
             return 1
         total, killed, alive = survivors(dump)
+        note = ""
+        if only is not None:   # the earlier run's totals, with the survivors the new tests kill
+            before = summary[name]
+            note = f" (after a recheck of the {len(only)} survivors of the run before: {killed} of them killed now)"
+            total, killed = before["mutants"], before["killed"] + killed
         summary[name] = {"mutants": total, "killed": killed, "survived": len(alive), "skipped_in_annotations": skipped,
                          "survivors": alive}
         lines = [f"# Mutation testing: {name}", "",
                  f"Modules: {', '.join(targets[name]['modules'])}; tests: {', '.join(targets[name]['tests'])}.", "",
                  f"{total} mutants, {killed} killed, {len(alive)} survived"
-                 f" ({100.0 * killed / total if total else 0:.0f} % killed); {skipped} more inside postponed"
+                 f" ({100.0 * killed / total if total else 0:.0f} % killed){note}; {skipped} more inside postponed"
                  " annotations, skipped (never evaluated).", "",
                  "| file | line | operator | occurrence |", "|---|---|---|---|"]
         lines += [f"| {a['file']} | {a['line']} | {a['operator']} | {a['occurrence']} |" for a in alive]
@@ -200,7 +220,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{name}: {total} mutants, {killed} killed, {len(alive)} survived, {skipped} skipped in annotations"
               f" -> {args.out / (name + '.md')}",
               flush=True)
-    (args.out / "summary.json").write_text(json.dumps(summary, indent=2))
+        summary_path.write_text(json.dumps(summary, indent=2))   # after every target: a stopped run keeps them
     return 0
 
 
