@@ -300,7 +300,21 @@ def test_held_says_which_oscillators_are_held_and_a_bad_mask_is_refused():
 
 
 def test_the_state_views_and_the_defaults():
-    net = OscillatorNetwork([1.0, 2.0, 3.0], 0.0, 0.0, rdot0=[0.1, 0.2, 0.3])   # the size from omega alone
+    net = OscillatorNetwork([1.0, 2.0, 3.0], 0.5, 0.0, rdot0=[0.1, 0.2, 0.3])   # the size from omega alone
     assert net.n == 3 and np.all(net.amplitude == 1.0) and np.all(net.r == 1.0)   # R = 1, r starts at R
+    assert np.all(net.damping == 1.5)                                              # the paper's damping
+    np.testing.assert_array_equal(net.coupling, 0.5 * (1.0 - np.eye(3)))          # a scalar: no self-coupling
     np.testing.assert_array_equal(net.rdot, [0.1, 0.2, 0.3])
     np.testing.assert_array_equal(net.theta, [0.0, 0.0, 0.0])
+
+
+def test_wrong_shapes_and_batch_sizes_are_refused():
+    net = OscillatorNetwork(np.full(4, 10.0), 1.0, np.zeros((4, 4)))
+    for bad in (np.ones(5), np.ones((4, 1))):
+        with pytest.raises(CpgConfigError, match=r"(?s)omega.*a scalar or a sequence of length 4"):
+            net.set_omega(bad)
+    with pytest.raises(CpgConfigError, match=r"theta.*shape \(4,\)"):
+        net.set_state(theta=[0.0, 1.0, 2.0])
+    assert OscillatorNetwork(np.full(4, 10.0), 1.0, np.zeros((4, 4)), batch=1).theta.shape == (1, 4)
+    with pytest.raises(CpgConfigError, match=r"batch"):
+        OscillatorNetwork(np.full(4, 10.0), 1.0, np.zeros((4, 4)), batch=0)

@@ -241,7 +241,8 @@ def test_a_half_cycle_move_goes_forward():
 
 
 @pytest.mark.parametrize("parents,reason", [([1, 0], "exactly one root"), ([0, 1, 2], "exactly one root"),
-                                            ([0, -1], "indices in range"), ([0, 3], "indices in range"),
+                                            ([0, -1], "indices in range"), ([0, 2], "indices in range"),
+                                            ([0, 3], "indices in range"),
                                             ([0, 2, 1], "a tree")])
 def test_a_pattern_tree_needs_one_root_and_parents_in_range(parents, reason):
     from cpg_core.transitions import PatternTree
@@ -255,3 +256,27 @@ def test_a_tree_rooted_anywhere_gives_back_the_pattern_it_was_given():
     pattern = np.array([0.5, -1.0, 0.0, 2.5])
     back = tree.phases(tree.coordinates(pattern))    # the root at 0, the others modulo a cycle
     np.testing.assert_allclose(np.angle(np.exp(1j * (back - pattern))), 0.0, atol=1e-12)
+
+
+def test_the_set_point_arrives_exactly_at_the_target_and_on_time():
+    exact = BodyGaitNetwork(transition=TransitionSettings(duration_s=0.01))
+    exact.set_gait("trot")
+    exact.step(0.005)
+    exact.step(0.005)                                # elapsed == duration: arrived
+    assert not exact.scheduler.moving
+    uneven = BodyGaitNetwork(transition=TransitionSettings(duration_s=0.2))
+    uneven.set_gait("bound")
+    while uneven.scheduler.moving:
+        uneven.step(0.003)                           # the last step overshoots the duration
+    np.testing.assert_array_equal(uneven.scheduler.pattern, uneven.scheduler.target)
+    assert (uneven.scheduler.blend, uneven.scheduler.blend_rate) == (1.0, 0.0)
+
+
+def test_the_set_point_moves_at_once_only_between_transitions():
+    net = BodyGaitNetwork()
+    moved = net.scheduler.pattern + np.array([0.0, 0.1, -0.1, 0.05])
+    net.scheduler.move_set_point(moved)
+    np.testing.assert_array_equal(net.scheduler.target, moved)
+    net.set_gait("trot")
+    with pytest.raises(CpgConfigError, match=r"move_set_point.*during a transition"):
+        net.scheduler.move_set_point(moved)
