@@ -280,6 +280,8 @@ def test_zero_is_an_allowed_amplitude_and_damping_and_words_are_refused():
         net.set_omega("fast")
     with pytest.raises(CpgConfigError, match=r"damping.*every value >= 0"):
         net.set_damping(-0.1)
+    with pytest.raises(CpgConfigError, match=r"amplitude R.*every value >= 0"):
+        net.set_amplitude(-0.1)
 
 
 def test_the_first_stage_is_computed_when_nothing_is_cached():
@@ -318,3 +320,14 @@ def test_wrong_shapes_and_batch_sizes_are_refused():
     assert OscillatorNetwork(np.full(4, 10.0), 1.0, np.zeros((4, 4)), batch=1).theta.shape == (1, 4)
     with pytest.raises(CpgConfigError, match=r"batch"):
         OscillatorNetwork(np.full(4, 10.0), 1.0, np.zeros((4, 4)), batch=0)
+
+
+def test_a_new_method_starts_from_a_fresh_first_stage():
+    switched, _ = _paper_pair()
+    switched.state_derivative()
+    switched.set_method("euler")
+    switched.step(0.01)
+    euler = OscillatorNetwork(np.linspace(8.0, 11.0, 4), 4.0, GAITS["walk"].phase_offsets, amplitude=2.0,
+                              theta0=np.linspace(0.0, 2.0, 4), r0=1.5, method="euler")
+    euler.step(0.01)
+    np.testing.assert_array_equal(switched.y, euler.y)

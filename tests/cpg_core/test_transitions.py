@@ -179,6 +179,7 @@ def test_transition_settings_name_what_is_wrong():
                        ({"tie_tolerance_rad": -0.5}, r"transition\.tie_tolerance_rad = -0\.5"),
                        ({"duration_s": math.nan}, r"transition\.duration_s = nan"),
                        ({"tie_tolerance_rad": math.pi / 2}, r"transition\.tie_tolerance_rad.*< pi/2"),
+                       ({"tie_tolerance_rad": 2.0}, r"transition\.tie_tolerance_rad.*< pi/2"),
                        ({"feed_forward": 1}, r"transition\.feed_forward.*true or false"),
                        ({"profile": "jerky"}, r"transition\.profile.*'jerky'.*\['cosine', 'linear', 'smoothstep'\]")):
         with pytest.raises(CpgConfigError, match=match):
