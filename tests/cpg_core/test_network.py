@@ -231,6 +231,11 @@ def test_run_takes_the_fewest_steps_of_at_most_dt():
     stepped = euler()
     stepped.step(0.004)
     np.testing.assert_array_equal(short.theta, stepped.theta)
+    uneven, stepped = euler(), euler()
+    uneven.run(0.0035, 0.001)       # 3.5 steps' worth: four steps of 0.875 ms, none longer than dt
+    for _ in range(4):
+        stepped.step(0.0035 / 4)
+    np.testing.assert_allclose(uneven.theta, stepped.theta, rtol=0, atol=1e-15)
 
 
 def test_a_bad_dt_names_the_limit_only_when_there_is_one():
@@ -304,7 +309,7 @@ def test_held_says_which_oscillators_are_held_and_a_bad_mask_is_refused():
 def test_the_state_views_and_the_defaults():
     net = OscillatorNetwork([1.0, 2.0, 3.0], 0.5, 0.0, rdot0=[0.1, 0.2, 0.3])   # the size from omega alone
     assert net.n == 3 and np.all(net.amplitude == 1.0) and np.all(net.r == 1.0)   # R = 1, r starts at R
-    assert np.all(net.damping == 1.5)                                              # the paper's damping
+    assert np.all(net.damping == 1.5) and np.all(net.mu == 1.0)                    # the paper's damping
     np.testing.assert_array_equal(net.coupling, 0.5 * (1.0 - np.eye(3)))          # a scalar: no self-coupling
     np.testing.assert_array_equal(net.rdot, [0.1, 0.2, 0.3])
     np.testing.assert_array_equal(net.theta, [0.0, 0.0, 0.0])
@@ -320,6 +325,11 @@ def test_wrong_shapes_and_batch_sizes_are_refused():
     assert OscillatorNetwork(np.full(4, 10.0), 1.0, np.zeros((4, 4)), batch=1).theta.shape == (1, 4)
     with pytest.raises(CpgConfigError, match=r"batch"):
         OscillatorNetwork(np.full(4, 10.0), 1.0, np.zeros((4, 4)), batch=0)
+    with pytest.raises(CpgConfigError, match=r"number of oscillators"):
+        OscillatorNetwork(0.0, 0.0, 0.0, n=0)
+    for bad in ("strong", object(), [[1.0, 2.0], [3.0]]):   # not numbers; ragged rows
+        with pytest.raises(CpgConfigError, match=r"coupling lambda.*a finite 4 x 4 matrix"):
+            net.set_coupling(coupling=bad)
 
 
 def test_a_new_method_starts_from_a_fresh_first_stage():

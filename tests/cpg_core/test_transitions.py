@@ -212,7 +212,7 @@ def test_a_switch_is_in_progress_until_the_oscillators_lock_even_after_the_set_p
 
 def test_a_pattern_of_the_wrong_length_is_refused():
     net = BodyGaitNetwork()
-    for bad in (np.zeros(5), np.zeros((4, 1)), [0.0, 1.0, math.nan, 0.0]):
+    for bad in (np.zeros(3), np.zeros(5), np.zeros((4, 1)), [0.0, 1.0, math.nan, 0.0]):
         with pytest.raises(CpgConfigError, match=r"(?s)pattern.*4 finite phases"):
             net.scheduler.switch(bad)
 
@@ -265,6 +265,7 @@ def test_the_set_point_arrives_exactly_at_the_target_and_on_time():
     exact.step(0.005)
     exact.step(0.005)                                # elapsed == duration: arrived
     assert not exact.scheduler.moving
+    np.testing.assert_array_equal(exact.scheduler.pattern, exact.scheduler.target)
     uneven = BodyGaitNetwork(transition=TransitionSettings(duration_s=0.2))
     uneven.set_gait("bound")
     while uneven.scheduler.moving:
