@@ -313,6 +313,8 @@ def test_the_state_views_and_the_defaults():
     np.testing.assert_array_equal(net.coupling, 0.5 * (1.0 - np.eye(3)))          # a scalar: no self-coupling
     np.testing.assert_array_equal(net.rdot, [0.1, 0.2, 0.3])
     np.testing.assert_array_equal(net.theta, [0.0, 0.0, 0.0])
+    net.set_state(theta=[0.0, math.pi / 2, 3 * math.pi / 2], r=[2.0, 2.0, 2.0])
+    np.testing.assert_allclose(net.output(), [2.0, 4.0, 0.0], atol=1e-12)        # eq. (3): r (1 + sin theta)
 
 
 def test_wrong_shapes_and_batch_sizes_are_refused():
