@@ -109,7 +109,6 @@ def test_adding_a_gait_is_a_yaml_edit(tmp_path):
     ("duty_factor: 0.3", "duty_factor: 1.0"),
     ("LH: 0.75}}", "LH: 1.0}}"),                  # a lag of a whole cycle is 0: [0, 1)
     ("LH: 0.75}}", "LH: 0.75, XX: 0.5}}"),        # a leg the robot does not have
-    ("walk: {lags", "slow walk: {lags"),          # a gait name must be an identifier (a topic's string)
     ("walk: {lags", "walk: {lag"),
 ])
 def test_bad_gait_tables_raise(tmp_path, bad, parameter):
@@ -124,3 +123,8 @@ def test_unknown_gait_name_raises_with_the_allowed_names():
     with pytest.raises(CpgConfigError) as exc:
         GAITS.get("gallop")
     assert exc.value.value == "gallop" and "walk" in exc.value.allowed
+
+
+def test_a_gait_name_must_be_an_identifier(tmp_path):
+    with pytest.raises(CpgConfigError, match=r"gait name = 'slow walk'.*an identifier"):
+        load_gait_table(_write(tmp_path, GOOD.replace("walk: {lags", "slow walk: {lags")))
