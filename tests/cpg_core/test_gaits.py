@@ -128,3 +128,10 @@ def test_unknown_gait_name_raises_with_the_allowed_names():
 def test_a_gait_name_must_be_an_identifier(tmp_path):
     with pytest.raises(CpgConfigError, match=r"gait name = 'slow walk'.*an identifier"):
         load_gait_table(_write(tmp_path, GOOD.replace("walk: {lags", "slow walk: {lags")))
+
+
+def test_an_empty_gaits_section_is_refused():
+    from cpg_core.gaits import gait_table_from_dict
+    for data in ({"gaits": {}}, {"gaits": []}, {}):
+        with pytest.raises(CpgConfigError, match=r"gaits.*a non-empty mapping"):
+            gait_table_from_dict(data)

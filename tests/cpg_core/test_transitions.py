@@ -282,3 +282,25 @@ def test_the_set_point_moves_at_once_only_between_transitions():
     net.set_gait("trot")
     with pytest.raises(CpgConfigError, match=r"move_set_point.*during a transition"):
         net.scheduler.move_set_point(moved)
+
+
+def test_without_feed_forward_a_switch_leaves_the_frequencies_alone():
+    net = BodyGaitNetwork(transition=TransitionSettings(feed_forward=False))
+    base = net.network.omega.copy()
+    net.set_gait("bound")
+    for _ in range(50):                              # inside the 0.2 s transition
+        net.step(DT)
+        np.testing.assert_array_equal(net.network.omega, base)
+    assert net.scheduler.moving
+
+
+def test_a_batch_of_body_networks_switches_together():
+    rng = np.random.default_rng(3)
+    net = BodyGaitNetwork(batch=3, theta0=rng.uniform(0, 2 * math.pi, (3, 4)))
+    for _ in range(1500):
+        net.step(DT)
+    net.set_gait("trot")
+    for _ in range(2000):
+        net.step(DT)
+    err = np.asarray(net.error())
+    assert err.shape == (3,) and np.all(err < 0.05), err
