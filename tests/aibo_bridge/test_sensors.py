@@ -77,6 +77,16 @@ def _broken(edit):
     (lambda d: d["paws"]["devices"].update(RF="pawLF"), "sensor devices"),
     (lambda d: d["accelerometer"]["z"].update(device="accelX"), "sensor devices"),
     (lambda d: d["paws"].update(pressed_at=1.5), "sensors.paws.pressed_at"),
+    (lambda d: d["paws"].update(pressed_at=0.0), "sensors.paws.pressed_at"),    # the range's low end: never off
+    (lambda d: d["accelerometer"].update(scale=0.0), "sensors.accelerometer.scale"),
+    (lambda d: d["accelerometer"].update(scale=-0.5), "sensors.accelerometer.scale"),
+    (lambda d: d["accelerometer"].update(noise_mps2=-0.1), "sensors.accelerometer.noise_mps2"),
+    (lambda d: d.update(paws="pawLF"), "sensors.paws"),
+    (lambda d: d["paws"].update(devices="pawLF"), "sensors.paws"),
+    (lambda d: d["paws"]["devices"].update(XX="pawXX"), "sensors.paws.devices"),   # a leg the profile lacks
+    (lambda d: d["paws"].update(range=[0.0, 0.5, 1.0]), "sensors.paws.range"),
+    (lambda d: d["paws"].update(range=[0.0]), "sensors.paws.range"),
+    (lambda d: d["paws"].update(range=[0.5, 0.5]), "sensors.paws.range"),
 ])
 def test_bad_sensor_config_is_refused_naming_the_field(edit, names):
     with pytest.raises(CpgConfigError) as err:
@@ -129,3 +139,11 @@ def test_paws_give_one_contact_per_leg_in_profile_order_and_other_lines_are_left
     assert "expected a number" in rb.offer(events(b'[00000001:pawLF] "pressed"\n')[0])
     assert "expected a number" in rb.offer(events(b"[00000001:accelX] [1.000000,2.000000]\n")[0])
     assert rb.rejected == 2 and rb.take_contacts() is None
+
+
+def test_the_pressed_threshold_may_sit_at_the_top_of_the_range_and_a_scale_multiplies():
+    data = _broken(lambda d: d["paws"].update(pressed_at=1.0))
+    assert sensor_map_from_config(data, LEGS).paw_pressed_at == 1.0    # pressed only at full travel
+    scaled = sensor_map_from_config(_broken(lambda d: d["accelerometer"].update(scale=2.0)), LEGS)
+    assert scaled.acceleration({"accelX": 0.0, "accelY": 0.0, "accelZ": -3.0}) == pytest.approx((0.0, 0.0, 6.0))
+    assert scaled.device_values((0.0, 0.0, 6.0))["accelZ"] == pytest.approx(-3.0)
