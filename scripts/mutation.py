@@ -11,12 +11,14 @@ reports/mutation/<target>.md (counts and every survivor: file, line, operator) a
   python scripts/mutation.py --only X --recheck    # only the last run's survivors, against today's tests
 
 --jobs N: cosmic-ray mutates files in place, so N jobs need N trees. Each job copies src/, tests/, config/ and
-scripts/ into reports/mutation/<target>.job<k>/, takes every N-th mutant of the same session (the others are
-marked skipped there, as cosmic-ray's own filters mark them) and runs them; the report merges the N sessions.
+scripts/ into reports/mutation/<target>.job<k>/ and a copy of one session (made and baselined once), takes every
+N-th of its mutants (the others are marked skipped there, as cosmic-ray's own filters mark them) and runs them;
+the report merges the N sessions.
 """
 from __future__ import annotations
 
 import argparse
+import ast
 import json
 import os
 import shutil
@@ -62,7 +64,6 @@ def annotation_spans(path: Path) -> list[tuple[tuple[int, int], tuple[int, int]]
     """(start, end) (line, column) of every annotation in a module that postpones them (`from __future__ import
     annotations`): such code is never evaluated, so a mutant inside it (`int | None` -> `int - None`) is
     equivalent by construction and not worth a test run."""
-    import ast
     tree = ast.parse(path.read_text())
     if not any(isinstance(n, ast.ImportFrom) and n.module == "__future__" and any(a.name == "annotations" for a in
                                                                                    n.names) for n in tree.body):
@@ -70,7 +71,7 @@ def annotation_spans(path: Path) -> list[tuple[tuple[int, int], tuple[int, int]]
     spans = []
     for node in ast.walk(tree):
         notes = []
-        if isinstance(node, ast.arg) or isinstance(node, ast.AnnAssign):
+        if isinstance(node, (ast.arg, ast.AnnAssign)):
             notes.append(node.annotation)
         elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
             notes.append(node.returns)
@@ -87,7 +88,7 @@ def skip_mutants(session: Path, tree: Path, job: int, jobs: int,
     spans: dict[Path, list] = {}
     in_annotations = wanted = 0
     with use_db(str(session), WorkDB.Mode.open) as db:
-        # the same order in every job's session (job ids are random per session)
+        # a fixed order, the same in every job's copy of the session
         pending = sorted(db.pending_work_items, key=lambda w: (str(w.mutations[0].module_path),
                                                                w.mutations[0].operator_name,
                                                                w.mutations[0].occurrence))
@@ -117,11 +118,16 @@ def run_target(name: str, target: dict, out: Path, jobs: int,
         cfg = cosmic_config(name, target, tree if jobs > 1 else out)
         session = (tree if jobs > 1 else out) / f"{name}.sqlite"
         session.unlink(missing_ok=True)
-        steps = [["init", str(cfg), str(session)], ["baseline", str(cfg)]]
-        for step in steps:
-            proc = run([sys.executable, "-m", "cosmic_ray.cli", *step], env, tree)
-            if proc.returncode != 0:
-                return "", 0, f"cosmic-ray {step[0]} failed:\n{proc.stdout}{proc.stderr}"
+        if k == 0:   # one session and one unmutated test run; the other jobs take copies of the session
+            for step in (["init", str(cfg), str(session)], ["baseline", str(cfg)]):
+                proc = run([sys.executable, "-m", "cosmic_ray.cli", *step], env, tree)
+                if proc.returncode != 0:
+                    return "", 0, f"cosmic-ray {step[0]} failed:\n{proc.stdout}{proc.stderr}"
+            first = out / f"{name}.initial.sqlite"
+            if jobs > 1:
+                shutil.copyfile(session, first)
+        else:
+            shutil.copyfile(first, session)
         skipped = skip_mutants(session, tree, k, jobs, only)   # the same count in every job
         procs.append((subprocess.Popen([sys.executable, "-m", "cosmic_ray.cli", "exec", str(cfg), str(session)],
                                        cwd=tree, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
