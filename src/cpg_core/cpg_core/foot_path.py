@@ -168,10 +168,16 @@ class FootPathMapper:
         phases (cycles), stride scales, lift scales and turn sweeps (per leg; see `feet`). Every argument may
         have leading axes (e.g. (fields, copies, legs) and (copies, legs)): then so do the angles, and the count
         is over all copies."""
+        angles, out = self._solve(values, phase_cycles, stride, lift, sweep)
+        return angles, int(np.count_nonzero(out))
+
+    def _solve(self, values: np.ndarray, phase_cycles: np.ndarray, stride: np.ndarray, lift: np.ndarray,
+               sweep: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
+        """(joint angles in profile order, out-of-reach mask per foot) for `feet`'s arguments."""
         q, out = self.chains.inverse(self.feet(values, phase_cycles, stride, lift, sweep))
         angles = np.empty(q.shape[:-2] + (self._n,))
         angles[..., self.joint_index] = q
-        return angles, int(np.count_nonzero(out))
+        return angles, out
 
     def feet(self, values: np.ndarray, phase_cycles: np.ndarray, stride: np.ndarray,
              lift: np.ndarray, sweep: np.ndarray | float = 0.0) -> np.ndarray:
@@ -234,13 +240,11 @@ class FootPathMapper:
         turn, d_turn = self.turn(stride), self.turn(d_stride)
         amp2 = amp + _EPS_S * amp_rate
         # the state now and _EPS_S ahead as two copies of the legs, solved in one pass (half the numpy calls)
-        q, out = self.chains.inverse(self.feet(
+        angles, out = self._solve(
             np.stack([values, values + _EPS_S * d_values], axis=1), np.stack([phase, phase + _EPS_S * rate]),
             np.stack([amp * stride, amp2 * (stride + _EPS_S * d_stride)]),
             np.stack([np.minimum(amp, 1.0), np.minimum(amp2, 1.0)]),
-            np.stack([amp * turn, amp2 * (turn + _EPS_S * d_turn)])))
-        angles = np.empty((2, self._n))
-        angles[:, self.joint_index] = q
+            np.stack([amp * turn, amp2 * (turn + _EPS_S * d_turn)]))
         return angles[0], (angles[1] - angles[0]) / _EPS_S, int(np.count_nonzero(out[0]))
 
     def turn(self, stride: np.ndarray) -> float:
