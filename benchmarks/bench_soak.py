@@ -26,8 +26,9 @@ everything on normal scheduling (as a user without real-time permission would).
 
 Scheduling in the node: cpg_node's tick thread (and the bare publisher's) runs at P and every other thread of
 the process at P - 1 (cpg_node_kit.realtime), so neither the executor nor a DDS thread holds a CPU a tick waits
-for. (This VM's DAMON reclaim drops cold file pages, so a tick can wait for one to be read back: one 102 ms gap
-with both CPUs idle. Locking the memory, mlockall, made gaps more frequent: see the README.)
+for. (This VM's DAMON reclaim drops cold file pages, so a tick may wait for one to be read back: one 102 ms gap
+with both CPUs idle. Locking memory, all of it or only the code's read-only mappings, made gaps more frequent,
+and a locked bare publisher still had a 100 ms gap: see the README.)
 
 What else limits the loops, found with sched_switch traces (tracefs) on this 2-core VM, kernel 7.3:
 - The fair server (Linux >= 6.12; replaces real-time throttling): when real-time tasks leave the normal tasks of

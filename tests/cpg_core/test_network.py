@@ -248,11 +248,13 @@ def test_a_bad_dt_names_the_limit_only_when_there_is_one():
     assert "<=" not in str(info.value)
 
 
-def _paper_pair(n=4):
-    def make():
-        return OscillatorNetwork(np.linspace(8.0, 11.0, n), 4.0, GAITS["walk"].phase_offsets, amplitude=2.0,
-                                 theta0=np.linspace(0.0, 2.0, n), r0=1.5)
-    return make(), make()
+def _paper_net(method="rk4"):
+    return OscillatorNetwork(np.linspace(8.0, 11.0, 4), 4.0, GAITS["walk"].phase_offsets, amplitude=2.0,
+                             theta0=np.linspace(0.0, 2.0, 4), r0=1.5, method=method)
+
+
+def _paper_pair():
+    return _paper_net(), _paper_net()
 
 
 @pytest.mark.parametrize("change", [
@@ -339,7 +341,6 @@ def test_a_new_method_starts_from_a_fresh_first_stage():
     switched.state_derivative()
     switched.set_method("euler")
     switched.step(0.01)
-    euler = OscillatorNetwork(np.linspace(8.0, 11.0, 4), 4.0, GAITS["walk"].phase_offsets, amplitude=2.0,
-                              theta0=np.linspace(0.0, 2.0, 4), r0=1.5, method="euler")
+    euler = _paper_net("euler")
     euler.step(0.01)
     np.testing.assert_array_equal(switched.y, euler.y)
