@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from cpg_core import BodyGaitNetwork, CpgConfigError, LocomotionController, TransitionSettings, load_gait_table
+from cpg_core.transitions import PatternTransition, PatternTree
 
 GAITS = load_gait_table()
 PAIRS = list(itertools.permutations(GAITS.names, 2))
@@ -232,7 +233,6 @@ def test_a_switch_starts_from_the_measured_phases_when_they_are_off_the_pattern(
 
 
 def test_a_half_cycle_move_goes_forward():
-    from cpg_core.transitions import PatternTransition, PatternTree
     tree = PatternTree([0, 0])
     move = PatternTransition(tree, np.array([0.0, 0.0]), np.array([0.0, math.pi]), TransitionSettings())
     pattern, _, _ = move.at(0.1)                     # half-way (smoothstep): a quarter cycle, ahead
@@ -246,13 +246,11 @@ def test_a_half_cycle_move_goes_forward():
                                             ([0, 3], "indices in range"),
                                             ([0, 2, 1], "a tree")])
 def test_a_pattern_tree_needs_one_root_and_parents_in_range(parents, reason):
-    from cpg_core.transitions import PatternTree
     with pytest.raises(CpgConfigError, match=rf"pattern parents.*{reason}"):
         PatternTree(parents)
 
 
 def test_a_tree_rooted_anywhere_gives_back_the_pattern_it_was_given():
-    from cpg_core.transitions import PatternTree
     tree = PatternTree([2, 2, 2, 1])                 # root 2; leg 3 hangs off leg 1
     pattern = np.array([0.5, -1.0, 0.0, 2.5])
     back = tree.phases(tree.coordinates(pattern))    # the root at 0, the others modulo a cycle
