@@ -18,6 +18,12 @@
 #   worst lag error 0.037 cycle, roll/pitch RMS 3.4 deg, 0.22-0.31 m/s over its 6 conditions): duty 0.53 and
 #   5.9 cm strides instead of 0.64 and 4.8 cm; the 30 s grid's best cell 0.223 -> 0.304 m/s, all nine 2.5 Hz
 #   cells on the pattern. The hind touchdown trim is the one measured for the earlier knot.
+#   Its 3 and 3.5 Hz knots (2026-12-25, for cmd_vel up to 0.45 m/s): slices of copies of trot_feet.yaml with knots
+#   at 1.5-3.5 Hz and step_length up to 0.09 m, conditions amplitude x friction 0.6 / 1.2, 7 s runs: 3 Hz trial 171
+#   of trot_feet_3hz_top_f3 (amplitude 1.0 / 1.25, lag bound 0.08; 216 trials, 15 min, started from trial 115 of a
+#   0.8-1.2 slice; worst lag error 0.020 cycle, 0.34-0.40 m/s) and 3.5 Hz trial 307 of trot_feet_35r_f3.5
+#   (amplitude 0.9 / 1.1, lag bound 0.05; 400 trials, 14 min; 0.038 cycle, 0.35-0.39 m/s; a slice at amplitude 1.0
+#   alone found 0.43 m/s but fell at 1.1). Before them 3 Hz ran the 2.5 Hz values: 0.10 m/s worst, 0.165 cycle off.
 # - walk: `tune_gait walk_feet --study walk_feet_sway` (147 trials, 12 min; trial 139: worst lag error 0.092 cycle,
 #   roll/pitch RMS <= 4.8 deg over the 12 corner conditions), then sway_m 0.0125 by a scan (0 / 0.005 / 0.01 /
 #   0.0115 / 0.0125 / 0.0135 / 0.015 / 0.02 over the 8 s grid): the trunk leans away from each swinging foot, so it no
@@ -52,7 +58,6 @@
 #   conditions.duration_s 14 and study bound_feet_long, `--frequency 2.0`, 202 trials, 13 min; 0.051 cycle,
 #   5.3 deg, 0.021 m/s): on the 30 s grid's 2 Hz cells 7 of 9 on the pattern, against 3 of 9 for the 7 s
 #   study's trial 50 (0.062 cycle, 4.4 deg), whose lags drifted off at amplitude 1.0 after 7 s.
-# Schema: see cpg_core/foot_path.py (foot-path mappings) or mapping_paper.yaml (joint mappings); schedules: values at frequency knots, linear, clamped at the ends.
 name: sim_feet
 description: Foot-path mapping (task-space loci + inverse kinematics) for the simulated ERS-7
 profile: aibo_ers7
@@ -72,61 +77,87 @@ gaits:
   walk:
     frequency_hz: 2.0
     foot_path:
-      duty_factor: {frequency_hz: [1.5, 2.0, 2.5], values: [0.6996, 0.6555, 0.7307]}
-      step_length_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0521, 0.0782, 0.0534]}
-      ground_press_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0057, 0.0081, 0.0076]}
-      lift_exponent: {frequency_hz: [1.5, 2.0, 2.5], values: [6.9813, 7.2341, 6.4796]}
-      lateral_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0355, 0.0395, 0.0431]}
-      sway_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0188, 0.0032, 0.0125]}
+      duty_factor:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.6996, 0.6555, 0.7307]
+      step_length_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0521, 0.0782, 0.0534]
+      ground_press_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0057, 0.0081, 0.0076]
+      lift_exponent:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [6.9813, 7.2341, 6.4796]
+      lateral_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0355, 0.0395, 0.0431]
+      sway_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0188, 0.0032, 0.0125]
       turn_sweep: 1.0
       front:
-        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0333, 0.0252, 0.0425]}
-        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.1022, 0.1087, 0.1023]}
-        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0213, 0.0038, 0.0041]}
+        step_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0333, 0.0252, 0.0425]
+        stance_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.1022, 0.1087, 0.1023]
+        neutral_x_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0213, 0.0038, 0.0041]
       hind:
-        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0375, 0.0415, 0.0426]}
-        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0969, 0.1056, 0.0934]}
-        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [-0.0347, -0.0569, -0.056]}
-        touchdown_phase_cycles: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0528, 0.0704, 0.0944]}
+        step_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0375, 0.0415, 0.0426]
+        stance_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0969, 0.1056, 0.0934]
+        neutral_x_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [-0.0347, -0.0569, -0.056]
+        touchdown_phase_cycles:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0528, 0.0704, 0.0944]
   trot:
     frequency_hz: 2.0
     foot_path:
       turn_sweep: 1.0
       duty_factor:
-        frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.6488, 0.6355, 0.5335]
+        frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+        values: [0.6488, 0.6355, 0.5335, 0.4581, 0.457]
       step_length_m:
-        frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.0582, 0.0477, 0.059]
+        frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+        values: [0.0582, 0.0477, 0.059, 0.0576, 0.0524]
       ground_press_m:
-        frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.0068, 0.0059, 0.0004]
+        frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+        values: [0.0068, 0.0059, 0.0004, 0.0038, 0.0033]
       lift_exponent:
-        frequency_hz: [1.5, 2.0, 2.5]
-        values: [2.1051, 3.0216, 7.1652]
+        frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+        values: [2.1051, 3.0216, 7.1652, 4.4556, 7.5942]
       lateral_m:
-        frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.0441, 0.0326, 0.0251]
+        frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+        values: [0.0441, 0.0326, 0.0251, 0.016, 0.0165]
       front:
         step_height_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.0325, 0.0197, 0.0205]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [0.0325, 0.0197, 0.0205, 0.0343, 0.0189]
         stance_height_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.1048, 0.1066, 0.11]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [0.1048, 0.1066, 0.11, 0.1103, 0.1116]
         neutral_x_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.0375, 0.0323, 0.023]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [0.0375, 0.0323, 0.023, 0.0009, 0.0131]
       hind:
         step_height_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.0154, 0.0316, 0.039]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [0.0154, 0.0316, 0.039, 0.0442, 0.022]
         stance_height_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.1032, 0.1109, 0.1034]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [0.1032, 0.1109, 0.1034, 0.1028, 0.106]
         neutral_x_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [-0.0324, -0.0313, -0.0511]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [-0.0324, -0.0313, -0.0511, -0.0199, -0.0165]
         touchdown_phase_cycles:
           frequency_hz: [1.5, 2.0, 2.5]
           amplitude: [0.8, 1.0, 1.2]
@@ -137,36 +168,88 @@ gaits:
   pace:
     frequency_hz: 2.0
     foot_path:
-      duty_factor: {frequency_hz: [1.5, 2.0, 2.5], values: [0.6865, 0.6945, 0.6868]}
-      step_length_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0756, 0.0621, 0.0763]}
-      ground_press_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0021, 0.0065, 0.0066]}
-      lift_exponent: {frequency_hz: [1.5, 2.0, 2.5], values: [3.0988, 4.6062, 3.5321]}
-      lateral_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0439, 0.0435, 0.044]}
-      sway_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0177, 0.0286, 0.0216]}
+      duty_factor:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.6865, 0.6945, 0.6868]
+      step_length_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0756, 0.0621, 0.0763]
+      ground_press_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0021, 0.0065, 0.0066]
+      lift_exponent:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [3.0988, 4.6062, 3.5321]
+      lateral_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0439, 0.0435, 0.044]
+      sway_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0177, 0.0286, 0.0216]
       front:
-        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0183, 0.0246, 0.0171]}
-        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0899, 0.1028, 0.1037]}
-        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0388, 0.0352, 0.0322]}
+        step_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0183, 0.0246, 0.0171]
+        stance_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0899, 0.1028, 0.1037]
+        neutral_x_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0388, 0.0352, 0.0322]
       hind:
-        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0521, 0.0309, 0.0172]}
-        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0887, 0.107, 0.1105]}
-        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [-0.0528, -0.0262, -0.0181]}
-        touchdown_phase_cycles: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0147, 0.0175, 0.087]}
+        step_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0521, 0.0309, 0.0172]
+        stance_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0887, 0.107, 0.1105]
+        neutral_x_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [-0.0528, -0.0262, -0.0181]
+        touchdown_phase_cycles:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0147, 0.0175, 0.087]
   bound:
     frequency_hz: 2.0
     foot_path:
-      duty_factor: {frequency_hz: [1.5, 2.0, 2.5], values: [0.7918, 0.7834, 0.736]}
-      step_length_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.035, 0.0311, 0.0416]}
-      ground_press_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0003, 0.0013, 0.0029]}
-      lift_exponent: {frequency_hz: [1.5, 2.0, 2.5], values: [2.2047, 7.1704, 4.1617]}
-      lateral_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.029, 0.031, 0.0224]}
-      sway_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0238, 0.0234, 0.0422]}
+      duty_factor:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.7918, 0.7834, 0.736]
+      step_length_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.035, 0.0311, 0.0416]
+      ground_press_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0003, 0.0013, 0.0029]
+      lift_exponent:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [2.2047, 7.1704, 4.1617]
+      lateral_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.029, 0.031, 0.0224]
+      sway_m:
+        frequency_hz: [1.5, 2.0, 2.5]
+        values: [0.0238, 0.0234, 0.0422]
       front:
-        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.055, 0.0419, 0.0191]}
-        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.1039, 0.1008, 0.1046]}
-        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0457, 0.0427, 0.0306]}
+        step_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.055, 0.0419, 0.0191]
+        stance_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.1039, 0.1008, 0.1046]
+        neutral_x_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0457, 0.0427, 0.0306]
       hind:
-        step_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.0244, 0.0455, 0.0548]}
-        stance_height_m: {frequency_hz: [1.5, 2.0, 2.5], values: [0.1022, 0.0934, 0.1102]}
-        neutral_x_m: {frequency_hz: [1.5, 2.0, 2.5], values: [-0.0103, -0.0089, -0.0333]}
-        touchdown_phase_cycles: {frequency_hz: [1.5, 2.0, 2.5], values: [-0.0877, -0.0788, 0.0395]}
+        step_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.0244, 0.0455, 0.0548]
+        stance_height_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [0.1022, 0.0934, 0.1102]
+        neutral_x_m:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [-0.0103, -0.0089, -0.0333]
+        touchdown_phase_cycles:
+          frequency_hz: [1.5, 2.0, 2.5]
+          values: [-0.0877, -0.0788, 0.0395]

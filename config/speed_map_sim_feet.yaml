@@ -13,38 +13,45 @@ gaits:
     path:
     - frequency_hz: 1.5
       stride: 0.6
-      speed_mps: 0.0887
-      yaw_gain_rad_s: 1.0027
-      heading_held_deg: 0.6
-      yaw_rates_rad_s: [0.2471, -0.2542]
+      speed_mps: 0.0878
+      yaw_gain_rad_s: 1.006
+      heading_held_deg: 0.7
+      yaw_rates_rad_s: [0.2561, -0.2469]
       fell: false
     - frequency_hz: 2.0
       stride: 0.6
-      speed_mps: 0.1011
-      yaw_gain_rad_s: 1.7299
-      heading_held_deg: -0.6
-      yaw_rates_rad_s: [0.4335, -0.4315]
+      speed_mps: 0.1024
+      yaw_gain_rad_s: 1.7249
+      heading_held_deg: -0.1
+      yaw_rates_rad_s: [0.4312, -0.4313]
       fell: false
     - frequency_hz: 2.0
       stride: 1.0
-      speed_mps: 0.1548
-      yaw_gain_rad_s: 1.485
-      heading_held_deg: -0.2
-      yaw_rates_rad_s: [0.3686, -0.3739]
+      speed_mps: 0.1541
+      yaw_gain_rad_s: 1.4837
+      heading_held_deg: 0.0
+      yaw_rates_rad_s: [0.3713, -0.3706]
       fell: false
     - frequency_hz: 2.5
       stride: 1.0
-      speed_mps: 0.2693
-      yaw_gain_rad_s: 2.958
-      heading_held_deg: -3.7
-      yaw_rates_rad_s: [0.7299, -0.7491]
+      speed_mps: 0.2709
+      yaw_gain_rad_s: 2.9261
+      heading_held_deg: -2.0
+      yaw_rates_rad_s: [0.7269, -0.7361]
       fell: false
-    - frequency_hz: 2.5
-      stride: 1.25
-      speed_mps: 0.3105
-      yaw_gain_rad_s: 2.925
-      heading_held_deg: -1.9
-      yaw_rates_rad_s: [0.7207, -0.7418]
+    - frequency_hz: 3.0
+      stride: 1.0
+      speed_mps: 0.4001
+      yaw_gain_rad_s: 3.4166
+      heading_held_deg: -0.9
+      yaw_rates_rad_s: [0.8565, -0.8518]
+      fell: false
+    - frequency_hz: 3.0
+      stride: 1.15
+      speed_mps: 0.3843
+      yaw_gain_rad_s: 2.576
+      heading_held_deg: -7.4
+      yaw_rates_rad_s: [0.6279, -0.6601]
       fell: false
   walk:
     measured_by: sim_speed_map --mapping sim_feet --gaits walk --out config/speed_map_sim_feet.yaml --update on 2026-12-24

@@ -70,7 +70,7 @@ gaits:
     # 2.5 Hz stride 1.0 turns (1.03) and 1.2 hardly (0.12). And a turn at 0.15 m/s (about 2 Hz, stride 0.8)
     # lengthened the outer strides out of reach: 27-32 deg of a commanded 90 deg corner at 0.3 rad/s, with the
     # outer side held at 1.0 and the inner one shortened to 0.3 instead 87-89 deg (sans-ROS, closed loop, mu 0.9).
-    # `mappings: {<mapping profile>: {path, max_differential, coefficient_range}}` overrides these for one mapping.
+    # `mappings: {<mapping profile>: {path, max_differential, coefficient_range, heading}}` overrides these for one mapping.
     mappings:
       sim_feet:
         path: [[1.2, 0.6], [1.5, 0.8], [2.0, 0.8], [2.5, 1.0]]
@@ -98,9 +98,18 @@ gaits:
     # 0.6/1.8/1.5 deg). The walk keeps the global gains: every set with more damping let its mu 0.6 yaw bursts
     # run to 16-58 deg.
     heading: {kp_per_s: 1.0, ki_per_s2: 0.3, kd: 1.0}
-    # sim_feet's trot tops out at 0.31 m/s from 2.5 Hz stride 1.2 on (sans-ROS, 15 s, mu 0.9: 2.5 Hz stride
-    # 1.35 0.308 m/s but 0.10 cycle off its pattern, 1.5 0.250; 2.75 Hz stride 1.2 0.310; 3 Hz stride 1.0 0.308,
-    # stride 1.25 0.145 m/s): its path ends at 2.5 Hz.
+    # sim_feet's trot runs on to 3.5 Hz since its 3 and 3.5 Hz knots were tuned (mapping_sim_feet.yaml); sans-ROS,
+    # 12 s after 3 s, mu 0.9, open loop, m/s: 2.5 Hz stride 1.0 0.264, 1.25 0.312; 2.75 Hz 1.0 0.305; 3 Hz 1.0
+    # 0.372; 3.25 Hz 1.05 0.346; 3.5 Hz 1.0 0.366, 1.1 0.380, 1.2 0.242 (0.15 cycle off its pattern); closed loop
+    # (sim_speed_map) 3 Hz 1.0 0.397, 1.15 0.407, 3.25 Hz 1.05 0.372, 3.5 Hz 1.1 0.391: the path ends at 3 Hz. Before them
+    # it topped out at 0.31 m/s (3 Hz ran the 2.5 Hz values: stride 1.0 0.308, 1.25 0.145 m/s).
     mappings:
       sim_feet:
-        path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [2.5, 1.25]]
+        path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [3.0, 1.0], [3.0, 1.15]]
+        # On the foot path the trot's heading hunted with the gains above: +-4-5 deg over a period of about 10 s at
+        # 0.2 m/s, mu 0.9 (bench_steering's straight row read +5.7 deg per 10 s). A stiffer loop holds it (sans-ROS,
+        # closed loop, 20 s after 3 s, largest deviation of the half-second means from the first, mu 0.6 / 0.9 /
+        # 1.2, at 0.2 m/s: kp 1.0 ki 0.3 kd 1.0: 1.6 / 8.3 / 2.7 deg; kp 1.5: 2.2 / 4.0 / 2.4; kp 2.5: 1.7 / 3.3 /
+        # 3.0; kp 3.0: 0.9 / 2.1 / 2.7; kp 2.5 kd 1.5: 1.6 / 2.4 / 1.6, and at 0.1 m/s 0.3 / 0.3 / 0.5 (0.7 / 0.6 /
+        # 0.8 before), at 0.4 m/s 3.4 / 3.6 / 1.9 (6.4 / 2.0 / 1.8 before)).
+        heading: {kp_per_s: 2.5, ki_per_s2: 0.3, kd: 1.5}

@@ -245,9 +245,12 @@ def test_a_mapping_may_override_a_gaits_path_and_ranges_and_sim_speed_map_measur
         assert other.for_gait("walk").coefficient_range == (0.5, 1.6)
     walk = feet.for_gait("walk")
     assert walk.path != CONFIG.for_gait("walk").path and walk.coefficient_range == (0.3, 1.0)
-    trot = feet.for_gait("trot")                # its path only: the rest is the gait's own
+    trot = feet.for_gait("trot")                # its path and heading gains: the rest is the gait's own
     assert trot.path != CONFIG.for_gait("trot").path
     assert trot.coefficient_range == CONFIG.for_gait("trot").coefficient_range
+    assert (trot.heading.kp_per_s, trot.heading.kd) == (2.5, 1.5) != (CONFIG.for_gait("trot").heading.kp_per_s,
+                                                                      CONFIG.for_gait("trot").heading.kd)
+    assert trot.heading.filter_s == CONFIG.heading.filter_s    # the filter window stays global
     shipped = load_yaml("speed_map_sim_feet.yaml")["gaits"]
     for name, gait in (("walk", walk), ("trot", trot)):   # the shipped map measured that path, point by point
         assert [(p["frequency_hz"], p["stride"]) for p in shipped[name]["path"]] == list(gait.path)

@@ -1,7 +1,7 @@
 """`gait: auto` through a real cpg_node: a cmd_vel stream's speed picks walk or trot (issue 10's option).
 
 cpg_node alone over real DDS (the gait it runs is in /diagnostics; no simulator needed for the choice). The
-speeds are sim_feet's measured ranges (config/speed_map_sim_feet.yaml): walk up to about 0.20 m/s, trot to 0.31.
+speeds are sim_feet's measured ranges (config/speed_map_sim_feet.yaml): walk up to about 0.20 m/s, trot to 0.40.
 """
 from __future__ import annotations
 

@@ -162,7 +162,8 @@ def _gait_heading(where: str, spec: Any, base: HeadingGains) -> HeadingGains | N
     return replace(base, **{k: _num(f"{where}.{k}", v, 0.0) for k, v in spec.items()})
 
 
-MAPPING_OVERRIDE_KEYS = ("path", "max_differential", "coefficient_range")   # a gait may set these per mapping
+# a gait may set these per mapping profile (its heading gains: the loop gains, the filter window stays global)
+MAPPING_OVERRIDE_KEYS = ("path", "max_differential", "coefficient_range", "heading")
 
 
 def _for_mapping(where: str, gait: Mapping[str, Any], mapping: str | None) -> dict[str, Any]:
