@@ -70,7 +70,8 @@ gaits:
     # 2.5 Hz stride 1.0 turns (1.03) and 1.2 hardly (0.12). And a turn at 0.15 m/s (about 2 Hz, stride 0.8)
     # lengthened the outer strides out of reach: 27-32 deg of a commanded 90 deg corner at 0.3 rad/s, with the
     # outer side held at 1.0 and the inner one shortened to 0.3 instead 87-89 deg (sans-ROS, closed loop, mu 0.9).
-    # `mappings: {<mapping profile>: {path, max_differential, coefficient_range, heading}}` overrides these for one mapping.
+    # `mappings: {<mapping profile>: {path, max_differential, coefficient_range, heading}}` overrides these for
+    # one mapping.
     mappings:
       sim_feet:
         path: [[1.2, 0.6], [1.5, 0.8], [2.0, 0.8], [2.5, 1.0]]
@@ -101,8 +102,9 @@ gaits:
     # sim_feet's trot runs on to 3.5 Hz since its 3 and 3.5 Hz knots were tuned (mapping_sim_feet.yaml); sans-ROS,
     # 12 s after 3 s, mu 0.9, open loop, m/s: 2.5 Hz stride 1.0 0.264, 1.25 0.312; 2.75 Hz 1.0 0.305; 3 Hz 1.0
     # 0.372; 3.25 Hz 1.05 0.346; 3.5 Hz 1.0 0.366, 1.1 0.380, 1.2 0.242 (0.15 cycle off its pattern); closed loop
-    # (sim_speed_map) 3 Hz 1.0 0.397, 1.15 0.407, 3.25 Hz 1.05 0.372, 3.5 Hz 1.1 0.391: the path ends at 3 Hz. Before them
-    # it topped out at 0.31 m/s (3 Hz ran the 2.5 Hz values: stride 1.0 0.308, 1.25 0.145 m/s).
+    # (sim_speed_map, the gains above) 3 Hz 1.0 0.397, 1.15 0.407, 3.25 Hz 1.05 0.372, 3.5 Hz 1.1 0.391, so the
+    # path ends at 3 Hz (with sim_feet's gains below: 1.0 0.400, 1.15 0.384, which the map drops as slower).
+    # Before those knots it topped out at 0.31 m/s (3 Hz ran the 2.5 Hz values: stride 1.0 0.308, 1.25 0.145).
     mappings:
       sim_feet:
         path: [[1.5, 0.6], [2.0, 0.6], [2.0, 1.0], [2.5, 1.0], [3.0, 1.0], [3.0, 1.15]]
