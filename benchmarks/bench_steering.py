@@ -15,7 +15,7 @@ Every closed-loop row has its open-loop run beside it (same command, no heading 
    - teleop loss: the stream stops; time to the stance (J1 amplitude < 10 %). Goal <= cmd_vel_timeout_s + 1 cycle;
    - gait switches walk -> trot -> walk while driving 0.2 m/s straight: heading change (cycle means, as the
      straight rows; the end-to-end sample difference and the largest deviation are in the JSON). Goal < 10 deg.
-   - gait auto (closed loop, from the walk): 0.10 -> 0.28 -> 0.10 m/s, the speed picking the gait; speed over
+   - gait auto (closed loop, from the walk): 0.10 -> 0.35 -> 0.10 m/s, the speed picking the gait; speed over
      each step's last 5 s (goal +-15 %) and the heading change over the whole run (goal < 10 deg).
 Usage: python benchmarks/bench_steering.py [--json PATH] [--quick]   (--quick: shorter runs, fewer rows)
 """
@@ -152,7 +152,7 @@ def gait_switches(rig, quick: bool) -> dict:
             "max_heading_dev_deg": math.degrees(float(np.max(np.abs(yaw - yaw[0]))))}
 
 
-def gait_auto(rig, steps: tuple[float, ...] = (0.10, 0.28, 0.10), step_s: float = 10.0) -> dict:
+def gait_auto(rig, steps: tuple[float, ...] = (0.10, 0.35, 0.10), step_s: float = 10.0) -> dict:
     """`gait: auto` from the walk: each speed for step_s, judged over its last 5 s; the heading over the run."""
     from std_msgs.msg import String
     pub = rig.node.create_publisher(String, "cpg/gait", 10)

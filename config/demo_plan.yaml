@@ -22,8 +22,8 @@ steps:
   - at_s: 57
     command: 'ros2 service call /cpg/stop std_srvs/srv/Trigger'
   # Steering with cmd_vel (a 10 Hz stream, like teleop_twist_keyboard): forward, turn left, turn right. Every
-  # command is one the walk can do (its speed map for the default mapping sim_feet: 0.09-0.20 m/s), so the
-  # commanded path is the one to follow; a faster linear.x would saturate at 0.20 m/s.
+  # command is one the walk can do (its speed map for the default mapping sim_feet: 0.05-0.28 m/s), so the
+  # commanded path is the one to follow; a faster linear.x would saturate at 0.28 m/s.
   - at_s: 60
     command: 'ros2 topic pub -r 10 -t 80 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}}"'
   - at_s: 68
@@ -49,12 +49,12 @@ steps:
     command: 'ros2 topic pub -r 10 -t 52 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.15}, angular: {z: 0.3}}"'
   - at_s: 116.8
     command: 'ros2 topic pub --once /cmd_vel geometry_msgs/msg/Twist "{}"'
-  # gait auto: the commanded speed picks the gait (config/steering.yaml auto_gait): 0.28 m/s is beyond the
-  # walk's 0.20, so cpg_node switches to trot; back at 0.10 m/s it walks again
+  # gait auto: the commanded speed picks the gait (config/steering.yaml auto_gait): 0.35 m/s is beyond the
+  # walk's 0.28, so cpg_node switches to trot; back at 0.10 m/s it walks again
   - at_s: 120
     command: 'ros2 topic pub --once /cpg/gait std_msgs/msg/String "{data: auto}"'
   - at_s: 121
-    command: 'ros2 topic pub -r 10 -t 100 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.28}}"'
+    command: 'ros2 topic pub -r 10 -t 100 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.35}}"'
   - at_s: 131
     command: 'ros2 topic pub -r 10 -t 80 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: 0.10}}"'
   - at_s: 139

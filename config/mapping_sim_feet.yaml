@@ -37,6 +37,14 @@
 #   starting from trial 422 of a 4-condition slice; trial 286: 0.033 cycle, 3.5 deg), both feasible, written
 #   into the schedules by `assemble_mapping`. With them the walk keeps its pattern in all 27 cells of the 30 s
 #   grid (16 before) and chose almost no sway (2-3 mm) below 2.5 Hz.
+#   Its 3 and 3.5 Hz knots (2026-12-25, for cmd_vel up to 0.3 m/s; before them the walk topped out at 0.20 m/s):
+#   `--frequency F --midpoints` slices (each knot also scored halfway to the one below) of a copy of
+#   walk_feet.yaml with duty_factor down to 0.4, step_length up to 0.09 m, amplitude 1.0 x friction 0.6 / 1.2,
+#   max_lag_error_cycles 0.08, max_roll_pitch_rms_deg 4.5, 7 s runs: 3 Hz trial 269 of walk_feet_3hz_f3_mid (529
+#   trials, 15 min; 0.21-0.26 m/s, worst lag error 0.075 cycle at 2.75 Hz, roll/pitch RMS 5.0 deg; none of the
+#   study reached 0.27 m/s at 3 Hz within the bounds), then on top of it 3.5 Hz trial 227 of
+#   walk_feet_35_f3.5_mid (422 trials, 12 min; 0.27-0.30 m/s at 3.25 and 3.5 Hz, worst lag error 0.024 cycle,
+#   roll/pitch RMS 4.2 deg). The locus's stance is 0.53-0.58 of the cycle; the feet touch the floor for 0.35-0.39.
 # - pace: `tune_gait pace_feet --study pace_feet_sway` (281 trials, 10 min, sway_m in 15-45 mm, duty 0.5-0.7;
 #   trial 156: worst lag error 0.131 cycle, roll/pitch RMS <= 4.6 deg over the 12 corner conditions, forward in
 #   every one). Without sway every pace candidate went backwards.
@@ -78,47 +86,47 @@ gaits:
     frequency_hz: 2.0
     foot_path:
       duty_factor:
-        frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.6996, 0.6555, 0.7307]
+        frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+        values: [0.6996, 0.6555, 0.7307, 0.5265, 0.5802]
       step_length_m:
-        frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.0521, 0.0782, 0.0534]
+        frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+        values: [0.0521, 0.0782, 0.0534, 0.0453, 0.0527]
       ground_press_m:
-        frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.0057, 0.0081, 0.0076]
+        frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+        values: [0.0057, 0.0081, 0.0076, 0.0037, 0.0064]
       lift_exponent:
-        frequency_hz: [1.5, 2.0, 2.5]
-        values: [6.9813, 7.2341, 6.4796]
+        frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+        values: [6.9813, 7.2341, 6.4796, 2.1117, 2.5249]
       lateral_m:
-        frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.0355, 0.0395, 0.0431]
+        frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+        values: [0.0355, 0.0395, 0.0431, 0.01, 0.0298]
       sway_m:
-        frequency_hz: [1.5, 2.0, 2.5]
-        values: [0.0188, 0.0032, 0.0125]
+        frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+        values: [0.0188, 0.0032, 0.0125, 0.0033, 0.0033]
       turn_sweep: 1.0
       front:
         step_height_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.0333, 0.0252, 0.0425]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [0.0333, 0.0252, 0.0425, 0.0256, 0.0262]
         stance_height_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.1022, 0.1087, 0.1023]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [0.1022, 0.1087, 0.1023, 0.1028, 0.1096]
         neutral_x_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.0213, 0.0038, 0.0041]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [0.0213, 0.0038, 0.0041, 0.0017, 0.0113]
       hind:
         step_height_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.0375, 0.0415, 0.0426]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [0.0375, 0.0415, 0.0426, 0.0209, 0.0445]
         stance_height_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.0969, 0.1056, 0.0934]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [0.0969, 0.1056, 0.0934, 0.0918, 0.0897]
         neutral_x_m:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [-0.0347, -0.0569, -0.056]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [-0.0347, -0.0569, -0.056, -0.048, -0.0513]
         touchdown_phase_cycles:
-          frequency_hz: [1.5, 2.0, 2.5]
-          values: [0.0528, 0.0704, 0.0944]
+          frequency_hz: [1.5, 2.0, 2.5, 3.0, 3.5]
+          values: [0.0528, 0.0704, 0.0944, 0.0331, 0.0965]
   trot:
     frequency_hz: 2.0
     foot_path:

@@ -74,7 +74,7 @@ gaits:
     # one mapping.
     mappings:
       sim_feet:
-        path: [[1.2, 0.6], [1.5, 0.8], [2.0, 0.8], [2.5, 1.0]]
+        path: [[1.2, 0.6], [1.5, 0.8], [2.0, 0.8], [2.5, 1.0], [3.0, 1.0], [3.5, 1.0]]
         coefficient_range: [0.3, 1.0]
   trot:
     stride_weights: {j1: 1.0, j2: 1.0, j3: 1.0}   # trot: the knees push; J1 alone does not change its speed

@@ -67,9 +67,9 @@ def test_after_gait_auto_a_cmd_vel_segment_runs_the_gait_auto_picks_for_its_spee
     twist_pub = 'ros2 topic pub -r 10 -t 30 /cmd_vel geometry_msgs/msg/Twist "{linear: {x: %g}}"'
     rec.marks = [(0.0, Step(0.0, gait_pub % "walk", gait="walk"), 2.0),
                  (2.0, Step(2.0, gait_pub % "auto", gait="auto"), 2.0),
-                 (3.0, Step(3.0, twist_pub % 0.28), 2.0),
+                 (3.0, Step(3.0, twist_pub % 0.35), 2.0),
                  (6.0, Step(6.0, twist_pub % 0.10), 2.0)]
-    segs = segments(rec, end_t=9.0, auto=auto_gait())   # sim_feet: walk up to 0.20 m/s, trot to 0.31
+    segs = segments(rec, end_t=9.0, auto=auto_gait())   # sim_feet: walk up to 0.28 m/s, trot to 0.40
     assert [s.gait for s in segs] == ["walk", "walk", "trot", "walk"]
     assert segs[1].command == "gait: auto" and segs[2].command.endswith(", gait auto")
     assert [s.gait for s in segments(rec, end_t=9.0)] == ["walk"] * 4   # no AutoGait: the gait in force stays

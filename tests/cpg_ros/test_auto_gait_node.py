@@ -1,7 +1,7 @@
 """`gait: auto` through a real cpg_node: a cmd_vel stream's speed picks walk or trot (issue 10's option).
 
 cpg_node alone over real DDS (the gait it runs is in /diagnostics; no simulator needed for the choice). The
-speeds are sim_feet's measured ranges (config/speed_map_sim_feet.yaml): walk up to about 0.20 m/s, trot to 0.40.
+speeds are sim_feet's measured ranges (config/speed_map_sim_feet.yaml): walk up to about 0.28 m/s, trot to 0.40.
 """
 from __future__ import annotations
 
@@ -51,7 +51,7 @@ def test_auto_starts_in_the_slowest_gait_and_says_so(rig):
 
 def test_the_commanded_speed_switches_walk_to_trot_and_back_and_the_parameter_stays_auto(rig):
     stream(rig, 0.12, lambda d: d["cmd_vel_driving"] == "true" and d["gait"] == "walk", "walking at 0.12 m/s")
-    stream(rig, 0.28, lambda d: d["gait"] == "trot", "auto switching to trot at 0.28 m/s")
+    stream(rig, 0.35, lambda d: d["gait"] == "trot", "auto switching to trot at 0.35 m/s")
     assert rig.params.get("gait") == "auto"          # the parameter says who chooses; /diagnostics what runs
     stream(rig, 0.10, lambda d: d["gait"] == "walk", "auto switching back to walk at 0.10 m/s")
     d = rig.latest_diagnostic()
