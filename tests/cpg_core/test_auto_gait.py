@@ -11,7 +11,7 @@ from cpg_core.auto_gait import AutoGait, AutoGaitConfig, auto_gait_config
 from cpg_core.steering import GaitSpeedMap, SteeredController, Steering, load_speed_map, load_steering_config
 
 PROFILE = load_robot_profile("aibo_ers7")
-RANGES = {"walk": (0.05, 0.20), "trot": (0.09, 0.31)}   # sim_feet's measured ranges, rounded
+RANGES = {"walk": (0.05, 0.20), "trot": (0.09, 0.31)}   # sim_feet's measured ranges before its fast knots, rounded
 CONFIG = AutoGaitConfig(("walk", "trot"), hysteresis_mps=0.03, min_dwell_s=1.0)
 
 
