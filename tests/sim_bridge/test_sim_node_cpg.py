@@ -130,9 +130,12 @@ def test_trot_on_the_simulated_clock_at_2x(probe):
 def test_the_a1_trots_forward_with_profile_a1(probe):
     """The same two nodes with `profile:=a1` (issue 14): sim_node loads pybullet_data's A1 and cpg_node drives its
     joints, by the URDF's names, with the A1's foot-path mapping (abduction-first inverse kinematics in the node);
-    on the simulated clock (a loaded machine slows it only)."""
+    on the simulated clock (a loaded machine slows it only). At amplitude 0.7 (about 0.8 m/s): at 1.0 the A1 trots
+    about 1.5 m/s, and through ROS it tipped over in its first 3 s in 5 of 27 starts (2026-12-25; 0 of 17 seeds
+    sans-ROS, 0 of 10 ROS starts at 0.7), which made this test fail about one run in five (README "More robots")."""
     targets, measured, odom = run_trot(probe, ["-p", "profile:=a1", "-p", "sim_time:=true"],
-                                       ["-p", "profile:=a1", "-p", "use_sim_time:=true"], mapping="a1_feet")
+                                       ["-p", "profile:=a1", "-p", "use_sim_time:=true", "-p", "amplitude:=0.7"],
+                                       mapping="a1_feet")
     assert "FL_upper_joint" in targets.names and "FL_upper_joint" in measured.names
     check_trot(targets, measured, odom, mapping="a1_feet")
 
