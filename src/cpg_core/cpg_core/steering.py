@@ -175,7 +175,10 @@ def _for_mapping(where: str, gait: Mapping[str, Any], mapping: str | None) -> di
         if not isinstance(keys, Mapping) or not keys or set(keys) - set(MAPPING_OVERRIDE_KEYS):
             raise CpgConfigError(f"{where}.{name}", keys, f"a mapping with keys among {list(MAPPING_OVERRIDE_KEYS)}")
     out = {k: v for k, v in gait.items() if k != "mappings"}
-    out.update(overrides.get(mapping, {}))
+    chosen = dict(overrides.get(mapping, {}))
+    if isinstance(out.get("heading"), Mapping) and isinstance(chosen.get("heading"), Mapping):
+        chosen["heading"] = {**out["heading"], **chosen["heading"]}   # gains layer: global < gait < mapping
+    out.update(chosen)
     return out
 
 
